@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.25)
+project(inkshape VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(INKSHAPE_WERROR "Treat warnings as errors" OFF)
+option(INKSHAPE_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(INKSHAPE_BUILD_BENCHMARKS "Build the Google Benchmark programs in tests/bench" ON)
+option(INKSHAPE_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+
+add_library(inkshape_warnings INTERFACE)
+target_compile_options(inkshape_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(INKSHAPE_WERROR)
+  target_compile_options(inkshape_warnings INTERFACE -Werror)
+endif()
+
+find_package(PkgConfig REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+pkg_check_modules(HIDAPI REQUIRED IMPORTED_TARGET hidapi-hidraw)
+pkg_check_modules(LIBUSB REQUIRED IMPORTED_TARGET libusb-1.0)
+find_package(PNG REQUIRED)
+
+# Where the programs find their bundled data (quirks, traces) when run from the build tree.
+set(INKSHAPE_SOURCE_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+add_subdirectory(device-proto)
+add_subdirectory(core)
+add_subdirectory(host)
+add_subdirectory(viewer)
+add_subdirectory(tools/replay)
+
+if(INKSHAPE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,21 @@
+add_library(inkshape_host
+  src/report_descriptor.cpp
+  src/pen_layout.cpp
+  src/report_decoder.cpp
+  src/canvas_mapping.cpp
+  src/pressure_curve.cpp
+  src/normalizer.cpp
+  src/stroke_builder.cpp
+  src/quirks.cpp
+  src/pen_pipeline.cpp)
+add_library(inkshape::host ALIAS inkshape_host)
+target_include_directories(inkshape_host PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(inkshape_host PUBLIC inkshape::core PRIVATE inkshape_warnings)
+target_compile_definitions(inkshape_host PRIVATE INKSHAPE_QUIRKS_SOURCE_DIR="${INKSHAPE_SOURCE_DATA_DIR}/quirks")
+
+# The device side: hidapi (only hid_pen_source.cpp includes hidapi.h) and libusb control transfers.
+add_library(inkshape_host_hid
+  src/hid_pen_source.cpp
+  src/usb_control.cpp)
+add_library(inkshape::host_hid ALIAS inkshape_host_hid)
+target_link_libraries(inkshape_host_hid PUBLIC inkshape::host PRIVATE inkshape_warnings PkgConfig::HIDAPI PkgConfig::LIBUSB)

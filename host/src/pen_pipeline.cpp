@@ -1,0 +1,64 @@
+#include "inkshape/host/pen_pipeline.h"
+
+namespace inkshape::host {
+
+Expected<ResolvedDevice> resolve_device(const DeviceInfo& device, const std::vector<Quirk>& quirks,
+                                        const NormalizerConfig& config) {
+  ResolvedDevice r;
+  r.config = config;
+  const std::vector<const Quirk*> matched = match_quirks(quirks, device);
+  const Quirk* layout_quirk = nullptr;
+  const Quirk* descriptor_quirk = nullptr;
+  for (const Quirk* q : matched) {
+    if (q->layout) layout_quirk = q;
+    if (q->descriptor) descriptor_quirk = q;
+    if (q->uclogic != UclogicInit::none) r.uclogic = q->uclogic;
+  }
+  if (layout_quirk) {
+    r.layout.application = layout_quirk->layout->source;
+    r.layout.reports.push_back(*layout_quirk->layout);
+  } else {
+    const std::vector<std::uint8_t>& bytes = descriptor_quirk ? *descriptor_quirk->descriptor : device.report_descriptor;
+    if (bytes.empty())
+      return make_error("device \"" + device.name + "\" has no report descriptor and no quirk describes its reports; give one with --descriptor");
+    auto parsed = parse_report_descriptor(bytes);
+    if (!parsed) return parsed.error();
+    auto pen = discover_pen(*parsed);
+    if (!pen) return pen.error();
+    r.layout = std::move(*pen);
+  }
+  for (const Quirk* q : matched) {
+    apply_layout_quirk(*q, r.layout);
+    apply_normalizer_quirk(*q, r.config);
+    r.quirks_applied.push_back(q->name + " (" + q->origin + ")");
+  }
+  return r;
+}
+
+Expected<PenPipeline> PenPipeline::create(const DeviceInfo& device, const std::vector<Quirk>& quirks,
+                                          const NormalizerConfig& config) {
+  auto r = resolve_device(device, quirks, config);
+  if (!r) return r.error();
+  return PenPipeline(std::move(r->layout), r->config, std::move(r->quirks_applied));
+}
+
+PenPipeline::PenPipeline(PenLayout layout, const NormalizerConfig& config, std::vector<std::string> applied)
+    : decoder_(std::move(layout)), normalizer_(decoder_.layout(), config), quirks_applied_(std::move(applied)) {}
+
+Status PenPipeline::feed(std::span<const std::uint8_t> report, double t, std::vector<StrokeEvent>& out) {
+  ++stats_.reports;
+  auto decoded = decoder_.decode(report);
+  if (!decoded) {
+    ++stats_.bad_reports;
+    return decoded.error();
+  }
+  if (!*decoded) {
+    ++stats_.other_reports;
+    return Ok{};
+  }
+  ++stats_.pen_reports;
+  builder_.feed(normalizer_.normalize(**decoded, t), out);
+  return Ok{};
+}
+
+}  // namespace inkshape::host

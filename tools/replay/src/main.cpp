@@ -1,0 +1,373 @@
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "inkshape/core/errors.h"
+#include "inkshape/core/sketch.h"
+#include "inkshape/host/hid_pen_source.h"
+#include "inkshape/replay/recording.h"
+#include "inkshape/replay/synth.h"
+#include "inkshape/replay/trace_decode.h"
+#include "inkshape/viewer/ink_image.h"
+
+namespace {
+
+using inkshape::host::Expected;
+using nlohmann::json;
+namespace host = inkshape::host;
+namespace replay = inkshape::replay;
+namespace core = inkshape::core;
+
+int fail(const std::string& what) {
+  std::cerr << "inkshape-replay: " << what << "\n";
+  return 1;
+}
+
+// Writes a file atomically: a temporary next to it, then rename, so a full disk never leaves
+// half a file where a good one was.
+std::string write_file_atomic(const std::string& path, const std::string& data) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) return "cannot open " + tmp + " for writing";
+    out << data;
+    out.flush();
+    if (!out) {
+      std::remove(tmp.c_str());
+      return "failed writing " + path + " (disk full?)";
+    }
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    return "cannot rename " + tmp + " to " + path;
+  }
+  return {};
+}
+
+struct CommonOptions {
+  std::string trace;
+  std::string descriptor_file;
+  std::string vid_pid;
+  std::string quirks_dir;
+  std::string canvas = "1024x768";
+  bool json = false;
+};
+
+void add_common(CLI::App* app, CommonOptions& o) {
+  app->add_option("TRACE", o.trace, "hid-recorder or usbhid-dump trace")->required();
+  app->add_option("--descriptor", o.descriptor_file,
+                  "report descriptor to use instead of the trace's (hex bytes, or usbhid-dump DESCRIPTOR output)");
+  app->add_option("--vid-pid", o.vid_pid, "VVVV:PPPP to assume where the trace has none (usbhid-dump), for quirks");
+  app->add_option("--quirks", o.quirks_dir, "folder of .quirks files (default: the bundled ones)");
+  app->add_option("--canvas", o.canvas, "canvas size in pixels, WxH")->capture_default_str();
+  app->add_flag("--json", o.json, "machine-readable output");
+}
+
+Expected<replay::DecodeOptions> make_decode_options(const CommonOptions& o) {
+  replay::DecodeOptions d;
+  int w = 0, h = 0;
+  if (std::sscanf(o.canvas.c_str(), "%dx%d", &w, &h) != 2 || w < 16 || h < 16 || w > 16384 || h > 16384)
+    return host::make_error("--canvas needs WxH between 16 and 16384, got \"" + o.canvas + "\"");
+  d.normalizer.canvas = {w, h};
+  auto quirks = host::load_quirks_dir(o.quirks_dir.empty() ? host::default_quirks_dir() : o.quirks_dir);
+  if (!quirks) return quirks.error();
+  d.quirks = std::move(*quirks);
+  if (!o.descriptor_file.empty()) {
+    auto text = replay::read_text_file(o.descriptor_file);
+    if (!text) return text.error();
+    // Either plain hex or a usbhid-dump with a DESCRIPTOR block.
+    if (text->find(":DESCRIPTOR") != std::string::npos) {
+      auto rec = replay::parse_usbhid_dump(*text);
+      if (!rec) return host::make_error(o.descriptor_file + ": " + rec.error().message);
+      for (const auto& dev : rec->devices)
+        if (!dev.descriptor.empty()) { d.descriptor = dev.descriptor; break; }
+    } else {
+      auto bytes = host::parse_hex_bytes(*text);
+      if (!bytes) return host::make_error(o.descriptor_file + ": " + bytes.error().message);
+      d.descriptor = std::move(*bytes);
+    }
+    if (!d.descriptor || d.descriptor->empty()) return host::make_error(o.descriptor_file + ": no descriptor bytes");
+  }
+  if (!o.vid_pid.empty()) {
+    unsigned v = 0, p = 0;
+    if (std::sscanf(o.vid_pid.c_str(), "%x:%x", &v, &p) != 2 || v > 0xFFFF || p > 0xFFFF)
+      return host::make_error("--vid-pid needs VVVV:PPPP in hex, got \"" + o.vid_pid + "\"");
+    d.vendor_id = static_cast<std::uint16_t>(v);
+    d.product_id = static_cast<std::uint16_t>(p);
+  }
+  return d;
+}
+
+Expected<replay::Recording> load_recording(const std::string& path) {
+  auto text = replay::read_text_file(path);
+  if (!text) return text.error();
+  auto rec = replay::parse_trace(*text);
+  if (!rec) return host::make_error(path + ": " + rec.error().message);
+  return rec;
+}
+
+json field_json(const std::optional<host::FieldLocation>& f) {
+  if (!f) return nullptr;
+  json j = {{"bit_offset", f->bit_offset}, {"bits", f->bit_size}, {"signed", f->is_signed},
+            {"logical", {f->logical_min, f->logical_max}}};
+  if (f->physical_min && f->physical_max) j["physical"] = {*f->physical_min, *f->physical_max};
+  return j;
+}
+
+json info_json(const replay::Recording& rec, const replay::TraceDecode& td) {
+  json devs = json::array();
+  for (std::size_t i = 0; i < rec.devices.size(); ++i) {
+    const replay::DeviceDecode& dd = td.devices[i];
+    std::size_t reports = 0;
+    for (const auto& e : rec.events) reports += e.device == i ? 1 : 0;
+    char vp[16];
+    std::snprintf(vp, sizeof vp, "%04x:%04x", dd.info.vendor_id, dd.info.product_id);
+    json d = {{"index", i}, {"name", dd.info.name}, {"vid_pid", vp}, {"bus", dd.info.bus},
+              {"descriptor_bytes", dd.info.report_descriptor.size()}, {"reports", reports}};
+    if (dd.info.interface >= 0) d["interface"] = dd.info.interface;
+    if (!dd.error.empty()) d["pen"] = nullptr, d["why_no_pen"] = dd.error;
+    if (dd.resolved) {
+      json pen = {{"collection", dd.resolved->layout.application}, {"quirks", dd.resolved->quirks_applied}};
+      bool in_mm = false;
+      const host::TabletArea area = host::tablet_extent(dd.resolved->layout, &in_mm);
+      pen["size"] = {{"width", area.width}, {"height", area.height}, {"unit", in_mm ? "mm" : "logical"}};
+      json reps = json::array();
+      for (const host::PenReportLayout& r : dd.resolved->layout.reports) {
+        json rj = {{"report_id", r.report_id}, {"bytes", r.report_bytes}, {"source", r.source}};
+        const std::pair<const char*, const std::optional<host::FieldLocation>*> fields[] = {
+            {"x", &r.x}, {"y", &r.y}, {"pressure", &r.pressure}, {"tilt_x", &r.tilt_x}, {"tilt_y", &r.tilt_y},
+            {"in_range", &r.in_range}, {"tip", &r.tip}, {"barrel", &r.barrel},
+            {"secondary_barrel", &r.secondary_barrel}, {"invert", &r.invert}, {"eraser", &r.eraser}};
+        for (const auto& [name, f] : fields) if (*f) rj[name] = field_json(*f);
+        reps.push_back(rj);
+      }
+      pen["reports"] = reps;
+      d["pen"] = pen;
+    }
+    devs.push_back(d);
+  }
+  return {{"devices", devs}, {"events", rec.events.size()}, {"duration_s", rec.duration_s()}};
+}
+
+void print_info(const json& j) {
+  std::printf("%zu device(s), %zu report(s), %.3f s\n", j["devices"].size(), j["events"].get<std::size_t>(),
+              j["duration_s"].get<double>());
+  for (const json& d : j["devices"]) {
+    std::printf("\ndevice %zu: %s\n  vid:pid %s  bus 0x%x  descriptor %zu bytes  reports %zu\n",
+                d["index"].get<std::size_t>(), d["name"].get<std::string>().c_str(),
+                d["vid_pid"].get<std::string>().c_str(), d["bus"].get<unsigned>(),
+                d["descriptor_bytes"].get<std::size_t>(), d["reports"].get<std::size_t>());
+    if (d["pen"].is_null()) {
+      std::printf("  no pen: %s\n", d["why_no_pen"].get<std::string>().c_str());
+      continue;
+    }
+    const json& pen = d["pen"];
+    std::printf("  pen: %s, %.2f x %.2f %s\n", pen["collection"].get<std::string>().c_str(),
+                pen["size"]["width"].get<double>(), pen["size"]["height"].get<double>(),
+                pen["size"]["unit"].get<std::string>().c_str());
+    for (const json& q : pen["quirks"]) std::printf("  quirk: %s\n", q.get<std::string>().c_str());
+    for (const json& r : pen["reports"]) {
+      std::printf("  report %u (%zu bytes, %s)\n", r["report_id"].get<unsigned>(), r["bytes"].get<std::size_t>(),
+                  r["source"].get<std::string>().c_str());
+      for (const auto& [key, f] : r.items()) {
+        if (!f.is_object()) continue;
+        std::printf("    %-17s bit %4u, %2u bit%s%s, logical %lld..%lld", key.c_str(), f["bit_offset"].get<unsigned>(),
+                    f["bits"].get<unsigned>(), f["bits"].get<unsigned>() == 1 ? "" : "s",
+                    f["signed"].get<bool>() ? " signed" : "", f["logical"][0].get<long long>(),
+                    f["logical"][1].get<long long>());
+        if (f.contains("physical"))
+          std::printf(", physical %.4g..%.4g %s", f["physical"][0].get<double>(), f["physical"][1].get<double>(),
+                      key.rfind("tilt", 0) == 0 ? "deg" : "mm");
+        std::printf("\n");
+      }
+    }
+  }
+}
+
+int cmd_info(const CommonOptions& o) {
+  auto rec = load_recording(o.trace);
+  if (!rec) return fail(rec.error().message);
+  auto opts = make_decode_options(o);
+  if (!opts) return fail(opts.error().message);
+  const replay::TraceDecode td = replay::decode_trace(*rec, *opts);
+  const json j = info_json(*rec, td);
+  if (o.json) std::cout << j.dump(2) << "\n";
+  else print_info(j);
+  return 0;
+}
+
+int cmd_strokes(const CommonOptions& o, const std::string& out, const std::string& png) {
+  auto rec = load_recording(o.trace);
+  if (!rec) return fail(rec.error().message);
+  auto opts = make_decode_options(o);
+  if (!opts) return fail(opts.error().message);
+  const replay::TraceDecode td = replay::decode_trace(*rec, *opts);
+  if (td.pen_devices() == 0) {
+    std::string why;
+    for (const auto& d : td.devices) why += "\n  device \"" + d.info.name + "\": " + d.error;
+    return fail(o.trace + ": no device with a pen" + why);
+  }
+  json summary = json::array();
+  for (const auto& d : td.devices) {
+    if (!d.error.empty()) continue;
+    json s = {{"name", d.info.name}, {"reports", d.stats.reports}, {"pen_reports", d.stats.pen_reports},
+              {"other_reports", d.stats.other_reports}, {"bad_reports", d.stats.bad_reports},
+              {"strokes", d.strokes}, {"cancelled", d.cancelled}, {"report_errors", d.report_errors}};
+    summary.push_back(s);
+    if (!o.json) {
+      std::fprintf(stderr, "%s: %zu reports (%zu pen, %zu other, %zu malformed), %zu strokes, %zu cancelled\n",
+                   d.info.name.c_str(), d.stats.reports, d.stats.pen_reports, d.stats.other_reports,
+                   d.stats.bad_reports, d.strokes, d.cancelled);
+      for (const auto& e : d.report_errors) std::fprintf(stderr, "  malformed report: %s\n", e.c_str());
+    }
+  }
+  const std::string doc = core::to_sketch_json(td.sketch);
+  if (!out.empty()) {
+    if (auto err = write_file_atomic(out, doc + "\n"); !err.empty()) return fail(err);
+  }
+  if (!png.empty()) {
+    if (auto err = inkshape::viewer::write_png(inkshape::viewer::draw_sketch(td.sketch), png); !err.empty())
+      return fail(err);
+  }
+  if (o.json) std::cout << json{{"devices", summary}, {"sketch", json::parse(doc)}}.dump() << "\n";
+  else if (out.empty()) std::cout << doc << "\n";
+  return 0;
+}
+
+int cmd_synth(const std::string& sketch_path, const std::string& out, unsigned rate) {
+  auto text = replay::read_text_file(sketch_path);
+  if (!text) return fail(text.error().message);
+  try {
+    const core::Sketch sketch = core::parse_sketch_json(*text);
+    replay::SynthOptions so;
+    if (rate < 10 || rate > 2000) return fail("--rate must be 10..2000 Hz");
+    so.rate_hz = static_cast<std::uint16_t>(rate);
+    const replay::Recording rec = replay::synthesize_trace(sketch, so);
+    if (auto err = write_file_atomic(out, replay::write_hid_recording(rec)); !err.empty()) return fail(err);
+    std::fprintf(stderr, "synth: %zu strokes -> %zu reports, %.2f s, %s\n", sketch.strokes.size(), rec.events.size(),
+                 rec.duration_s(), out.c_str());
+  } catch (const core::InvalidInput& e) {
+    return fail(sketch_path + ": " + e.what());
+  }
+  return 0;
+}
+
+int cmd_devices(bool as_json) {
+  auto devices = host::enumerate_pen_devices();
+  if (!devices) return fail(devices.error().message);
+  if (as_json) {
+    json arr = json::array();
+    for (const auto& d : *devices) {
+      char vp[16];
+      std::snprintf(vp, sizeof vp, "%04x:%04x", d.vendor_id, d.product_id);
+      arr.push_back({{"path", d.path}, {"name", d.name}, {"vid_pid", vp}, {"interface", d.interface},
+                     {"usage_page", d.usage_page}});
+    }
+    std::cout << arr.dump(2) << "\n";
+    return 0;
+  }
+  if (devices->empty()) {
+    std::printf("no pen tablet found (no HID device with a Digitizers-page collection is connected or readable)\n");
+    return 0;
+  }
+  for (const auto& d : *devices)
+    std::printf("%s  %04x:%04x  interface %d  usage page 0x%04x  %s\n", d.path.c_str(), d.vendor_id, d.product_id,
+                d.interface, d.usage_page, d.name.c_str());
+  return 0;
+}
+
+int cmd_record(const std::string& device, const std::string& vid_pid, const std::string& out, double seconds) {
+  host::HidOpenOptions oo;
+  if (!device.empty()) oo.path = device;
+  if (!vid_pid.empty()) {
+    unsigned v = 0, p = 0;
+    if (std::sscanf(vid_pid.c_str(), "%x:%x", &v, &p) != 2 || v > 0xFFFF || p > 0xFFFF)
+      return fail("--vid-pid needs VVVV:PPPP in hex");
+    oo.vendor_id = static_cast<std::uint16_t>(v);
+    oo.product_id = static_cast<std::uint16_t>(p);
+  }
+  auto src = host::HidPenSource::open(oo);
+  if (!src) return fail(src.error().message);
+  replay::Recording rec;
+  for (const auto& d : (*src)->devices()) {
+    replay::RecordedDevice rd;
+    rd.name = d.name;
+    rd.phys = d.path;
+    rd.bus = d.bus;
+    rd.vendor_id = d.vendor_id;
+    rd.product_id = d.product_id;
+    rd.descriptor = d.report_descriptor;
+    rec.devices.push_back(rd);
+  }
+  std::fprintf(stderr, "recording %s; press Ctrl-C to stop\n", (*src)->devices().front().name.c_str());
+  const auto start = std::chrono::steady_clock::now();
+  while (seconds <= 0 || std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < seconds) {
+    const host::ReadResult r = (*src)->read(200);
+    if (r.status == host::ReadResult::Status::report) {
+      rec.events.push_back({r.report.device, static_cast<std::int64_t>(r.report.t * 1e6), r.report.bytes, 0});
+      // Written as it goes so that an interrupted recording is not lost.
+      if (rec.events.size() % 200 == 0) (void)write_file_atomic(out, replay::write_hid_recording(rec));
+    } else if (r.status == host::ReadResult::Status::device_lost) {
+      std::fprintf(stderr, "device lost: %s; waiting for it to come back\n", r.message.c_str());
+    }
+  }
+  if (auto err = write_file_atomic(out, replay::write_hid_recording(rec)); !err.empty()) return fail(err);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"inkshape-replay: read, decode, synthesize and record HID traces of pen tablets"};
+  app.require_subcommand(1);
+
+  CommonOptions info_opts;
+  auto* info = app.add_subcommand("info", "devices, VID:PID, every pen field with logical and physical ranges, report count, duration");
+  add_common(info, info_opts);
+
+  CommonOptions strokes_opts;
+  std::string strokes_out, strokes_png;
+  auto* strokes = app.add_subcommand("strokes", "run the whole host pipeline (decode, quirks, normalize, strokes) and write sketch/1 JSON");
+  add_common(strokes, strokes_opts);
+  strokes->add_option("-o,--output", strokes_out, "sketch/1 JSON to write (default: standard output)");
+  strokes->add_option("--png", strokes_png, "also draw the strokes into this PNG");
+
+  std::string synth_in, synth_out;
+  unsigned synth_rate = 200;
+  auto* synth = app.add_subcommand("synth", "drive the reference firmware model along a sketch's strokes and write a hid-recorder trace");
+  synth->add_option("SKETCH", synth_in, "sketch/1 JSON")->required();
+  synth->add_option("-o,--output", synth_out, "trace to write")->required();
+  synth->add_option("--rate", synth_rate, "report rate in Hz")->capture_default_str();
+
+  std::string rec_device, rec_vidpid, rec_out;
+  double rec_seconds = 0;
+  auto* record = app.add_subcommand("record", "capture a real tablet through hidapi into a hid-recorder trace");
+  auto* dev_opt = record->add_option("--device", rec_device, "hidraw path, e.g. /dev/hidraw3");
+  auto* vp_opt = record->add_option("--vid-pid", rec_vidpid, "VVVV:PPPP");
+  dev_opt->excludes(vp_opt);
+  record->add_option("-o,--output", rec_out, "trace to write")->required();
+  record->add_option("--seconds", rec_seconds, "stop after this long (default: until interrupted)");
+
+  bool devices_json = false;
+  auto* devices = app.add_subcommand("devices", "list connected pen tablets");
+  devices->add_flag("--json", devices_json, "machine-readable output");
+
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (info->parsed()) return cmd_info(info_opts);
+    if (strokes->parsed()) return cmd_strokes(strokes_opts, strokes_out, strokes_png);
+    if (synth->parsed()) return cmd_synth(synth_in, synth_out, synth_rate);
+    if (record->parsed()) {
+      if (rec_device.empty() && rec_vidpid.empty()) return fail("record needs --device PATH or --vid-pid VID:PID");
+      return cmd_record(rec_device, rec_vidpid, rec_out, rec_seconds);
+    }
+    if (devices->parsed()) return cmd_devices(devices_json);
+  } catch (const std::exception& e) {
+    return fail(std::string("internal error: ") + e.what());
+  }
+  return 0;
+}

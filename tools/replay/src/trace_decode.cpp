@@ -1,0 +1,76 @@
+#include "inkshape/replay/trace_decode.h"
+
+#include <memory>
+
+namespace inkshape::replay {
+
+std::size_t TraceDecode::pen_devices() const {
+  std::size_t n = 0;
+  for (const DeviceDecode& d : devices) n += d.error.empty() ? 1 : 0;
+  return n;
+}
+
+host::DeviceInfo device_info(const Recording& rec, std::size_t index, const DecodeOptions& options) {
+  const RecordedDevice& d = rec.devices[index];
+  host::DeviceInfo info;
+  info.name = d.name;
+  info.path = "trace#" + std::to_string(index);
+  info.bus = d.bus;
+  info.vendor_id = d.vendor_id;
+  info.product_id = d.product_id;
+  info.interface = d.interface;
+  info.report_descriptor = options.descriptor ? *options.descriptor : d.descriptor;
+  if (options.vendor_id) {
+    info.vendor_id = *options.vendor_id;
+    info.product_id = *options.product_id;
+  }
+  return info;
+}
+
+TraceDecode decode_trace(const Recording& rec, const DecodeOptions& options) {
+  TraceDecode out;
+  out.sketch.canvas = options.normalizer.canvas;
+  out.sketch.mode = "blobs";
+  std::vector<std::unique_ptr<host::PenPipeline>> pipes;
+  for (std::size_t i = 0; i < rec.devices.size(); ++i) {
+    DeviceDecode dd;
+    dd.info = device_info(rec, i, options);
+    auto resolved = host::resolve_device(dd.info, options.quirks, options.normalizer);
+    if (resolved) dd.resolved = *resolved;
+    auto pipe = host::PenPipeline::create(dd.info, options.quirks, options.normalizer);
+    if (pipe) pipes.push_back(std::make_unique<host::PenPipeline>(std::move(*pipe)));
+    else {
+      dd.error = pipe.error().message;
+      pipes.push_back(nullptr);
+    }
+    out.devices.push_back(std::move(dd));
+  }
+  std::vector<host::StrokeEvent> events;
+  auto collect = [&](DeviceDecode& dd) {
+    for (host::StrokeEvent& e : events) {
+      if (e.type == host::StrokeEvent::Type::ended) {
+        ++dd.strokes;
+        out.sketch.strokes.push_back(std::move(e.stroke));
+      } else if (e.type == host::StrokeEvent::Type::cancelled) {
+        ++dd.cancelled;
+      }
+    }
+    events.clear();
+  };
+  for (const RecordedEvent& e : rec.events) {
+    if (e.device >= pipes.size() || !pipes[e.device]) continue;
+    DeviceDecode& dd = out.devices[e.device];
+    auto s = pipes[e.device]->feed(e.bytes, static_cast<double>(e.time_us) / 1e6, events);
+    if (!s && dd.report_errors.size() < 5) dd.report_errors.push_back("line " + std::to_string(e.line) + ": " + s.error().message);
+    collect(dd);
+  }
+  for (std::size_t i = 0; i < pipes.size(); ++i) {
+    if (!pipes[i]) continue;
+    pipes[i]->device_lost(events);  // the trace ended: a stroke still down is cancelled
+    collect(out.devices[i]);
+    out.devices[i].stats = pipes[i]->stats();
+  }
+  return out;
+}
+
+}  // namespace inkshape::replay
