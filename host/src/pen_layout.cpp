@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <algorithm>
 #include <map>
 
 namespace inkshape::host {
@@ -134,7 +135,6 @@ Expected<PenLayout> discover_pen(const ReportDescriptor& d) {
     }
   }
 
-  int best_score = 0;
   std::map<int, PenLayout> built;
   for (auto& [app_index, c] : candidates) {
     const Usage app = equivalent_usage(d.collections[static_cast<std::size_t>(app_index)].usage);
@@ -173,19 +173,30 @@ Expected<PenLayout> discover_pen(const ReportDescriptor& d) {
         if (!r.secondary_barrel) r.secondary_barrel = get(Role::button3);
       }
       const bool positioned = r.x && r.y;
-      const bool pen_like = digitizer_app ? (r.tip || r.pressure || r.in_range) : r.pressure.has_value();
+      // Outside the Digitizers page a pointer is a pen when it has Tip Pressure or In Range
+      // (Huion H610 and KYE M406 send their pen as such a "mouse").
+      const bool pen_like = digitizer_app ? (r.tip || r.pressure || r.in_range) : (r.pressure || r.in_range);
       if (!positioned || !pen_like) continue;
       r.source = layout.application + " collection";
+      r.rank = score;
       layout.reports.push_back(std::move(r));
     }
     if (layout.reports.empty()) continue;
-    if (score > best_score) { best_score = score; built.clear(); }
-    if (score == best_score) built[app_index] = std::move(layout);
+    built[app_index] = std::move(layout);
   }
   if (built.empty()) return make_error("no pen collection: the descriptor has no application with X, Y and a pen's tip, pressure or in-range usage");
-  PenLayout out = std::move(built.begin()->second);
-  for (auto it = std::next(built.begin()); it != built.end(); ++it)
-    for (auto& r : it->second.reports) out.reports.push_back(std::move(r));
+  // Every candidate is kept, best first: devices do not always send the collection that looks
+  // best (KYE M406 and Huion H610 declare a Pen but send their pen as a pointer), and the
+  // decoder follows the best one that actually arrives.
+  std::vector<PenLayout*> order;
+  for (auto& [index, l] : built) order.push_back(&l);
+  std::stable_sort(order.begin(), order.end(), [](const PenLayout* a, const PenLayout* b) {
+    return a->reports.front().rank > b->reports.front().rank;
+  });
+  PenLayout out;
+  out.application = order.front()->application;
+  for (PenLayout* l : order)
+    for (auto& r : l->reports) out.reports.push_back(std::move(r));
   return out;
 }
 

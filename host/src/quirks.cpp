@@ -209,6 +209,9 @@ Expected<std::vector<Quirk>> parse_quirks(std::string_view text, std::string_vie
       } else if (key == "PressureOffset") {
         if (!parse_int(value, n) || n < 0) return err("PressureOffset needs a non-negative integer");
         q.pressure_offset = n;
+      } else if (key == "PressureMax") {
+        if (!parse_int(value, n) || n < 1) return err("PressureMax needs a positive integer");
+        q.pressure_max = n;
       } else if (key == "PressureThresholds") {
         const auto parts = split(value, ':');
         double d = 0, u = 0;
@@ -285,6 +288,7 @@ void apply_layout_quirk(const Quirk& q, PenLayout& layout) {
   for (PenReportLayout& r : layout.reports) {
     if (q.width_mm && r.x) { r.x->physical_min = 0.0; r.x->physical_max = *q.width_mm; }
     if (q.height_mm && r.y) { r.y->physical_min = 0.0; r.y->physical_max = *q.height_mm; }
+    if (q.pressure_max && r.pressure) r.pressure->logical_max = *q.pressure_max;
     if (q.tilt_min) {
       // The hardware sends degrees in the real range: the declared logical range is wrong.
       for (auto* t : {&r.tilt_x, &r.tilt_y}) {

@@ -43,7 +43,7 @@ ReportDecoder::ReportDecoder(PenLayout layout) : layout_(std::move(layout)) {
   }
 }
 
-Expected<std::optional<PenReport>> ReportDecoder::decode(std::span<const std::uint8_t> report) const {
+Expected<std::optional<PenReport>> ReportDecoder::decode(std::span<const std::uint8_t> report) {
   if (report.empty()) return make_error("empty report");
   const bool ids = !layout_.reports.empty() && layout_.reports.front().uses_report_id;
   const std::uint8_t id = ids ? report[0] : 0;
@@ -55,6 +55,8 @@ Expected<std::optional<PenReport>> ReportDecoder::decode(std::span<const std::ui
                       " bytes; its layout needs " + std::to_string((min_bits_[id] + 7) / 8));
   for (const ReportFilter& f : l.skip_if)
     if ((report[f.byte] & f.mask) == f.value) return std::optional<PenReport>{};
+  if (l.rank < best_rank_seen_) return std::optional<PenReport>{};
+  best_rank_seen_ = l.rank;
 
   PenReport r;
   r.layout_index = static_cast<std::size_t>(index);

@@ -256,6 +256,7 @@ Expected<ReportDescriptor> parse_report_descriptor(std::span<const std::uint8_t>
   if (!open.empty())
     return error_at(out.collections[static_cast<std::size_t>(open.back())].byte_offset,
                     "collection opened here is never closed");
+  if (out.fields.empty()) return make_error("report descriptor: declares no Input, Output or Feature items");
   for (const auto& [key, bits] : next_bit) {
     ReportInfo r;
     r.kind = static_cast<ReportKind>(key.first);

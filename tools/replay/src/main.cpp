@@ -80,7 +80,7 @@ Expected<replay::DecodeOptions> make_decode_options(const CommonOptions& o) {
     auto text = replay::read_text_file(o.descriptor_file);
     if (!text) return text.error();
     // Either plain hex or a usbhid-dump with a DESCRIPTOR block.
-    if (text->find(":DESCRIPTOR") != std::string::npos) {
+    if (replay::detect_trace_format(*text) == replay::TraceFormat::usbhid_dump) {
       auto rec = replay::parse_usbhid_dump(*text);
       if (!rec) return host::make_error(o.descriptor_file + ": " + rec.error().message);
       for (const auto& dev : rec->devices)

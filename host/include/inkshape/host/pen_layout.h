@@ -45,9 +45,11 @@ struct PenReportLayout {
   bool in_range_inverted = false;  // UC-Logic v1 reports send 1 for "out of range"
   std::vector<ReportFilter> skip_if;
   std::string source;              // where the layout came from: "Digitizers Pen collection", a quirk name
+  int rank = 100;                  // how pen-like its collection is; higher wins when several arrive
 };
 
-/// The pen of one device: the reports that carry it (often one, several on Wacom and Surface).
+/// The pen of one device: the reports that may carry it, best ranked first (often one; several on
+/// Wacom and Surface, and on tablets that declare a pen but send a pointer).
 struct PenLayout {
   std::vector<PenReportLayout> reports;
   std::string application;  // the collection's name, e.g. "Digitizers / Pen"

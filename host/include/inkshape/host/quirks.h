@@ -32,6 +32,7 @@ struct Quirk {
   std::optional<std::int64_t> pressure_offset;           // PressureOffset (logical units)
   std::optional<double> contact_down, contact_up;        // PressureThresholds (fractions of the range)
   std::optional<double> tilt_min, tilt_max;              // TiltRange: what the hardware really sends (degrees)
+  std::optional<std::int64_t> pressure_max;              // PressureMax: the real top of a misdeclared range
   bool swap_axes = false, invert_x = false, invert_y = false;
   UclogicInit uclogic = UclogicInit::none;
 };

@@ -28,8 +28,10 @@ class ReportDecoder {
 
   /// A pen report, std::nullopt for a report that carries no pen data (another ID, a pad
   /// report), or an error for a report too short for its layout. Longer reports than declared
-  /// are decoded (KYE M406 sends 8 bytes for a 6-byte report).
-  Expected<std::optional<PenReport>> decode(std::span<const std::uint8_t> report) const;
+  /// are decoded (KYE M406 sends 8 bytes for a 6-byte report). Once a report of a higher-ranked
+  /// layout has arrived, reports of lower-ranked ones are not pen data any more (the same motion
+  /// sent twice under two IDs, as 10moons does, is taken once).
+  Expected<std::optional<PenReport>> decode(std::span<const std::uint8_t> report);
 
   const PenLayout& layout() const { return layout_; }
 
@@ -37,6 +39,7 @@ class ReportDecoder {
   PenLayout layout_;
   std::int16_t by_id_[256];  // layout index per report ID, -1 for none
   std::uint32_t min_bits_[256];  // bits each layout needs to be decodable
+  int best_rank_seen_ = -1;
 };
 
 }  // namespace inkshape::host

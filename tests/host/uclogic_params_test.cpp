@@ -1,0 +1,125 @@
+#include "inkshape/host/uclogic_params.h"
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <sstream>
+
+#include "test_data.h"
+
+namespace inkshape::host {
+namespace {
+
+// A UsbControl that answers from a DIGImend uclogic-probe dump ("S <index> <bytes...>" lines).
+class ProbeDump final : public UsbControl {
+ public:
+  explicit ProbeDump(const std::string& file) {
+    std::istringstream in(test::read_file("hid/uclogic_probe/" + file));
+    std::string line;
+    while (std::getline(in, line)) {
+      if (line.rfind("S ", 0) != 0) continue;
+      std::istringstream ls(line.substr(2));
+      std::string idx, b;
+      ls >> idx;
+      std::vector<std::uint8_t> bytes;
+      while (ls >> b) bytes.push_back(static_cast<std::uint8_t>(std::stoul(b, nullptr, 16)));
+      strings_[static_cast<std::uint8_t>(std::stoul(idx, nullptr, 16))] = bytes;
+    }
+  }
+  Expected<std::vector<std::uint8_t>> string_descriptor(std::uint8_t index) override {
+    auto it = strings_.find(index);
+    if (it == strings_.end()) return make_error("LIBUSB_ERROR_PIPE");
+    return it->second;
+  }
+  Expected<std::vector<std::uint8_t>> report_descriptor(int) override { return make_error("not captured"); }
+
+ private:
+  std::map<std::uint8_t, std::vector<std::uint8_t>> strings_;
+};
+
+// NORMALIZER_FACTS C: HS610 "S C8 13 03 70 C6 00 06 7C 00 FF 1F D8 13" = X 50800, Y 31750,
+// pressure 8191, 5080 lpi (OpenTabletDriver's HS610.json agrees).
+TEST(Uclogic, V2ParamsOfTheHs610) {
+  ProbeDump usb("digimend_huion_hs610_probe.txt");
+  auto p = uclogic_init(usb, UclogicInit::v2);
+  ASSERT_TRUE(p) << p.error().message;
+  EXPECT_EQ(p->x_max, 50800u);
+  EXPECT_EQ(p->y_max, 31750u);
+  EXPECT_EQ(p->pressure_max, 8191);
+  EXPECT_EQ(p->resolution_lpi, 5080);
+  EXPECT_NEAR(p->width_mm(), 254.0, 1e-9);
+  EXPECT_NEAR(p->height_mm(), 158.75, 1e-9);
+}
+
+// H610 "S 64 0E 03 40 9C A8 61 03 00 FF 07 A0 0F": X 40000, Y 25000, pressure 2047, 4000 lpi.
+TEST(Uclogic, V1ParamsOfTheH610) {
+  ProbeDump usb("digimend_huion_h610_probe2.txt");
+  auto p = uclogic_init(usb, UclogicInit::v1);
+  ASSERT_TRUE(p) << p.error().message;
+  EXPECT_EQ(p->x_max, 40000u);
+  EXPECT_EQ(p->y_max, 25000u);
+  EXPECT_EQ(p->pressure_max, 2047);
+  EXPECT_EQ(p->resolution_lpi, 4000);
+}
+
+// The XP-Pen Deco 03 answers 0xC8 with its firmware name: the catch-all string, not parameters.
+TEST(Uclogic, TextAnswerIsRejected) {
+  ProbeDump usb("digimend_xppen_deco_03_probe.txt");
+  auto p = uclogic_init(usb, UclogicInit::v2);
+  ASSERT_FALSE(p);
+  EXPECT_NE(p.error().message.find("only text"), std::string::npos);
+  auto v1 = uclogic_init(usb, UclogicInit::v1);  // its 0x64 does hold v1 parameters
+  ASSERT_TRUE(v1) << v1.error().message;
+  EXPECT_EQ(v1->pressure_max, 8191);
+}
+
+TEST(Uclogic, EveryProbeDumpGivesParamsOrAClearError) {
+  for (const std::string& f : test::files_in("hid/uclogic_probe", ".txt")) {
+    ProbeDump usb(f);
+    for (UclogicInit proto : {UclogicInit::v1, UclogicInit::v2}) {
+      auto p = uclogic_init(usb, proto);
+      if (p) {
+        EXPECT_GT(p->x_max, 1000u) << f;
+        EXPECT_GT(p->y_max, 1000u) << f;
+        EXPECT_GE(p->pressure_max, 255) << f;
+      } else {
+        EXPECT_NE(p.error().message.find("uclogic"), std::string::npos) << f;
+      }
+    }
+  }
+}
+
+TEST(Uclogic, MalformedDescriptors) {
+  EXPECT_FALSE(parse_uclogic_params(std::vector<std::uint8_t>{0x05, 0x03, 1, 2, 3}, UclogicInit::v2));
+  EXPECT_FALSE(parse_uclogic_params(std::vector<std::uint8_t>{0x04, 0x02, 1, 2}, UclogicInit::v1));
+  EXPECT_FALSE(parse_uclogic_params(std::vector<std::uint8_t>{0x09, 0x03, 1, 2}, UclogicInit::v1));
+  std::vector<std::uint8_t> zero(18, 0);
+  zero[0] = 18;
+  zero[1] = 3;
+  zero[3] = 0x80;  // not text, but X and Y are zero
+  EXPECT_FALSE(parse_uclogic_params(zero, UclogicInit::v2));
+}
+
+TEST(Uclogic, ParamsGoIntoTheLayout) {
+  PenLayout l;
+  PenReportLayout r;
+  r.x = FieldLocation{16, 16, false, 0, 1};
+  r.y = FieldLocation{32, 16, false, 0, 1};
+  r.pressure = FieldLocation{48, 16, false, 0, 1};
+  l.reports = {r};
+  UclogicParams p{UclogicInit::v2, 50800, 31750, 8191, 5080};
+  apply_uclogic_params(p, l);
+  EXPECT_EQ(l.reports[0].x->logical_max, 50800);
+  EXPECT_EQ(l.reports[0].pressure->logical_max, 8191);
+  EXPECT_NEAR(*l.reports[0].y->physical_max, 158.75, 1e-9);
+}
+
+// No tablet here: the libusb path must say so, not crash.
+TEST(Uclogic, NoDeviceFailsClearly) {
+  auto usb = open_usb_control(0x256c, 0x006d);
+  if (usb) GTEST_SKIP() << "a Huion HS610 is connected";
+  EXPECT_NE(usb.error().message.find("256c:006d"), std::string::npos) << usb.error().message;
+}
+
+}  // namespace
+}  // namespace inkshape::host
