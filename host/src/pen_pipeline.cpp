@@ -39,7 +39,11 @@ Expected<PenPipeline> PenPipeline::create(const DeviceInfo& device, const std::v
                                           const NormalizerConfig& config) {
   auto r = resolve_device(device, quirks, config);
   if (!r) return r.error();
-  return PenPipeline(std::move(r->layout), r->config, std::move(r->quirks_applied));
+  return from_resolved(std::move(*r));
+}
+
+PenPipeline PenPipeline::from_resolved(ResolvedDevice r) {
+  return PenPipeline(std::move(r.layout), r.config, std::move(r.quirks_applied));
 }
 
 PenPipeline::PenPipeline(PenLayout layout, const NormalizerConfig& config, std::vector<std::string> applied)

@@ -35,12 +35,13 @@ TraceDecode decode_trace(const Recording& rec, const DecodeOptions& options) {
   for (std::size_t i = 0; i < rec.devices.size(); ++i) {
     DeviceDecode dd;
     dd.info = device_info(rec, i, options);
+    // Resolved once: `info` shows the layout, the pipeline decodes with it.
     auto resolved = host::resolve_device(dd.info, options.quirks, options.normalizer);
-    if (resolved) dd.resolved = *resolved;
-    auto pipe = host::PenPipeline::create(dd.info, options.quirks, options.normalizer);
-    if (pipe) pipes.push_back(std::make_unique<host::PenPipeline>(std::move(*pipe)));
-    else {
-      dd.error = pipe.error().message;
+    if (resolved) {
+      dd.resolved = *resolved;
+      pipes.push_back(std::make_unique<host::PenPipeline>(host::PenPipeline::from_resolved(std::move(*resolved))));
+    } else {
+      dd.error = resolved.error().message;
       pipes.push_back(nullptr);
     }
     out.devices.push_back(std::move(dd));

@@ -22,6 +22,16 @@ struct PipelineStats {
   std::size_t bad_reports = 0;    // too short for their layout
 };
 
+/// The layout and normalizer settings a device gets after its quirks (shared by `info`).
+struct ResolvedDevice {
+  PenLayout layout;
+  NormalizerConfig config;
+  std::vector<std::string> quirks_applied;
+  UclogicInit uclogic = UclogicInit::none;
+};
+Expected<ResolvedDevice> resolve_device(const DeviceInfo& device, const std::vector<Quirk>& quirks,
+                                        const NormalizerConfig& config);
+
 /// The whole host path for one device: descriptor (or a quirk's replacement) -> pen discovery ->
 /// quirks -> ReportDecoder -> Normalizer -> StrokeBuilder. Raw reports in, stroke events out.
 class PenPipeline {
@@ -30,6 +40,9 @@ class PenPipeline {
   /// layout, when the descriptor is malformed, or when it holds no pen.
   static Expected<PenPipeline> create(const DeviceInfo& device, const std::vector<Quirk>& quirks,
                                       const NormalizerConfig& config);
+
+  /// Builds the pipeline from a device already resolved (its layout and settings after quirks).
+  static PenPipeline from_resolved(ResolvedDevice resolved);
 
   /// Feeds one input report received at `t` seconds. A malformed report is counted and reported
   /// as an error; the pipeline's state is untouched by it.
@@ -53,15 +66,5 @@ class PenPipeline {
   PipelineStats stats_;
   std::vector<std::string> quirks_applied_;
 };
-
-/// The layout and normalizer settings a device gets after its quirks (shared by `info`).
-struct ResolvedDevice {
-  PenLayout layout;
-  NormalizerConfig config;
-  std::vector<std::string> quirks_applied;
-  UclogicInit uclogic = UclogicInit::none;
-};
-Expected<ResolvedDevice> resolve_device(const DeviceInfo& device, const std::vector<Quirk>& quirks,
-                                        const NormalizerConfig& config);
 
 }  // namespace inkshape::host
