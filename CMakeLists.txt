@@ -24,6 +24,15 @@ pkg_check_modules(HIDAPI REQUIRED IMPORTED_TARGET hidapi-hidraw)
 pkg_check_modules(LIBUSB REQUIRED IMPORTED_TARGET libusb-1.0)
 find_package(PNG REQUIRED)
 
+if(INKSHAPE_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "INKSHAPE_BUILD_FUZZERS needs clang (use the `fuzz` preset)")
+  endif()
+  # Coverage instrumentation and sanitizers for every library the fuzz targets link.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Where the programs find their bundled data (quirks, traces) when run from the build tree.
 set(INKSHAPE_SOURCE_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 
@@ -36,4 +45,7 @@ add_subdirectory(tools/replay)
 if(INKSHAPE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(INKSHAPE_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -18,6 +18,9 @@ target_link_libraries(core_tests PRIVATE inkshape::core inkshape::replay)
 
 inkshape_test(device_proto_tests device_proto/firmware_test.cpp)
 target_link_libraries(device_proto_tests PRIVATE inkshape::device_proto inkshape::host)
+add_test(NAME device_proto.freestanding
+  COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DLIB=$<TARGET_FILE:inkshape_device_proto>
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/device_proto/freestanding_check.cmake)
 
 inkshape_test(host_tests
   host/report_descriptor_test.cpp

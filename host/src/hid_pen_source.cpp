@@ -9,6 +9,7 @@
 #include <iterator>
 #include <thread>
 
+#include "inkshape/host/uclogic_params.h"
 #include "inkshape/host/usb_control.h"
 
 namespace inkshape::host {
@@ -108,10 +109,13 @@ Expected<std::unique_ptr<HidPenSource>> HidPenSource::open(const HidOpenOptions&
     hid_close(h);
     return make_error("cannot read the report descriptor of " + path + " (neither sysfs nor libusb)");
   }
+  const Status init = initialize_uclogic_device(info, options.quirks, open_usb_control);
   HidOpenOptions o = options;
   o.vendor_id = info.vendor_id;
   o.product_id = info.product_id;
-  return std::unique_ptr<HidPenSource>(new HidPenSource(h, std::move(info), o));
+  auto source = std::unique_ptr<HidPenSource>(new HidPenSource(h, std::move(info), o));
+  if (!init) source->init_warning_ = init.error().message;
+  return source;
 }
 
 HidPenSource::HidPenSource(hid_device_* handle, DeviceInfo info, HidOpenOptions options)
@@ -133,6 +137,9 @@ bool HidPenSource::try_reopen() {
   handle_ = hid_open_path(path.c_str());
   if (!handle_) return false;
   devices_[0].path = path;
+  // A replugged UC-Logic tablet is back in firmware mode: initialize it again.
+  const Status init = initialize_uclogic_device(devices_[0], options_.quirks, open_usb_control);
+  init_warning_ = init ? std::string() : init.error().message;
   return true;
 }
 

@@ -145,7 +145,8 @@ Expected<PenLayout> discover_pen(const ReportDescriptor& d) {
     if (usage_page(d.collections[static_cast<std::size_t>(app_index)].usage) == kWacomDigitizers) score -= 5;
     PenLayout layout;
     layout.application = usage_name(d.collections[static_cast<std::size_t>(app_index)].usage);
-    for (auto& [rid, roles] : c.roles) {
+    for (auto& [rid, report_roles] : c.roles) {
+      const auto& roles = report_roles;  // a plain reference: structured bindings are not capturable before C++20 in clang 14
       auto get = [&](Role r) -> std::optional<FieldLocation> {
         const auto it = roles.find(r);
         return it == roles.end() ? std::nullopt : std::optional(it->second);

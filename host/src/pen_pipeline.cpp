@@ -1,5 +1,7 @@
 #include "inkshape/host/pen_pipeline.h"
 
+#include "inkshape/host/uclogic_params.h"
+
 namespace inkshape::host {
 
 Expected<ResolvedDevice> resolve_device(const DeviceInfo& device, const std::vector<Quirk>& quirks,
@@ -31,6 +33,18 @@ Expected<ResolvedDevice> resolve_device(const DeviceInfo& device, const std::vec
     apply_layout_quirk(*q, r.layout);
     apply_normalizer_quirk(*q, r.config);
     r.quirks_applied.push_back(q->name + " (" + q->origin + ")");
+  }
+  // The ranges a UC-Logic tablet reported at initialization beat the quirk's estimates. An
+  // answer that is not parameters (a name string) leaves the quirk's ranges and says so.
+  if (r.uclogic != UclogicInit::none && !device.vendor_params.empty()) {
+    if (auto params = parse_uclogic_params(device.vendor_params, r.uclogic)) {
+      apply_uclogic_params(*params, r.layout);
+      r.quirks_applied.push_back("uclogic parameters from the tablet: X 0.." + std::to_string(params->x_max) +
+                                 ", Y 0.." + std::to_string(params->y_max) + ", pressure 0.." +
+                                 std::to_string(params->pressure_max));
+    } else {
+      r.quirks_applied.push_back("uclogic parameters ignored: " + params.error().message);
+    }
   }
   return r;
 }

@@ -44,11 +44,31 @@ Expected<UclogicParams> parse_uclogic_params(std::span<const std::uint8_t> d, Uc
   return p;
 }
 
+namespace {
+
+std::uint8_t params_string_index(UclogicInit protocol) { return protocol == UclogicInit::v1 ? 0x64 : 0xC8; }
+
+}  // namespace
+
 Expected<UclogicParams> uclogic_init(UsbControl& usb, UclogicInit protocol) {
-  const std::uint8_t index = protocol == UclogicInit::v1 ? 0x64 : 0xC8;
-  auto raw = usb.string_descriptor(index);
+  auto raw = usb.string_descriptor(params_string_index(protocol));
   if (!raw) return make_error("uclogic init: " + raw.error().message);
   return parse_uclogic_params(*raw, protocol);
+}
+
+Status initialize_uclogic_device(DeviceInfo& device, const std::vector<Quirk>& quirks,
+                                 const UsbControlOpener& open_control) {
+  device.vendor_params.clear();
+  UclogicInit protocol = UclogicInit::none;
+  for (const Quirk* q : match_quirks(quirks, device))
+    if (q->uclogic != UclogicInit::none) protocol = q->uclogic;
+  if (protocol == UclogicInit::none) return Ok{};
+  auto usb = open_control(device.vendor_id, device.product_id);
+  if (!usb) return make_error("uclogic init of \"" + device.name + "\": " + usb.error().message);
+  auto raw = (*usb)->string_descriptor(params_string_index(protocol));
+  if (!raw) return make_error("uclogic init of \"" + device.name + "\": " + raw.error().message);
+  device.vendor_params = std::move(*raw);
+  return Ok{};
 }
 
 void apply_uclogic_params(const UclogicParams& p, PenLayout& layout) {

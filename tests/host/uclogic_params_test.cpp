@@ -1,5 +1,7 @@
 #include "inkshape/host/uclogic_params.h"
 
+#include "inkshape/host/pen_pipeline.h"
+
 #include <gtest/gtest.h>
 
 #include <map>
@@ -112,6 +114,90 @@ TEST(Uclogic, ParamsGoIntoTheLayout) {
   EXPECT_EQ(l.reports[0].x->logical_max, 50800);
   EXPECT_EQ(l.reports[0].pressure->logical_max, 8191);
   EXPECT_NEAR(*l.reports[0].y->physical_max, 158.75, 1e-9);
+}
+
+// A quirk with deliberately wrong ranges: the tablet's answer at open must replace them.
+std::vector<Quirk> native_mode_quirk(const char* protocol) {
+  auto q = parse_quirks(std::string("[Test native mode]\nMatchVidPid=256c:006d\nUclogicInit=") + protocol +
+                            "\nReportLayout=id=8 bytes=12 in_range=1.7 tip=1.0 x=2:16:0:1000 y=4:16:0:1000 pressure=6:16:0:255\n",
+                        "test.quirks");
+  if (!q) throw std::runtime_error(q.error().message);
+  return *q;
+}
+
+DeviceInfo hs610_vendor_interface() {
+  DeviceInfo d;
+  d.name = "HUION HS610";
+  d.vendor_id = 0x256c;
+  d.product_id = 0x006d;
+  d.report_descriptor = test::descriptor("digimend_huion_hs610_if0_vendor.hex");
+  return d;
+}
+
+TEST(Uclogic, InitializationAtOpenFeedsTheRealRangesToTheLayout) {
+  const auto quirks = native_mode_quirk("v2");
+  DeviceInfo d = hs610_vendor_interface();
+  int opened = 0;
+  const Status s = initialize_uclogic_device(d, quirks, [&](std::uint16_t vid, std::uint16_t pid) -> Expected<std::unique_ptr<UsbControl>> {
+    ++opened;
+    EXPECT_EQ(vid, 0x256c);
+    EXPECT_EQ(pid, 0x006d);
+    return std::unique_ptr<UsbControl>(new ProbeDump("digimend_huion_hs610_probe.txt"));
+  });
+  ASSERT_TRUE(s) << s.error().message;
+  EXPECT_EQ(opened, 1);
+  ASSERT_EQ(d.vendor_params.size(), 0x13u);  // "S C8 13 03 ...": bLength 19
+
+  auto r = resolve_device(d, quirks, {});
+  ASSERT_TRUE(r) << r.error().message;
+  ASSERT_EQ(r->layout.reports.size(), 1u);
+  const PenReportLayout& l = r->layout.reports[0];
+  EXPECT_EQ(l.x->logical_max, 50800);
+  EXPECT_EQ(l.y->logical_max, 31750);
+  EXPECT_EQ(l.pressure->logical_max, 8191);
+  EXPECT_NEAR(*l.x->physical_max, 254.0, 1e-9);
+}
+
+TEST(Uclogic, NoQuirkMeansNoInitialization) {
+  DeviceInfo d = hs610_vendor_interface();
+  d.vendor_id = 0x1234;
+  bool opened = false;
+  const Status s = initialize_uclogic_device(d, native_mode_quirk("v2"), [&](std::uint16_t, std::uint16_t) -> Expected<std::unique_ptr<UsbControl>> {
+    opened = true;
+    return make_error("unexpected");
+  });
+  EXPECT_TRUE(s);
+  EXPECT_FALSE(opened);
+  EXPECT_TRUE(d.vendor_params.empty());
+}
+
+TEST(Uclogic, UnreachableDeviceKeepsTheQuirkRanges) {
+  const auto quirks = native_mode_quirk("v2");
+  DeviceInfo d = hs610_vendor_interface();
+  const Status s = initialize_uclogic_device(d, quirks, [](std::uint16_t, std::uint16_t) -> Expected<std::unique_ptr<UsbControl>> {
+    return make_error("LIBUSB_ERROR_ACCESS");
+  });
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.error().message.find("HUION HS610"), std::string::npos) << s.error().message;
+  EXPECT_NE(s.error().message.find("LIBUSB_ERROR_ACCESS"), std::string::npos);
+  auto r = resolve_device(d, quirks, {});
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->layout.reports[0].x->logical_max, 1000);
+}
+
+// The XP-Pen Deco 03 answers any index with its name: the quirk's ranges stay, and it is said.
+TEST(Uclogic, TextAnswerIsIgnoredAndSaid) {
+  const auto quirks = native_mode_quirk("v2");
+  DeviceInfo d = hs610_vendor_interface();
+  ASSERT_TRUE(initialize_uclogic_device(d, quirks, [](std::uint16_t, std::uint16_t) -> Expected<std::unique_ptr<UsbControl>> {
+    return std::unique_ptr<UsbControl>(new ProbeDump("digimend_xppen_deco_03_probe.txt"));
+  }));
+  auto r = resolve_device(d, quirks, {});
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->layout.reports[0].x->logical_max, 1000);
+  bool said = false;
+  for (const auto& q : r->quirks_applied) said = said || q.find("uclogic parameters ignored") != std::string::npos;
+  EXPECT_TRUE(said);
 }
 
 // No tablet here: the libusb path must say so, not crash.

@@ -62,8 +62,13 @@ TEST(HidRecording, DescriptorOnly) {
 }
 
 TEST(HidRecording, WriteThenReadIsIdentity) {
-  for (const char* f : {"whd_wacom_penpartner.hid.txt", "kernel_huion_kamvas13gen3_firmware_examples.hid.txt"}) {
-    auto a = parse_hid_recording(test::read_file(std::string("hid/recordings/") + f));
+  // Also captures without a descriptor (a fragment, a usbhid-dump of reports): no R: line is
+  // written for them, and the file still reads back (the fuzz target found "R: 0" did not).
+  for (const char* f : {"whd_wacom_penpartner.hid.txt", "kernel_huion_kamvas13gen3_firmware_examples.hid.txt",
+                        "lkml_wacom_aes_eraser_prox_fragment.hid.txt",
+                        "digimend_huion_h610_pen_pressure.usbhid-dump.txt"}) {
+    SCOPED_TRACE(f);
+    auto a = parse_trace(test::read_file(std::string("hid/recordings/") + f));
     ASSERT_TRUE(a);
     // hand-assembled files go back in time; the writer keeps what it is given
     for (auto& e : a->events) e.time_us = std::max<std::int64_t>(e.time_us, 0);
@@ -84,6 +89,15 @@ TEST(HidRecording, WriteThenReadIsIdentity) {
     }
     EXPECT_TRUE(std::regex_search(text, std::regex("\nE: [0-9]{6}\\.[0-9]{6} [0-9]+ ")));  // hid-tools' %06d.%06d
   }
+}
+
+TEST(HidRecording, AtMost256Devices) {
+  std::string text;
+  for (int i = 0; i < 256; ++i) text += "R: 2 c0 c0\n";
+  ASSERT_TRUE(parse_hid_recording(text));
+  auto r = parse_hid_recording(text + "R: 2 c0 c0\n");
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().message.find("line 257"), std::string::npos) << r.error().message;
 }
 
 TEST(HidRecording, UnpaddedIdsAndUnknownTags) {

@@ -35,11 +35,21 @@ TEST(UsbhidDump, BadInputNamesTheLine) {
            {" 0A 00\n", "line 1"},
            {"hello\n", "line 1"},
            {"001:005:001:STREAM 1.0\n\n", "line 1"},
+           // seconds that overflow microseconds (found by the fuzz target): not a header
+           {"001:005:001:STREAM 99999999999999999999.0\n 0A\n", "line 1"},
        }) {
     auto r = parse_usbhid_dump(text);
     ASSERT_FALSE(r) << text;
     EXPECT_NE(r.error().message.find(where), std::string::npos) << r.error().message;
   }
+}
+
+TEST(UsbhidDump, EpochSecondsAndNanosecondFractions) {
+  auto r = parse_usbhid_dump("001:005:001:STREAM 1700000000.123456789\n 0A 01\n\n"
+                             "001:005:001:STREAM 1700000001.5\n 0A 02\n");
+  ASSERT_TRUE(r) << r.error().message;
+  ASSERT_EQ(r->events.size(), 2u);
+  EXPECT_EQ(r->events[1].time_us - r->events[0].time_us, 1500000 - 123456);
 }
 
 }  // namespace

@@ -93,6 +93,8 @@ Expected<Recording> parse_hid_recording(std::string_view text) {
       }
       case 'R': {
         if (!seen_d && !rec.devices.empty() && !rec.devices[current].descriptor.empty()) current = rec.devices.size();
+        // D: indices go to 255, so a file can hold 256 devices (and what we write reads back).
+        if (current > 255) return line_error(ln, "R: more than 256 devices in one recording");
         ensure(current);
         auto bytes = parse_counted_bytes(rest, ln, "R:");
         if (!bytes) return bytes.error();
@@ -133,7 +135,7 @@ Expected<Recording> parse_hid_recording(std::string_view text) {
         std::size_t usec_digits = 0;
         while (i < rest.size() && std::isdigit(static_cast<unsigned char>(rest[i]))) {
           sec = sec * 10 + (rest[i] - '0');
-          if (sec > 100000000) return line_error(ln, "E: timestamp is too large");
+          if (sec > 999999999999) return line_error(ln, "E: timestamp is too large");  // 12 digits, as usbhid-dump
           ++i;
         }
         if (i == 0 || i >= rest.size() || rest[i] != '.') return line_error(ln, "E: needs a timestamp <seconds>.<microseconds>");
@@ -171,10 +173,15 @@ std::string write_hid_recording(const Recording& rec) {
   for (std::size_t i = 0; i < rec.devices.size(); ++i) {
     const RecordedDevice& d = rec.devices[i];
     if (multi) out += "D: " + std::to_string(i) + "\n";
-    out += "# " + d.name + "\n";
-    out += "R: " + std::to_string(d.descriptor.size());
-    hex_bytes(d.descriptor);
-    out += "\nN: " + d.name + "\n";
+    if (!d.name.empty()) out += "# " + d.name + "\n";
+    // A capture without its descriptor (a usbhid-dump of reports only) has no R: line; the
+    // descriptor then comes from --descriptor when it is replayed.
+    if (!d.descriptor.empty()) {
+      out += "R: " + std::to_string(d.descriptor.size());
+      hex_bytes(d.descriptor);
+      out += "\n";
+    }
+    out += "N: " + d.name + "\n";
     if (!d.phys.empty()) out += "P: " + d.phys + "\n";
     std::snprintf(buf, sizeof buf, "I: %x %04x %04x\n", d.bus, d.vendor_id, d.product_id);
     out += buf;

@@ -290,8 +290,11 @@ int cmd_record(const std::string& device, const std::string& vid_pid, const std:
     oo.vendor_id = static_cast<std::uint16_t>(v);
     oo.product_id = static_cast<std::uint16_t>(p);
   }
+  // The bundled quirks let open() switch UC-Logic tablets to native mode, as the daemon does.
+  if (auto quirks = host::load_quirks_dir(host::default_quirks_dir())) oo.quirks = std::move(*quirks);
   auto src = host::HidPenSource::open(oo);
   if (!src) return fail(src.error().message);
+  if (!(*src)->init_warning().empty()) std::fprintf(stderr, "warning: %s\n", (*src)->init_warning().c_str());
   replay::Recording rec;
   for (const auto& d : (*src)->devices()) {
     replay::RecordedDevice rd;

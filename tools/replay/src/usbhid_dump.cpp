@@ -37,15 +37,16 @@ bool parse_header(std::string_view line, BlockHeader& h) {
   const std::string_view t = text::trim(line.substr(space));
   const std::size_t dot = t.find('.');
   std::size_t sec = 0, usec = 0;
-  if (dot == std::string_view::npos || !text::parse_decimal(t.substr(0, dot), sec)) {
-    // Some versions print large epoch seconds: parse by hand beyond 9 digits.
-    sec = 0;
-    for (char c : t.substr(0, dot)) {
-      if (c < '0' || c > '9') return false;
-      sec = sec * 10 + static_cast<std::size_t>(c - '0');
-    }
+  const std::string_view whole = t.substr(0, dot);
+  // Some versions print epoch seconds (10 digits); more than 12 digits is not a timestamp and
+  // would overflow microseconds.
+  if (whole.empty() || whole.size() > 12) return false;
+  for (char c : whole) {
+    if (c < '0' || c > '9') return false;
+    sec = sec * 10 + static_cast<std::size_t>(c - '0');
   }
-  const std::string_view frac = dot == std::string_view::npos ? std::string_view{} : t.substr(dot + 1);
+  // Fractions finer than a microsecond are dropped.
+  const std::string_view frac = dot == std::string_view::npos ? std::string_view{} : t.substr(dot + 1, 6);
   if (!frac.empty() && !text::parse_decimal(frac, usec)) return false;
   for (std::size_t k = frac.size(); k < 6; ++k) usec *= 10;
   h.time_us = static_cast<std::int64_t>(sec) * 1000000 + static_cast<std::int64_t>(usec);

@@ -15,6 +15,9 @@ struct DeviceInfo {
   std::uint16_t product_id = 0;
   int interface = -1;
   std::vector<std::uint8_t> report_descriptor;
+  /// The raw parameter string descriptor a UC-Logic tablet answered at vendor initialization
+  /// (empty when it had none); resolve_device takes the real ranges from it.
+  std::vector<std::uint8_t> vendor_params;
 };
 
 }  // namespace inkshape::host

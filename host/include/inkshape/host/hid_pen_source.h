@@ -9,6 +9,7 @@
 
 #include "inkshape/host/expected.h"
 #include "inkshape/host/pen_source.h"
+#include "inkshape/host/quirks.h"
 
 struct hid_device_;  // hidapi's handle; hidapi.h stays inside hid_pen_source.cpp
 
@@ -32,6 +33,8 @@ struct HidOpenOptions {
   std::optional<std::uint16_t> vendor_id;    // with product_id: the first pen node of that device
   std::optional<std::uint16_t> product_id;
   int reopen_poll_ms = 500;                  // how often to look for the device after it is lost
+  /// Quirks consulted at open and reopen for vendor initialization (UclogicInit).
+  std::vector<Quirk> quirks;
 };
 
 /// Reads a real tablet through hidapi. The report descriptor comes from sysfs or, failing that,
@@ -46,6 +49,9 @@ class HidPenSource final : public PenSource {
 
   const std::vector<DeviceInfo>& devices() const override { return devices_; }
   ReadResult read(int timeout_ms) override;
+  /// Why vendor initialization failed at the last (re)open, or empty: the tablet then stays in
+  /// firmware mode and the quirk's ranges apply. For the caller's log.
+  const std::string& init_warning() const { return init_warning_; }
 
  private:
   HidPenSource(hid_device_* handle, DeviceInfo info, HidOpenOptions options);
@@ -54,6 +60,7 @@ class HidPenSource final : public PenSource {
   hid_device_* handle_ = nullptr;
   std::vector<DeviceInfo> devices_;
   HidOpenOptions options_;
+  std::string init_warning_;
   std::chrono::steady_clock::time_point start_;
   std::chrono::steady_clock::time_point last_poll_;
 };

@@ -1,0 +1,22 @@
+# The firmware library must link on a bare-metal target: every symbol it needs must be one it
+# defines itself (no libc, no operator new, no C++ runtime such as __cxa_* or typeinfo).
+#   cmake -DNM=nm -DLIB=libinkshape_device_proto.a -P freestanding_check.cmake
+execute_process(COMMAND ${NM} -u ${LIB} OUTPUT_VARIABLE undefined RESULT_VARIABLE rc1)
+execute_process(COMMAND ${NM} --defined-only ${LIB} OUTPUT_VARIABLE defined RESULT_VARIABLE rc2)
+if(rc1 OR rc2)
+  message(FATAL_ERROR "nm failed on ${LIB}")
+endif()
+string(REGEX MATCHALL "U [^\n]+" needs "${undefined}")
+set(missing "")
+foreach(n IN LISTS needs)
+  string(SUBSTRING "${n}" 2 -1 sym)
+  string(FIND "${defined}" " ${sym}\n" at)
+  if(at EQUAL -1)
+    list(APPEND missing "${sym}")
+  endif()
+endforeach()
+if(missing)
+  list(REMOVE_DUPLICATES missing)
+  message(FATAL_ERROR "device-proto needs symbols a bare-metal target has not: ${missing}")
+endif()
+message(STATUS "device-proto is self-contained")
