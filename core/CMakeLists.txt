@@ -1,7 +1,20 @@
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenMesh REQUIRED)
+find_package(TinyGLTF REQUIRED)
+
 add_library(inkshape_core
-  src/sketch_json.cpp)
+  src/sketch_json.cpp
+  src/mesh.cpp
+  src/variational_implicit.cpp
+  src/polygonizer.cpp
+  src/inflation.cpp
+  src/blob.cpp
+  src/silhouette.cpp)
 add_library(inkshape::core ALIAS inkshape_core)
 target_include_directories(inkshape_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(inkshape_core PRIVATE inkshape_warnings nlohmann_json::nlohmann_json)
+target_link_libraries(inkshape_core PUBLIC Eigen3::Eigen
+  PRIVATE inkshape_warnings nlohmann_json::nlohmann_json OpenMeshCore TinyGLTF::TinyGLTF)
+# Field evaluation is the hot loop: let sqrt vectorize (no errno).
+target_compile_options(inkshape_core PRIVATE -fno-math-errno)

@@ -13,7 +13,12 @@ function(inkshape_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30)
 endfunction()
 
-inkshape_test(core_tests core/sketch_json_test.cpp)
+inkshape_test(core_tests
+  core/sketch_json_test.cpp
+  core/mesh_test.cpp
+  core/variational_implicit_test.cpp
+  core/polygonizer_test.cpp
+  core/blob_test.cpp)
 target_link_libraries(core_tests PRIVATE inkshape::core inkshape::replay)
 
 inkshape_test(device_proto_tests device_proto/firmware_test.cpp)

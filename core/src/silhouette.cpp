@@ -1,0 +1,66 @@
+#include "inkshape/core/silhouette.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace inkshape::core {
+
+std::size_t Silhouette::area() const {
+  std::size_t n = 0;
+  for (int y = std::max(y0, 0); y <= y1; ++y)
+    for (int x = std::max(x0, 0); x <= x1; ++x) n += covered[static_cast<std::size_t>(y) * width + x];
+  return n;
+}
+
+Silhouette rasterize_silhouette(const Mesh& mesh, const View& view) {
+  Silhouette s;
+  s.width = view.canvas.width;
+  s.height = view.canvas.height;
+  s.covered.assign(static_cast<std::size_t>(s.width) * s.height, 0);
+  s.x0 = s.width;
+  s.y0 = s.height;
+  std::vector<Eigen::Vector2d> p(mesh.positions.size());
+  for (std::size_t i = 0; i < p.size(); ++i) p[i] = view.world_to_canvas(mesh.positions[i]).head<2>();
+  for (const auto& t : mesh.triangles) {
+    const Eigen::Vector2d a = p[t[0]], b = p[t[1]], c = p[t[2]];
+    const double area = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+    if (area == 0.0) continue;
+    const int xmin = std::max(0, static_cast<int>(std::ceil(std::min({a.x(), b.x(), c.x()}) - 0.5)));
+    const int xmax = std::min(s.width - 1, static_cast<int>(std::floor(std::max({a.x(), b.x(), c.x()}) - 0.5)));
+    const int ymin = std::max(0, static_cast<int>(std::ceil(std::min({a.y(), b.y(), c.y()}) - 0.5)));
+    const int ymax = std::min(s.height - 1, static_cast<int>(std::floor(std::max({a.y(), b.y(), c.y()}) - 0.5)));
+    const double sign = area > 0 ? 1.0 : -1.0;
+    for (int y = ymin; y <= ymax; ++y)
+      for (int x = xmin; x <= xmax; ++x) {
+        const Eigen::Vector2d q(x + 0.5, y + 0.5);
+        auto edge = [&](const Eigen::Vector2d& u, const Eigen::Vector2d& v) {
+          return sign * ((v - u).x() * (q - u).y() - (v - u).y() * (q - u).x());
+        };
+        if (edge(a, b) >= 0 && edge(b, c) >= 0 && edge(c, a) >= 0) {
+          s.covered[static_cast<std::size_t>(y) * s.width + x] = 1;
+          s.x0 = std::min(s.x0, x);
+          s.x1 = std::max(s.x1, x);
+          s.y0 = std::min(s.y0, y);
+          s.y1 = std::max(s.y1, y);
+        }
+      }
+  }
+  return s;
+}
+
+std::size_t overlap_area(const Silhouette& a, const Silhouette& b) {
+  const int x0 = std::max(a.x0, b.x0), x1 = std::min(a.x1, b.x1);
+  const int y0 = std::max(a.y0, b.y0), y1 = std::min(a.y1, b.y1);
+  std::size_t n = 0;
+  for (int y = y0; y <= y1; ++y)
+    for (int x = x0; x <= x1; ++x) n += a.at(x, y) && b.at(x, y);
+  return n;
+}
+
+double intersection_over_union(const Silhouette& a, const Silhouette& b) {
+  const std::size_t inter = overlap_area(a, b);
+  const std::size_t uni = a.area() + b.area() - inter;
+  return uni == 0 ? 1.0 : static_cast<double>(inter) / static_cast<double>(uni);
+}
+
+}  // namespace inkshape::core
