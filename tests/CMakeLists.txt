@@ -18,7 +18,14 @@ inkshape_test(core_tests
   core/mesh_test.cpp
   core/variational_implicit_test.cpp
   core/polygonizer_test.cpp
-  core/blob_test.cpp)
+  core/blob_test.cpp
+  core/hierarchy_test.cpp
+  core/symmetrize_test.cpp
+  core/merge_test.cpp
+  core/guided_merge_test.cpp
+  core/oversketch_test.cpp
+  core/session_test.cpp
+  core/session_json_test.cpp)
 target_link_libraries(core_tests PRIVATE inkshape::core inkshape::replay)
 
 inkshape_test(device_proto_tests device_proto/firmware_test.cpp)

@@ -48,6 +48,31 @@ Silhouette rasterize_silhouette(const Mesh& mesh, const View& view) {
   return s;
 }
 
+Silhouette dilate(const Silhouette& s, int r) {
+  Silhouette out = s;
+  if (r <= 0 || s.x1 < s.x0) return out;
+  std::vector<std::pair<int, int>> disc;
+  for (int dy = -r; dy <= r; ++dy)
+    for (int dx = -r; dx <= r; ++dx)
+      if (dx * dx + dy * dy <= r * r) disc.emplace_back(dx, dy);
+  for (int y = s.y0; y <= s.y1; ++y)
+    for (int x = s.x0; x <= s.x1; ++x) {
+      if (!s.at(x, y)) continue;
+      // Only boundary pixels can grow the mask.
+      if (s.at(x - 1, y) && s.at(x + 1, y) && s.at(x, y - 1) && s.at(x, y + 1)) continue;
+      for (auto [dx, dy] : disc) {
+        const int u = x + dx, v = y + dy;
+        if (u < 0 || v < 0 || u >= s.width || v >= s.height) continue;
+        out.covered[static_cast<std::size_t>(v) * s.width + u] = 1;
+      }
+    }
+  out.x0 = std::max(0, s.x0 - r);
+  out.y0 = std::max(0, s.y0 - r);
+  out.x1 = std::min(s.width - 1, s.x1 + r);
+  out.y1 = std::min(s.height - 1, s.y1 + r);
+  return out;
+}
+
 std::size_t overlap_area(const Silhouette& a, const Silhouette& b) {
   const int x0 = std::max(a.x0, b.x0), x1 = std::min(a.x1, b.x1);
   const int y0 = std::max(a.y0, b.y0), y1 = std::min(a.y1, b.y1);

@@ -102,6 +102,9 @@ double VariationalImplicit::value(const Eigen::Vector3d& x) const {
   const double* cz = cz_.data();
   const double* w = weights_.data();
   double sum = 0.0;
+  // The hot loop of polygonizing (ALGORITHMS.md §8): vectorized (the reduction order may change,
+  // which moves the result by rounding only).
+#pragma omp simd reduction(+ : sum)
   for (std::size_t j = 0; j < n; ++j) {
     const double dx = px - cx[j], dy = py - cy[j], dz = pz - cz[j];
     const double r2 = dx * dx + dy * dy + dz * dz;
@@ -114,11 +117,16 @@ double VariationalImplicit::value_and_gradient(const Eigen::Vector3d& x, Eigen::
   const double px = x.x(), py = x.y(), pz = x.z();
   const std::size_t n = weights_.size();
   double sum = 0.0, gx = 0.0, gy = 0.0, gz = 0.0;
+  const double* cx = cx_.data();
+  const double* cy = cy_.data();
+  const double* cz = cz_.data();
+  const double* w = weights_.data();
+#pragma omp simd reduction(+ : sum, gx, gy, gz)
   for (std::size_t j = 0; j < n; ++j) {
-    const double dx = px - cx_[j], dy = py - cy_[j], dz = pz - cz_[j];
+    const double dx = px - cx[j], dy = py - cy[j], dz = pz - cz[j];
     const double r2 = dx * dx + dy * dy + dz * dz;
     const double r = std::sqrt(r2);
-    const double wr = weights_[j] * r;
+    const double wr = w[j] * r;
     sum += wr * r2;
     // d/dx |x - c|^3 = 3 |x - c| (x - c)
     gx += 3.0 * wr * dx;

@@ -23,6 +23,9 @@ struct Silhouette {
 /// lies in a projected triangle.
 Silhouette rasterize_silhouette(const Mesh& world_mesh, const View& view);
 
+/// The mask grown by a disc of `radius` pixels.
+Silhouette dilate(const Silhouette& s, int radius);
+
 /// Pixels covered by both masks.
 std::size_t overlap_area(const Silhouette& a, const Silhouette& b);
 

@@ -1,0 +1,52 @@
+#include "inkshape/core/symmetrize.h"
+
+#include <map>
+
+#include "inkshape/core/errors.h"
+
+namespace inkshape::core {
+
+namespace {
+
+Mesh mirrored(const Mesh& m, const Eigen::Matrix3d& reflect) {
+  Mesh out = m;
+  for (Eigen::Vector3d& p : out.positions) p = reflect * p;
+  for (Eigen::Vector3d& n : out.normals) n = reflect * n;
+  for (auto& t : out.triangles) std::swap(t[1], t[2]);
+  return out;
+}
+
+}  // namespace
+
+std::vector<PartId> symmetrize(Scene& scene, PartId parent_id) {
+  const Part& parent = scene.part(parent_id);
+  if (parent.children.empty()) throw InvalidOperation("part " + std::to_string(parent_id) + " has no children to mirror");
+  const Eigen::Vector3d n = parent.symmetry_normal.normalized();
+  const Eigen::Matrix3d m = Eigen::Matrix3d::Identity() - 2.0 * n * n.transpose();
+
+  std::vector<PartId> created;
+  const std::vector<PartId> children = parent.children;
+  for (PartId child : children) {
+    std::map<PartId, PartId> copy_of;  // original -> mirror
+    for (PartId id : scene.subtree(child)) {
+      const Part& original = scene.part(id);
+      Part copy = original;
+      copy.name = original.name + " (mirror)";
+      copy.origin = "symmetrize";
+      copy.surface = original.surface.rotated(m);  // any orthogonal map works (seed §4.2)
+      copy.mesh = mirrored(original.mesh, m);
+      copy.symmetry_normal = m * original.symmetry_normal;
+      // Conjugating every transform of the subtree by M mirrors it about the parent's plane.
+      Eigen::Isometry3d local = Eigen::Isometry3d::Identity();
+      local.linear() = m * original.local.linear() * m;
+      local.translation() = m * original.local.translation();
+      const PartId new_parent = id == child ? parent_id : copy_of.at(original.parent);
+      const Eigen::Isometry3d world = scene.world_transform(new_parent) * local;
+      copy_of[id] = scene.add(std::move(copy), world, new_parent);
+      if (id == child) created.push_back(copy_of[id]);
+    }
+  }
+  return created;
+}
+
+}  // namespace inkshape::core
