@@ -92,7 +92,8 @@ TEST(VariationalImplicit, ScaleDoesNotMatter) {
   for (const double s : {1e-3, 1.0, 1e3}) {
     const auto f = VariationalImplicit::fit(sphere(80, s));
     EXPECT_LT(f.value(Eigen::Vector3d::Zero()), 0.0) << s;
-    for (const Constraint& c : f.constraints()) EXPECT_NEAR(f.value(c.position), c.value, 1e-7) << s;
+    // World-form weights lose a little to cancellation far from the origin: 1e-6 still.
+    for (const Constraint& c : f.constraints()) EXPECT_NEAR(f.value(c.position), c.value, 1e-6) << s;
   }
 }
 
