@@ -1,7 +1,3 @@
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(OpenMesh REQUIRED)
-find_package(TinyGLTF REQUIRED)
-
 add_library(inkshape_core
   src/sketch_json.cpp
   src/json_stroke.cpp

@@ -8,7 +8,8 @@ add_library(inkshape_host
   src/stroke_builder.cpp
   src/quirks.cpp
   src/pen_pipeline.cpp
-  src/uclogic_params.cpp)
+  src/uclogic_params.cpp
+  src/atomic_file.cpp)
 add_library(inkshape::host ALIAS inkshape_host)
 target_include_directories(inkshape_host PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(inkshape_host PUBLIC inkshape::core PRIVATE inkshape_warnings)

@@ -25,8 +25,10 @@ inkshape_test(core_tests
   core/guided_merge_test.cpp
   core/oversketch_test.cpp
   core/session_test.cpp
-  core/session_json_test.cpp)
-target_link_libraries(core_tests PRIVATE inkshape::core inkshape::replay)
+  core/session_json_test.cpp
+  core/scene_export_test.cpp)
+# tinygltf reads the exported .glb back: an independent reader of what we write.
+target_link_libraries(core_tests PRIVATE inkshape::core inkshape::replay TinyGLTF::TinyGLTF)
 
 inkshape_test(device_proto_tests device_proto/firmware_test.cpp)
 target_link_libraries(device_proto_tests PRIVATE inkshape::device_proto inkshape::host)
@@ -42,7 +44,8 @@ inkshape_test(host_tests
   host/stroke_builder_test.cpp
   host/quirks_test.cpp
   host/uclogic_params_test.cpp
-  host/hid_pen_source_test.cpp)
+  host/hid_pen_source_test.cpp
+  host/atomic_file_test.cpp)
 target_link_libraries(host_tests PRIVATE inkshape::host inkshape::host_hid inkshape::replay inkshape::device_proto)
 
 inkshape_test(replay_tests
@@ -63,3 +66,25 @@ if(INKSHAPE_BUILD_BENCHMARKS)
   target_link_libraries(host_bench PRIVATE benchmark::benchmark inkshape::replay inkshape::host inkshape_warnings)
   set_target_properties(host_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bench)
 endif()
+
+# The inkshape command on files, as a user runs it.
+set(SKETCHES ${INKSHAPE_TEST_DATA}/sketches)
+set(CLI_OUT ${CMAKE_CURRENT_BINARY_DIR}/cli)
+file(MAKE_DIRECTORY ${CLI_OUT})
+add_test(NAME cli.inflate_animal
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:inkshape>;inflate;${SKETCHES}/animal_blobs.json;--mode;blobs;-o;${CLI_OUT}/animal.glb;-o;${CLI_OUT}/animal.obj;--report;${CLI_OUT}/animal.json"
+          -DREPORT=${CLI_OUT}/animal.json -DPARTS=7 -DROOTS=1 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_report.cmake)
+add_test(NAME cli.run_session
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:inkshape>;run;${INKSHAPE_TEST_DATA}/sessions/animal_session.json;-o;${CLI_OUT}/session.glb;--report;${CLI_OUT}/session.json"
+          -DREPORT=${CLI_OUT}/session.json -DPARTS=10 -DROOTS=1 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_report.cmake)
+add_test(NAME cli.inflate_open_stroke_is_refused
+  COMMAND inkshape inflate ${SKETCHES}/open_segment.json --mode blobs -o ${CLI_OUT}/open.glb)
+set_tests_properties(cli.inflate_open_stroke_is_refused PROPERTIES PASS_REGULAR_EXPRESSION "strokes\\[0\\] \\(stroke\\): stroke is open")
+add_test(NAME cli.inflate_contour_mode_says_not_yet
+  COMMAND inkshape inflate ${SKETCHES}/bean.json -o ${CLI_OUT}/bean.glb)
+set_tests_properties(cli.inflate_contour_mode_says_not_yet PROPERTIES PASS_REGULAR_EXPRESSION "use --mode blobs")
+add_test(NAME cli.unknown_format_is_refused
+  COMMAND inkshape inflate ${SKETCHES}/circle.json --mode blobs -o ${CLI_OUT}/circle.fbx)
+set_tests_properties(cli.unknown_format_is_refused PROPERTIES PASS_REGULAR_EXPRESSION "unknown mesh format")
+add_test(NAME cli.help COMMAND inkshape run --help)
+set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "session/1")

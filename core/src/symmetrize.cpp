@@ -21,12 +21,17 @@ Mesh mirrored(const Mesh& m, const Eigen::Matrix3d& reflect) {
 std::vector<PartId> symmetrize(Scene& scene, PartId parent_id) {
   const Part& parent = scene.part(parent_id);
   if (parent.children.empty()) throw InvalidOperation("part " + std::to_string(parent_id) + " has no children to mirror");
+  // (Children are checked below; none off the plane is an error too.)
   const Eigen::Vector3d n = parent.symmetry_normal.normalized();
   const Eigen::Matrix3d m = Eigen::Matrix3d::Identity() - 2.0 * n * n.transpose();
 
   std::vector<PartId> created;
   const std::vector<PartId> children = parent.children;
   for (PartId child : children) {
+    // A child centred on the plane is its own mirror image (a head or a tail drawn on the body's
+    // plane): copying it would only stack a duplicate on it.
+    const Eigen::Vector3d offset = scene.part(child).local.translation();
+    if (std::abs(offset.dot(n)) <= 0.05 * std::max(scene.part(child).width, 1e-9)) continue;
     std::map<PartId, PartId> copy_of;  // original -> mirror
     for (PartId id : scene.subtree(child)) {
       const Part& original = scene.part(id);
@@ -46,6 +51,9 @@ std::vector<PartId> symmetrize(Scene& scene, PartId parent_id) {
       if (id == child) created.push_back(copy_of[id]);
     }
   }
+  if (created.empty())
+    throw InvalidOperation("every child of part " + std::to_string(parent_id) +
+                           " lies on its plane of symmetry: move some off it first (seed Figure 4.2d)");
   return created;
 }
 

@@ -13,6 +13,7 @@ using namespace test_fixtures;
 TEST(SessionJson, SaveLoadReplayGivesTheSameMeshes) {
   Session s = session_of("animal_blobs");
   s.apply(op::Translate{2, 10, 0, false, {0, 0}});
+  s.apply(op::Translate{2, 0, 30, true, {330, 520}});
   s.apply(op::Symmetrize{1});
   s.apply(op::Delete{3});
   s.apply(op::Undo{});

@@ -23,6 +23,7 @@ TEST(Session, UndoAfterEveryOperationRestoresThePreviousSceneExactly) {
       op::Translate{leg, 20, -15, true, {400, 500}},
       op::Rotate{leg, Eigen::Vector3d::UnitZ(), 15, Pivot::parent_intersection},
       op::Rotate{body, Eigen::Vector3d::UnitY(), 10, Pivot::centre_of_mass},
+      op::Translate{leg, 0, 40, true, {330, 520}},
       op::Symmetrize{body},
       op::ViewOp{Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitY()).toRotationMatrix()},
       op::ViewOp{Eigen::Matrix3d::Identity()},

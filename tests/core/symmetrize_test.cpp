@@ -15,14 +15,15 @@ using namespace test_fixtures;
 TEST(Symmetrize, DoublesTheLegsMirroredAboutTheParentsPlane) {
   Session s = session_of("animal_blobs");
   const PartId body = s.scene().ids()[0];
-  std::vector<PartId> children = s.scene().part(body).children;
+  // The legs are parts 2..5; the head (6) and tail (7) stay on the body's plane.
+  std::vector<PartId> children = {2, 3, 4, 5};
   Scene scene = s.scene();
   for (PartId c : children) scene.set_world_transform(c, Eigen::Translation3d(0, 0, 0.4) * scene.world_transform(c));
   // And turn one of them, so rotations are mirrored too.
   scene.set_world_transform(children[0], scene.world_transform(children[0]) * Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 1, 0).normalized()));
   const std::vector<PartId> copies = symmetrize(scene, body);
   ASSERT_EQ(copies.size(), children.size());
-  EXPECT_EQ(scene.part(body).children.size(), 2 * children.size());
+  EXPECT_EQ(scene.part(body).children.size(), 6 + children.size());  // head and tail not copied
 
   const Eigen::Isometry3d body_world = scene.world_transform(body);
   const Eigen::Vector3d n = (body_world.linear() * scene.part(body).symmetry_normal).normalized();
@@ -46,6 +47,13 @@ TEST(Symmetrize, DoublesTheLegsMirroredAboutTheParentsPlane) {
     // Its rotation is a rotation (det +1), as the seed's rule gives.
     EXPECT_NEAR(scene.part(copies[i]).local.linear().determinant(), 1.0, 1e-12);
   }
+}
+
+TEST(Symmetrize, ChildrenOnThePlaneOnlyIsAnError) {
+  Session s = session_of("animal_blobs");
+  Scene scene = s.scene();
+  EXPECT_THROW(symmetrize(scene, 1), InvalidOperation);  // nothing was moved off the plane
+  EXPECT_EQ(scene, s.scene());
 }
 
 TEST(Symmetrize, AChildlessPartIsAnError) {

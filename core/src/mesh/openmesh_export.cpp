@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
+#include <OpenMesh/Core/System/omstream.hh>
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 
 #include "inkshape/core/errors.h"
@@ -42,6 +43,7 @@ std::string write_with_openmesh(const std::vector<Mesh>& meshes, const std::stri
   OpenMesh::IO::Options opt = OpenMesh::IO::Options::Binary;
   if (extension == ".ply") opt += OpenMesh::IO::Options::VertexNormal;
   std::ostringstream out(std::ios::binary);
+  omlog().disable();  // OpenMesh's STL writer logs "write binary file" to stderr on every call
   if (!OpenMesh::IO::write_mesh(om, out, extension, opt)) throw std::runtime_error("OpenMesh could not write " + extension);
   return out.str();
 }

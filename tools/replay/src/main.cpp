@@ -8,6 +8,7 @@
 
 #include "inkshape/core/errors.h"
 #include "inkshape/core/sketch.h"
+#include "inkshape/host/atomic_file.h"
 #include "inkshape/host/hid_pen_source.h"
 #include "inkshape/replay/recording.h"
 #include "inkshape/replay/synth.h"
@@ -29,23 +30,10 @@ int fail(const std::string& what) {
 
 // Writes a file atomically: a temporary next to it, then rename, so a full disk never leaves
 // half a file where a good one was.
+// Atomic writes (host/atomic_file.h), with the error as text for fail().
 std::string write_file_atomic(const std::string& path, const std::string& data) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) return "cannot open " + tmp + " for writing";
-    out << data;
-    out.flush();
-    if (!out) {
-      std::remove(tmp.c_str());
-      return "failed writing " + path + " (disk full?)";
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    return "cannot rename " + tmp + " to " + path;
-  }
-  return {};
+  const host::Status s = host::write_file_atomic(path, data);
+  return s ? std::string() : s.error().message;
 }
 
 struct CommonOptions {
