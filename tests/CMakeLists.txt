@@ -65,6 +65,10 @@ if(INKSHAPE_BUILD_BENCHMARKS)
   add_executable(host_bench bench/host_bench.cpp)
   target_link_libraries(host_bench PRIVATE benchmark::benchmark inkshape::replay inkshape::host inkshape_warnings)
   set_target_properties(host_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bench)
+  add_executable(core_bench bench/core_bench.cpp)
+  target_link_libraries(core_bench PRIVATE benchmark::benchmark inkshape::core inkshape_warnings)
+  target_compile_definitions(core_bench PRIVATE INKSHAPE_SKETCHES="${INKSHAPE_TEST_DATA}/sketches")
+  set_target_properties(core_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bench)
 endif()
 
 # The inkshape command on files, as a user runs it.

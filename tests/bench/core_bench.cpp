@@ -1,0 +1,125 @@
+// Benchmarks of the blob modelling hot paths (seed chapter 4): stroke -> mesh, thin-plate fits of
+// 500/1000/2000 constraints, polygonizing, merging two blobs.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "inkshape/core/blob.h"
+#include "inkshape/core/merge.h"
+#include "inkshape/core/sketch.h"
+
+namespace {
+
+using namespace inkshape::core;
+
+Sketch load(const std::string& name) {
+  std::ifstream in(std::string(INKSHAPE_SKETCHES) + "/" + name + ".json");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_sketch_json(ss.str());
+}
+
+Stroke circle(double cx, double cy, double r, int n = 400) {
+  Stroke s;
+  for (int i = 0; i <= n; ++i) s.points.push_back({cx + r * std::cos(2 * M_PI * i / n), cy + r * std::sin(2 * M_PI * i / n)});
+  return s;
+}
+
+// The "400 px stroke": the bundled circle (401 points, radius 200 px), fit + polygonize.
+void BM_StrokeToMesh(benchmark::State& state, const char* sketch) {
+  const Sketch sk = load(sketch);
+  const View view{sk.canvas};
+  std::size_t tris = 0, evals = 0, centres = 0;
+  for (auto _ : state) {
+    Blob b = inflate_stroke(sk.strokes[0], view, {});
+    tris = b.mesh.triangles.size();
+    evals = b.stats.field_evaluations;
+    centres = b.surface.centre_count();
+    benchmark::DoNotOptimize(b);
+  }
+  state.counters["triangles"] = static_cast<double>(tris);
+  state.counters["evaluations"] = static_cast<double>(evals);
+  state.counters["centres"] = static_cast<double>(centres);
+}
+BENCHMARK_CAPTURE(BM_StrokeToMesh, circle, "circle")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_StrokeToMesh, cigar, "cigar")->Unit(benchmark::kMillisecond);
+
+void BM_AnimalSketch(benchmark::State& state) {
+  const Sketch sk = load("animal_blobs");
+  const View view{sk.canvas};
+  for (auto _ : state)
+    for (const Stroke& s : sk.strokes) benchmark::DoNotOptimize(inflate_stroke(s, view, {}));
+}
+BENCHMARK(BM_AnimalSketch)->Unit(benchmark::kMillisecond);
+
+// Zero and plus points on a sphere: n constraints.
+std::vector<Constraint> sphere_constraints(int n) {
+  std::vector<Constraint> c;
+  const double golden = M_PI * (3.0 - std::sqrt(5.0));
+  for (int i = 0; i < n / 2; ++i) {
+    const double y = 1.0 - 2.0 * (i + 0.5) / (n / 2);
+    const double r = std::sqrt(1.0 - y * y);
+    const Eigen::Vector3d d(std::cos(golden * i) * r, y, std::sin(golden * i) * r);
+    c.push_back({d, 0.0});
+    c.push_back({1.05 * d, 1.0});
+  }
+  return c;
+}
+
+void BM_RbfFit(benchmark::State& state) {
+  const auto c = sphere_constraints(static_cast<int>(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(VariationalImplicit::fit(c));
+}
+BENCHMARK(BM_RbfFit)->Arg(500)->Arg(1000)->Arg(2000)->Unit(benchmark::kMillisecond);
+
+void BM_RbfEvaluate(benchmark::State& state) {
+  const auto f = VariationalImplicit::fit(sphere_constraints(static_cast<int>(state.range(0))));
+  Eigen::Vector3d x(0.3, 0.2, 0.1);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(f.value(x));
+    x.x() += 1e-9;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_RbfEvaluate)->Arg(500)->Arg(1000);
+
+// Two overlapping blobs of 110 px radius, automatic merge (sample, select centres, fit, polygonize).
+void BM_MergeTwoBlobs(benchmark::State& state) {
+  const View view{};
+  Scene base;
+  add_blob(base, inflate_stroke(circle(420, 400, 110), view, {}), view, "a");
+  add_blob(base, inflate_stroke(circle(580, 400, 110), view, {}), view, "b");
+  MergeReport r;
+  for (auto _ : state) {
+    Scene scene = base;
+    r = merge_parts(scene, {1, 2}, {}, {}, view, {});
+  }
+  state.counters["candidates"] = static_cast<double>(r.candidates);
+  state.counters["centres"] = static_cast<double>(r.centres);
+  state.counters["max_error_px"] = r.max_error * view.pixels_per_unit();
+}
+BENCHMARK(BM_MergeTwoBlobs)->Unit(benchmark::kMillisecond);
+
+// The animal's body and tail (a big and a small blob).
+void BM_MergeBodyAndTail(benchmark::State& state) {
+  const Sketch sk = load("animal_blobs");
+  const View view{sk.canvas};
+  Scene base;
+  add_blob(base, inflate_stroke(sk.strokes[0], view, {}), view, "body");
+  add_blob(base, inflate_stroke(sk.strokes[6], view, {}), view, "tail");
+  MergeReport r;
+  for (auto _ : state) {
+    Scene scene = base;
+    r = merge_parts(scene, {1, 2}, {}, {}, view, {});
+  }
+  state.counters["candidates"] = static_cast<double>(r.candidates);
+  state.counters["centres"] = static_cast<double>(r.centres);
+  state.counters["max_error_px"] = r.max_error * view.pixels_per_unit();
+}
+BENCHMARK(BM_MergeBodyAndTail)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
