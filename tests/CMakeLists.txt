@@ -26,7 +26,11 @@ inkshape_test(core_tests
   core/oversketch_test.cpp
   core/session_test.cpp
   core/session_json_test.cpp
-  core/scene_export_test.cpp)
+  core/scene_export_test.cpp
+  core/part_motion_test.cpp
+  core/scene_test.cpp
+  core/inflation_test.cpp
+  core/centre_selection_test.cpp)
 # tinygltf reads the exported .glb back: an independent reader of what we write.
 target_link_libraries(core_tests PRIVATE inkshape::core inkshape::replay TinyGLTF::TinyGLTF)
 

@@ -1,6 +1,7 @@
 #include "inkshape/core/blob.h"
 
 #include <algorithm>
+#include <chrono>
 
 #include "inkshape/core/errors.h"
 
@@ -28,6 +29,7 @@ Blob polygonize_blob(VariationalImplicit surface, double width, const BlobOption
   const VariationalImplicit& f = surface;
   ScalarField field{[&f](const Eigen::Vector3d& x) { return f.value(x); },
                     [&f](const Eigen::Vector3d& x, Eigen::Vector3d& g) { return f.value_and_gradient(x, g); }};
+  const auto t0 = std::chrono::steady_clock::now();
   Blob b;
   b.stats = polygonize(field, seeds, po);
   while (b.stats.missed_seeds > 0 && po.cell_size > o.min_cell) {
@@ -40,13 +42,18 @@ Blob polygonize_blob(VariationalImplicit surface, double width, const BlobOption
   b.stats.mesh = {};
   b.surface = std::move(surface);
   b.width = width;
+  b.polygonize_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return b;
 }
 
 Blob inflate_stroke(const Stroke& stroke, const View& view, const BlobOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
   const InflationInput in = prepare_inflation(stroke, view, o.inflation);
   VariationalImplicit surface = VariationalImplicit::fit(inflation_constraints(in, view, o.inflation));
-  return polygonize_blob(std::move(surface), in.width, o);
+  const double fit_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  Blob b = polygonize_blob(std::move(surface), in.width, o);
+  b.fit_ms = fit_ms;
+  return b;
 }
 
 }  // namespace inkshape::core

@@ -11,9 +11,11 @@ ParentChoice choose_parent(const Scene& scene, const Mesh& new_blob_world, const
   const Silhouette mine = rasterize_silhouette(new_blob_world, view);
   const std::size_t area = mine.area();
   if (area == 0) return choice;
+  const int margin = static_cast<int>(std::ceil(std::max(0.0, o.touch_px))) + 1;
+  const PixelBox box{mine.x0 - margin, mine.y0 - margin, mine.x1 + margin, mine.y1 + margin};
   std::vector<std::pair<PartId, Silhouette>> others;
   for (PartId id : scene.ids()) {
-    Silhouette theirs = rasterize_silhouette(scene.world_mesh(id), view);
+    Silhouette theirs = rasterize_silhouette(scene.world_mesh(id), view, &box);
     const double ratio = static_cast<double>(overlap_area(mine, theirs)) / static_cast<double>(area);
     if (ratio > 0.0) choice.candidates.emplace_back(id, ratio);
     if (ratio >= o.min_overlap && ratio > choice.ratio) {

@@ -129,7 +129,8 @@ double contour_width(const std::vector<Eigen::Vector2d>& c) {
     const double u = cross2(a - mid, perp) / den;  // along the segment
     if (u < 0.0 || u > 1.0) continue;
     const double t = cross2(a - mid, s) / den;      // along the perpendicular
-    if (t >= 0) above = std::min(above, t);
+    if (std::abs(t) < 1e-9 * std::sqrt(best)) continue;  // the midpoint itself lies on the contour
+    if (t > 0) above = std::min(above, t);
     else below = std::min(below, -t);
   }
   const double axis_length = std::sqrt(best);

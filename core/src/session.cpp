@@ -54,7 +54,11 @@ OperationResult Session::run(const Operation& operation, State& s) {
                  [&](const op::StrokeOp& o) {
                    // seed §4.3.1 then §4.3.2: inflate, then attach to the part it overlaps most.
                    Blob blob = inflate_stroke(o.stroke, s.view, options_.blobs);
+                   const auto t0 = std::chrono::steady_clock::now();
                    r.parent = choose_parent(s.scene, blob.mesh, s.view, options_.hierarchy);
+                   r.stages = {{"fit_ms", blob.fit_ms},
+                               {"polygonize_ms", blob.polygonize_ms},
+                               {"hierarchy_ms", std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count()}};
                    const PartId id = add_blob(s.scene, std::move(blob), s.view, "blob" + std::to_string(s.scene.size() + 1));
                    if (r.parent.parent != kNoPart) s.scene.reparent(id, r.parent.parent);
                    r.created.push_back(id);

@@ -12,23 +12,26 @@ std::size_t Silhouette::area() const {
   return n;
 }
 
-Silhouette rasterize_silhouette(const Mesh& mesh, const View& view) {
+Silhouette rasterize_silhouette(const Mesh& mesh, const View& view, const PixelBox* clip) {
   Silhouette s;
   s.width = view.canvas.width;
   s.height = view.canvas.height;
   s.covered.assign(static_cast<std::size_t>(s.width) * s.height, 0);
   s.x0 = s.width;
   s.y0 = s.height;
+  const int cx0 = clip ? std::max(0, clip->x0) : 0, cy0 = clip ? std::max(0, clip->y0) : 0;
+  const int cx1 = clip ? std::min(s.width - 1, clip->x1) : s.width - 1, cy1 = clip ? std::min(s.height - 1, clip->y1) : s.height - 1;
   std::vector<Eigen::Vector2d> p(mesh.positions.size());
   for (std::size_t i = 0; i < p.size(); ++i) p[i] = view.world_to_canvas(mesh.positions[i]).head<2>();
   for (const auto& t : mesh.triangles) {
     const Eigen::Vector2d a = p[t[0]], b = p[t[1]], c = p[t[2]];
     const double area = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
     if (area == 0.0) continue;
-    const int xmin = std::max(0, static_cast<int>(std::ceil(std::min({a.x(), b.x(), c.x()}) - 0.5)));
-    const int xmax = std::min(s.width - 1, static_cast<int>(std::floor(std::max({a.x(), b.x(), c.x()}) - 0.5)));
-    const int ymin = std::max(0, static_cast<int>(std::ceil(std::min({a.y(), b.y(), c.y()}) - 0.5)));
-    const int ymax = std::min(s.height - 1, static_cast<int>(std::floor(std::max({a.y(), b.y(), c.y()}) - 0.5)));
+    const int xmin = std::max(cx0, static_cast<int>(std::ceil(std::min({a.x(), b.x(), c.x()}) - 0.5)));
+    const int xmax = std::min(cx1, static_cast<int>(std::floor(std::max({a.x(), b.x(), c.x()}) - 0.5)));
+    const int ymin = std::max(cy0, static_cast<int>(std::ceil(std::min({a.y(), b.y(), c.y()}) - 0.5)));
+    const int ymax = std::min(cy1, static_cast<int>(std::floor(std::max({a.y(), b.y(), c.y()}) - 0.5)));
+    if (xmin > xmax || ymin > ymax) continue;
     const double sign = area > 0 ? 1.0 : -1.0;
     for (int y = ymin; y <= ymax; ++y)
       for (int x = xmin; x <= xmax; ++x) {

@@ -87,6 +87,7 @@ bool apply_all(core::Session& session, const std::vector<std::pair<std::string, 
     try {
       const core::OperationResult r = session.apply(op);
       json entry = {{"op", r.operation}, {"ms", r.milliseconds}, {"created", r.created}, {"removed", r.removed}};
+      for (const auto& [stage, ms] : r.stages) entry[stage] = ms;
       std::string line = "[" + std::to_string(i) + "/" + std::to_string(ops.size()) + "] " + r.operation;
       if (std::holds_alternative<core::op::StrokeOp>(op) && !r.created.empty()) {
         const core::PartId parent = r.parent.parent;

@@ -27,6 +27,8 @@ struct Blob {
   double width = 0.0;  // world units; sets the polygonizer cell
   Mesh mesh;
   Polygonization stats;  // mesh is moved out; counts remain
+  double fit_ms = 0.0;          // constraints and thin-plate solve
+  double polygonize_ms = 0.0;
 };
 
 /// The polygonizer cell for a blob of this width.

@@ -63,6 +63,8 @@ struct OperationResult {
   std::vector<PartId> removed;
   ParentChoice parent;  // for strokes: the inferred parent
   double milliseconds = 0;
+  /// Stage timings of a stroke: fit, polygonize, hierarchy (milliseconds).
+  std::vector<std::pair<std::string, double>> stages;
 };
 
 /// The blob modelling session: applies operations to a scene with undo and redo. Every operation

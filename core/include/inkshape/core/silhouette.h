@@ -21,7 +21,12 @@ struct Silhouette {
 /// Software rasterizer of a world-space mesh's projection (seed §4.3.2 renders blobs off-screen
 /// to compare their pixels; this does the same without a GPU): a pixel is covered when its centre
 /// lies in a projected triangle.
-Silhouette rasterize_silhouette(const Mesh& world_mesh, const View& view);
+/// Only pixels inside `clip` (x0, y0, x1, y1 inclusive) are rasterized when it is given: the
+/// hierarchy compares pixels inside the new blob's bounding box only (seed §4.3.2 step 2).
+struct PixelBox {
+  int x0 = 0, y0 = 0, x1 = -1, y1 = -1;
+};
+Silhouette rasterize_silhouette(const Mesh& world_mesh, const View& view, const PixelBox* clip = nullptr);
 
 /// The mask grown by a disc of `radius` pixels.
 Silhouette dilate(const Silhouette& s, int radius);
