@@ -36,6 +36,14 @@ target_link_libraries(core_tests PRIVATE inkshape::core inkshape::replay TinyGLT
 
 inkshape_test(device_proto_tests device_proto/firmware_test.cpp)
 target_link_libraries(device_proto_tests PRIVATE inkshape::device_proto inkshape::host)
+# The firmware side builds for a Cortex-M4 with the bare-metal toolchain (scripts/bootstrap
+# --firmware installs it; without it this test is not defined).
+find_program(ARM_NONE_EABI_GXX arm-none-eabi-g++)
+if(ARM_NONE_EABI_GXX)
+  file(GLOB DEVICE_PROTO_SOURCES ${PROJECT_SOURCE_DIR}/device-proto/src/*.cpp)
+  add_test(NAME device_proto.cortex_m4_build
+    COMMAND sh -c "for f in \"$@\"; do ${ARM_NONE_EABI_GXX} -std=c++20 -Os -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16 -ffreestanding -fno-exceptions -fno-rtti -Wall -Wextra -Werror -I${PROJECT_SOURCE_DIR}/device-proto/include -c \"$f\" -o /dev/null || exit 1; done" sh ${DEVICE_PROTO_SOURCES})
+endif()
 add_test(NAME device_proto.freestanding
   COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DLIB=$<TARGET_FILE:inkshape_device_proto>
           -P ${CMAKE_CURRENT_SOURCE_DIR}/device_proto/freestanding_check.cmake)
