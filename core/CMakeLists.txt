@@ -20,7 +20,8 @@ add_library(inkshape_core
   src/guided_merge.cpp
   src/stroke_projection.cpp
   src/oversketch.cpp
-  src/session.cpp)
+  src/session.cpp
+  src/picking.cpp)
 add_library(inkshape::core ALIAS inkshape_core)
 target_include_directories(inkshape_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

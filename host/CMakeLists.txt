@@ -9,10 +9,13 @@ add_library(inkshape_host
   src/quirks.cpp
   src/pen_pipeline.cpp
   src/uclogic_params.cpp
-  src/atomic_file.cpp)
+  src/atomic_file.cpp
+  src/pen_gestures.cpp
+  src/mesh_server.cpp
+  src/scene_frames.cpp)
 add_library(inkshape::host ALIAS inkshape_host)
 target_include_directories(inkshape_host PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(inkshape_host PUBLIC inkshape::core PRIVATE inkshape_warnings)
+target_link_libraries(inkshape_host PUBLIC inkshape::core inkshape::protocol PRIVATE inkshape_warnings)
 target_compile_definitions(inkshape_host PRIVATE INKSHAPE_QUIRKS_SOURCE_DIR="${INKSHAPE_SOURCE_DATA_DIR}/quirks")
 
 # The device side: hidapi (only hid_pen_source.cpp includes hidapi.h) and libusb control transfers.
@@ -21,3 +24,13 @@ add_library(inkshape_host_hid
   src/usb_control.cpp)
 add_library(inkshape::host_hid ALIAS inkshape_host_hid)
 target_link_libraries(inkshape_host_hid PUBLIC inkshape::host PRIVATE inkshape_warnings PkgConfig::HIDAPI PkgConfig::LIBUSB)
+
+# The daemon <-> viewer protocol: plain C++, shared with the viewer (no hidapi, no core).
+add_library(inkshape_protocol src/protocol.cpp)
+add_library(inkshape::protocol ALIAS inkshape_protocol)
+target_include_directories(inkshape_protocol PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(inkshape_protocol PRIVATE inkshape_warnings)
+
+add_executable(inkshaped src/inkshaped.cpp)
+target_link_libraries(inkshaped PRIVATE inkshape::host inkshape::host_hid inkshape::replay inkshape::core CLI11::CLI11 inkshape_warnings)
+install(TARGETS inkshaped RUNTIME DESTINATION bin)

@@ -57,8 +57,9 @@ inkshape_test(host_tests
   host/quirks_test.cpp
   host/uclogic_params_test.cpp
   host/hid_pen_source_test.cpp
-  host/atomic_file_test.cpp)
-target_link_libraries(host_tests PRIVATE inkshape::host inkshape::host_hid inkshape::replay inkshape::device_proto)
+  host/atomic_file_test.cpp
+  host/protocol_test.cpp)
+target_link_libraries(host_tests PRIVATE inkshape::host inkshape::host_hid inkshape::protocol inkshape::replay inkshape::device_proto)
 
 inkshape_test(replay_tests
   replay/hid_recording_test.cpp

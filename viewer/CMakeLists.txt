@@ -1,7 +1,16 @@
-# The GLFW viewer (inkshape-view) arrives with the live-sketching issue; what the viewer part
-# holds today is the 2D drawing of strokes that the main job writes as a PNG.
+# The 2D drawing of strokes (PNG), used by the replay tool and the viewer's screenshots.
 add_library(inkshape_viewer
   src/ink_image.cpp)
 add_library(inkshape::viewer ALIAS inkshape_viewer)
 target_include_directories(inkshape_viewer PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(inkshape_viewer PUBLIC inkshape::core PRIVATE inkshape_warnings PNG::PNG)
+
+# inkshape-view: GLFW + OpenGL 3.3 core. It speaks the protocol only (no core meshing, no OpenMesh).
+find_package(glfw3 3.3 REQUIRED)
+find_package(OpenGL REQUIRED)
+add_executable(inkshape-view
+  src/inkshape_view.cpp
+  src/renderer.cpp
+  src/viewer_client.cpp)
+target_link_libraries(inkshape-view PRIVATE inkshape::viewer inkshape::protocol glfw OpenGL::GL Eigen3::Eigen CLI11::CLI11 inkshape_warnings)
+install(TARGETS inkshape-view RUNTIME DESTINATION bin)

@@ -11,3 +11,4 @@ endfunction()
 
 inkshape_fuzzer(report_descriptor_fuzz inkshape::host)
 inkshape_fuzzer(trace_reader_fuzz inkshape::replay)
+inkshape_fuzzer(protocol_fuzz inkshape::protocol)

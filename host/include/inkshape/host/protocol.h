@@ -1,0 +1,120 @@
+#pragma once
+
+#include <array>
+#include <optional>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "inkshape/host/expected.h"
+
+/// The daemon <-> viewer wire protocol (docs/protocol.md): length-prefixed, versioned binary
+/// frames over a Unix domain socket. Little-endian throughout.
+///   frame = u32 length (of what follows) | u16 type | payload
+namespace inkshape::host::protocol {
+
+inline constexpr std::uint16_t kVersion = 1;
+/// Frames longer than this are refused (a mesh of ~1.5 M triangles fits).
+inline constexpr std::uint32_t kDefaultMaxFrame = 64u << 20;
+
+enum class Type : std::uint16_t {
+  hello = 1,
+  ink = 2,
+  mesh = 3,
+  remove = 4,
+  overlay = 5,
+  status = 6,
+  scene_end = 7,  // every part of the current scene has been sent
+  command = 16,   // viewer -> daemon
+};
+
+struct Hello {
+  std::uint16_t version = kVersion;
+  std::string name;  // "inkshaped 0.1", "inkshape-view 0.1"
+  friend bool operator==(const Hello&, const Hello&) = default;
+};
+
+/// Live points of the stroke being drawn, canvas pixels.
+struct Ink {
+  enum class State : std::uint8_t { drawing = 0, ended = 1, cancelled = 2 };
+  std::uint32_t stroke = 0;
+  State state = State::drawing;
+  std::vector<std::array<float, 3>> points;  // x, y, pressure
+  friend bool operator==(const Ink&, const Ink&) = default;
+};
+
+/// One part's mesh in its own frame, with the frame's world transform (column-major 4x4).
+struct MeshFrame {
+  std::uint32_t part = 0;
+  std::uint32_t parent = 0;  // 0 = none
+  std::array<float, 16> transform{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+  std::vector<float> positions;  // xyz per vertex
+  std::vector<float> normals;    // xyz per vertex
+  std::vector<std::uint32_t> indices;  // three per triangle
+  friend bool operator==(const MeshFrame&, const MeshFrame&) = default;
+};
+
+struct Remove {
+  std::uint32_t part = 0;
+  friend bool operator==(const Remove&, const Remove&) = default;
+};
+
+/// 2D curves over the drawing (hidden contours and their labels), canvas pixels.
+struct Overlay {
+  struct Curve {
+    std::uint8_t label = 0;
+    std::vector<std::array<float, 2>> points;
+    friend bool operator==(const Curve&, const Curve&) = default;
+  };
+  std::vector<Curve> curves;
+  friend bool operator==(const Overlay&, const Overlay&) = default;
+};
+
+struct Status {
+  std::string mode;  // blobs, contour, curves
+  std::string text;
+  friend bool operator==(const Status&, const Status&) = default;
+};
+
+struct SceneEnd {
+  std::uint32_t parts = 0;
+  bool input_ended = false;  // the daemon's input is over (a replay ended): this scene is final
+  friend bool operator==(const SceneEnd&, const SceneEnd&) = default;
+};
+
+struct Command {
+  enum class Kind : std::uint8_t { mode = 1, undo = 2, redo = 3, choose_alternative = 4, export_scene = 5 };
+  Kind kind = Kind::undo;
+  std::string argument;  // the mode's name, the alternative's index, the export folder
+  friend bool operator==(const Command&, const Command&) = default;
+};
+
+using Frame = std::variant<Hello, Ink, MeshFrame, Remove, Overlay, Status, SceneEnd, Command>;
+
+/// The frame's bytes on the wire, header included.
+std::vector<std::uint8_t> encode(const Frame& frame);
+
+/// Decodes one payload of a given type. Errors name the type and what is wrong (truncated,
+/// counts that do not fit the length, indices out of range, trailing bytes, unknown type).
+Expected<Frame> decode(std::uint16_t type, std::span<const std::uint8_t> payload);
+
+/// Splits a byte stream into frames. Feed what the socket gave; take frames until none is left.
+/// A frame longer than the limit, or one that does not decode, is an error after which the
+/// stream is unusable (the peer is dropped).
+class FrameReader {
+ public:
+  explicit FrameReader(std::uint32_t max_frame = kDefaultMaxFrame) : max_frame_(max_frame) {}
+  void feed(std::span<const std::uint8_t> bytes) { buffer_.insert(buffer_.end(), bytes.begin(), bytes.end()); }
+  /// The next complete frame; an empty optional-like Ok(nullopt) means "need more bytes".
+  Expected<std::optional<Frame>> next();
+  std::size_t buffered() const { return buffer_.size() - start_; }
+
+ private:
+  std::uint32_t max_frame_;
+  std::vector<std::uint8_t> buffer_;
+  std::size_t start_ = 0;
+};
+
+}  // namespace inkshape::host::protocol

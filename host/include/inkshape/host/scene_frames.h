@@ -1,0 +1,22 @@
+#pragma once
+
+#include <cstdint>
+#include <map>
+
+#include "inkshape/core/scene.h"
+#include "inkshape/host/protocol.h"
+
+namespace inkshape::host {
+
+/// A part as a mesh frame: its mesh in its own frame (float32) and its world transform.
+protocol::MeshFrame mesh_frame(const core::Scene& scene, core::PartId id);
+
+/// What changed between two publications of a scene: parts to (re)send and parts removed.
+/// `published` maps each part to a fingerprint of what was last sent and is updated.
+struct SceneChanges {
+  std::vector<core::PartId> changed;
+  std::vector<core::PartId> removed;
+};
+SceneChanges scene_changes(const core::Scene& scene, std::map<core::PartId, std::uint64_t>& published);
+
+}  // namespace inkshape::host

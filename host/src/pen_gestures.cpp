@@ -1,0 +1,61 @@
+#include "inkshape/host/pen_gestures.h"
+
+#include <cmath>
+
+namespace inkshape::host {
+
+std::optional<ButtonAction> parse_button_action(const std::string& s) {
+  if (s == "none") return ButtonAction::none;
+  if (s == "drag") return ButtonAction::drag;
+  if (s == "undo") return ButtonAction::undo;
+  if (s == "redo") return ButtonAction::redo;
+  if (s == "next_mode") return ButtonAction::next_mode;
+  return std::nullopt;
+}
+
+void GestureMapper::feed(const StrokeEvent& e, std::vector<Gesture>& out) {
+  using T = StrokeEvent::Type;
+  switch (e.type) {
+    case T::button_pressed:
+    case T::button_released: {
+      const bool down = e.type == T::button_pressed;
+      (e.button == PenButton::barrel ? barrel_down_ : secondary_down_) = down;
+      if (!down) break;
+      // Click actions fire on press.
+      switch (action_of(e.button)) {
+        case ButtonAction::undo: out.push_back(gesture::Undo{}); break;
+        case ButtonAction::redo: out.push_back(gesture::Redo{}); break;
+        case ButtonAction::next_mode: out.push_back(gesture::NextMode{}); break;
+        case ButtonAction::drag:
+        case ButtonAction::none: break;
+      }
+      break;
+    }
+    case T::ended: {
+      const auto& pts = e.stroke.points;
+      if (pts.empty()) break;
+      if (e.stroke.tool == core::Tool::eraser) {
+        out.push_back(gesture::Erase{pts.front().x, pts.front().y});
+        break;
+      }
+      const bool dragging = (barrel_down_ && config_.barrel == ButtonAction::drag) ||
+                            (secondary_down_ && config_.secondary_barrel == ButtonAction::drag);
+      if (dragging) {
+        out.push_back(gesture::Drag{pts.front().x, pts.front().y, pts.back().x, pts.back().y});
+        break;
+      }
+      double length = 0;
+      for (std::size_t i = 1; i < pts.size(); ++i) length += std::hypot(pts[i].x - pts[i - 1].x, pts[i].y - pts[i - 1].y);
+      if (length < config_.min_stroke_px) break;  // a tap
+      out.push_back(gesture::Draw{e.stroke});
+      break;
+    }
+    case T::proximity_out:
+      barrel_down_ = secondary_down_ = false;
+      break;
+    default:
+      break;
+  }
+}
+
+}  // namespace inkshape::host

@@ -1,0 +1,251 @@
+#include "inkshape/host/protocol.h"
+
+#include <algorithm>
+#include <bit>
+#include <cstring>
+
+namespace inkshape::host::protocol {
+
+namespace {
+
+class Writer {
+ public:
+  void u8(std::uint8_t v) { out_.push_back(v); }
+  void u16(std::uint16_t v) { raw(&v, 2); }
+  void u32(std::uint32_t v) { raw(&v, 4); }
+  void f32(float v) { raw(&v, 4); }
+  void str(const std::string& s) {
+    const auto n = static_cast<std::uint16_t>(std::min<std::size_t>(s.size(), 0xFFFF));
+    u16(n);
+    out_.insert(out_.end(), s.begin(), s.begin() + n);
+  }
+  template <typename T>
+  void array(const std::vector<T>& v) {
+    if (!v.empty()) raw(v.data(), v.size() * sizeof(T));
+  }
+  std::vector<std::uint8_t>& bytes() { return out_; }
+
+ private:
+  // The wire is little-endian, as is every machine we build for (static_assert below).
+  void raw(const void* p, std::size_t n) {
+    const auto* b = static_cast<const std::uint8_t*>(p);
+    out_.insert(out_.end(), b, b + n);
+  }
+  std::vector<std::uint8_t> out_;
+};
+static_assert(std::endian::native == std::endian::little, "the protocol codec assumes a little-endian host");
+
+class Reader {
+ public:
+  Reader(std::span<const std::uint8_t> b, const char* what) : b_(b), what_(what) {}
+  bool u8(std::uint8_t& v) { return raw(&v, 1); }
+  bool u16(std::uint16_t& v) { return raw(&v, 2); }
+  bool u32(std::uint32_t& v) { return raw(&v, 4); }
+  bool f32(float& v) { return raw(&v, 4); }
+  bool str(std::string& s) {
+    std::uint16_t n;
+    if (!u16(n) || remaining() < n) return false;
+    s.assign(reinterpret_cast<const char*>(b_.data() + at_), n);
+    at_ += n;
+    return true;
+  }
+  // `count` elements of T, checked against what is left before anything is allocated.
+  template <typename T>
+  bool array(std::vector<T>& v, std::uint64_t count) {
+    if (count > remaining() / sizeof(T)) return false;
+    v.resize(static_cast<std::size_t>(count));
+    return count == 0 || raw(v.data(), static_cast<std::size_t>(count) * sizeof(T));
+  }
+  std::size_t remaining() const { return b_.size() - at_; }
+  Error error(const std::string& why) const { return make_error(std::string(what_) + " frame: " + why); }
+
+ private:
+  bool raw(void* p, std::size_t n) {
+    if (remaining() < n) return false;
+    std::memcpy(p, b_.data() + at_, n);
+    at_ += n;
+    return true;
+  }
+  std::span<const std::uint8_t> b_;
+  std::size_t at_ = 0;
+  const char* what_;
+};
+
+template <class... Ts>
+struct Overloaded : Ts... {
+  using Ts::operator()...;
+};
+template <class... Ts>
+Overloaded(Ts...) -> Overloaded<Ts...>;
+
+}  // namespace
+
+std::vector<std::uint8_t> encode(const Frame& frame) {
+  Writer w;
+  w.u32(0);  // length, patched below
+  std::visit(Overloaded{
+                 [&](const Hello& h) {
+                   w.u16(static_cast<std::uint16_t>(Type::hello));
+                   w.u16(h.version);
+                   w.str(h.name);
+                 },
+                 [&](const Ink& i) {
+                   w.u16(static_cast<std::uint16_t>(Type::ink));
+                   w.u32(i.stroke);
+                   w.u8(static_cast<std::uint8_t>(i.state));
+                   w.u32(static_cast<std::uint32_t>(i.points.size()));
+                   w.array(i.points);
+                 },
+                 [&](const MeshFrame& m) {
+                   w.u16(static_cast<std::uint16_t>(Type::mesh));
+                   w.u32(m.part);
+                   w.u32(m.parent);
+                   for (float v : m.transform) w.f32(v);
+                   w.u32(static_cast<std::uint32_t>(m.positions.size() / 3));
+                   w.array(m.positions);
+                   w.array(m.normals);
+                   w.u32(static_cast<std::uint32_t>(m.indices.size() / 3));
+                   w.array(m.indices);
+                 },
+                 [&](const Remove& r) {
+                   w.u16(static_cast<std::uint16_t>(Type::remove));
+                   w.u32(r.part);
+                 },
+                 [&](const Overlay& o) {
+                   w.u16(static_cast<std::uint16_t>(Type::overlay));
+                   w.u32(static_cast<std::uint32_t>(o.curves.size()));
+                   for (const auto& c : o.curves) {
+                     w.u8(c.label);
+                     w.u32(static_cast<std::uint32_t>(c.points.size()));
+                     w.array(c.points);
+                   }
+                 },
+                 [&](const Status& s) {
+                   w.u16(static_cast<std::uint16_t>(Type::status));
+                   w.str(s.mode);
+                   w.str(s.text);
+                 },
+                 [&](const SceneEnd& e) {
+                   w.u16(static_cast<std::uint16_t>(Type::scene_end));
+                   w.u32(e.parts);
+                   w.u8(e.input_ended ? 1 : 0);
+                 },
+                 [&](const Command& c) {
+                   w.u16(static_cast<std::uint16_t>(Type::command));
+                   w.u8(static_cast<std::uint8_t>(c.kind));
+                   w.str(c.argument);
+                 },
+             },
+             frame);
+  std::vector<std::uint8_t>& b = w.bytes();
+  const auto length = static_cast<std::uint32_t>(b.size() - 4);
+  std::memcpy(b.data(), &length, 4);
+  return std::move(b);
+}
+
+Expected<Frame> decode(std::uint16_t type, std::span<const std::uint8_t> payload) {
+  auto done = [](Reader& r, Frame f) -> Expected<Frame> {
+    if (r.remaining() != 0) return r.error(std::to_string(r.remaining()) + " trailing bytes");
+    return f;
+  };
+  switch (static_cast<Type>(type)) {
+    case Type::hello: {
+      Reader r(payload, "hello");
+      Hello h;
+      if (!r.u16(h.version) || !r.str(h.name)) return r.error("truncated");
+      return done(r, h);
+    }
+    case Type::ink: {
+      Reader r(payload, "ink");
+      Ink i;
+      std::uint8_t state;
+      std::uint32_t n;
+      if (!r.u32(i.stroke) || !r.u8(state) || !r.u32(n)) return r.error("truncated");
+      if (state > 2) return r.error("unknown stroke state " + std::to_string(state));
+      i.state = static_cast<Ink::State>(state);
+      if (!r.array(i.points, n)) return r.error("point count " + std::to_string(n) + " exceeds the frame");
+      return done(r, i);
+    }
+    case Type::mesh: {
+      Reader r(payload, "mesh");
+      MeshFrame m;
+      if (!r.u32(m.part) || !r.u32(m.parent)) return r.error("truncated");
+      for (float& v : m.transform)
+        if (!r.f32(v)) return r.error("truncated transform");
+      std::uint32_t nv, nt;
+      if (!r.u32(nv)) return r.error("truncated");
+      if (!r.array(m.positions, 3ull * nv) || !r.array(m.normals, 3ull * nv))
+        return r.error("vertex count " + std::to_string(nv) + " exceeds the frame");
+      if (!r.u32(nt) || !r.array(m.indices, 3ull * nt)) return r.error("triangle count exceeds the frame");
+      for (std::uint32_t idx : m.indices)
+        if (idx >= nv) return r.error("index " + std::to_string(idx) + " out of range (" + std::to_string(nv) + " vertices)");
+      return done(r, std::move(m));
+    }
+    case Type::remove: {
+      Reader r(payload, "remove");
+      Remove x;
+      if (!r.u32(x.part)) return r.error("truncated");
+      return done(r, x);
+    }
+    case Type::overlay: {
+      Reader r(payload, "overlay");
+      Overlay o;
+      std::uint32_t nc;
+      if (!r.u32(nc)) return r.error("truncated");
+      if (nc > r.remaining() / 5) return r.error("curve count exceeds the frame");
+      o.curves.resize(nc);
+      for (auto& c : o.curves) {
+        std::uint32_t n;
+        if (!r.u8(c.label) || !r.u32(n) || !r.array(c.points, n)) return r.error("truncated curve");
+      }
+      return done(r, std::move(o));
+    }
+    case Type::status: {
+      Reader r(payload, "status");
+      Status s;
+      if (!r.str(s.mode) || !r.str(s.text)) return r.error("truncated");
+      return done(r, s);
+    }
+    case Type::scene_end: {
+      Reader r(payload, "scene_end");
+      SceneEnd e;
+      std::uint8_t ended;
+      if (!r.u32(e.parts) || !r.u8(ended)) return r.error("truncated");
+      if (ended > 1) return r.error("input_ended must be 0 or 1");
+      e.input_ended = ended == 1;
+      return done(r, e);
+    }
+    case Type::command: {
+      Reader r(payload, "command");
+      Command c;
+      std::uint8_t kind;
+      if (!r.u8(kind) || !r.str(c.argument)) return r.error("truncated");
+      if (kind < 1 || kind > 5) return r.error("unknown command " + std::to_string(kind));
+      c.kind = static_cast<Command::Kind>(kind);
+      return done(r, c);
+    }
+  }
+  return make_error("unknown frame type " + std::to_string(type));
+}
+
+Expected<std::optional<Frame>> FrameReader::next() {
+  if (buffered() < 4) return std::optional<Frame>{};
+  std::uint32_t length;
+  std::memcpy(&length, buffer_.data() + start_, 4);
+  if (length < 2) return make_error("frame length " + std::to_string(length) + " is too short");
+  if (length > max_frame_) return make_error("frame of " + std::to_string(length) + " bytes refused (limit " + std::to_string(max_frame_) + ")");
+  if (buffered() < 4u + length) return std::optional<Frame>{};
+  std::uint16_t type;
+  std::memcpy(&type, buffer_.data() + start_ + 4, 2);
+  auto frame = decode(type, std::span(buffer_.data() + start_ + 6, length - 2));
+  start_ += 4u + length;
+  // Compact now and then so the buffer does not grow with the stream.
+  if (start_ > (1u << 20) || start_ == buffer_.size()) {
+    buffer_.erase(buffer_.begin(), buffer_.begin() + static_cast<std::ptrdiff_t>(start_));
+    start_ = 0;
+  }
+  if (!frame) return frame.error();
+  return std::optional<Frame>(std::move(*frame));
+}
+
+}  // namespace inkshape::host::protocol

@@ -1,0 +1,243 @@
+#include "renderer.h"
+
+#define GL_GLEXT_PROTOTYPES
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <Eigen/Geometry>
+
+namespace inkshape::viewer {
+
+namespace {
+
+const char* kMeshVs = R"(#version 330 core
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec3 normal;
+uniform mat4 model, view, projection;
+uniform float flatten_y;   // shadows: squash onto the ground when >= -1e8
+out vec3 n_view;
+void main() {
+  vec4 world = model * vec4(position, 1.0);
+  if (flatten_y > -1e8) world.y = flatten_y;
+  n_view = mat3(view * model) * normal;
+  gl_Position = projection * view * world;
+})";
+const char* kMeshFs = R"(#version 330 core
+in vec3 n_view;
+uniform vec3 colour;
+uniform float shade;       // 1: lit, 0: flat colour
+out vec4 frag;
+void main() {
+  vec3 n = normalize(n_view);
+  if (!gl_FrontFacing) n = -n;
+  float d = max(dot(n, normalize(vec3(0.35, 0.55, 1.0))), 0.0);
+  float s = pow(max(dot(n, normalize(vec3(0.2, 0.3, 1.0))), 0.0), 24.0);
+  vec3 lit = colour * (0.28 + 0.72 * d) + vec3(0.18) * s;
+  frag = vec4(mix(colour, lit, shade), 1.0);
+})";
+const char* kLineVs = R"(#version 330 core
+layout(location = 0) in vec3 position;
+uniform mat4 view, projection;
+void main() { gl_Position = projection * view * vec4(position, 1.0); })";
+const char* kLineFs = R"(#version 330 core
+uniform vec3 colour;
+out vec4 frag;
+void main() { frag = vec4(colour, 1.0); })";
+
+unsigned compile(const char* vs, const char* fs) {
+  auto stage = [](GLenum type, const char* src) {
+    const GLuint s = glCreateShader(type);
+    glShaderSource(s, 1, &src, nullptr);
+    glCompileShader(s);
+    GLint ok = 0;
+    glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+      char log[1024];
+      glGetShaderInfoLog(s, sizeof log, nullptr, log);
+      throw std::runtime_error(std::string("shader: ") + log);
+    }
+    return s;
+  };
+  const GLuint p = glCreateProgram();
+  const GLuint a = stage(GL_VERTEX_SHADER, vs), b = stage(GL_FRAGMENT_SHADER, fs);
+  glAttachShader(p, a);
+  glAttachShader(p, b);
+  glLinkProgram(p);
+  glDeleteShader(a);
+  glDeleteShader(b);
+  GLint ok = 0;
+  glGetProgramiv(p, GL_LINK_STATUS, &ok);
+  if (!ok) throw std::runtime_error("shader program does not link");
+  return p;
+}
+
+void set_matrix(unsigned program, const char* name, const Eigen::Matrix4f& m) {
+  glUniformMatrix4fv(glGetUniformLocation(program, name), 1, GL_FALSE, m.data());
+}
+
+}  // namespace
+
+Eigen::Matrix4d Camera::view() const {
+  Eigen::Matrix4d v = Eigen::Matrix4d::Identity();
+  v.topLeftCorner<3, 3>() = (Eigen::AngleAxisd(pitch * M_PI / 180, Eigen::Vector3d::UnitX()) *
+                             Eigen::AngleAxisd(yaw * M_PI / 180, Eigen::Vector3d::UnitY()))
+                                .toRotationMatrix();
+  v(0, 3) = -pan.x();
+  v(1, 3) = -pan.y();
+  return v;
+}
+
+Eigen::Matrix4d Camera::projection(int width, int height) const {
+  const double half_w = 3.0 / zoom, half_h = half_w * height / std::max(width, 1);
+  const double near = -50, far = 50;
+  Eigen::Matrix4d p = Eigen::Matrix4d::Identity();
+  p(0, 0) = 1 / half_w;
+  p(1, 1) = 1 / half_h;
+  p(2, 2) = -2 / (far - near);
+  p(2, 3) = -(far + near) / (far - near);
+  return p;
+}
+
+Renderer::Renderer() {
+  program_ = compile(kMeshVs, kMeshFs);
+  flat_program_ = compile(kLineVs, kLineFs);
+  glGenVertexArrays(1, &line_vao_);
+  glGenBuffers(1, &line_vbo_);
+  glEnable(GL_DEPTH_TEST);
+}
+
+Renderer::~Renderer() {
+  clear();
+  glDeleteBuffers(1, &line_vbo_);
+  glDeleteVertexArrays(1, &line_vao_);
+  glDeleteProgram(program_);
+  glDeleteProgram(flat_program_);
+}
+
+void Renderer::set_mesh(const host::protocol::MeshFrame& m) {
+  Part& p = parts_[m.part];
+  if (!p.vao) {
+    glGenVertexArrays(1, &p.vao);
+    glGenBuffers(1, &p.vbo);
+    glGenBuffers(1, &p.ebo);
+  }
+  std::vector<float> interleaved;
+  interleaved.reserve(m.positions.size() * 2);
+  for (std::size_t i = 0; i + 2 < m.positions.size(); i += 3) {
+    interleaved.insert(interleaved.end(), {m.positions[i], m.positions[i + 1], m.positions[i + 2]});
+    interleaved.insert(interleaved.end(), {m.normals[i], m.normals[i + 1], m.normals[i + 2]});
+  }
+  glBindVertexArray(p.vao);
+  glBindBuffer(GL_ARRAY_BUFFER, p.vbo);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(interleaved.size() * sizeof(float)), interleaved.data(), GL_STATIC_DRAW);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, p.ebo);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.indices.size() * sizeof(std::uint32_t)), m.indices.data(), GL_STATIC_DRAW);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
+  glBindVertexArray(0);
+  p.count = static_cast<int>(m.indices.size());
+  p.transform = m.transform;
+  // A soft clay colour per part, from its id.
+  const float h = static_cast<float>((m.part * 0.61803398875) - std::floor(m.part * 0.61803398875));
+  p.colour = {0.78f + 0.12f * std::cos(6.2831853f * h), 0.66f + 0.1f * std::cos(6.2831853f * (h + 0.33f)),
+              0.56f + 0.12f * std::cos(6.2831853f * (h + 0.66f))};
+  const Eigen::Map<const Eigen::Matrix4f> t(m.transform.data());
+  p.min_y = 1e9f;
+  for (std::size_t i = 0; i + 2 < m.positions.size(); i += 3)
+    p.min_y = std::min(p.min_y, (t * Eigen::Vector4f(m.positions[i], m.positions[i + 1], m.positions[i + 2], 1)).y());
+}
+
+void Renderer::remove(std::uint32_t part) {
+  auto it = parts_.find(part);
+  if (it == parts_.end()) return;
+  glDeleteBuffers(1, &it->second.vbo);
+  glDeleteBuffers(1, &it->second.ebo);
+  glDeleteVertexArrays(1, &it->second.vao);
+  parts_.erase(it);
+}
+
+void Renderer::clear() {
+  while (!parts_.empty()) remove(parts_.begin()->first);
+  ink_.clear();
+}
+
+void Renderer::ink(const host::protocol::Ink& ink) {
+  if (ink.state != host::protocol::Ink::State::drawing) {
+    ink_.clear();
+    return;
+  }
+  ink_.insert(ink_.end(), ink.points.begin(), ink.points.end());
+}
+
+void Renderer::draw(const Camera& camera, int width, int height, int canvas_width, int canvas_height, bool grid) {
+  glViewport(0, 0, width, height);
+  glClearColor(0.13f, 0.14f, 0.16f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  const Eigen::Matrix4f view = camera.view().cast<float>();
+  const Eigen::Matrix4f proj = camera.projection(width, height).cast<float>();
+  const float cw = static_cast<float>(std::max(canvas_width, 1)), ch = static_cast<float>(canvas_height);
+  float ground = -3.0f * ch / cw;
+  for (const auto& [id, p] : parts_) ground = std::min(ground, p.min_y - 0.02f);
+
+  auto lines = [&](const std::vector<float>& xyz, GLenum mode, std::array<float, 3> colour) {
+    if (xyz.empty()) return;
+    glUseProgram(flat_program_);
+    set_matrix(flat_program_, "view", view);
+    set_matrix(flat_program_, "projection", proj);
+    glUniform3f(glGetUniformLocation(flat_program_, "colour"), colour[0], colour[1], colour[2]);
+    glBindVertexArray(line_vao_);
+    glBindBuffer(GL_ARRAY_BUFFER, line_vbo_);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(xyz.size() * sizeof(float)), xyz.data(), GL_STREAM_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
+    glDrawArrays(mode, 0, static_cast<GLsizei>(xyz.size() / 3));
+    glBindVertexArray(0);
+  };
+  if (grid) {
+    std::vector<float> g;
+    for (int i = -12; i <= 12; ++i) {
+      const float v = static_cast<float>(i) * 0.5f;
+      g.insert(g.end(), {v, ground, -6.0f, v, ground, 6.0f, -6.0f, ground, v, 6.0f, ground, v});
+    }
+    lines(g, GL_LINES, {0.26f, 0.28f, 0.31f});
+  }
+  glUseProgram(program_);
+  set_matrix(program_, "view", view);
+  set_matrix(program_, "projection", proj);
+  for (const auto& [id, p] : parts_) {
+    set_matrix(program_, "model", Eigen::Map<const Eigen::Matrix4f>(p.transform.data()));
+    glBindVertexArray(p.vao);
+    if (grid) {  // the shadow hint: the part squashed onto the ground
+      glUniform1f(glGetUniformLocation(program_, "flatten_y"), ground + 0.002f);
+      glUniform1f(glGetUniformLocation(program_, "shade"), 0.0f);
+      glUniform3f(glGetUniformLocation(program_, "colour"), 0.09f, 0.095f, 0.11f);
+      glDrawElements(GL_TRIANGLES, p.count, GL_UNSIGNED_INT, nullptr);
+    }
+    glUniform1f(glGetUniformLocation(program_, "flatten_y"), -1e9f);
+    glUniform1f(glGetUniformLocation(program_, "shade"), 1.0f);
+    glUniform3f(glGetUniformLocation(program_, "colour"), p.colour[0], p.colour[1], p.colour[2]);
+    glDrawElements(GL_TRIANGLES, p.count, GL_UNSIGNED_INT, nullptr);
+  }
+  glBindVertexArray(0);
+  // The live stroke, on the plane through the origin facing the eye, drawn over everything.
+  if (!ink_.empty()) {
+    const Eigen::Matrix3f to_world = view.topLeftCorner<3, 3>().transpose();
+    const float s = 6.0f / cw;
+    std::vector<float> xyz;
+    for (const auto& q : ink_) {
+      const Eigen::Vector3f w = to_world * Eigen::Vector3f((q[0] - cw / 2.0f) * s, (ch / 2.0f - q[1]) * s, 0);
+      xyz.insert(xyz.end(), {w.x(), w.y(), w.z()});
+    }
+    glDisable(GL_DEPTH_TEST);
+    lines(xyz, GL_LINE_STRIP, {0.95f, 0.95f, 0.98f});
+    glEnable(GL_DEPTH_TEST);
+  }
+}
+
+}  // namespace inkshape::viewer

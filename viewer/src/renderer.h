@@ -1,0 +1,52 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <map>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "inkshape/host/protocol.h"
+
+namespace inkshape::viewer {
+
+/// The orbit camera. The default is the sketching view: orthographic, looking down -z at the
+/// canvas, whose width spans 6 world units (the core's View), so a part lies over its drawing.
+struct Camera {
+  double yaw = 0, pitch = 0;       // degrees; world-to-view = Rx(pitch) Ry(yaw)
+  double zoom = 1;                 // > 1 magnifies
+  Eigen::Vector2d pan{0, 0};       // world units in the view plane
+  Eigen::Matrix4d view() const;
+  Eigen::Matrix4d projection(int width, int height) const;
+};
+
+/// OpenGL 3.3 core drawing of the scene: smooth-shaded parts, a ground grid with shadows, the
+/// live ink. Needs a current context.
+class Renderer {
+ public:
+  Renderer();
+  ~Renderer();
+  void set_mesh(const host::protocol::MeshFrame& m);
+  void remove(std::uint32_t part);
+  void clear();
+  /// Live ink: points of the stroke being drawn (canvas px); cleared when it ends.
+  void ink(const host::protocol::Ink& ink);
+  void draw(const Camera& camera, int width, int height, int canvas_width, int canvas_height, bool grid);
+  std::size_t part_count() const { return parts_.size(); }
+
+ private:
+  struct Part {
+    unsigned vao = 0, vbo = 0, ebo = 0;
+    int count = 0;
+    std::array<float, 16> transform{};
+    std::array<float, 3> colour{};
+    float min_y = 0;  // lowest world y, for the ground
+  };
+  unsigned program_ = 0, flat_program_ = 0;
+  unsigned line_vao_ = 0, line_vbo_ = 0;
+  std::map<std::uint32_t, Part> parts_;
+  std::vector<std::array<float, 3>> ink_;
+};
+
+}  // namespace inkshape::viewer

@@ -1,0 +1,89 @@
+#include "viewer_client.h"
+
+#include <sys/socket.h>
+#include <sys/un.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
+namespace inkshape::viewer {
+
+ViewerClient::~ViewerClient() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+bool ViewerClient::ensure_connected() {
+  if (fd_ >= 0) return true;
+  const auto now = std::chrono::steady_clock::now();
+  if (now - last_try_ < std::chrono::milliseconds(500)) return false;
+  last_try_ = now;
+  const int fd = ::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
+  if (fd < 0) return false;
+  sockaddr_un addr{};
+  addr.sun_family = AF_UNIX;
+  std::strncpy(addr.sun_path, path_.c_str(), sizeof(addr.sun_path) - 1);
+  if (::connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0) {
+    error_ = "cannot connect to " + path_ + ": " + std::strerror(errno);
+    ::close(fd);
+    return false;
+  }
+  fd_ = fd;
+  reader_ = host::protocol::FrameReader();
+  send(host::protocol::Hello{host::protocol::kVersion, "inkshape-view 0.1"});
+  return true;
+}
+
+void ViewerClient::close_connection(const std::string& why) {
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
+  disconnected_ = true;
+  error_ = why;
+}
+
+std::vector<host::protocol::Frame> ViewerClient::poll() {
+  std::vector<host::protocol::Frame> out;
+  if (fd_ < 0) return out;
+  std::uint8_t buf[1 << 16];
+  while (true) {
+    const ssize_t n = ::recv(fd_, buf, sizeof buf, MSG_DONTWAIT);
+    if (n == 0) {
+      close_connection("the daemon closed the connection");
+      break;
+    }
+    if (n < 0) {
+      if (errno == EAGAIN || errno == EWOULDBLOCK) break;
+      if (errno == EINTR) continue;
+      close_connection(std::strerror(errno));
+      break;
+    }
+    reader_.feed(std::span(buf, static_cast<std::size_t>(n)));
+  }
+  while (true) {
+    auto f = reader_.next();
+    if (!f) {
+      close_connection("bad frame from the daemon: " + f.error().message);
+      break;
+    }
+    if (!f->has_value()) break;
+    out.push_back(std::move(**f));
+  }
+  return out;
+}
+
+void ViewerClient::send(const host::protocol::Frame& frame) {
+  if (fd_ < 0) return;
+  const auto bytes = host::protocol::encode(frame);
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::send(fd_, bytes.data() + done, bytes.size() - done, MSG_NOSIGNAL);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      close_connection(std::strerror(errno));
+      return;
+    }
+    done += static_cast<std::size_t>(n);
+  }
+}
+
+}  // namespace inkshape::viewer
