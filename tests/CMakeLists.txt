@@ -58,7 +58,9 @@ inkshape_test(host_tests
   host/uclogic_params_test.cpp
   host/hid_pen_source_test.cpp
   host/atomic_file_test.cpp
-  host/protocol_test.cpp)
+  host/protocol_test.cpp
+  host/mesh_server_test.cpp
+  host/pen_gestures_test.cpp)
 target_link_libraries(host_tests PRIVATE inkshape::host inkshape::host_hid inkshape::protocol inkshape::replay inkshape::device_proto)
 
 inkshape_test(replay_tests
@@ -105,3 +107,18 @@ add_test(NAME cli.unknown_format_is_refused
 set_tests_properties(cli.unknown_format_is_refused PROPERTIES PASS_REGULAR_EXPRESSION "unknown mesh format")
 add_test(NAME cli.help COMMAND inkshape run --help)
 set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "session/1")
+
+# End to end under Xvfb with Mesa's llvmpipe: trace -> inkshaped -> inkshape-view screenshot.
+add_executable(screenshot_iou e2e/screenshot_iou.cpp)
+target_link_libraries(screenshot_iou PRIVATE inkshape::core PNG::PNG)
+find_program(XVFB_RUN xvfb-run)
+if(XVFB_RUN)
+  add_test(NAME e2e.live_blobs
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/live_blobs.sh ${PROJECT_BINARY_DIR} ${SKETCHES}/animal_blobs.json
+            ${CMAKE_CURRENT_BINARY_DIR}/e2e_live_blobs $<TARGET_FILE:screenshot_iou>)
+  set_tests_properties(e2e.live_blobs PROPERTIES TIMEOUT 180)
+endif()
+add_test(NAME e2e.device_lost_mid_stroke
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/device_lost.sh ${PROJECT_BINARY_DIR} ${SKETCHES}/two_blobs.json
+          ${CMAKE_CURRENT_BINARY_DIR}/e2e_device_lost)
+set_tests_properties(e2e.device_lost_mid_stroke PROPERTIES TIMEOUT 120)

@@ -249,6 +249,13 @@ class Daemon {
       const host::ReadResult r = source_->read(100);
       events.clear();
       if (r.status == host::ReadResult::Status::end_of_stream) {
+        // A trace that stops mid-stroke is a device lost mid-stroke: the stroke is cancelled.
+        for (auto& p : pipelines_) if (p) p->device_lost(events);
+        for (const host::StrokeEvent& e : events)
+          if (e.type == host::StrokeEvent::Type::cancelled) {
+            log_(LogLevel::info, "stroke cancelled: the input ended mid-stroke");
+            server_->publish(host::protocol::Ink{stroke_id, host::protocol::Ink::State::cancelled, {}});
+          }
         log_(LogLevel::info, "input ended");
         queue_.push({Work::Kind::input_ended, {}});
         return;

@@ -1,0 +1,90 @@
+// Compares a viewer screenshot with a sketch: the intersection over union between the pixels that
+// are not background and the filled strokes (even-odd), same canvas. Prints it and exits 0 when
+// it is at least the threshold.
+//   screenshot_iou SHOT.png SKETCH.json THRESHOLD
+#include <png.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include "inkshape/core/sketch.h"
+
+namespace {
+
+bool read_png(const char* path, int& w, int& h, std::vector<unsigned char>& rgb) {
+  FILE* f = std::fopen(path, "rb");
+  if (!f) return false;
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png_create_info_struct(png);
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    std::fclose(f);
+    return false;
+  }
+  png_init_io(png, f);
+  png_read_info(png, info);
+  w = static_cast<int>(png_get_image_width(png, info));
+  h = static_cast<int>(png_get_image_height(png, info));
+  png_set_strip_16(png);
+  png_set_strip_alpha(png);
+  png_set_palette_to_rgb(png);
+  png_read_update_info(png, info);
+  rgb.resize(static_cast<std::size_t>(w) * h * 3);
+  std::vector<png_bytep> rows(static_cast<std::size_t>(h));
+  for (int y = 0; y < h; ++y) rows[static_cast<std::size_t>(y)] = rgb.data() + static_cast<std::size_t>(y) * w * 3;
+  png_read_image(png, rows.data());
+  png_destroy_read_struct(&png, &info, nullptr);
+  std::fclose(f);
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 4) {
+    std::fprintf(stderr, "usage: screenshot_iou SHOT.png SKETCH.json THRESHOLD\n");
+    return 2;
+  }
+  int w = 0, h = 0;
+  std::vector<unsigned char> rgb;
+  if (!read_png(argv[1], w, h, rgb)) {
+    std::fprintf(stderr, "cannot read %s\n", argv[1]);
+    return 2;
+  }
+  std::ifstream in(argv[2]);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const auto sketch = inkshape::core::parse_sketch_json(ss.str());
+  if (sketch.canvas.width != w || sketch.canvas.height != h) {
+    std::fprintf(stderr, "screenshot is %dx%d, canvas %dx%d\n", w, h, sketch.canvas.width, sketch.canvas.height);
+    return 1;
+  }
+  // Background: the top-left pixel's colour (the viewer's clear colour).
+  const int br = rgb[0], bg = rgb[1], bb = rgb[2];
+  std::size_t inter = 0, uni = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const unsigned char* p = &rgb[(static_cast<std::size_t>(y) * w + x) * 3];
+      const bool drawn = std::abs(p[0] - br) + std::abs(p[1] - bg) + std::abs(p[2] - bb) > 12;
+      bool filled = false;
+      const double qx = x + 0.5, qy = y + 0.5;
+      for (const auto& s : sketch.strokes) {
+        bool inside = false;
+        const auto& pts = s.points;
+        for (std::size_t i = 0, j = pts.size() - 1; i < pts.size(); j = i++)
+          if ((pts[i].y > qy) != (pts[j].y > qy) && qx < (pts[j].x - pts[i].x) * (qy - pts[i].y) / (pts[j].y - pts[i].y) + pts[i].x)
+            inside = !inside;
+        filled = filled || inside;
+      }
+      inter += drawn && filled;
+      uni += drawn || filled;
+    }
+  const double iou = uni ? static_cast<double>(inter) / static_cast<double>(uni) : 1.0;
+  const double threshold = std::atof(argv[3]);
+  std::printf("IoU %.4f (threshold %.2f)\n", iou, threshold);
+  return iou >= threshold ? 0 : 1;
+}

@@ -1,0 +1,175 @@
+#include "inkshape/host/mesh_server.h"
+
+#include <gtest/gtest.h>
+#include <sys/socket.h>
+#include <sys/stat.h>
+#include <sys/un.h>
+#include <unistd.h>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <thread>
+
+namespace inkshape::host {
+namespace {
+
+using namespace protocol;
+
+int connect_to(const std::string& path) {
+  const int fd = ::socket(AF_UNIX, SOCK_STREAM, 0);
+  sockaddr_un a{};
+  a.sun_family = AF_UNIX;
+  std::strncpy(a.sun_path, path.c_str(), sizeof(a.sun_path) - 1);
+  if (::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) {
+    ::close(fd);
+    return -1;
+  }
+  return fd;
+}
+
+// Reads frames until `pred` holds for one or the timeout; returns all frames read.
+std::vector<Frame> read_until(int fd, const std::function<bool(const Frame&)>& pred, int timeout_ms = 3000) {
+  FrameReader r;
+  std::vector<Frame> out;
+  const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
+  timeval tv{0, 50'000};
+  ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+  while (std::chrono::steady_clock::now() < until) {
+    std::uint8_t buf[65536];
+    const ssize_t n = ::recv(fd, buf, sizeof buf, 0);
+    if (n == 0) break;
+    if (n > 0) r.feed(std::span(buf, static_cast<std::size_t>(n)));
+    while (true) {
+      auto f = r.next();
+      if (!f || !f->has_value()) break;
+      out.push_back(**f);
+      if (pred(out.back())) return out;
+    }
+  }
+  return out;
+}
+
+// A mesh of ~100 KB (a few of them fill a socket's buffer), first coordinate x.
+MeshFrame mesh(std::uint32_t part, float x, std::size_t vertices = 4000) {
+  MeshFrame m;
+  m.part = part;
+  m.positions.assign(3 * vertices, 0.0f);
+  m.normals.assign(3 * vertices, 0.0f);
+  m.positions[0] = x;
+  m.indices = {0, 1, 2};
+  return m;
+}
+
+class MeshServerTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    path_ = (std::filesystem::temp_directory_path() / ("inkshape_test_" + std::to_string(::getpid()) + ".sock")).string();
+    auto s = MeshServer::start({path_}, [this](LogLevel, const std::string& m) {
+      std::lock_guard lock(log_mutex_);
+      log_.push_back(m);
+    });
+    ASSERT_TRUE(s) << s.error().message;
+    server_ = std::move(*s);
+  }
+  bool logged(const std::string& what) {
+    std::lock_guard lock(log_mutex_);
+    for (const auto& l : log_)
+      if (l.find(what) != std::string::npos) return true;
+    return false;
+  }
+  std::string path_;
+  std::mutex log_mutex_;
+  std::vector<std::string> log_;
+  std::unique_ptr<MeshServer> server_;  // last: destroyed first, while its log sink is alive
+};
+
+TEST_F(MeshServerTest, SocketIsPrivateAndRemovedOnShutdown) {
+  struct stat st{};
+  ASSERT_EQ(::stat(path_.c_str(), &st), 0);
+  EXPECT_EQ(st.st_mode & 0777, 0600u);
+  server_.reset();
+  EXPECT_FALSE(std::filesystem::exists(path_));
+}
+
+TEST_F(MeshServerTest, NewClientsGetTheWholeScene) {
+  server_->publish_mesh(mesh(1, 0));
+  server_->publish_mesh(mesh(2, 0));
+  server_->publish_remove(1);
+  const int fd = connect_to(path_);
+  ASSERT_GE(fd, 0);
+  auto frames = read_until(fd, [](const Frame& f) { return std::holds_alternative<SceneEnd>(f); });
+  ASSERT_GE(frames.size(), 3u);
+  EXPECT_TRUE(std::holds_alternative<Hello>(frames[0]));
+  EXPECT_EQ(std::get<MeshFrame>(frames[1]).part, 2u);
+  EXPECT_EQ(std::get<SceneEnd>(frames[2]).parts, 1u);
+  ::close(fd);
+}
+
+// A client that sends garbage, one that vanishes mid-frame and one that never reads: the good
+// client still gets everything, and publishing never blocks.
+TEST_F(MeshServerTest, BadAndSlowClientsDoNotAffectOthers) {
+  const int good = connect_to(path_);
+  const int garbage = connect_to(path_);
+  const int half = connect_to(path_);
+  const int sleeper = connect_to(path_);
+  ASSERT_TRUE(good >= 0 && garbage >= 0 && half >= 0 && sleeper >= 0);
+  read_until(good, [](const Frame& f) { return std::holds_alternative<SceneEnd>(f); });
+  const std::uint8_t junk[] = {0xff, 0xff, 0xff, 0x7f, 0x01, 0x00};  // a 2 GB frame
+  ASSERT_EQ(::send(garbage, junk, sizeof junk, 0), static_cast<ssize_t>(sizeof junk));
+  const auto cmd = encode(Command{Command::Kind::undo, ""});
+  ASSERT_EQ(::send(half, cmd.data(), 3, 0), 3);  // part of a header, then gone
+  ::close(half);
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int i = 0; i < 2000; ++i) server_->publish_mesh(mesh(5, static_cast<float>(i)));  // ~200 MB in all
+  server_->publish(SceneEnd{1, false});
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(2));  // generous: it must just not block
+  auto frames = read_until(good, [](const Frame& f) { return std::holds_alternative<SceneEnd>(f); });
+  ASSERT_FALSE(frames.empty());
+  // The good client may see some intermediate meshes, but the last one before scene_end is the newest.
+  const MeshFrame* last = nullptr;
+  for (const auto& f : frames)
+    if (auto* m = std::get_if<MeshFrame>(&f)) last = m;
+  ASSERT_NE(last, nullptr);
+  EXPECT_EQ(last->positions[0], 1999.0f);
+  // The sleeper's outbox coalesced: when it finally reads, it gets the latest mesh, not 2000.
+  auto slow = read_until(sleeper, [](const Frame& f) { return std::holds_alternative<SceneEnd>(f) && std::get<SceneEnd>(f).parts == 1; });
+  std::size_t meshes = 0;
+  for (const auto& f : slow) meshes += std::holds_alternative<MeshFrame>(f);
+  EXPECT_LT(meshes, 50u);
+  for (int i = 0; i < 100 && server_->client_count() > 2; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  EXPECT_TRUE(logged("refused")) << "garbage client not dropped";
+  // The half-frame client: "disconnected mid-frame", or a reset when it left unread data behind.
+  EXPECT_TRUE(logged("mid-frame") || logged("reset")) << "vanished client not logged";
+  EXPECT_EQ(server_->client_count(), 2u);
+  ::close(good);
+  ::close(garbage);
+  ::close(sleeper);
+}
+
+TEST_F(MeshServerTest, CommandsReachTheDaemon) {
+  const int fd = connect_to(path_);
+  const auto b = encode(Command{Command::Kind::export_scene, "/tmp/x"});
+  ASSERT_EQ(::send(fd, b.data(), b.size(), 0), static_cast<ssize_t>(b.size()));
+  std::vector<Command> got;
+  for (int i = 0; i < 200 && got.empty(); ++i) {
+    got = server_->take_commands();
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(got[0].argument, "/tmp/x");
+  ::close(fd);
+}
+
+TEST(MeshServer, RefusesAPathThatIsNotASocket) {
+  const auto p = std::filesystem::temp_directory_path() / ("inkshape_not_socket_" + std::to_string(::getpid()));
+  { std::ofstream(p) << "x"; }
+  auto s = MeshServer::start({p.string()}, {});
+  EXPECT_FALSE(s);
+  EXPECT_TRUE(std::filesystem::exists(p));  // not deleted
+  std::filesystem::remove(p);
+}
+
+}  // namespace
+}  // namespace inkshape::host

@@ -1,0 +1,65 @@
+#include "inkshape/host/pen_gestures.h"
+
+#include <gtest/gtest.h>
+
+namespace inkshape::host {
+namespace {
+
+StrokeEvent ended(std::vector<std::pair<double, double>> pts, core::Tool tool = core::Tool::pen) {
+  StrokeEvent e;
+  e.type = StrokeEvent::Type::ended;
+  for (auto [x, y] : pts) e.stroke.points.push_back({x, y});
+  e.stroke.tool = tool;
+  return e;
+}
+
+StrokeEvent button(PenButton b, bool down) {
+  StrokeEvent e;
+  e.type = down ? StrokeEvent::Type::button_pressed : StrokeEvent::Type::button_released;
+  e.button = b;
+  return e;
+}
+
+TEST(PenGestures, TipDrawsEraserErasesBarrelDrags) {
+  GestureMapper g;
+  std::vector<Gesture> out;
+  g.feed(ended({{10, 10}, {100, 10}, {100, 100}}), out);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_TRUE(std::holds_alternative<gesture::Draw>(out[0]));
+  out.clear();
+  g.feed(ended({{40, 50}, {45, 52}}, core::Tool::eraser), out);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(std::get<gesture::Erase>(out[0]).x, 40);
+  out.clear();
+  g.feed(button(PenButton::barrel, true), out);
+  g.feed(ended({{10, 10}, {60, 30}}), out);
+  g.feed(button(PenButton::barrel, false), out);
+  ASSERT_EQ(out.size(), 1u);
+  const auto& d = std::get<gesture::Drag>(out[0]);
+  EXPECT_EQ(d.x1 - d.x0, 50);
+  EXPECT_EQ(d.y1 - d.y0, 20);
+}
+
+TEST(PenGestures, ButtonClicksAndTaps) {
+  GestureMapper g;
+  std::vector<Gesture> out;
+  g.feed(button(PenButton::secondary_barrel, true), out);
+  g.feed(button(PenButton::secondary_barrel, false), out);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_TRUE(std::holds_alternative<gesture::Undo>(out[0]));
+  out.clear();
+  g.feed(ended({{10, 10}, {11, 11}}), out);  // a tap
+  EXPECT_TRUE(out.empty());
+  // Configured otherwise: the barrel switches mode, nothing drags.
+  GestureMapper k({.barrel = ButtonAction::next_mode, .secondary_barrel = ButtonAction::redo});
+  k.feed(button(PenButton::barrel, true), out);
+  k.feed(ended({{10, 10}, {100, 10}, {100, 100}}), out);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_TRUE(std::holds_alternative<gesture::NextMode>(out[0]));
+  EXPECT_TRUE(std::holds_alternative<gesture::Draw>(out[1]));
+  EXPECT_EQ(parse_button_action("redo"), ButtonAction::redo);
+  EXPECT_FALSE(parse_button_action("fly"));
+}
+
+}  // namespace
+}  // namespace inkshape::host
