@@ -53,3 +53,6 @@ endif()
 if(INKSHAPE_BUILD_FUZZERS)
   add_subdirectory(tests/fuzz)
 endif()
+
+# The bundled device quirks, where the programs look for them next to themselves.
+install(DIRECTORY data/quirks DESTINATION share/inkshape)

@@ -122,3 +122,6 @@ add_test(NAME e2e.device_lost_mid_stroke
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/device_lost.sh ${PROJECT_BINARY_DIR} ${SKETCHES}/two_blobs.json
           ${CMAKE_CURRENT_BINARY_DIR}/e2e_device_lost)
 set_tests_properties(e2e.device_lost_mid_stroke PROPERTIES TIMEOUT 120)
+add_test(NAME e2e.embedding
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/embedding.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/e2e_embedding)
+set_tests_properties(e2e.embedding PROPERTIES TIMEOUT 300)
