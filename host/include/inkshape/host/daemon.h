@@ -1,0 +1,44 @@
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "inkshape/host/expected.h"
+#include "inkshape/host/mesh_server.h"
+#include "inkshape/host/pen_source.h"
+
+namespace inkshape::host {
+
+struct DaemonOptions {
+  std::string socket;            // Unix socket viewers connect to
+  std::string export_dir;        // empty: no export
+  std::string canvas = "1024x768";
+  std::string quirks_dir;        // empty: the bundled quirks
+  std::string barrel = "drag", secondary_barrel = "undo";  // pen gestures (README)
+  bool once = false;             // finish when the input ends
+};
+
+/// The live-sketching engine of inkshaped, without its command line and signals: a pen source in,
+/// a modelling session, meshes out to viewers and an export folder. Threads: input (the pen path:
+/// decode, strokes, live ink; it never waits for the modeller, a viewer or the disk), model (the
+/// session), and the mesh server's. A kiosk or a test can run it in-process.
+class Daemon {
+ public:
+  Daemon(DaemonOptions options, LogSink log);
+  ~Daemon();  // shuts down
+  Daemon(const Daemon&) = delete;
+  Daemon& operator=(const Daemon&) = delete;
+
+  /// Builds the pipelines for the source's devices, starts serving and the threads.
+  Status start(std::unique_ptr<PenSource> source);
+  /// With `once`: the input ended and its last stroke is modelled and published.
+  bool finished() const;
+  /// Stops input and model, writes the last scene, flushes viewers, removes the socket.
+  void shutdown();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace inkshape::host

@@ -1,0 +1,294 @@
+#include "inkshape/host/daemon.h"
+
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <deque>
+#include <filesystem>
+#include <mutex>
+#include <thread>
+
+#include "inkshape/core/errors.h"
+#include "inkshape/core/picking.h"
+#include "inkshape/core/scene_export.h"
+#include "inkshape/core/session.h"
+#include "inkshape/core/session_json.h"
+#include "inkshape/host/atomic_file.h"
+#include "inkshape/host/mesh_server.h"
+#include "inkshape/host/pen_gestures.h"
+#include "inkshape/host/pen_pipeline.h"
+#include "inkshape/host/quirks.h"
+#include "inkshape/host/scene_frames.h"
+
+namespace inkshape::host {
+
+namespace {
+
+// Work for the model thread.
+struct Work {
+  enum class Kind { gesture, command, input_ended } kind = Kind::gesture;
+  Gesture gesture;
+};
+
+class WorkQueue {
+ public:
+  void push(Work w) {
+    {
+      std::lock_guard lock(m_);
+      q_.push_back(std::move(w));
+    }
+    cv_.notify_one();
+  }
+  void poke() {
+    push({Work::Kind::command, {}});
+  }
+  // Blocks until there is work or stop (no polling: an idle daemon sleeps).
+  bool pop(Work& w, const std::atomic<bool>& stop) {
+    std::unique_lock lock(m_);
+    cv_.wait(lock, [&] { return !q_.empty() || stop; });
+    if (q_.empty()) return false;
+    w = std::move(q_.front());
+    q_.pop_front();
+    return true;
+  }
+  void wake_all() { cv_.notify_all(); }
+
+ private:
+  std::mutex m_;
+  std::condition_variable cv_;
+  std::deque<Work> q_;
+};
+
+}  // namespace
+
+struct Daemon::Impl {
+  Impl(DaemonOptions o, LogSink log) : o_(std::move(o)), log_(std::move(log)) {}
+
+  Status start(std::unique_ptr<PenSource> source) {
+    int w = 0, h = 0;
+    if (std::sscanf(o_.canvas.c_str(), "%dx%d", &w, &h) != 2 || w < 16 || h < 16) return make_error("--canvas needs WxH");
+    core::SessionOptions so;
+    so.canvas = {w, h};
+    session_ = std::make_unique<core::Session>(so);
+    GestureConfig gc;
+    auto b = parse_button_action(o_.barrel), sb = parse_button_action(o_.secondary_barrel);
+    if (!b || !sb) return make_error("button actions are none, drag, undo, redo or next_mode");
+    gc.barrel = *b;
+    gc.secondary_barrel = *sb;
+    gestures_ = GestureMapper(gc);
+    normalizer_.canvas = {w, h};
+    auto quirks = load_quirks_dir(o_.quirks_dir.empty() ? default_quirks_dir() : o_.quirks_dir);
+    if (!quirks) return quirks.error();
+    quirks_ = std::move(*quirks);
+    source_ = std::move(source);
+    if (!source_) return make_error("no pen source");
+    open_pipelines();
+    if (!o_.export_dir.empty()) {
+      std::error_code ec;
+      std::filesystem::create_directories(o_.export_dir, ec);
+      if (ec) return make_error("cannot create export folder " + o_.export_dir + ": " + ec.message());
+    }
+    MeshServerOptions mo;
+    mo.socket_path = o_.socket;
+    mo.on_command = [this] { queue_.poke(); };
+    auto server = MeshServer::start(mo, [this](LogLevel l, const std::string& m) { log_(l, m); });
+    if (!server) return server.error();
+    server_ = std::move(*server);
+    log_(LogLevel::info, "serving on " + o_.socket);
+    status("ready");
+    model_ = std::thread([this] { model_loop(); });
+    input_ = std::thread([this] { input_loop(); });
+    return Ok{};
+  }
+
+  void shutdown() {
+    if (!server_) return;
+    stop_ = true;
+    queue_.wake_all();
+    if (input_.joinable()) input_.join();
+    if (model_.joinable()) model_.join();
+    export_scene();  // the last scene is written
+    server_->flush(std::chrono::milliseconds(2000));
+    server_.reset();  // closes clients, removes the socket
+    log_(LogLevel::info, "stopped");
+  }
+
+
+  void open_pipelines() {
+    for (const DeviceInfo& d : source_->devices()) {
+      auto p = PenPipeline::create(d, quirks_, normalizer_);
+      if (!p) {
+        log_(LogLevel::warning, "device \"" + d.name + "\" ignored: " + p.error().message);
+        pipelines_.emplace_back();
+        continue;
+      }
+      log_(LogLevel::info, "pen: " + d.name);
+      pipelines_.emplace_back(std::move(*p));
+    }
+  }
+
+  void status(const std::string& text) { server_->publish(protocol::Status{"blobs", text}); }
+
+  // The pen path: never waits on the model, a viewer or the disk.
+  void input_loop() {
+    std::vector<StrokeEvent> events;
+    std::vector<Gesture> gestures;
+    std::uint32_t stroke_id = 0;
+    std::size_t sent_points = 0;
+    while (!stop_) {
+      const ReadResult r = source_->read(100);
+      events.clear();
+      if (r.status == ReadResult::Status::end_of_stream) {
+        // A trace that stops mid-stroke is a device lost mid-stroke: the stroke is cancelled.
+        for (auto& p : pipelines_) if (p) p->device_lost(events);
+        for (const StrokeEvent& e : events)
+          if (e.type == StrokeEvent::Type::cancelled) {
+            log_(LogLevel::info, "stroke cancelled: the input ended mid-stroke");
+            server_->publish(protocol::Ink{stroke_id, protocol::Ink::State::cancelled, {}});
+          }
+        log_(LogLevel::info, "input ended");
+        queue_.push({Work::Kind::input_ended, {}});
+        return;
+      }
+      if (r.status == ReadResult::Status::device_lost) {
+        log_(LogLevel::warning, "device lost: " + r.message);
+        for (auto& p : pipelines_) if (p) p->device_lost(events);
+      } else if (r.status == ReadResult::Status::device_added) {
+        log_(LogLevel::info, "device back: " + r.message);
+      } else if (r.status == ReadResult::Status::report) {
+        if (r.report.device >= pipelines_.size() || !pipelines_[r.report.device]) continue;
+        if (auto s = pipelines_[r.report.device]->feed(r.report.bytes, r.report.t, events); !s)
+          log_(LogLevel::debug, "report ignored: " + s.error().message);
+      }
+      for (const StrokeEvent& e : events) {
+        using T = StrokeEvent::Type;
+        if (e.type == T::began) {
+          ++stroke_id;
+          sent_points = 0;
+        }
+        if (e.type == T::began || e.type == T::moved) {
+          protocol::Ink ink{stroke_id, protocol::Ink::State::drawing, {}};
+          ink.points.push_back({static_cast<float>(e.point.x), static_cast<float>(e.point.y), static_cast<float>(e.point.pressure)});
+          ++sent_points;
+          server_->publish(std::move(ink));
+        } else if (e.type == T::ended || e.type == T::cancelled) {
+          server_->publish(protocol::Ink{stroke_id, e.type == T::ended ? protocol::Ink::State::ended
+                                                                             : protocol::Ink::State::cancelled, {}});
+          if (e.type == T::cancelled) log_(LogLevel::info, "stroke cancelled (pen left or device lost)");
+        }
+        gestures.clear();
+        gestures_.feed(e, gestures);
+        for (auto& g : gestures) queue_.push({Work::Kind::gesture, std::move(g)});
+      }
+    }
+  }
+
+  // Applies one operation; a failure is logged and shown, and the daemon goes on.
+  bool apply(const core::Operation& op) {
+    try {
+      const core::OperationResult r = session_->apply(op);
+      log_(LogLevel::info, r.operation + " (" + std::to_string(static_cast<int>(r.milliseconds)) + " ms)");
+      return true;
+    } catch (const std::exception& e) {
+      log_(LogLevel::warning, core::operation_name(op) + " ignored: " + e.what());
+      status(core::operation_name(op) + " ignored: " + e.what());
+      return false;
+    }
+  }
+
+  void handle(const Gesture& g) {
+    const core::Scene& scene = session_->scene();
+    const core::View& view = session_->view();
+    if (auto* d = std::get_if<gesture::Draw>(&g)) apply(core::op::StrokeOp{d->stroke});
+    else if (auto* e = std::get_if<gesture::Erase>(&g)) {
+      const core::PartId id = core::part_at(scene, view, e->x, e->y);
+      if (id != core::kNoPart) apply(core::op::Delete{id});
+    } else if (auto* d = std::get_if<gesture::Drag>(&g)) {
+      const core::PartId id = core::part_at(scene, view, d->x0, d->y0);
+      if (id != core::kNoPart) apply(core::op::Translate{id, d->x1 - d->x0, d->y1 - d->y0, false, {d->x0, d->y0}});
+    } else if (std::holds_alternative<gesture::Undo>(g)) apply(core::op::Undo{});
+    else if (std::holds_alternative<gesture::Redo>(g)) apply(core::op::Redo{});
+    else if (std::holds_alternative<gesture::NextMode>(g)) status("only blobs mode is available in this version");
+  }
+
+  void handle_commands() {
+    for (const auto& c : server_->take_commands()) {
+      using K = protocol::Command::Kind;
+      if (c.kind == K::undo) apply(core::op::Undo{});
+      else if (c.kind == K::redo) apply(core::op::Redo{});
+      else if (c.kind == K::export_scene) export_scene(c.argument);
+      else if (c.kind == K::mode) status(c.argument == "blobs" ? "mode: blobs" : "mode \"" + c.argument + "\" is not available yet");
+      else status("no alternative completions in blobs mode");
+    }
+  }
+
+  void publish_changes(bool input_ended) {
+    const SceneChanges ch = scene_changes(session_->scene(), published_);
+    for (core::PartId id : ch.removed) server_->publish_remove(id);
+    for (core::PartId id : ch.changed) server_->publish_mesh(mesh_frame(session_->scene(), id));
+    server_->publish(protocol::SceneEnd{static_cast<std::uint32_t>(session_->scene().size()), input_ended});
+    status(std::to_string(session_->scene().size()) + " parts" + (input_ended ? "; input ended" : ""));
+  }
+
+  void export_scene(const std::string& dir_override = {}) {
+    const std::string dir = dir_override.empty() ? o_.export_dir : dir_override;
+    if (dir.empty()) return;
+    std::lock_guard lock(export_mutex_);
+    const std::string session_doc = core::to_session_json(session_->options().canvas, session_->log());
+    if (auto s = write_file_atomic(dir + "/session.json", session_doc + "\n"); !s) log_(LogLevel::error, s.error().message);
+    if (session_->scene().size() == 0) return;
+    for (const char* name : {"scene.glb", "scene.obj"}) {
+      try {
+        const std::string path = dir + "/" + name;
+        if (auto s = write_file_atomic(path, core::export_scene(session_->scene(), core::mesh_format_for(path))); !s)
+          log_(LogLevel::error, s.error().message);
+      } catch (const std::exception& e) {
+        log_(LogLevel::error, std::string("export failed: ") + e.what());
+      }
+    }
+  }
+
+  void model_loop() {
+    Work w;
+    while (queue_.pop(w, stop_)) {
+      handle_commands();
+      if (w.kind == Work::Kind::gesture) handle(w.gesture);
+      const bool ended = w.kind == Work::Kind::input_ended;
+      publish_changes(ended);
+      export_scene();
+      if (ended) {
+        input_ended_ = true;
+        if (o_.once) {
+          finished_ = true;
+          return;
+        }
+      }
+    }
+  }
+
+  DaemonOptions o_;
+  LogSink log_;
+  std::vector<Quirk> quirks_;
+  NormalizerConfig normalizer_;
+  std::unique_ptr<PenSource> source_;
+  std::vector<std::optional<PenPipeline>> pipelines_;
+  GestureMapper gestures_;
+  std::unique_ptr<core::Session> session_;
+  std::unique_ptr<MeshServer> server_;
+  std::map<core::PartId, std::uint64_t> published_;
+  WorkQueue queue_;
+  std::mutex export_mutex_;
+  std::atomic<bool> stop_{false}, finished_{false}, input_ended_{false};
+  std::thread model_, input_;
+};
+
+
+Daemon::Daemon(DaemonOptions options, LogSink log) : impl_(std::make_unique<Impl>(std::move(options), std::move(log))) {
+  if (!impl_->log_) impl_->log_ = [](LogLevel, const std::string&) {};
+}
+Daemon::~Daemon() { impl_->shutdown(); }
+Status Daemon::start(std::unique_ptr<PenSource> source) { return impl_->start(std::move(source)); }
+bool Daemon::finished() const { return impl_->finished_; }
+void Daemon::shutdown() { impl_->shutdown(); }
+
+}  // namespace inkshape::host
