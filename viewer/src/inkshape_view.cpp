@@ -10,6 +10,9 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <atomic>
+#include <deque>
+#include <mutex>
 #include <thread>
 
 #include "inkshape/viewer/ink_image.h"
@@ -22,6 +25,7 @@ using namespace inkshape;
 
 struct State {
   viewer::Camera camera;
+  bool dirty = true;  // redraw on the next turn of the loop
   bool dragging = false, panning = false;
   double last_x = 0, last_y = 0;
   viewer::ViewerClient* client = nullptr;
@@ -102,6 +106,7 @@ int main(int argc, char** argv) {
     glfwSetCursorPosCallback(window, [](GLFWwindow* w, double x, double y) {
       auto* s = static_cast<State*>(glfwGetWindowUserPointer(w));
       const double dx = x - s->last_x, dy = y - s->last_y;
+      if (s->dragging || s->panning) s->dirty = true;
       s->last_x = x;
       s->last_y = y;
       if (s->dragging) {
@@ -117,10 +122,12 @@ int main(int argc, char** argv) {
     glfwSetScrollCallback(window, [](GLFWwindow* w, double, double dy) {
       auto* s = static_cast<State*>(glfwGetWindowUserPointer(w));
       s->camera.zoom = std::clamp(s->camera.zoom * std::pow(1.1, dy), 0.1, 20.0);
+      s->dirty = true;
     });
     glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int, int action, int) {
       if (action == GLFW_RELEASE) return;
       auto* s = static_cast<State*>(glfwGetWindowUserPointer(w));
+      s->dirty = true;
       using K = host::protocol::Command::Kind;
       switch (key) {
         case GLFW_KEY_LEFT: s->camera.yaw -= 5; break;
@@ -138,40 +145,72 @@ int main(int argc, char** argv) {
       }
     });
 
+    glfwSetWindowRefreshCallback(window, [](GLFWwindow* w) { static_cast<State*>(glfwGetWindowUserPointer(w))->dirty = true; });
+    glfwSetFramebufferSizeCallback(window, [](GLFWwindow* w, int, int) { static_cast<State*>(glfwGetWindowUserPointer(w))->dirty = true; });
+
+    // The network thread blocks on the socket and wakes the UI when frames arrive, so an idle
+    // viewer sleeps in glfwWaitEvents (no busy loop, no redraw without a change).
+    std::mutex inbox_mutex;
+    std::deque<host::protocol::Frame> inbox;
+    std::atomic<bool> quit{false}, disconnected{false};
+    std::thread net([&] {
+      while (!quit) {
+        if (!client.ensure_connected()) {
+          std::this_thread::sleep_for(std::chrono::milliseconds(250));
+          continue;
+        }
+        if (!client.wait_readable(250)) continue;
+        auto frames = client.poll();
+        if (client.take_disconnected()) disconnected = true;
+        {
+          std::lock_guard lock(inbox_mutex);
+          for (auto& f : frames) inbox.push_back(std::move(f));
+        }
+        glfwPostEmptyEvent();
+      }
+    });
+
     std::string status = "connecting to " + socket;
-    bool have_scene = false, final_scene = false, ever_connected = false;
+    bool have_scene = false, final_scene = false;
     const auto start = std::chrono::steady_clock::now();
     while (!glfwWindowShouldClose(window)) {
-      // Events wake us; the timeout lets frames from the socket in (no busy loop).
-      glfwWaitEventsTimeout(client.connected() ? 0.016 : 0.25);
-      if (client.ensure_connected() && !ever_connected) {
-        ever_connected = true;
-        status = "connected";
+      if (screenshot.empty()) glfwWaitEvents();
+      else glfwWaitEventsTimeout(0.25);  // also watch the timeout
+      std::deque<host::protocol::Frame> frames;
+      {
+        std::lock_guard lock(inbox_mutex);
+        frames.swap(inbox);
       }
-      for (const auto& f : client.poll()) {
+      if (!frames.empty()) state.dirty = true;
+      for (const auto& f : frames) {
         if (auto* m = std::get_if<host::protocol::MeshFrame>(&f)) renderer.set_mesh(*m);
         else if (auto* r = std::get_if<host::protocol::Remove>(&f)) renderer.remove(r->part);
         else if (auto* i = std::get_if<host::protocol::Ink>(&f)) renderer.ink(*i);
-        else if (auto* s = std::get_if<host::protocol::Status>(&f)) status = s->mode + ": " + s->text;
+        else if (auto* st = std::get_if<host::protocol::Status>(&f)) status = st->mode + ": " + st->text;
+        else if (std::holds_alternative<host::protocol::Hello>(f)) status = "connected";
         else if (auto* e = std::get_if<host::protocol::SceneEnd>(&f)) {
           have_scene = true;
           final_scene = final_scene || e->input_ended;
         }
       }
-      if (client.take_disconnected()) {
+      if (disconnected.exchange(false)) {
+        state.dirty = true;
         status = "daemon gone (" + client.last_error() + "); reconnecting";
         if (!screenshot.empty() && have_scene) final_scene = true;  // the last scene it sent
         else renderer.clear();
       }
-      glfwSetWindowTitle(window, ("inkshape - " + status).c_str());
-      int fw, fh;
-      glfwGetFramebufferSize(window, &fw, &fh);
-      renderer.draw(state.camera, fw, fh, width, height, !no_grid);
-      if (!screenshot.empty() && final_scene) {
-        code = write_screenshot(fw, fh, screenshot);
-        break;
+      if (state.dirty || (!screenshot.empty() && final_scene)) {
+        state.dirty = false;
+        glfwSetWindowTitle(window, ("inkshape - " + status).c_str());
+        int fw, fh;
+        glfwGetFramebufferSize(window, &fw, &fh);
+        renderer.draw(state.camera, fw, fh, width, height, !no_grid);
+        if (!screenshot.empty() && final_scene) {
+          code = write_screenshot(fw, fh, screenshot);
+          break;
+        }
+        glfwSwapBuffers(window);
       }
-      glfwSwapBuffers(window);
       if (!screenshot.empty() &&
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > timeout) {
         std::fprintf(stderr, "inkshape-view: no scene within %.0f s (%s)\n", timeout, status.c_str());
@@ -179,6 +218,8 @@ int main(int argc, char** argv) {
         break;
       }
     }
+    quit = true;
+    net.join();
   }
   glfwDestroyWindow(window);
   glfwTerminate();

@@ -1,5 +1,6 @@
 #include "viewer_client.h"
 
+#include <poll.h>
 #include <sys/socket.h>
 #include <sys/un.h>
 #include <unistd.h>
@@ -13,7 +14,19 @@ ViewerClient::~ViewerClient() {
   if (fd_ >= 0) ::close(fd_);
 }
 
+bool ViewerClient::wait_readable(int timeout_ms) const {
+  int fd;
+  {
+    std::lock_guard lock(mutex_);
+    fd = fd_;
+  }
+  if (fd < 0) return false;
+  pollfd p{fd, POLLIN, 0};
+  return ::poll(&p, 1, timeout_ms) > 0;
+}
+
 bool ViewerClient::ensure_connected() {
+  std::lock_guard lock(mutex_);
   if (fd_ >= 0) return true;
   const auto now = std::chrono::steady_clock::now();
   if (now - last_try_ < std::chrono::milliseconds(500)) return false;
@@ -30,7 +43,7 @@ bool ViewerClient::ensure_connected() {
   }
   fd_ = fd;
   reader_ = host::protocol::FrameReader();
-  send(host::protocol::Hello{host::protocol::kVersion, "inkshape-view 0.1"});
+  send_locked(host::protocol::Hello{host::protocol::kVersion, "inkshape-view 0.1"});
   return true;
 }
 
@@ -42,6 +55,7 @@ void ViewerClient::close_connection(const std::string& why) {
 }
 
 std::vector<host::protocol::Frame> ViewerClient::poll() {
+  std::lock_guard lock(mutex_);
   std::vector<host::protocol::Frame> out;
   if (fd_ < 0) return out;
   std::uint8_t buf[1 << 16];
@@ -72,6 +86,11 @@ std::vector<host::protocol::Frame> ViewerClient::poll() {
 }
 
 void ViewerClient::send(const host::protocol::Frame& frame) {
+  std::lock_guard lock(mutex_);
+  send_locked(frame);
+}
+
+void ViewerClient::send_locked(const host::protocol::Frame& frame) {
   if (fd_ < 0) return;
   const auto bytes = host::protocol::encode(frame);
   std::size_t done = 0;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <chrono>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -9,7 +10,7 @@
 namespace inkshape::viewer {
 
 /// The viewer's end of the socket: connects (and reconnects when the daemon restarts), reads
-/// frames without blocking, sends commands.
+/// frames without blocking, sends commands. Thread-safe: one thread may read while another sends.
 class ViewerClient {
  public:
   explicit ViewerClient(std::string socket_path) : path_(std::move(socket_path)) {}
@@ -19,17 +20,30 @@ class ViewerClient {
 
   /// Tries to connect when not connected (at most every 500 ms). True when connected.
   bool ensure_connected();
-  bool connected() const { return fd_ >= 0; }
+  bool connected() const {
+    std::lock_guard lock(mutex_);
+    return fd_ >= 0;
+  }
   /// Frames that arrived; on a broken stream the connection is closed (and retried later).
   std::vector<host::protocol::Frame> poll();
   void send(const host::protocol::Frame& frame);
+  /// Blocks until the socket has data or the timeout passes (no lock held while waiting).
+  bool wait_readable(int timeout_ms) const;
   /// Set when the connection was lost since the last call.
-  bool take_disconnected() { return std::exchange(disconnected_, false); }
-  const std::string& last_error() const { return error_; }
+  bool take_disconnected() {
+    std::lock_guard lock(mutex_);
+    return std::exchange(disconnected_, false);
+  }
+  std::string last_error() const {
+    std::lock_guard lock(mutex_);
+    return error_;
+  }
 
  private:
   void close_connection(const std::string& why);
+  void send_locked(const host::protocol::Frame& frame);
   std::string path_;
+  mutable std::mutex mutex_;  // the network thread reads, the UI thread sends
   int fd_ = -1;
   host::protocol::FrameReader reader_;
   std::chrono::steady_clock::time_point last_try_{};
