@@ -84,6 +84,9 @@ if(INKSHAPE_BUILD_BENCHMARKS)
   target_link_libraries(core_bench PRIVATE benchmark::benchmark inkshape::core inkshape_warnings)
   target_compile_definitions(core_bench PRIVATE INKSHAPE_SKETCHES="${INKSHAPE_TEST_DATA}/sketches")
   set_target_properties(core_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bench)
+  add_executable(daemon_bench bench/daemon_bench.cpp)
+  target_link_libraries(daemon_bench PRIVATE benchmark::benchmark inkshape::host inkshape::replay inkshape_warnings)
+  set_target_properties(daemon_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bench)
 endif()
 
 # The inkshape command on files, as a user runs it.

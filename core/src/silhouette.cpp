@@ -12,7 +12,7 @@ std::size_t Silhouette::area() const {
   return n;
 }
 
-Silhouette rasterize_silhouette(const Mesh& mesh, const View& view, const PixelBox* clip) {
+Silhouette rasterize_silhouette(const Mesh& mesh, const View& view, const PixelBox* clip, const Eigen::Isometry3d& to_world) {
   Silhouette s;
   s.width = view.canvas.width;
   s.height = view.canvas.height;
@@ -21,32 +21,48 @@ Silhouette rasterize_silhouette(const Mesh& mesh, const View& view, const PixelB
   s.y0 = s.height;
   const int cx0 = clip ? std::max(0, clip->x0) : 0, cy0 = clip ? std::max(0, clip->y0) : 0;
   const int cx1 = clip ? std::min(s.width - 1, clip->x1) : s.width - 1, cy1 = clip ? std::min(s.height - 1, clip->y1) : s.height - 1;
+  if (cx0 > cx1 || cy0 > cy1) return s;
   std::vector<Eigen::Vector2d> p(mesh.positions.size());
-  for (std::size_t i = 0; i < p.size(); ++i) p[i] = view.world_to_canvas(mesh.positions[i]).head<2>();
+  for (std::size_t i = 0; i < p.size(); ++i) p[i] = view.world_to_canvas(to_world * mesh.positions[i]).head<2>();
+  const Eigen::Vector3d eye = to_world.linear().transpose() * view.toward_eye();  // in the mesh's frame
   for (const auto& t : mesh.triangles) {
+    // A closed surface's projection is covered by its front-facing triangles alone.
+    const Eigen::Vector3d& wa = mesh.positions[t[0]];
+    if ((mesh.positions[t[1]] - wa).cross(mesh.positions[t[2]] - wa).dot(eye) < 0) continue;
     const Eigen::Vector2d a = p[t[0]], b = p[t[1]], c = p[t[2]];
     const double area = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
     if (area == 0.0) continue;
-    const int xmin = std::max(cx0, static_cast<int>(std::ceil(std::min({a.x(), b.x(), c.x()}) - 0.5)));
-    const int xmax = std::min(cx1, static_cast<int>(std::floor(std::max({a.x(), b.x(), c.x()}) - 0.5)));
     const int ymin = std::max(cy0, static_cast<int>(std::ceil(std::min({a.y(), b.y(), c.y()}) - 0.5)));
     const int ymax = std::min(cy1, static_cast<int>(std::floor(std::max({a.y(), b.y(), c.y()}) - 0.5)));
-    if (xmin > xmax || ymin > ymax) continue;
-    const double sign = area > 0 ? 1.0 : -1.0;
-    for (int y = ymin; y <= ymax; ++y)
-      for (int x = xmin; x <= xmax; ++x) {
-        const Eigen::Vector2d q(x + 0.5, y + 0.5);
-        auto edge = [&](const Eigen::Vector2d& u, const Eigen::Vector2d& v) {
-          return sign * ((v - u).x() * (q - u).y() - (v - u).y() * (q - u).x());
-        };
-        if (edge(a, b) >= 0 && edge(b, c) >= 0 && edge(c, a) >= 0) {
-          s.covered[static_cast<std::size_t>(y) * s.width + x] = 1;
-          s.x0 = std::min(s.x0, x);
-          s.x1 = std::max(s.x1, x);
-          s.y0 = std::min(s.y0, y);
-          s.y1 = std::max(s.y1, y);
+    // Scanline spans: the triangle's x-interval on each row's centre line (a sliver's bounding
+    // box is much larger than the sliver; its spans are not).
+    const Eigen::Vector2d v[3] = {a, b, c};
+    for (int y = ymin; y <= ymax; ++y) {
+      const double yc = y + 0.5;
+      double lo = 1e300, hi = -1e300;
+      for (int k = 0; k < 3; ++k) {
+        const Eigen::Vector2d& u = v[k];
+        const Eigen::Vector2d& w = v[(k + 1) % 3];
+        if ((u.y() <= yc) == (w.y() <= yc) && u.y() != yc) continue;
+        if (u.y() == w.y()) {
+          lo = std::min({lo, u.x(), w.x()});
+          hi = std::max({hi, u.x(), w.x()});
+          continue;
         }
+        const double x = u.x() + (yc - u.y()) * (w.x() - u.x()) / (w.y() - u.y());
+        lo = std::min(lo, x);
+        hi = std::max(hi, x);
       }
+      const int x0 = std::max(cx0, static_cast<int>(std::ceil(lo - 0.5)));
+      const int x1 = std::min(cx1, static_cast<int>(std::floor(hi - 0.5)));
+      if (x0 > x1) continue;
+      std::fill(s.covered.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(y) * s.width + x0),
+                s.covered.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(y) * s.width + x1 + 1), 1);
+      s.x0 = std::min(s.x0, x0);
+      s.x1 = std::max(s.x1, x1);
+      s.y0 = std::min(s.y0, y);
+      s.y1 = std::max(s.y1, y);
+    }
   }
   return s;
 }

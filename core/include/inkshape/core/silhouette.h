@@ -20,13 +20,15 @@ struct Silhouette {
 
 /// Software rasterizer of a world-space mesh's projection (seed §4.3.2 renders blobs off-screen
 /// to compare their pixels; this does the same without a GPU): a pixel is covered when its centre
-/// lies in a projected triangle.
+/// lies in a projected front-facing triangle (for a closed mesh, those cover its projection),
+/// filled by scanline spans.
 /// Only pixels inside `clip` (x0, y0, x1, y1 inclusive) are rasterized when it is given: the
 /// hierarchy compares pixels inside the new blob's bounding box only (seed §4.3.2 step 2).
 struct PixelBox {
   int x0 = 0, y0 = 0, x1 = -1, y1 = -1;
 };
-Silhouette rasterize_silhouette(const Mesh& world_mesh, const View& view, const PixelBox* clip = nullptr);
+Silhouette rasterize_silhouette(const Mesh& mesh, const View& view, const PixelBox* clip = nullptr,
+                                const Eigen::Isometry3d& to_world = Eigen::Isometry3d::Identity());
 
 /// The mask grown by a disc of `radius` pixels.
 Silhouette dilate(const Silhouette& s, int radius);

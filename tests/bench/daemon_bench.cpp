@@ -1,0 +1,167 @@
+// Live-path latencies of the daemon, in-process (host::Daemon) with a real socket client:
+//  - pen-up -> mesh frame received, for one 400 px blob stroke (median over the iterations);
+//  - ink latency: a pen report handed to the daemon -> its ink frame received by the viewer.
+// The pen is the device-proto firmware model (inkshape-replay synth) played at its real 200 Hz.
+#include <benchmark/benchmark.h>
+#include <sys/socket.h>
+#include <sys/un.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <deque>
+#include <filesystem>
+#include <mutex>
+#include <thread>
+
+#include "inkshape/host/daemon.h"
+#include "inkshape/host/protocol.h"
+#include "inkshape/replay/synth.h"
+
+namespace {
+
+using namespace inkshape;
+using Clock = std::chrono::steady_clock;
+
+// Reports pushed by the benchmark, handed out at their due times; each hand-out is timestamped.
+class QueueSource final : public host::PenSource {
+ public:
+  explicit QueueSource(host::DeviceInfo d) { devices_.push_back(std::move(d)); }
+  const std::vector<host::DeviceInfo>& devices() const override { return devices_; }
+  void push(std::vector<std::pair<double, std::vector<std::uint8_t>>> reports) {
+    std::lock_guard lock(m_);
+    const Clock::time_point base = Clock::now();
+    for (auto& [t, b] : reports) q_.push_back({base + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(t)), std::move(b)});
+    cv_.notify_one();
+  }
+  host::ReadResult read(int timeout_ms) override {
+    std::unique_lock lock(m_);
+    host::ReadResult r;
+    if (!cv_.wait_for(lock, std::chrono::milliseconds(timeout_ms), [&] { return !q_.empty(); })) return r;
+    auto [due, bytes] = std::move(q_.front());
+    q_.pop_front();
+    lock.unlock();
+    std::this_thread::sleep_until(due);
+    r.status = host::ReadResult::Status::report;
+    r.report.bytes = std::move(bytes);
+    r.report.t = std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
+    std::lock_guard l2(log_m_);
+    handed_.push_back(Clock::now());
+    return r;
+  }
+  // The latest hand-out at or before `t`.
+  Clock::time_point last_before(Clock::time_point t) {
+    std::lock_guard l(log_m_);
+    auto it = std::upper_bound(handed_.begin(), handed_.end(), t);
+    return it == handed_.begin() ? t : *(it - 1);
+  }
+
+ private:
+  std::vector<host::DeviceInfo> devices_;
+  std::mutex m_, log_m_;
+  std::condition_variable cv_;
+  std::deque<std::pair<Clock::time_point, std::vector<std::uint8_t>>> q_;
+  std::vector<Clock::time_point> handed_;
+};
+
+int connect_to(const std::string& path) {
+  const int fd = ::socket(AF_UNIX, SOCK_STREAM, 0);
+  sockaddr_un a{};
+  a.sun_family = AF_UNIX;
+  std::strncpy(a.sun_path, path.c_str(), sizeof(a.sun_path) - 1);
+  for (int i = 0; i < 100 && ::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  return fd;
+}
+
+void BM_PenUpToMeshFrame(benchmark::State& state) {
+  core::Sketch sk;
+  core::Stroke s;
+  for (int i = 0; i <= 120; ++i)  // a 400 px circle
+    s.points.push_back({512 + 200 * std::cos(2 * M_PI * i / 120), 384 + 200 * std::sin(2 * M_PI * i / 120)});
+  sk.strokes.push_back(s);
+  const replay::Recording rec = replay::synthesize_trace(sk, {});
+  host::DeviceInfo dev;
+  dev.name = rec.devices[0].name;
+  dev.vendor_id = rec.devices[0].vendor_id;
+  dev.product_id = rec.devices[0].product_id;
+  dev.report_descriptor = rec.devices[0].descriptor;
+  std::vector<std::pair<double, std::vector<std::uint8_t>>> reports;
+  for (const auto& e : rec.events) reports.emplace_back(static_cast<double>(e.time_us - rec.events[0].time_us) / 1e6, e.bytes);
+
+  const std::string sock = (std::filesystem::temp_directory_path() / ("inkshape_bench_" + std::to_string(::getpid()) + ".sock")).string();
+  auto source = std::make_unique<QueueSource>(dev);
+  QueueSource* src = source.get();
+  host::DaemonOptions o;
+  o.socket = sock;
+  host::Daemon daemon(o, [](host::LogLevel l, const std::string& m) { if (std::getenv("INKSHAPE_BENCH_LOG") && l <= host::LogLevel::info) std::fprintf(stderr, "%s\n", m.c_str()); });
+  if (!daemon.start(std::move(source))) {
+    state.SkipWithError("daemon did not start");
+    return;
+  }
+  const int fd = connect_to(sock);
+  host::protocol::FrameReader reader;
+  std::vector<double> ink_ms;
+  std::vector<double> mesh_ms;
+  std::uint32_t parts_seen = 0;
+  auto receive_until_new_mesh = [&]() -> double {
+    Clock::time_point pen_up{};
+    while (true) {
+      std::uint8_t buf[1 << 16];
+      const ssize_t n = ::recv(fd, buf, sizeof buf, 0);
+      if (n <= 0) return -1;
+      const Clock::time_point now = Clock::now();
+      reader.feed(std::span(buf, static_cast<std::size_t>(n)));
+      while (true) {
+        auto f = reader.next();
+        if (!f || !f->has_value()) break;
+        if (auto* ink = std::get_if<host::protocol::Ink>(&**f)) {
+          const Clock::time_point handed = src->last_before(now);
+          if (ink->state == host::protocol::Ink::State::drawing) ink_ms.push_back(std::chrono::duration<double, std::milli>(now - handed).count());
+          else pen_up = handed;  // the lift-off report
+        } else if (auto* m = std::get_if<host::protocol::MeshFrame>(&**f)) {
+          if (m->part > parts_seen && pen_up != Clock::time_point{}) {
+            parts_seen = m->part;
+            return std::chrono::duration<double>(now - pen_up).count();
+          }
+        }
+      }
+    }
+  };
+  for (auto _ : state) {
+    src->push(reports);
+    const double s_up = receive_until_new_mesh();
+    if (s_up < 0) {
+      state.SkipWithError("connection lost");
+      break;
+    }
+    mesh_ms.push_back(1e3 * s_up);
+    state.SetIterationTime(s_up);
+  }
+  ::close(fd);
+  auto median = [](std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
+  auto p99 = [](std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    return v[std::min(v.size() - 1, v.size() * 99 / 100)];
+  };
+  state.counters["pen_up_to_mesh_median_ms"] = median(mesh_ms);
+  state.counters["ink_latency_median_ms"] = median(ink_ms);
+  state.counters["ink_latency_p99_ms"] = p99(ink_ms);
+  state.counters["ink_frames"] = static_cast<double>(ink_ms.size());
+}
+BENCHMARK(BM_PenUpToMeshFrame)->UseManualTime()->Iterations(10)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
