@@ -13,7 +13,8 @@ add_library(inkshape_host
   src/pen_gestures.cpp
   src/mesh_server.cpp
   src/scene_frames.cpp
-  src/daemon.cpp)
+  src/daemon.cpp
+  src/multi_pen_source.cpp)
 add_library(inkshape::host ALIAS inkshape_host)
 target_include_directories(inkshape_host PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(inkshape_host PUBLIC inkshape::core inkshape::protocol PRIVATE inkshape_warnings)

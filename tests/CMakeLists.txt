@@ -60,7 +60,8 @@ inkshape_test(host_tests
   host/atomic_file_test.cpp
   host/protocol_test.cpp
   host/mesh_server_test.cpp
-  host/pen_gestures_test.cpp)
+  host/pen_gestures_test.cpp
+  host/multi_pen_source_test.cpp)
 target_link_libraries(host_tests PRIVATE inkshape::host inkshape::host_hid inkshape::protocol inkshape::replay inkshape::device_proto)
 
 inkshape_test(replay_tests

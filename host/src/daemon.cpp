@@ -114,8 +114,10 @@ struct Daemon::Impl {
   }
 
 
+  // Pipelines for the source's devices that have none yet (at start, and as tablets are plugged in).
   void open_pipelines() {
-    for (const DeviceInfo& d : source_->devices()) {
+    for (std::size_t i = pipelines_.size(); i < source_->devices().size(); ++i) {
+      const DeviceInfo& d = source_->devices()[i];
       auto p = PenPipeline::create(d, quirks_, normalizer_);
       if (!p) {
         log_(LogLevel::warning, "device \"" + d.name + "\" ignored: " + p.error().message);
@@ -152,9 +154,14 @@ struct Daemon::Impl {
       }
       if (r.status == ReadResult::Status::device_lost) {
         log_(LogLevel::warning, "device lost: " + r.message);
-        for (auto& p : pipelines_) if (p) p->device_lost(events);
+        if (r.device < pipelines_.size() && pipelines_[r.device]) pipelines_[r.device]->device_lost(events);
       } else if (r.status == ReadResult::Status::device_added) {
-        log_(LogLevel::info, "device back: " + r.message);
+        if (source_->devices().size() > pipelines_.size()) {
+          log_(LogLevel::info, "tablet connected: " + r.message);
+          open_pipelines();  // the new devices
+        } else {
+          log_(LogLevel::info, "device back: " + r.message);
+        }
       } else if (r.status == ReadResult::Status::report) {
         if (r.report.device >= pipelines_.size() || !pipelines_[r.report.device]) continue;
         if (auto s = pipelines_[r.report.device]->feed(r.report.bytes, r.report.t, events); !s)

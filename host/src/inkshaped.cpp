@@ -11,6 +11,7 @@
 
 #include "inkshape/host/daemon.h"
 #include "inkshape/host/hid_pen_source.h"
+#include "inkshape/host/multi_pen_source.h"
 #include "inkshape/host/quirks.h"
 #include "inkshape/replay/recording.h"
 #include "inkshape/replay/trace_pen_source.h"
@@ -92,14 +93,35 @@ host::Expected<std::unique_ptr<host::PenSource>> open_source(const Options& o, c
     po.speed = o.speed;
     return std::unique_ptr<host::PenSource>(std::make_unique<replay::TracePenSource>(std::move(*rec), po));
   }
-  host::HidOpenOptions ho;
-  if (!o.device.empty()) ho.path = o.device;
   auto quirks = host::load_quirks_dir(o.quirks_dir.empty() ? host::default_quirks_dir() : o.quirks_dir);
-  if (quirks) ho.quirks = std::move(*quirks);
-  auto src = host::HidPenSource::open(ho);
-  if (!src) return host::make_error(src.error().message + " (use --replay TRACE to play a recording instead)");
-  if (!(*src)->init_warning().empty()) log(LogLevel::warning, (*src)->init_warning());
-  return std::unique_ptr<host::PenSource>(std::move(*src));
+  std::vector<host::Quirk> q = quirks ? std::move(*quirks) : std::vector<host::Quirk>{};
+  auto open_path = [q, log](const std::string& path) -> host::Expected<std::unique_ptr<host::PenSource>> {
+    host::HidOpenOptions ho;
+    ho.path = path;
+    ho.quirks = q;
+    auto src = host::HidPenSource::open(ho);
+    if (!src) return src.error();
+    if (!(*src)->init_warning().empty()) log(LogLevel::warning, (*src)->init_warning());
+    return std::unique_ptr<host::PenSource>(std::move(*src));
+  };
+  if (!o.device.empty()) return open_path(o.device);
+  // Every pen tablet, now and as they are plugged in.
+  host::PenBackend backend;
+  backend.enumerate = [] {
+    std::vector<host::PenBackend::Found> found;
+    if (auto pens = host::enumerate_pen_devices()) {
+      for (const auto& e : *pens) {
+        char key[40];
+        std::snprintf(key, sizeof key, "%04x:%04x:%d", e.vendor_id, e.product_id, e.interface);
+        found.push_back({key, e.path});
+      }
+    }
+    return found;
+  };
+  backend.open = open_path;
+  auto multi = std::make_unique<host::MultiPenSource>(backend);
+  log(LogLevel::info, "reading every pen tablet; tablets plugged in later are picked up (or use --replay TRACE)");
+  return std::unique_ptr<host::PenSource>(std::move(multi));
 }
 
 std::string default_socket() {
