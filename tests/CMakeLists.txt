@@ -129,3 +129,13 @@ set_tests_properties(e2e.device_lost_mid_stroke PROPERTIES TIMEOUT 120)
 add_test(NAME e2e.embedding
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/embedding.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/e2e_embedding)
 set_tests_properties(e2e.embedding PROPERTIES TIMEOUT 300)
+file(WRITE ${CLI_OUT}/bad.conf "canvas = 800x600\nactive-area = 10, 10, 5, 5\n")
+add_test(NAME cli.daemon_bad_config_names_the_line
+  COMMAND inkshaped --config ${CLI_OUT}/bad.conf --replay ${PROJECT_SOURCE_DIR}/data/traces/animal_blobs.hid.txt)
+set_tests_properties(cli.daemon_bad_config_names_the_line PROPERTIES PASS_REGULAR_EXPRESSION "bad.conf:2: active-area")
+add_test(NAME cli.daemon_kiosk_config
+  COMMAND inkshaped --config ${PROJECT_SOURCE_DIR}/data/kiosk.conf --export ${CLI_OUT}/kiosk --socket ${CLI_OUT}/kiosk.sock
+          --replay ${PROJECT_SOURCE_DIR}/data/traces/animal_blobs.hid.txt --speed 0 --once)
+add_test(NAME cli.daemon_missing_trace
+  COMMAND inkshaped --replay ${CLI_OUT}/no-such-trace.hid.txt --socket ${CLI_OUT}/missing.sock)
+set_tests_properties(cli.daemon_missing_trace PROPERTIES PASS_REGULAR_EXPRESSION "no-such-trace")

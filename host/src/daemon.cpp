@@ -77,6 +77,8 @@ struct Daemon::Impl {
     gc.secondary_barrel = *sb;
     gestures_ = GestureMapper(gc);
     normalizer_.canvas = {w, h};
+    normalizer_.active_area = o_.active_area;
+    normalizer_.curve = o_.pressure_curve;
     auto quirks = load_quirks_dir(o_.quirks_dir.empty() ? default_quirks_dir() : o_.quirks_dir);
     if (!quirks) return quirks.error();
     quirks_ = std::move(*quirks);
@@ -210,9 +212,10 @@ struct Daemon::Impl {
     else if (auto* e = std::get_if<gesture::Erase>(&g)) {
       const core::PartId id = core::part_at(scene, view, e->x, e->y);
       if (id != core::kNoPart) apply(core::op::Delete{id});
-    } else if (auto* d = std::get_if<gesture::Drag>(&g)) {
-      const core::PartId id = core::part_at(scene, view, d->x0, d->y0);
-      if (id != core::kNoPart) apply(core::op::Translate{id, d->x1 - d->x0, d->y1 - d->y0, false, {d->x0, d->y0}});
+    } else if (auto* drag = std::get_if<gesture::Drag>(&g)) {
+      const core::PartId id = core::part_at(scene, view, drag->x0, drag->y0);
+      if (id != core::kNoPart)
+        apply(core::op::Translate{id, drag->x1 - drag->x0, drag->y1 - drag->y0, false, {drag->x0, drag->y0}});
     } else if (std::holds_alternative<gesture::Undo>(g)) apply(core::op::Undo{});
     else if (std::holds_alternative<gesture::Redo>(g)) apply(core::op::Redo{});
     else if (std::holds_alternative<gesture::NextMode>(g)) status("only blobs mode is available in this version");

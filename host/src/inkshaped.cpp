@@ -62,6 +62,19 @@ std::string apply_config(const std::string& path, Options& o) {
     else if (k == "device") o.device = v;
     else if (k == "barrel") o.barrel = v;
     else if (k == "secondary-barrel") o.secondary_barrel = v;
+    else if (k == "active-area" || k == "pressure-curve") {
+      double a, b, c, d;
+      if (std::sscanf(v.c_str(), "%lf , %lf , %lf , %lf", &a, &b, &c, &d) != 4)
+        return path + ":" + std::to_string(n) + ": " + k + " needs four numbers a, b, c, d";
+      if (k == "active-area") {
+        if (c <= a || d <= b) return path + ":" + std::to_string(n) + ": active-area needs x0, y0, x1, y1 with x1 > x0, y1 > y0";
+        o.active_area = host::TabletArea{a, b, c - a, d - b};
+      } else {
+        if (a < 0 || a > 1 || c < 0 || c > 1 || b < 0 || b > 1 || d < 0 || d > 1)
+          return path + ":" + std::to_string(n) + ": pressure-curve control points lie in [0, 1]";
+        o.pressure_curve = host::PressureCurve{a, b, c, d};
+      }
+    }
     else return path + ":" + std::to_string(n) + ": unknown key \"" + k + "\"";
   }
   return {};
@@ -141,7 +154,7 @@ int main(int argc, char** argv) {
   app.add_option("--device", o.device, "the tablet's hidraw node (default: the first pen tablet found)");
   app.add_option("--socket", o.socket, "Unix socket viewers connect to (mode 0600)")->capture_default_str();
   app.add_option("--export", o.export_dir, "folder where scene.glb, scene.obj and session.json are written after each change");
-  app.add_option("--config", o.config, "kiosk config file (key = value: canvas, export, socket, log-level, quirks, device, barrel, secondary-barrel)");
+  app.add_option("--config", o.config, "kiosk config file (key = value: canvas, active-area, pressure-curve, export, socket, log-level, quirks, device, barrel, secondary-barrel)");
   app.add_option("--log-level", o.log_level, "error, warning, info or debug")->capture_default_str();
   app.add_option("--canvas", o.canvas, "canvas size WxH in pixels")->capture_default_str();
   app.add_option("--quirks", o.quirks_dir, "folder of .quirks files (default: the bundled ones)");

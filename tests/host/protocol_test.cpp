@@ -65,7 +65,9 @@ TEST(Protocol, TruncatedPayloadsAreErrorsNotCrashes) {
     for (std::size_t n = 0; n < payload.size(); ++n) {
       auto d = decode(type, payload.first(n));
       // Shorter payloads are errors, except where a prefix happens to be a valid frame (empty strings).
-      if (d) EXPECT_NE(*d, f);
+      if (d) {
+        EXPECT_NE(*d, f);
+      }
     }
   }
 }

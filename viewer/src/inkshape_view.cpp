@@ -186,6 +186,7 @@ int main(int argc, char** argv) {
         if (auto* m = std::get_if<host::protocol::MeshFrame>(&f)) renderer.set_mesh(*m);
         else if (auto* r = std::get_if<host::protocol::Remove>(&f)) renderer.remove(r->part);
         else if (auto* i = std::get_if<host::protocol::Ink>(&f)) renderer.ink(*i);
+        else if (auto* ov = std::get_if<host::protocol::Overlay>(&f)) renderer.overlay(*ov);
         else if (auto* st = std::get_if<host::protocol::Status>(&f)) status = st->mode + ": " + st->text;
         else if (std::holds_alternative<host::protocol::Hello>(f)) status = "connected";
         else if (auto* e = std::get_if<host::protocol::SceneEnd>(&f)) {

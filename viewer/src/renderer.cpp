@@ -225,19 +225,25 @@ void Renderer::draw(const Camera& camera, int width, int height, int canvas_widt
     glDrawElements(GL_TRIANGLES, p.count, GL_UNSIGNED_INT, nullptr);
   }
   glBindVertexArray(0);
-  // The live stroke, on the plane through the origin facing the eye, drawn over everything.
-  if (!ink_.empty()) {
-    const Eigen::Matrix3f to_world = view.topLeftCorner<3, 3>().transpose();
-    const float s = 6.0f / cw;
+  // The live stroke and the overlays, on the plane through the origin facing the eye, drawn
+  // over everything.
+  const Eigen::Matrix3f to_world = view.topLeftCorner<3, 3>().transpose();
+  const float s = 6.0f / cw;
+  auto canvas_line = [&](auto begin, auto end, std::array<float, 3> colour) {
     std::vector<float> xyz;
-    for (const auto& q : ink_) {
-      const Eigen::Vector3f w = to_world * Eigen::Vector3f((q[0] - cw / 2.0f) * s, (ch / 2.0f - q[1]) * s, 0);
+    for (auto it = begin; it != end; ++it) {
+      const Eigen::Vector3f w = to_world * Eigen::Vector3f(((*it)[0] - cw / 2.0f) * s, (ch / 2.0f - (*it)[1]) * s, 0);
       xyz.insert(xyz.end(), {w.x(), w.y(), w.z()});
     }
-    glDisable(GL_DEPTH_TEST);
-    lines(xyz, GL_LINE_STRIP, {0.95f, 0.95f, 0.98f});
-    glEnable(GL_DEPTH_TEST);
-  }
+    lines(xyz, GL_LINE_STRIP, colour);
+  };
+  glDisable(GL_DEPTH_TEST);
+  for (const auto& c : overlay_.curves)
+    canvas_line(c.points.begin(), c.points.end(), c.label == 1 ? std::array<float, 3>{0.3f, 0.5f, 1.0f}
+                                                  : c.label == 2 ? std::array<float, 3>{1.0f, 0.3f, 0.3f}
+                                                                 : std::array<float, 3>{0.6f, 0.6f, 0.6f});
+  if (!ink_.empty()) canvas_line(ink_.begin(), ink_.end(), {0.95f, 0.95f, 0.98f});
+  glEnable(GL_DEPTH_TEST);
 }
 
 }  // namespace inkshape::viewer

@@ -1,9 +1,12 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 
+#include "inkshape/host/canvas_mapping.h"
 #include "inkshape/host/expected.h"
+#include "inkshape/host/pressure_curve.h"
 #include "inkshape/host/mesh_server.h"
 #include "inkshape/host/pen_source.h"
 
@@ -16,6 +19,8 @@ struct DaemonOptions {
   std::string quirks_dir;        // empty: the bundled quirks
   std::string barrel = "drag", secondary_barrel = "undo";  // pen gestures (README)
   bool once = false;             // finish when the input ends
+  std::optional<TabletArea> active_area;  // part of the tablet used (its units, mm when known)
+  PressureCurve pressure_curve;           // Bezier control points (linear by default)
 };
 
 /// The live-sketching engine of inkshaped, without its command line and signals: a pen source in,
