@@ -8,9 +8,12 @@ target_link_libraries(inkshape_viewer PUBLIC inkshape::core PRIVATE inkshape_war
 # inkshape-view: GLFW + OpenGL 3.3 core. It speaks the protocol only (no core meshing, no OpenMesh).
 find_package(glfw3 3.3 REQUIRED)
 find_package(OpenGL REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)  # stb_truetype for the status line
 add_executable(inkshape-view
   src/inkshape_view.cpp
   src/renderer.cpp
+  src/status_text.cpp
   src/viewer_client.cpp)
-target_link_libraries(inkshape-view PRIVATE inkshape::viewer inkshape::protocol glfw OpenGL::GL Eigen3::Eigen CLI11::CLI11 inkshape_warnings)
+target_link_libraries(inkshape-view PRIVATE inkshape::viewer inkshape::protocol glfw OpenGL::GL Eigen3::Eigen CLI11::CLI11
+  PkgConfig::STB inkshape_warnings)
 install(TARGETS inkshape-view RUNTIME DESTINATION bin)

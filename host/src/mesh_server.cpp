@@ -121,6 +121,7 @@ void MeshServer::publish(protocol::Frame frame) {
   {
     std::lock_guard lock(mutex_);
     if (std::holds_alternative<protocol::Status>(frame)) last_status_ = o.bytes;
+    if (auto* e = std::get_if<protocol::SceneEnd>(&frame)) input_ended_ = e->input_ended;
     enqueue_all(std::move(o));
   }
   wake();
@@ -153,7 +154,8 @@ bool MeshServer::flush(std::chrono::milliseconds timeout) {
 void MeshServer::welcome(Client& c) {
   enqueue(c, {0, false, protocol::encode(protocol::Hello{protocol::kVersion, "inkshaped 0.1"})});
   for (const auto& [part, mesh] : scene_) enqueue(c, {part, false, protocol::encode(mesh)});
-  enqueue(c, {0, false, protocol::encode(protocol::SceneEnd{static_cast<std::uint32_t>(scene_.size())})});
+  // Said as last published: a viewer that connects after a replay ended knows the scene is final.
+  enqueue(c, {0, false, protocol::encode(protocol::SceneEnd{static_cast<std::uint32_t>(scene_.size()), input_ended_})});
   if (!last_status_.empty()) enqueue(c, {0, false, last_status_});
 }
 

@@ -97,6 +97,7 @@ TEST_F(MeshServerTest, NewClientsGetTheWholeScene) {
   server_->publish_mesh(mesh(1, 0));
   server_->publish_mesh(mesh(2, 0));
   server_->publish_remove(1);
+  server_->publish(SceneEnd{1, true});  // a replay ended: later viewers must know the scene is final
   const int fd = connect_to(path_);
   ASSERT_GE(fd, 0);
   auto frames = read_until(fd, [](const Frame& f) { return std::holds_alternative<SceneEnd>(f); });
@@ -104,6 +105,7 @@ TEST_F(MeshServerTest, NewClientsGetTheWholeScene) {
   EXPECT_TRUE(std::holds_alternative<Hello>(frames[0]));
   EXPECT_EQ(std::get<MeshFrame>(frames[1]).part, 2u);
   EXPECT_EQ(std::get<SceneEnd>(frames[2]).parts, 1u);
+  EXPECT_TRUE(std::get<SceneEnd>(frames[2]).input_ended);
   ::close(fd);
 }
 

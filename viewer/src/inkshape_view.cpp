@@ -17,6 +17,7 @@
 
 #include "inkshape/viewer/ink_image.h"
 #include "renderer.h"
+#include "status_text.h"
 #include "viewer_client.h"
 
 namespace {
@@ -63,11 +64,13 @@ int main(int argc, char** argv) {
   std::string socket = default_socket(), screenshot, size = "1024x768";
   double timeout = 60;
   bool no_grid = false;
+  std::vector<double> orbit;
   app.add_option("--socket", socket, "the daemon's Unix socket")->capture_default_str();
   app.add_option("--screenshot", screenshot, "write the view as PNG once a scene has arrived (the final one of a replay, if it comes), then exit");
   app.add_option("--timeout", timeout, "with --screenshot: give up after this many seconds without a scene")->capture_default_str();
   app.add_option("--size", size, "window (and canvas) size WxH")->capture_default_str();
-  app.add_flag("--no-grid", no_grid, "no ground grid and shadows (for silhouette comparisons)");
+  app.add_flag("--no-grid", no_grid, "no ground grid, shadows or status line (for silhouette comparisons)");
+  app.add_option("--orbit", orbit, "start orbited by YAW PITCH degrees (default: the sketching view)")->expected(2);
   CLI11_PARSE(app, argc, argv);
   int width = 0, height = 0;
   if (std::sscanf(size.c_str(), "%dx%d", &width, &height) != 2 || width < 16 || height < 16) {
@@ -93,9 +96,14 @@ int main(int argc, char** argv) {
   int code = 0;
   {
     viewer::Renderer renderer;
+    viewer::StatusText status_line;
     viewer::ViewerClient client(socket);
     State state;
     state.client = &client;
+    if (orbit.size() == 2) {
+      state.camera.yaw = orbit[0];
+      state.camera.pitch = orbit[1];
+    }
     glfwSetWindowUserPointer(window, &state);
     glfwSetMouseButtonCallback(window, [](GLFWwindow* w, int button, int action, int) {
       auto* s = static_cast<State*>(glfwGetWindowUserPointer(w));
@@ -196,7 +204,7 @@ int main(int argc, char** argv) {
       }
       if (disconnected.exchange(false)) {
         state.dirty = true;
-        status = "daemon gone (" + client.last_error() + "); reconnecting";
+        if (!final_scene) status = "daemon gone (" + client.last_error() + "); reconnecting";
         if (!screenshot.empty() && have_scene) final_scene = true;  // the last scene it sent
         else renderer.clear();
       }
@@ -206,6 +214,8 @@ int main(int argc, char** argv) {
         int fw, fh;
         glfwGetFramebufferSize(window, &fw, &fh);
         renderer.draw(state.camera, fw, fh, width, height, !no_grid);
+        // The status line: left out of silhouette screenshots (--no-grid), which compare pixels.
+        if (!no_grid) status_line.draw(status, fw, fh);
         if (!screenshot.empty() && final_scene) {
           code = write_screenshot(fw, fh, screenshot);
           break;
