@@ -11,6 +11,7 @@ find_package(OpenGL REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)  # stb_truetype for the status line
 add_executable(inkshape-view
   src/inkshape_view.cpp
+  src/gl_program.cpp
   src/renderer.cpp
   src/status_text.cpp
   src/viewer_client.cpp)

@@ -111,14 +111,7 @@ MergeReport merge_parts_guided(Scene& scene, PartId first, PartId second, const 
     pairs.push_back(-1);  // the drawn profile is always kept
     pairs.push_back(-1);
   }
-  CentreSelection fit = select_centres(candidates, pairs, o.selection);
-  MergeReport report;
-  report.candidates = fit.candidates;
-  report.centres = fit.surface.centre_count();
-  report.max_error = fit.max_error;
-  Blob merged = polygonize_blob(std::move(fit.surface), width, blobs);
-  report.merged = detail::install_merged_blob(scene, {first, second}, std::move(merged), view, hierarchy, "merge_guided");
-  return report;
+  return detail::fit_and_install_merge(scene, {first, second}, candidates, pairs, width, blobs, o, view, hierarchy, "merge_guided");
 }
 
 }  // namespace inkshape::core

@@ -41,14 +41,7 @@ MergeReport merge_parts(Scene& scene, const std::vector<PartId>& parts, const Bl
     sample_surface_constraints(meshes[i], spacing, o.plus_offset, outside_others, candidates, pairs);
   }
   if (candidates.size() < 8) throw InvalidOperation("nothing is left of the parts outside each other");
-  CentreSelection fit = select_centres(candidates, pairs, o.selection);
-  MergeReport report;
-  report.candidates = fit.candidates;
-  report.centres = fit.surface.centre_count();
-  report.max_error = fit.max_error;
-  Blob merged = polygonize_blob(std::move(fit.surface), width, blobs);
-  report.merged = detail::install_merged_blob(scene, parts, std::move(merged), view, hierarchy, "merge");
-  return report;
+  return detail::fit_and_install_merge(scene, parts, candidates, pairs, width, blobs, o, view, hierarchy, "merge");
 }
 
 std::vector<SilhouettePoint> contour_generator(const Mesh& m, const View& view) {

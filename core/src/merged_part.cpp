@@ -51,4 +51,18 @@ PartId install_merged_blob(Scene& scene, const std::vector<PartId>& replaced, Bl
   return id;
 }
 
+MergeReport fit_and_install_merge(Scene& scene, const std::vector<PartId>& replaced, const std::vector<Constraint>& candidates,
+                                  const std::vector<int>& pairs, double width, const BlobOptions& blobs,
+                                  const MergeOptions& options, const View& view, const HierarchyOptions& hierarchy,
+                                  const std::string& origin) {
+  CentreSelection fit = select_centres(candidates, pairs, options.selection);
+  MergeReport report;
+  report.candidates = fit.candidates;
+  report.centres = fit.surface.centre_count();
+  report.max_error = fit.max_error;
+  Blob merged = polygonize_blob(std::move(fit.surface), width, blobs);
+  report.merged = install_merged_blob(scene, replaced, std::move(merged), view, hierarchy, origin);
+  return report;
+}
+
 }  // namespace inkshape::core::detail

@@ -21,16 +21,7 @@ OversketchReport oversketch_part(Scene& scene, PartId id, const Stroke& target, 
   std::vector<Eigen::Vector3d> source;
   std::vector<Eigen::Vector3d> source_normals;
   for (const Eigen::Vector3d& p : path.points) {
-    const Eigen::Vector2d q = view.world_to_canvas(p).head<2>();
-    const SilhouettePoint* best = &silhouette.front();
-    double best_d = 1e300;
-    for (const SilhouettePoint& s : silhouette) {
-      const double d = (view.world_to_canvas(s.position).head<2>() - q).squaredNorm();
-      if (d < best_d) {
-        best_d = d;
-        best = &s;
-      }
-    }
+    const SilhouettePoint* best = detail::nearest_in_image(silhouette, view, view.world_to_canvas(p).head<2>()).first;
     source.push_back(best->position);
     source_normals.push_back(best->normal);
   }

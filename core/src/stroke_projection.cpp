@@ -13,6 +13,18 @@ namespace {
 const SilhouettePoint& nearest(const std::vector<SilhouettePoint>& sil, const View& view, const Eigen::Vector2d& q,
                                double snap_px, const char* which) {
   if (sil.empty()) throw InvalidOperation(std::string("the ") + which + " part has no silhouette in this view");
+  const auto [best, best_d] = nearest_in_image(sil, view, q);
+  if (best_d > snap_px)
+    throw InvalidOperation(std::string("the stroke's ") + which + " is " + std::to_string(static_cast<int>(best_d)) +
+                           " px from the silhouette (start and end it on the silhouette)");
+  return *best;
+}
+
+}  // namespace
+
+std::pair<const SilhouettePoint*, double> nearest_in_image(const std::vector<SilhouettePoint>& sil, const View& view,
+                                                           const Eigen::Vector2d& q) {
+  if (sil.empty()) throw InvalidOperation("the part has no silhouette in this view");
   const SilhouettePoint* best = nullptr;
   double best_d = 1e300;
   for (const SilhouettePoint& s : sil) {
@@ -22,13 +34,8 @@ const SilhouettePoint& nearest(const std::vector<SilhouettePoint>& sil, const Vi
       best = &s;
     }
   }
-  if (best_d > snap_px)
-    throw InvalidOperation(std::string("the stroke's ") + which + " is " + std::to_string(static_cast<int>(best_d)) +
-                           " px from the silhouette (start and end it on the silhouette)");
-  return *best;
+  return {best, best_d};
 }
-
-}  // namespace
 
 ProjectedStroke project_between_silhouettes(const Stroke& stroke, const View& view, const std::vector<SilhouettePoint>& a,
                                             const std::vector<SilhouettePoint>& b, double snap_px, double resample_px) {

@@ -18,6 +18,11 @@ struct ProjectedStroke {
   std::vector<Eigen::Vector3d> normals;    // in-plane normals of the curve (sign not chosen)
 };
 
+/// The point of a silhouette nearest (in canvas pixels) to a canvas point, and its distance.
+/// Throws InvalidOperation for an empty silhouette.
+std::pair<const SilhouettePoint*, double> nearest_in_image(const std::vector<SilhouettePoint>& silhouette, const View& view,
+                                                           const Eigen::Vector2d& q);
+
 /// Snaps the stroke's first point to the nearest (in canvas pixels) point of `start_silhouette`
 /// and its last to `end_silhouette`, and projects the stroke along the view onto the plane
 /// through S and E parallel to their mean normal (the view plane through S and E when that plane

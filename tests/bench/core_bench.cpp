@@ -85,12 +85,8 @@ void BM_RbfEvaluate(benchmark::State& state) {
 }
 BENCHMARK(BM_RbfEvaluate)->Arg(500)->Arg(1000);
 
-// Two overlapping blobs of 110 px radius, automatic merge (sample, select centres, fit, polygonize).
-void BM_MergeTwoBlobs(benchmark::State& state) {
-  const View view{};
-  Scene base;
-  add_blob(base, inflate_stroke(circle(420, 400, 110), view, {}), view, "a");
-  add_blob(base, inflate_stroke(circle(580, 400, 110), view, {}), view, "b");
+// Merges a copy of `base`'s parts 1 and 2 each iteration; counters: samples, centres, error.
+void run_merges(benchmark::State& state, const Scene& base, const View& view) {
   MergeReport r;
   for (auto _ : state) {
     Scene scene = base;
@@ -99,6 +95,15 @@ void BM_MergeTwoBlobs(benchmark::State& state) {
   state.counters["candidates"] = static_cast<double>(r.candidates);
   state.counters["centres"] = static_cast<double>(r.centres);
   state.counters["max_error_px"] = r.max_error * view.pixels_per_unit();
+}
+
+// Two overlapping blobs of 110 px radius, automatic merge (sample, select centres, fit, polygonize).
+void BM_MergeTwoBlobs(benchmark::State& state) {
+  const View view{};
+  Scene base;
+  add_blob(base, inflate_stroke(circle(420, 400, 110), view, {}), view, "a");
+  add_blob(base, inflate_stroke(circle(580, 400, 110), view, {}), view, "b");
+  run_merges(state, base, view);
 }
 BENCHMARK(BM_MergeTwoBlobs)->Unit(benchmark::kMillisecond);
 
@@ -109,14 +114,7 @@ void BM_MergeBodyAndTail(benchmark::State& state) {
   Scene base;
   add_blob(base, inflate_stroke(sk.strokes[0], view, {}), view, "body");
   add_blob(base, inflate_stroke(sk.strokes[6], view, {}), view, "tail");
-  MergeReport r;
-  for (auto _ : state) {
-    Scene scene = base;
-    r = merge_parts(scene, {1, 2}, {}, {}, view, {});
-  }
-  state.counters["candidates"] = static_cast<double>(r.candidates);
-  state.counters["centres"] = static_cast<double>(r.centres);
-  state.counters["max_error_px"] = r.max_error * view.pixels_per_unit();
+  run_merges(state, base, view);
 }
 BENCHMARK(BM_MergeBodyAndTail)->Unit(benchmark::kMillisecond);
 

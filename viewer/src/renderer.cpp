@@ -1,5 +1,7 @@
 #include "renderer.h"
 
+#include "gl_program.h"
+
 #define GL_GLEXT_PROTOTYPES
 #include <GL/gl.h>
 #include <GL/glext.h>
@@ -48,33 +50,6 @@ uniform vec3 colour;
 out vec4 frag;
 void main() { frag = vec4(colour, 1.0); })";
 
-unsigned compile(const char* vs, const char* fs) {
-  auto stage = [](GLenum type, const char* src) {
-    const GLuint s = glCreateShader(type);
-    glShaderSource(s, 1, &src, nullptr);
-    glCompileShader(s);
-    GLint ok = 0;
-    glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-    if (!ok) {
-      char log[1024];
-      glGetShaderInfoLog(s, sizeof log, nullptr, log);
-      throw std::runtime_error(std::string("shader: ") + log);
-    }
-    return s;
-  };
-  const GLuint p = glCreateProgram();
-  const GLuint a = stage(GL_VERTEX_SHADER, vs), b = stage(GL_FRAGMENT_SHADER, fs);
-  glAttachShader(p, a);
-  glAttachShader(p, b);
-  glLinkProgram(p);
-  glDeleteShader(a);
-  glDeleteShader(b);
-  GLint ok = 0;
-  glGetProgramiv(p, GL_LINK_STATUS, &ok);
-  if (!ok) throw std::runtime_error("shader program does not link");
-  return p;
-}
-
 void set_matrix(unsigned program, const char* name, const Eigen::Matrix4f& m) {
   glUniformMatrix4fv(glGetUniformLocation(program, name), 1, GL_FALSE, m.data());
 }
@@ -103,8 +78,8 @@ Eigen::Matrix4d Camera::projection(int width, int height) const {
 }
 
 Renderer::Renderer() {
-  program_ = compile(kMeshVs, kMeshFs);
-  flat_program_ = compile(kLineVs, kLineFs);
+  program_ = compile_program(kMeshVs, kMeshFs);
+  flat_program_ = compile_program(kLineVs, kLineFs);
   glGenVertexArrays(1, &line_vao_);
   glGenBuffers(1, &line_vbo_);
   glEnable(GL_DEPTH_TEST);

@@ -1,5 +1,7 @@
 #include "status_text.h"
 
+#include "gl_program.h"
+
 #define GL_GLEXT_PROTOTYPES
 #include <GL/gl.h>
 #include <GL/glext.h>
@@ -31,23 +33,6 @@ uniform vec4 colour;
 out vec4 frag;
 void main() { frag = vec4(colour.rgb, colour.a * (uv.x < 0.0 ? 1.0 : texture(atlas, uv).r)); })";
 
-unsigned compile_program() {
-  auto stage = [](GLenum type, const char* src) {
-    const GLuint s = glCreateShader(type);
-    glShaderSource(s, 1, &src, nullptr);
-    glCompileShader(s);
-    return s;
-  };
-  const GLuint p = glCreateProgram();
-  const GLuint a = stage(GL_VERTEX_SHADER, kVs), b = stage(GL_FRAGMENT_SHADER, kFs);
-  glAttachShader(p, a);
-  glAttachShader(p, b);
-  glLinkProgram(p);
-  glDeleteShader(a);
-  glDeleteShader(b);
-  return p;
-}
-
 }  // namespace
 
 StatusText::StatusText() {
@@ -74,7 +59,7 @@ StatusText::StatusText() {
   glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, kAtlas, kAtlas, 0, GL_RED, GL_UNSIGNED_BYTE, atlas.data());
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  program_ = compile_program();
+  program_ = compile_program(kVs, kFs);
   glGenVertexArrays(1, &vao_);
   glGenBuffers(1, &vbo_);
 }
