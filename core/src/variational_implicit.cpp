@@ -67,19 +67,24 @@ VariationalImplicit VariationalImplicit::fit(const std::vector<Constraint>& cons
 
   // P = Q [R; 0]. With lambda = Q2 y (so P^T lambda = 0): (Q2^T A Q2) y = Q2^T f, and R c = Q1^T (f - A lambda).
   Eigen::HouseholderQR<Eigen::MatrixXd> qr(p);
-  Eigen::MatrixXd qta = qr.householderQ().transpose() * a;        // Q^T A
-  Eigen::MatrixXd qtaq = qta * qr.householderQ();                  // Q^T A Q
-  Eigen::VectorXd qtf = qr.householderQ().transpose() * f;
+  // Q^T A Q in place (no n x n temporaries: at a few thousand centres the copies, not the
+  // arithmetic, dominated), then an in-place Cholesky of its lower-right block.
+  Eigen::MatrixXd qtaq = a;
+  qtaq.applyOnTheLeft(qr.householderQ().transpose());
+  qtaq.applyOnTheRight(qr.householderQ());
+  Eigen::VectorXd qtf = f;
+  qtf.applyOnTheLeft(qr.householderQ().transpose());
   const Eigen::Index m = n - 4;
-  Eigen::LLT<Eigen::MatrixXd> llt(qtaq.bottomRightCorner(m, m));
+  auto block = qtaq.bottomRightCorner(m, m);
+  Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(block);
   if (llt.info() != Eigen::Success)
     throw NumericalFailure("the thin-plate system is not positive definite on the constraint space (coincident constraints?)");
-  const Eigen::VectorXd y = llt.solve(qtf.tail(m));
-  Eigen::VectorXd lambda_q = Eigen::VectorXd::Zero(n);
-  lambda_q.tail(m) = y;
-  const Eigen::VectorXd lambda = qr.householderQ() * lambda_q;
-  const Eigen::VectorXd rhs = (qr.householderQ().transpose() * (f - a * lambda)).head(4);
-  const Eigen::Vector4d c = qr.matrixQR().topLeftCorner(4, 4).triangularView<Eigen::Upper>().solve(rhs);
+  Eigen::VectorXd lambda = Eigen::VectorXd::Zero(n);
+  lambda.tail(m) = llt.solve(qtf.tail(m));
+  lambda.applyOnTheLeft(qr.householderQ());
+  Eigen::VectorXd rhs = f - a * lambda;
+  rhs.applyOnTheLeft(qr.householderQ().transpose());
+  const Eigen::Vector4d c = qr.matrixQR().topLeftCorner(4, 4).triangularView<Eigen::Upper>().solve(rhs.head(4));
   if (!lambda.allFinite() || !c.allFinite()) throw NumericalFailure("the thin-plate solve produced non-finite weights");
 
   // Back to world coordinates: |q - q_j|^3 = |x - c_j|^3 / s^3 and c'.q = (c'/s).x - (c'/s).m.
