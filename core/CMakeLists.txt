@@ -21,7 +21,8 @@ add_library(inkshape_core
   src/stroke_projection.cpp
   src/oversketch.cpp
   src/session.cpp
-  src/picking.cpp)
+  src/picking.cpp
+  src/contour_junctions.cpp)
 add_library(inkshape::core ALIAS inkshape_core)
 target_include_directories(inkshape_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
