@@ -22,7 +22,8 @@ add_library(inkshape_core
   src/oversketch.cpp
   src/session.cpp
   src/picking.cpp
-  src/contour_junctions.cpp)
+  src/contour_junctions.cpp
+  src/completion_energy.cpp)
 add_library(inkshape::core ALIAS inkshape_core)
 target_include_directories(inkshape_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -1,0 +1,54 @@
+#include "inkshape/core/completion_energy.h"
+
+#include <cmath>
+
+namespace inkshape::core {
+
+Eigen::Vector2d CubicBezier::at(double t) const {
+  const double u = 1.0 - t;
+  return u * u * u * p[0] + 3 * u * u * t * p[1] + 3 * u * t * t * p[2] + t * t * t * p[3];
+}
+
+std::vector<Eigen::Vector2d> CubicBezier::sample(int n) const {
+  std::vector<Eigen::Vector2d> out;
+  out.reserve(static_cast<std::size_t>(n) + 1);
+  for (int i = 0; i <= n; ++i) out.push_back(at(static_cast<double>(i) / n));
+  return out;
+}
+
+// seed §3.4.3, Figure 3.11.
+CubicBezier completion_curve(const Eigen::Vector2d& a, const Eigen::Vector2d& da, const Eigen::Vector2d& b,
+                             const Eigen::Vector2d& db) {
+  const double handle = (b - a).norm() / 3.0;
+  return {{a, a + handle * da.normalized(), b + handle * db.normalized(), b}};
+}
+
+// seed §3.4.3, Figure 3.12.
+double curve_energy(const std::vector<Eigen::Vector2d>& c, const CompletionEnergyOptions& o) {
+  const double unit = o.canvas_width_px / kCanvasWorldWidth;
+  double length = 0.0, turning = 0.0;
+  for (std::size_t i = 1; i < c.size(); ++i) {
+    length += (c[i] - c[i - 1]).norm() / unit;
+    if (i + 1 < c.size()) {
+      const Eigen::Vector2d e0 = c[i] - c[i - 1], e1 = c[i + 1] - c[i];
+      if (e0.squaredNorm() > 0 && e1.squaredNorm() > 0)
+        turning += std::abs(std::atan2(e0.x() * e1.y() - e0.y() * e1.x(), e0.dot(e1)));
+    }
+  }
+  return std::exp(length) * turning;
+}
+
+double endpoint_energy(const Eigen::Vector2d& da, const Eigen::Vector2d& db, const CompletionEnergyOptions& o) {
+  const Eigen::Vector2d ta = da.normalized(), tb = -db.normalized();
+  const double angle = std::atan2(std::abs(ta.x() * tb.y() - ta.y() * tb.x()), ta.dot(tb));
+  if (angle <= o.epsilon1) return 0.0;
+  if (angle < o.epsilon2) return 1.0;
+  return std::exp(angle - o.epsilon2);
+}
+
+double completion_energy(const Eigen::Vector2d& a, const Eigen::Vector2d& da, const Eigen::Vector2d& b,
+                         const Eigen::Vector2d& db, const CompletionEnergyOptions& o) {
+  return curve_energy(completion_curve(a, da, b, db).sample(o.samples), o) + endpoint_energy(da, db, o);
+}
+
+}  // namespace inkshape::core
