@@ -188,11 +188,14 @@ void Renderer::draw(const Camera& camera, int width, int height, int canvas_widt
   for (const auto& [id, p] : parts_) {
     set_matrix(program_, "model", Eigen::Map<const Eigen::Matrix4f>(p.transform.data()));
     glBindVertexArray(p.vao);
-    if (grid) {  // the shadow hint: the part squashed onto the ground
-      glUniform1f(glGetUniformLocation(program_, "flatten_y"), ground + 0.002f);
+    if (grid) {  // the shadow hint: the part squashed onto the ground, pulled in front of the grid
+      glEnable(GL_POLYGON_OFFSET_FILL);
+      glPolygonOffset(-2.0f, -2.0f);
+      glUniform1f(glGetUniformLocation(program_, "flatten_y"), ground);
       glUniform1f(glGetUniformLocation(program_, "shade"), 0.0f);
       glUniform3f(glGetUniformLocation(program_, "colour"), 0.09f, 0.095f, 0.11f);
       glDrawElements(GL_TRIANGLES, p.count, GL_UNSIGNED_INT, nullptr);
+      glDisable(GL_POLYGON_OFFSET_FILL);
     }
     glUniform1f(glGetUniformLocation(program_, "flatten_y"), -1e9f);
     glUniform1f(glGetUniformLocation(program_, "shade"), 1.0f);
