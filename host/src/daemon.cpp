@@ -138,7 +138,6 @@ struct Daemon::Impl {
     std::vector<StrokeEvent> events;
     std::vector<Gesture> gestures;
     std::uint32_t stroke_id = 0;
-    std::size_t sent_points = 0;
     while (!stop_) {
       const ReadResult r = source_->read(100);
       events.clear();
@@ -173,12 +172,10 @@ struct Daemon::Impl {
         using T = StrokeEvent::Type;
         if (e.type == T::began) {
           ++stroke_id;
-          sent_points = 0;
         }
         if (e.type == T::began || e.type == T::moved) {
           protocol::Ink ink{stroke_id, protocol::Ink::State::drawing, {}};
           ink.points.push_back({static_cast<float>(e.point.x), static_cast<float>(e.point.y), static_cast<float>(e.point.pressure)});
-          ++sent_points;
           server_->publish(std::move(ink));
         } else if (e.type == T::ended || e.type == T::cancelled) {
           server_->publish(protocol::Ink{stroke_id, e.type == T::ended ? protocol::Ink::State::ended
@@ -266,12 +263,9 @@ struct Daemon::Impl {
       const bool ended = w.kind == Work::Kind::input_ended;
       publish_changes(ended);
       export_scene();
-      if (ended) {
-        input_ended_ = true;
-        if (o_.once) {
-          finished_ = true;
-          return;
-        }
+      if (ended && o_.once) {
+        finished_ = true;
+        return;
       }
     }
   }
@@ -288,7 +282,7 @@ struct Daemon::Impl {
   std::map<core::PartId, std::uint64_t> published_;
   WorkQueue queue_;
   std::mutex export_mutex_;
-  std::atomic<bool> stop_{false}, finished_{false}, input_ended_{false};
+  std::atomic<bool> stop_{false}, finished_{false};
   std::thread model_, input_;
 };
 
