@@ -12,6 +12,7 @@
 #include "inkshape/host/daemon.h"
 #include "inkshape/host/hid_pen_source.h"
 #include "inkshape/host/multi_pen_source.h"
+#include "inkshape/host/protocol.h"
 #include "inkshape/host/quirks.h"
 #include "inkshape/replay/recording.h"
 #include "inkshape/replay/trace_pen_source.h"
@@ -137,17 +138,12 @@ host::Expected<std::unique_ptr<host::PenSource>> open_source(const Options& o, c
   return std::unique_ptr<host::PenSource>(std::move(multi));
 }
 
-std::string default_socket() {
-  const char* dir = std::getenv("XDG_RUNTIME_DIR");
-  return std::string(dir && *dir ? dir : "/tmp") + "/inkshape.sock";
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"inkshaped: pens in, a modelling session, meshes out to viewers (Unix socket) and an export folder"};
   Options o;
-  o.socket = default_socket();
+  o.socket = host::protocol::default_socket_path();
   app.add_option("--replay", o.replay, "play a hid-recorder or usbhid-dump trace instead of reading tablets");
   app.add_option("--speed", o.speed, "replay speed: 1 real time, 2 twice as fast, 0 as fast as possible")->capture_default_str();
   app.add_flag("--once", o.once, "exit when the replayed trace ends (after writing the scene)");

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cstdlib>
 #include <cstring>
 
 namespace inkshape::host::protocol {
@@ -79,6 +80,11 @@ template <class... Ts>
 Overloaded(Ts...) -> Overloaded<Ts...>;
 
 }  // namespace
+
+std::string default_socket_path() {
+  const char* dir = std::getenv("XDG_RUNTIME_DIR");
+  return std::string(dir && *dir ? dir : "/tmp") + "/inkshape.sock";
+}
 
 std::vector<std::uint8_t> encode(const Frame& frame) {
   Writer w;

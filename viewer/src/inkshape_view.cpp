@@ -32,11 +32,6 @@ struct State {
   viewer::ViewerClient* client = nullptr;
 };
 
-std::string default_socket() {
-  const char* dir = std::getenv("XDG_RUNTIME_DIR");
-  return std::string(dir && *dir ? dir : "/tmp") + "/inkshape.sock";
-}
-
 int write_screenshot(int w, int h, const std::string& path) {
   viewer::Image img;
   img.width = w;
@@ -61,7 +56,7 @@ int write_screenshot(int w, int h, const std::string& path) {
 
 int main(int argc, char** argv) {
   CLI::App app{"inkshape-view: shows the parts, live ink and status that inkshaped serves"};
-  std::string socket = default_socket(), screenshot, size = "1024x768";
+  std::string socket = host::protocol::default_socket_path(), screenshot, size = "1024x768";
   double timeout = 60;
   bool no_grid = false;
   std::vector<double> orbit;

@@ -91,6 +91,10 @@ struct Command {
   friend bool operator==(const Command&, const Command&) = default;
 };
 
+/// Where the daemon listens and viewers connect by default: $XDG_RUNTIME_DIR/inkshape.sock, or
+/// /tmp/inkshape.sock without a runtime folder.
+std::string default_socket_path();
+
 using Frame = std::variant<Hello, Ink, MeshFrame, Remove, Overlay, Status, SceneEnd, Command>;
 
 /// The frame's bytes on the wire, header included.
