@@ -32,7 +32,8 @@ inkshape_test(core_tests
   core/inflation_test.cpp
   core/centre_selection_test.cpp
   core/contour_junctions_test.cpp
-  core/completion_energy_test.cpp)
+  core/completion_energy_test.cpp
+  core/picking_test.cpp)
 # tinygltf reads the exported .glb back: an independent reader of what we write.
 target_link_libraries(core_tests PRIVATE inkshape::core inkshape::replay TinyGLTF::TinyGLTF)
 
