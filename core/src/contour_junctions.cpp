@@ -87,6 +87,13 @@ ContourJunctions find_junctions(const Sketch& sketch, const JunctionOptions& o) 
       }
     }
   }
+  // Arc length at each point of each chain (one more entry for a closed chain's closing segment).
+  std::vector<std::vector<double>> arc_at(out.chains.size());
+  for (std::size_t k = 0; k < out.chains.size(); ++k) {
+    const auto& q = out.chains[k].points;
+    arc_at[k].assign(q.size() + 1, 0.0);
+    for (std::size_t i = 1; i <= q.size(); ++i) arc_at[k][i] = arc_at[k][i - 1] + (q[i % q.size()] - q[i - 1]).norm();
+  }
   // The remaining ends: tees where they touch a contour's interior, else cusps.
   for (std::size_t c = 0; c < out.chains.size(); ++c) {
     if (out.chains[c].closed) continue;
@@ -101,19 +108,16 @@ ContourJunctions find_junctions(const Sketch& sketch, const JunctionOptions& o) 
       for (std::size_t k = 0; k < out.chains.size(); ++k) {
         const auto& q = out.chains[k].points;
         const std::size_t segments = out.chains[k].closed ? q.size() : q.size() - 1;
-        // Along its own chain, the interior starts tee_px of arc length away from the endpoint.
-        double arc = 0.0;
-        std::vector<double> arc_at(q.size() + 1, 0.0);
-        for (std::size_t i = 1; i <= q.size(); ++i) arc_at[i] = arc_at[i - 1] + (q[i % q.size()] - q[i - 1]).norm();
-        arc = arc_at[q.size() - 1];
         for (std::size_t i = 0; i < segments; ++i) {
           double t;
           const Eigen::Vector2d x = closest_on_segment(q[i], q[(i + 1) % q.size()], e.position, t);
           const double dist = (x - e.position).norm();
           if (dist > o.tee_px || dist >= best) continue;
           if (k == c) {
-            const double s_here = arc_at[i] + t * (arc_at[i + 1] - arc_at[i]);
-            const double from_end = at_start ? s_here : arc - s_here;
+            // Along its own chain, the interior starts 3 tee_px of arc length from the endpoint.
+            const std::vector<double>& arc = arc_at[k];
+            const double s_here = arc[i] + t * (arc[i + 1] - arc[i]);
+            const double from_end = at_start ? s_here : arc[q.size() - 1] - s_here;
             if (from_end < 3.0 * o.tee_px) continue;
           }
           best = dist;
