@@ -45,6 +45,7 @@ add_subdirectory(host)
 add_subdirectory(viewer)
 add_subdirectory(tools/replay)
 add_subdirectory(tools/inkshape)
+add_subdirectory(tools/cusp_table)
 
 if(INKSHAPE_BUILD_TESTS)
   enable_testing()

@@ -23,11 +23,20 @@ add_library(inkshape_core
   src/session.cpp
   src/picking.cpp
   src/contour_junctions.cpp
-  src/completion_energy.cpp)
+  src/completion_energy.cpp
+  src/hidden_cusp_table.cpp
+  src/hidden_contour.cpp
+  src/pairing_search.cpp
+  src/labeled_drawing.cpp
+  src/huffman_validator.cpp
+  src/completability.cpp
+  src/figural_completion.cpp)
 add_library(inkshape::core ALIAS inkshape_core)
 target_include_directories(inkshape_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
+# The hidden-cusp table (core/data, made by tools/cusp_table) is compiled in as an initializer.
+target_include_directories(inkshape_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/data)
 target_link_libraries(inkshape_core PUBLIC Eigen3::Eigen
   PRIVATE $<BUILD_INTERFACE:inkshape_warnings> nlohmann_json::nlohmann_json OpenMeshCore TinyGLTF::TinyGLTF)
 set_target_properties(inkshape_core PROPERTIES OUTPUT_NAME inkshape_core EXPORT_NAME core)

@@ -33,7 +33,11 @@ inkshape_test(core_tests
   core/centre_selection_test.cpp
   core/contour_junctions_test.cpp
   core/completion_energy_test.cpp
-  core/picking_test.cpp)
+  core/picking_test.cpp
+  core/figural_completion_test.cpp
+  core/hidden_contour_test.cpp
+  core/hidden_cusp_table_test.cpp
+  core/pairing_search_test.cpp)
 # tinygltf reads the exported .glb back: an independent reader of what we write.
 target_link_libraries(core_tests PRIVATE inkshape::core inkshape::replay TinyGLTF::TinyGLTF)
 
@@ -112,6 +116,14 @@ set_tests_properties(cli.inflate_contour_mode_says_not_yet PROPERTIES PASS_REGUL
 add_test(NAME cli.unknown_format_is_refused
   COMMAND inkshape inflate ${SKETCHES}/circle.json --mode blobs -o ${CLI_OUT}/circle.fbx)
 set_tests_properties(cli.unknown_format_is_refused PROPERTIES PASS_REGULAR_EXPRESSION "unknown mesh format")
+add_test(NAME cli.complete_bean COMMAND inkshape complete ${SKETCHES}/bean.json --json --svg ${CLI_OUT}/bean.svg)
+add_test(NAME cli.complete_open_segment_is_refused COMMAND inkshape complete ${SKETCHES}/open_segment.json)
+set_tests_properties(cli.complete_open_segment_is_refused PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli.complete_clockwise_names_reason COMMAND inkshape complete ${SKETCHES}/clockwise_outline.json --json)
+set_tests_properties(cli.complete_clockwise_names_reason PROPERTIES PASS_REGULAR_EXPRESSION "\"reason\": \"clockwise_outline\"")
+add_test(NAME cli.cusp_table_small_run COMMAND inkshape-cusp-table -o ${CLI_OUT}/tiny_table.inc --grid -20 40 30 16
+  --alpha-bins 4 --phi-bins 4 --scales 4,8 --min-walks 2000 --max-walks 8000 --probe 2 --threads 1)
+set_tests_properties(cli.cusp_table_small_run PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*tiny_table.inc: 32 cells")
 add_test(NAME cli.help COMMAND inkshape run --help)
 set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "session/1")
 

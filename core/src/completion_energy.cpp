@@ -23,8 +23,7 @@ CubicBezier completion_curve(const Eigen::Vector2d& a, const Eigen::Vector2d& da
   return {{a, a + handle * da.normalized(), b + handle * db.normalized(), b}};
 }
 
-// seed §3.4.3, Figure 3.12.
-double curve_energy(const std::vector<Eigen::Vector2d>& c, const CompletionEnergyOptions& o) {
+CurveMeasure measure_curve(const std::vector<Eigen::Vector2d>& c, const CompletionEnergyOptions& o) {
   const double unit = o.canvas_width_px / kCanvasWorldWidth;
   double length = 0.0, turning = 0.0;
   for (std::size_t i = 1; i < c.size(); ++i) {
@@ -35,7 +34,13 @@ double curve_energy(const std::vector<Eigen::Vector2d>& c, const CompletionEnerg
         turning += std::abs(std::atan2(e0.x() * e1.y() - e0.y() * e1.x(), e0.dot(e1)));
     }
   }
-  return std::exp(length) * turning;
+  return {length, turning};
+}
+
+// seed §3.4.3, Figure 3.12.
+double curve_energy(const std::vector<Eigen::Vector2d>& c, const CompletionEnergyOptions& o) {
+  const CurveMeasure m = measure_curve(c, o);
+  return std::exp(m.length) * m.turning;
 }
 
 double endpoint_energy(const Eigen::Vector2d& da, const Eigen::Vector2d& db, const CompletionEnergyOptions& o) {

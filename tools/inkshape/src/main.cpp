@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "inkshape/core/errors.h"
+#include "inkshape/core/figural_completion.h"
 #include "inkshape/core/scene_export.h"
 #include "inkshape/core/session.h"
 #include "inkshape/core/session_json.h"
@@ -163,6 +164,136 @@ int cmd_run(const std::string& path, const Outputs& out, const std::string& save
   return finish(session, out, {{"input", path}, {"mode", "blobs"}, {"operations", log}}, ms);
 }
 
+
+const char* reason_name(core::UncompletableDrawing::Reason r) {
+  using R = core::UncompletableDrawing::Reason;
+  switch (r) {
+    case R::open_segment: return "open_segment";
+    case R::cusp_in_outer_region: return "cusp_in_outer_region";
+    case R::tee_in_outer_region: return "tee_in_outer_region";
+    case R::clockwise_outline: return "clockwise_outline";
+    case R::tee_from_surface_side: return "tee_from_surface_side";
+    case R::no_valid_pairing: return "no_valid_pairing";
+  }
+  return "?";
+}
+
+json point_json(const Eigen::Vector2d& p) { return {p.x(), p.y()}; }
+
+json completion_json(const core::FiguralCompletion& f, const std::string& input, double ms) {
+  const core::ContourJunctions& j = f.junctions;
+  json tees = json::array(), cusps = json::array();
+  for (std::size_t e = 0; e < j.endpoints.size(); ++e) {
+    const auto& p = j.endpoints[e];
+    json o = {{"endpoint", e}, {"position", point_json(p.position)}, {"direction", point_json(p.direction)},
+              {"strokes", j.chains[static_cast<std::size_t>(p.chain)].strokes}, {"at_start", p.at_start}};
+    if (p.kind == core::EndpointKind::tee) {
+      o["on_strokes"] = j.chains[static_cast<std::size_t>(p.touched_chain)].strokes;
+      tees.push_back(o);
+    } else {
+      cusps.push_back(o);
+    }
+  }
+  json configs = json::array();
+  for (const auto& c : f.configurations) {
+    json hidden = json::array(), hidden_cusps = json::array(), edges = json::array();
+    for (const auto& h : c.hidden) {
+      json pieces = json::array();
+      for (std::size_t k = 0; k < h.pieces.size(); ++k) {
+        json ctrl = json::array();
+        for (const auto& p : h.pieces[k].p) ctrl.push_back(point_json(p));
+        pieces.push_back({{"bezier", ctrl}, {"label", h.labels[k]}});
+      }
+      json o = {{"from", h.from}, {"to", h.to}, {"energy", h.energy}, {"pieces", pieces}};
+      if (h.hidden_cusp) {
+        o["hidden_cusp"] = {{"position", point_json(h.hidden_cusp->position)}, {"direction", point_json(h.hidden_cusp->direction)}};
+        hidden_cusps.push_back(o["hidden_cusp"]);
+      }
+      hidden.push_back(o);
+    }
+    for (const auto& e : c.drawing.edges) {
+      json pts = json::array();
+      for (const auto& p : e.points) pts.push_back(point_json(p));
+      edges.push_back({{"from", e.from}, {"to", e.to}, {"label", e.label}, {"hidden", e.hidden}, {"next", e.next}, {"points", pts}});
+    }
+    configs.push_back({{"energy", c.energy}, {"hidden_contours", hidden}, {"hidden_cusps", hidden_cusps}, {"edges", edges}});
+  }
+  json rejected = json::object();
+  for (std::size_t r = 1; r < f.rejected.size(); ++r) rejected[core::pair_rule_name(static_cast<core::PairRule>(r))] = f.rejected[r];
+  return {{"input", input}, {"tees", tees}, {"cusps", cusps}, {"candidate_pairs", f.candidate_pairs}, {"rejected_pairs", rejected},
+          {"configurations_searched", f.searched}, {"beam_width", f.beam_width}, {"ms", ms}, {"configurations", configs}};
+}
+
+// Figure 3.18: visible contours black, hidden label 1 blue, label 2 red; one panel per configuration.
+std::string completion_svg(const core::FiguralCompletion& f, const core::Canvas& canvas) {
+  const std::size_t n = std::max<std::size_t>(1, f.configurations.size());
+  std::ostringstream s;
+  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << canvas.width * n << "\" height=\"" << canvas.height + 30 << "\">\n";
+  s << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  for (std::size_t i = 0; i < f.configurations.size(); ++i) {
+    const auto& c = f.configurations[i];
+    s << "<g transform=\"translate(" << canvas.width * i << ",0)\">\n";
+    s << "<rect x=\"0.5\" y=\"0.5\" width=\"" << canvas.width - 1 << "\" height=\"" << canvas.height - 1 << "\" fill=\"none\" stroke=\"#ccc\"/>\n";
+    for (const auto& e : c.drawing.edges) {
+      const char* colour = !e.hidden ? "black" : e.label == 1 ? "blue" : e.label == 2 ? "red" : "purple";
+      s << "<polyline fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"2\"" << (e.hidden ? " stroke-dasharray=\"6 4\"" : "") << " points=\"";
+      for (const auto& p : e.points) s << p.x() << ',' << p.y() << ' ';
+      s << "\"><title>label " << e.label << "</title></polyline>\n";
+    }
+    for (const auto& v : c.drawing.vertices) {
+      const char* colour = v.kind == core::VertexKind::tee ? "green" : v.kind == core::VertexKind::visible_cusp ? "orange" : v.kind == core::VertexKind::hidden_cusp ? "magenta" : "none";
+      s << "<circle cx=\"" << v.position.x() << "\" cy=\"" << v.position.y() << "\" r=\"4\" fill=\"" << colour << "\"/>\n";
+    }
+    char label[96];
+    std::snprintf(label, sizeof label, "%s %zu: energy %.3g", i == 0 ? "best" : "alternative", i + 1, c.energy);
+    s << "<text x=\"8\" y=\"" << canvas.height + 20 << "\" font-family=\"sans-serif\" font-size=\"14\">" << label << "</text>\n</g>\n";
+  }
+  s << "</svg>\n";
+  return s.str();
+}
+
+int cmd_complete(const std::string& path, bool as_json, const std::string& svg, int alternatives, int beam) {
+  std::string text, error;
+  if (!read_file(path, text, error)) return fail(error);
+  core::Sketch sketch;
+  try {
+    sketch = core::parse_sketch_json(text);
+  } catch (const core::InvalidInput& e) {
+    return fail(path + ": " + e.what());
+  }
+  core::FiguralCompletionOptions o;
+  o.alternatives = alternatives;
+  o.search.beam_width = beam;
+  const auto t0 = std::chrono::steady_clock::now();
+  core::FiguralCompletion f;
+  try {
+    f = core::complete_figure(sketch, o);
+  } catch (const core::UncompletableDrawing& e) {
+    if (as_json) std::printf("%s\n", json{{"input", path}, {"error", {{"reason", reason_name(e.reason())}, {"message", e.what()}}}}.dump(2).c_str());
+    return fail(path + ": " + e.what());
+  } catch (const core::InvalidInput& e) {
+    return fail(path + ": " + e.what());
+  }
+  const double ms = elapsed_ms(t0);
+  if (as_json) {
+    std::printf("%s\n", completion_json(f, path, ms).dump(2).c_str());
+  } else {
+    std::printf("%s: %zu tees, %zu cusps; %zu candidate pairs; %zu configurations (%.1f ms)\n", path.c_str(), f.junctions.tees(), f.junctions.cusps(),
+                f.candidate_pairs, f.configurations.size(), ms);
+    for (std::size_t i = 0; i < f.configurations.size(); ++i) {
+      const auto& c = f.configurations[i];
+      std::size_t hc = 0;
+      for (const auto& h : c.hidden) hc += h.hidden_cusp.has_value();
+      std::printf("  %zu. energy %.4g: %zu hidden contours, %zu hidden cusps\n", i + 1, c.energy, c.hidden.size(), hc);
+    }
+  }
+  if (!svg.empty()) {
+    if (auto s = inkshape::host::write_file_atomic(svg, completion_svg(f, sketch.canvas)); !s) return fail(s.error().message);
+    std::fprintf(stderr, "wrote %s\n", svg.c_str());
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -185,6 +316,16 @@ int main(int argc, char** argv) {
   run->add_option("--report", run_out.report, "JSON report (as for inflate)");
   run->add_option("--save", save, "write the session as replayed (session/1) to this file");
 
+  std::string complete_path, svg;
+  bool as_json = false;
+  int alternatives = 3, beam = 3;
+  auto* complete = app.add_subcommand("complete", "figural completion of a contour drawing (seed §3.4): tees, cusps, hidden contours, Huffman labels");
+  complete->add_option("SKETCH", complete_path, "sketch/1 JSON document of visible contours")->required()->check(CLI::ExistingFile);
+  complete->add_flag("--json", as_json, "print tees, cusps, hidden contours (Bezier control points and labels), labeled edges and energies as JSON");
+  complete->add_option("--svg", svg, "draw the configurations (visible black, hidden label 1 blue, label 2 red), one panel each");
+  complete->add_option("--alternatives", alternatives, "configurations to return, best first")->capture_default_str()->check(CLI::Range(1, 16));
+  complete->add_option("--beam", beam, "beam width of the search")->capture_default_str()->check(CLI::Range(1, 64));
+
   CLI11_PARSE(app, argc, argv);
   // Check the output formats before doing any work.
   for (const auto* outs : {&inflate_out.meshes, &run_out.meshes})
@@ -197,5 +338,6 @@ int main(int argc, char** argv) {
     }
   if (*inflate) return cmd_inflate(sketch_path, mode, inflate_out);
   if (*run) return cmd_run(session_path, run_out, save);
+  if (*complete) return cmd_complete(complete_path, as_json, svg, alternatives, beam);
   return 0;
 }

@@ -34,6 +34,12 @@ struct CompletionEnergyOptions {
   double epsilon2 = 2.5;  // 1 up to this one, then growing as e^angle (continuous: e^(angle - eps2))
 };
 
+/// The two sums of E_curve over a polyline: its length in world units and its total absolute turning.
+struct CurveMeasure {
+  double length = 0, turning = 0;
+};
+CurveMeasure measure_curve(const std::vector<Eigen::Vector2d>& polyline, const CompletionEnergyOptions& options = {});
+
 /// E_curve = exp(sum l_i) * sum |dtheta_i| over a polyline (seed §3.4.3, Figure 3.12).
 double curve_energy(const std::vector<Eigen::Vector2d>& polyline, const CompletionEnergyOptions& options = {});
 

@@ -27,4 +27,17 @@ class NumericalFailure : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// UncompletableDrawing: a contour drawing that no good surface can produce (seed §3.4.6,
+/// Figure 3.2), or one for which figural completion finds no consistent configuration; `reason()`
+/// says which, the message says where.
+class UncompletableDrawing : public InvalidInput {
+ public:
+  enum class Reason { open_segment, cusp_in_outer_region, tee_in_outer_region, clockwise_outline, tee_from_surface_side, no_valid_pairing };
+  UncompletableDrawing(Reason reason, const std::string& message) : InvalidInput(message), reason_(reason) {}
+  Reason reason() const { return reason_; }
+
+ private:
+  Reason reason_;
+};
+
 }  // namespace inkshape::core

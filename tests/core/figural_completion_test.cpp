@@ -1,0 +1,123 @@
+#include "inkshape/core/figural_completion.h"
+
+#include <gtest/gtest.h>
+
+#include "blob_fixtures.h"
+#include "inkshape/core/errors.h"
+#include "inkshape/core/huffman_validator.h"
+#include "visible_contours.h"
+
+namespace inkshape::core {
+namespace {
+
+using namespace test_fixtures;
+using namespace test_oracle;
+
+std::size_t hidden_cusps(const CompletionConfiguration& c) {
+  std::size_t n = 0;
+  for (const auto& h : c.hidden) n += h.hidden_cusp.has_value();
+  return n;
+}
+
+// The corpus: four drawings need no completion; the bean gets one hidden cusp, a label-1 curve from
+// the visible cusp to it and a label-2 curve from it to the tee (seed Figure 3.17).
+TEST(FiguralCompletion, CorpusWithoutJunctionsNeedsNoHiddenContours) {
+  for (const char* name : {"circle", "cigar", "torus", "two_blobs"}) {
+    SCOPED_TRACE(name);
+    const FiguralCompletion f = complete_figure(sketch(name));
+    ASSERT_FALSE(f.configurations.empty());
+    EXPECT_TRUE(f.configurations[0].hidden.empty());
+    EXPECT_TRUE(huffman_violations(f.configurations[0].drawing).empty());
+  }
+}
+
+TEST(FiguralCompletion, BeanGetsOneHiddenCuspBetweenLabelOneAndLabelTwo) {
+  const FiguralCompletion f = complete_figure(sketch("bean"));
+  ASSERT_FALSE(f.configurations.empty());
+  const CompletionConfiguration& best = f.configurations[0];
+  ASSERT_EQ(best.hidden.size(), 1u);
+  const HiddenContour& h = best.hidden[0];
+  ASSERT_TRUE(h.hidden_cusp.has_value());
+  ASSERT_EQ(h.pieces.size(), 2u);
+  // The bean's stroke starts at the visible cusp and ends at the tee: the hidden contour runs from
+  // the tee (label 2) to the hidden cusp and on to the visible cusp (label 1).
+  const ContourEndpoint& from = f.junctions.endpoints[static_cast<std::size_t>(h.from)];
+  const ContourEndpoint& to = f.junctions.endpoints[static_cast<std::size_t>(h.to)];
+  EXPECT_EQ(from.kind, EndpointKind::tee);
+  EXPECT_EQ(to.kind, EndpointKind::cusp);
+  EXPECT_EQ(h.labels, (std::vector<int>{2, 1}));
+  EXPECT_EQ(hidden_cusps(best), 1u);
+  EXPECT_TRUE(huffman_violations(best.drawing).empty());
+  // The hidden cusp lies inside the bean's outline (it is hidden behind the body, §3.4.5).
+  EXPECT_GE(sheets_at(best.drawing, h.hidden_cusp->position + Eigen::Vector2d(2, 2)), 2);
+}
+
+TEST(FiguralCompletion, ImpossibleDrawingsAreRejectedWithTheirReason) {
+  auto reason_of = [](const Sketch& s) {
+    try {
+      (void)complete_figure(s);
+    } catch (const UncompletableDrawing& e) {
+      return e.reason();
+    }
+    ADD_FAILURE() << "completed";
+    return UncompletableDrawing::Reason::no_valid_pairing;
+  };
+  EXPECT_EQ(reason_of(sketch("open_segment")), UncompletableDrawing::Reason::open_segment);
+  EXPECT_EQ(reason_of(sketch("clockwise_outline")), UncompletableDrawing::Reason::clockwise_outline);
+  // A cusp in the outer region: a stroke that ends outside a circle after touching it from outside
+  // would be a tee whose hidden part is behind the circle, but its free end is a cusp outside.
+  Sketch cusp_out;
+  cusp_out.strokes = {circle_stroke(512, 384, 150, 96), line_stroke({{700, 384}, {680, 384}, {662, 384}})};
+  cusp_out.strokes[0].points.back() = cusp_out.strokes[0].points.front();
+  // The circle must run counter-clockwise on screen: reverse the points of circle_stroke (y down).
+  std::reverse(cusp_out.strokes[0].points.begin(), cusp_out.strokes[0].points.end());
+  EXPECT_EQ(reason_of(cusp_out), UncompletableDrawing::Reason::cusp_in_outer_region);
+}
+
+// An independent oracle: drawings computed from known surfaces.
+struct OracleCase {
+  const char* name;
+  std::vector<SurfaceMesh> meshes;
+};
+
+std::vector<OracleCase> oracle_cases() {
+  std::vector<OracleCase> c;
+  c.push_back({"ellipsoid", {transformed(ellipsoid(2.0, 1.0, 0.8), rotation_z(20) * rotation_x(30), {0, 0, 0})}});
+  // Tilts: seen from above (two loops), and with two cusps and two tees on the inner contour. (Nearly
+  // edge-on, from about 70 degrees, the inner contour is one arc between two cusps, whose hidden
+  // half a Bezier tangent to the arc at both cusps cannot follow: a known limit, not tested.)
+  for (const auto& [name, tilt] : {std::pair{"torus_0", 0.0}, {"torus_62", 62.0}, {"torus_68", 68.0}})
+    c.push_back({name, {transformed(torus(1.5, 0.55), rotation_x(tilt), {0, 0, 0})}});
+  // A bent ellipsoid seen so that one end passes behind the body: one tee and one cusp (Figure 3.3).
+  c.push_back({"bean", {transformed(bean(1.5, 0.5, 0.9), rotation_x(60) * rotation_y(-60), {0, 0, 0})}});
+  c.push_back({"bean_bigger", {transformed(bean(1.95, 0.65, 1.56), rotation_x(70) * rotation_y(-60), {0, 0, 0})}});
+  c.push_back({"two_ellipsoids", {transformed(ellipsoid(1.2, 0.8, 0.8), Eigen::Matrix3d::Identity(), {-0.6, 0, 1.0}),
+                                  transformed(ellipsoid(1.3, 0.9, 0.7), Eigen::Matrix3d::Identity(), {0.9, 0.3, -1.0})}});
+  c.push_back({"body_with_leg", {transformed(ellipsoid(1.8, 0.8, 0.8), Eigen::Matrix3d::Identity(), {0, 0.4, 0}),
+                                 transformed(ellipsoid(0.3, 0.9, 0.3), rotation_z(10), {0.9, -0.6, -0.3})}});
+  return c;
+}
+
+TEST(FiguralCompletion, OracleDrawingsOfKnownSurfaces) {
+  for (const OracleCase& oc : oracle_cases()) {
+    SCOPED_TRACE(oc.name);
+    const OracleDrawing d = visible_contours(oc.meshes);
+    FiguralCompletion f;
+    try {
+      f = complete_figure(d.sketch);
+    } catch (const InvalidInput& e) {
+      ADD_FAILURE() << e.what();
+      continue;
+    }
+    EXPECT_EQ(static_cast<int>(f.junctions.tees()), d.tees);
+    EXPECT_EQ(static_cast<int>(f.junctions.cusps()), d.cusps);
+    ASSERT_FALSE(f.configurations.empty());
+    const CompletionConfiguration& best = f.configurations[0];
+    EXPECT_EQ(huffman_violations(best.drawing), std::vector<std::string>{});
+    // Every closed contour's cusps (visible and hidden) pair up: the hidden cusps make the count even.
+    EXPECT_EQ((d.cusps + static_cast<int>(hidden_cusps(best))) % 2, 0);
+  }
+}
+
+}  // namespace
+}  // namespace inkshape::core
