@@ -121,3 +121,41 @@ BENCHMARK(BM_MergeBodyAndTail)->Unit(benchmark::kMillisecond);
 }  // namespace
 
 BENCHMARK_MAIN();
+
+// Figural completion (seed §3.4): the bean, and rows of overlapping ellipsoids (oracle drawings)
+// with 2 (n - 1) tees: 10 and 16 endpoints.
+#include "inkshape/core/figural_completion.h"
+#include "../core/visible_contours.h"
+
+static void BM_CompleteBean(benchmark::State& state) {
+  std::ifstream in(std::string(INKSHAPE_SKETCHES) + "/bean.json");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const inkshape::core::Sketch s = inkshape::core::parse_sketch_json(ss.str());
+  for (auto _ : state) benchmark::DoNotOptimize(inkshape::core::complete_figure(s));
+}
+BENCHMARK(BM_CompleteBean)->Unit(benchmark::kMillisecond);
+
+static void BM_CompleteEllipsoidRow(benchmark::State& state) {
+  namespace o = inkshape::core::test_oracle;
+  std::vector<o::SurfaceMesh> row;
+  const int n = static_cast<int>(state.range(0));
+  for (int i = 0; i < n; ++i)
+    row.push_back(o::transformed(o::ellipsoid(0.45, 0.7, 0.4, 96, 48), Eigen::Matrix3d::Identity(),
+                                 {-2.4 + 0.6 * i, 0.15 * (i % 2), -1.0 * i}));
+  const o::OracleDrawing d = o::visible_contours(row);
+  const auto j = inkshape::core::find_junctions(d.sketch);
+  state.counters["endpoints"] = static_cast<double>(j.endpoints.size());
+  for (auto _ : state) benchmark::DoNotOptimize(inkshape::core::complete_figure(d.sketch));
+}
+BENCHMARK(BM_CompleteEllipsoidRow)->Arg(6)->Arg(9)->Unit(benchmark::kMillisecond);
+
+static void BM_HiddenCuspLookup(benchmark::State& state) {
+  const auto t = inkshape::core::HiddenCuspTable::bundled();
+  double a = 0;
+  for (auto _ : state) {
+    a += 0.001;
+    benchmark::DoNotOptimize(t.locate({400, 300}, {1, 0}, {420 + 100 * std::cos(a), 450}, {std::cos(3 * a), std::sin(3 * a)}));
+  }
+}
+BENCHMARK(BM_HiddenCuspLookup);
