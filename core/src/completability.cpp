@@ -15,12 +15,6 @@ namespace {
 
 using Reason = UncompletableDrawing::Reason;
 
-std::string at(const Eigen::Vector2d& p) {
-  char b[48];
-  std::snprintf(b, sizeof b, "(%.0f, %.0f)", p.x(), p.y());
-  return b;
-}
-
 std::string strokes_of(const ContourChain& c) {
   std::string s = c.strokes.size() == 1 ? "stroke " : "strokes ";
   for (std::size_t i = 0; i < c.strokes.size(); ++i) s += (i ? "+" : "") + std::to_string(c.strokes[i]);
@@ -130,12 +124,12 @@ void check_completable(const ContourJunctions& j, const CompletabilityOptions& o
       for (const auto& f : j.endpoints)
         if ((f.chain == e.chain && f.kind == EndpointKind::tee) || f.touched_chain == e.chain) meets = true;
       if (!meets)
-        throw UncompletableDrawing(Reason::open_segment, "open segment: " + strokes_of(ch) + " from " + at(ch.points.front()) + " to " +
-                                                             at(ch.points.back()) + " lies outside every outline and meets no other contour, so no surface can have it as its outline");
-      throw UncompletableDrawing(Reason::cusp_in_outer_region, "cusp in the outer region: " + strokes_of(ch) + " ends at " + at(e.position) +
+        throw UncompletableDrawing(Reason::open_segment, "open segment: " + strokes_of(ch) + " from " + plane::describe(ch.points.front()) + " to " +
+                                                             plane::describe(ch.points.back()) + " lies outside every outline and meets no other contour, so no surface can have it as its outline");
+      throw UncompletableDrawing(Reason::cusp_in_outer_region, "cusp in the outer region: " + strokes_of(ch) + " ends at " + plane::describe(e.position) +
                                                                      " outside every outline (a cusp needs surface around it)");
     } else if (outer.classify_along(e.position, e.direction, o.probe_px) == 1) {
-      throw UncompletableDrawing(Reason::tee_in_outer_region, "T-junction in the outer region: " + strokes_of(ch) + " ends at " + at(e.position) +
+      throw UncompletableDrawing(Reason::tee_in_outer_region, "T-junction in the outer region: " + strokes_of(ch) + " ends at " + plane::describe(e.position) +
                                                                   " on a contour with nothing behind it (its hidden continuation would lie outside every outline)");
     }
   }
@@ -148,7 +142,7 @@ void check_completable(const ContourJunctions& j, const CompletabilityOptions& o
       if (outer.classify_along(0.5 * (a + b), plane::user_left(b - a), o.probe_px) == 1)
         throw UncompletableDrawing(Reason::clockwise_outline,
                                    ch.closed ? "clockwise outermost contour: " + strokes_of(ch) + " runs clockwise (the surface lies to the left of a stroke, so an outline is drawn counter-clockwise)"
-                                             : "the outer region lies on the surface side of " + strokes_of(ch) + " near " + at(a) +
+                                             : "the outer region lies on the surface side of " + strokes_of(ch) + " near " + plane::describe(a) +
                                                    " (the surface lies to the left of a stroke: reverse it)");
     }
   }
@@ -160,7 +154,7 @@ void check_completable(const ContourJunctions& j, const CompletabilityOptions& o
     // The stem's point 2 samples back from its end, relative to the occluding contour's left.
     const Eigen::Vector2d back = e.at_start ? stem[std::min<std::size_t>(2, stem.size() - 1)] : stem[stem.size() - 1 - std::min<std::size_t>(2, stem.size() - 1)];
     if (plane::user_left(along).dot(back - e.position) > 0)
-      throw UncompletableDrawing(Reason::tee_from_surface_side, "T-junction at " + at(e.position) + ": " + strokes_of(j.chains[static_cast<std::size_t>(e.chain)]) +
+      throw UncompletableDrawing(Reason::tee_from_surface_side, "T-junction at " + plane::describe(e.position) + ": " + strokes_of(j.chains[static_cast<std::size_t>(e.chain)]) +
                                                                     " arrives from the surface side of the contour it ends on, where it would be hidden");
   }
 }

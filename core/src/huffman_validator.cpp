@@ -10,12 +10,6 @@ namespace inkshape::core {
 
 namespace {
 
-std::string at(const Eigen::Vector2d& p) {
-  char b[48];
-  std::snprintf(b, sizeof b, "(%.0f, %.0f)", p.x(), p.y());
-  return b;
-}
-
 // A point on the edge about a quarter of its length from the given end: where its side of a
 // junction is judged.
 Eigen::Vector2d branch_point(const DrawingEdge& e, bool from_start) {
@@ -76,7 +70,7 @@ std::vector<std::string> huffman_violations(const LabeledDrawing& d) {
   }
   for (std::size_t v = 0; v < nv; ++v) {
     const DrawingVertex& x = d.vertices[v];
-    const std::string where = at(x.position);
+    const std::string where = plane::describe(x.position);
     if (in[v].size() != outgoing[v].size()) {
       out.push_back("vertex at " + where + ": " + std::to_string(in[v].size()) + " contours arrive, " + std::to_string(outgoing[v].size()) + " leave");
       continue;
@@ -141,12 +135,12 @@ std::vector<std::string> huffman_violations(const LabeledDrawing& d) {
     const Eigen::Vector2d mid = 0.5 * (a + b), n = plane::user_left(b - a);
     const int left = sheets_at(d, mid + 0.75 * n), right = sheets_at(d, mid - 0.75 * n);
     if (right < 0 || left < 0)
-      out.push_back("edge " + std::to_string(k) + " near " + at(mid) + ": a region with " + std::to_string(std::min(left, right)) + " sheets");
+      out.push_back("edge " + std::to_string(k) + " near " + plane::describe(mid) + ": a region with " + std::to_string(std::min(left, right)) + " sheets");
     else if (left != right + 2)
-      out.push_back("edge " + std::to_string(k) + " near " + at(mid) + ": " + std::to_string(left) + " sheets on its left, " + std::to_string(right) +
+      out.push_back("edge " + std::to_string(k) + " near " + plane::describe(mid) + ": " + std::to_string(left) + " sheets on its left, " + std::to_string(right) +
                     " on its right (the surface side has two more)");
     else if (e.label > right)
-      out.push_back("edge " + std::to_string(k) + " near " + at(mid) + ": label " + std::to_string(e.label) + " but only " + std::to_string(right) +
+      out.push_back("edge " + std::to_string(k) + " near " + plane::describe(mid) + ": label " + std::to_string(e.label) + " but only " + std::to_string(right) +
                     " sheets beside it");
   }
   // Cusps on every closed contour come in pairs.
@@ -161,7 +155,7 @@ std::vector<std::string> huffman_violations(const LabeledDrawing& d) {
       cusps += kind == VertexKind::visible_cusp || kind == VertexKind::hidden_cusp;
       e = static_cast<std::size_t>(d.edges[e].next);
     }
-    if (cusps % 2 != 0) out.push_back("a closed contour through " + at(d.edges[k].points.front()) + " has " + std::to_string(cusps) + " cusps (odd)");
+    if (cusps % 2 != 0) out.push_back("a closed contour through " + plane::describe(d.edges[k].points.front()) + " has " + std::to_string(cusps) + " cusps (odd)");
   }
   return out;
 }

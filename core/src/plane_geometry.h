@@ -1,6 +1,8 @@
 #pragma once
 
+#include <cstdio>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -15,6 +17,13 @@ inline double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return
 /// The unit normal on the left of direction d as the user sees the canvas (the surface side of a
 /// contour drawn along d; design "Coordinates").
 inline Eigen::Vector2d user_left(const Eigen::Vector2d& d) { return Eigen::Vector2d(d.y(), -d.x()).normalized(); }
+
+/// A canvas point as messages show it: "(x, y)" in whole pixels.
+inline std::string describe(const Eigen::Vector2d& p) {
+  char b[48];
+  std::snprintf(b, sizeof b, "(%.0f, %.0f)", p.x(), p.y());
+  return b;
+}
 
 /// The crossing point of segments [a0, a1] and [b0, b1], if they cross (touching counts).
 inline std::optional<Eigen::Vector2d> segment_crossing(const Eigen::Vector2d& a0, const Eigen::Vector2d& a1,

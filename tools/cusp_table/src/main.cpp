@@ -136,11 +136,10 @@ std::size_t table_size(const Config& c) {
 }
 
 // The table's cell i: (scale, alpha, phi) in the table's order.
-core::HiddenCuspEntry compute_cell(const Config& c, const ct::WalkField& f, std::size_t i, int alpha_bins, int phi_bins,
+core::HiddenCuspEntry compute_cell(const ct::WalkField& f, std::size_t i, int alpha_bins, int phi_bins,
                                    const std::vector<double>& scales) {
   const std::size_t per_scale = static_cast<std::size_t>(alpha_bins) * static_cast<std::size_t>(phi_bins);
   const std::size_t s = i / per_scale, a = (i % per_scale) / static_cast<std::size_t>(phi_bins), q = i % static_cast<std::size_t>(phi_bins);
-  (void)c;
   return ct::find_hidden_cusp(f, kTwoPi * static_cast<double>(a) / alpha_bins, kTwoPi * static_cast<double>(q) / phi_bins, scales[s]);
 }
 
@@ -189,7 +188,7 @@ int run(const Config& c) {
     field.simulate(batch, field.walks() + 1, c.threads);  // the batch's seed is where it starts: resumable, reproducible
     field.prepare();
     std::vector<core::HiddenCuspEntry> probe_now(probe_cells);
-    parallel_cells(c.threads, 0, probe_cells, [&](std::size_t i) { probe_now[i] = compute_cell(c, field, i, probe, probe, c.scales); },
+    parallel_cells(c.threads, 0, probe_cells, [&](std::size_t i) { probe_now[i] = compute_cell(field, i, probe, probe, c.scales); },
                    [](std::size_t) {});
     json entry = {{"walks", field.walks()}, {"seconds", seconds_since(t0)}};
     if (!p.previous_probe.empty()) {
@@ -215,7 +214,7 @@ int run(const Config& c) {
   const std::size_t chunk = std::max<std::size_t>(1, n / 20);
   for (std::size_t begin = p.table_done; begin < n; begin += chunk) {
     const std::size_t end = std::min(n, begin + chunk);
-    parallel_cells(c.threads, begin, end, [&](std::size_t i) { p.table[i] = compute_cell(c, field, i, c.alpha_bins, c.phi_bins, c.scales); },
+    parallel_cells(c.threads, begin, end, [&](std::size_t i) { p.table[i] = compute_cell(field, i, c.alpha_bins, c.phi_bins, c.scales); },
                    [](std::size_t) {});
     p.table_done = end;
     const double el = seconds_since(t_table);

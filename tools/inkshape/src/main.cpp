@@ -38,6 +38,23 @@ bool read_file(const std::string& path, std::string& out, std::string& error) {
   return true;
 }
 
+// Reads and parses a document; on failure says why (naming the file) and returns false.
+template <class Document, class Parse>
+bool load_document(const std::string& path, Parse parse, Document& out) {
+  std::string text, error;
+  if (!read_file(path, text, error)) {
+    fail(error);
+    return false;
+  }
+  try {
+    out = parse(text);
+  } catch (const core::InvalidInput& e) {
+    fail(path + ": " + e.what());
+    return false;
+  }
+  return true;
+}
+
 double elapsed_ms(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since).count();
 }
@@ -111,14 +128,8 @@ bool apply_all(core::Session& session, const std::vector<std::pair<std::string, 
 }
 
 int cmd_inflate(const std::string& path, const std::string& mode, const Outputs& out) {
-  std::string text, error;
-  if (!read_file(path, text, error)) return fail(error);
   core::Sketch sketch;
-  try {
-    sketch = core::parse_sketch_json(text);
-  } catch (const core::InvalidInput& e) {
-    return fail(path + ": " + e.what());
-  }
+  if (!load_document(path, core::parse_sketch_json, sketch)) return 1;
   const std::string m = mode.empty() ? sketch.mode : mode;
   if (m != "blobs")
     return fail("mode \"" + m + "\" is not available yet (contour and curves modes are their own issues); use --mode blobs");
@@ -137,14 +148,8 @@ int cmd_inflate(const std::string& path, const std::string& mode, const Outputs&
 }
 
 int cmd_run(const std::string& path, const Outputs& out, const std::string& save) {
-  std::string text, error;
-  if (!read_file(path, text, error)) return fail(error);
   core::SessionDocument doc;
-  try {
-    doc = core::parse_session_json(text);
-  } catch (const core::InvalidInput& e) {
-    return fail(path + ": " + e.what());
-  }
+  if (!load_document(path, core::parse_session_json, doc)) return 1;
   core::SessionOptions options;
   options.canvas = doc.sketch.canvas;
   core::Session session(options);
@@ -253,14 +258,8 @@ std::string completion_svg(const core::FiguralCompletion& f, const core::Canvas&
 }
 
 int cmd_complete(const std::string& path, bool as_json, const std::string& svg, int alternatives, int beam) {
-  std::string text, error;
-  if (!read_file(path, text, error)) return fail(error);
   core::Sketch sketch;
-  try {
-    sketch = core::parse_sketch_json(text);
-  } catch (const core::InvalidInput& e) {
-    return fail(path + ": " + e.what());
-  }
+  if (!load_document(path, core::parse_sketch_json, sketch)) return 1;
   core::FiguralCompletionOptions o;
   o.alternatives = alternatives;
   o.search.beam_width = beam;
