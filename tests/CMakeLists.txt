@@ -78,6 +78,10 @@ inkshape_test(replay_tests
   replay/trace_decode_test.cpp
   replay/trace_pen_source_test.cpp)
 target_link_libraries(replay_tests PRIVATE inkshape::replay inkshape::host inkshape::device_proto)
+inkshape_test(cusp_table_tests
+  cusp_table/walk_field_test.cpp
+  cusp_table/meeting_search_test.cpp)
+target_link_libraries(cusp_table_tests PRIVATE inkshape::cusp_table)
 target_include_directories(core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(device_proto_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(host_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,10 @@
 namespace inkshape::core {
 
 namespace {
+
+// Stems that meet the occluding contour closer than this to tangent (radians) arrive from neither
+// side as far as the drawing can tell.
+constexpr double kTangentTeeRadians = 10.0 * std::numbers::pi / 180.0;
 
 using Reason = UncompletableDrawing::Reason;
 
@@ -151,9 +156,11 @@ void check_completable(const ContourJunctions& j, const CompletabilityOptions& o
     const auto& stem = j.chains[static_cast<std::size_t>(e.chain)].points;
     const auto& q = j.chains[static_cast<std::size_t>(e.touched_chain)].points;
     const Eigen::Vector2d along = q[(e.touched_segment + 1) % q.size()] - q[e.touched_segment];
-    // The stem's point 2 samples back from its end, relative to the occluding contour's left.
-    const Eigen::Vector2d back = e.at_start ? stem[std::min<std::size_t>(2, stem.size() - 1)] : stem[stem.size() - 1 - std::min<std::size_t>(2, stem.size() - 1)];
-    if (plane::user_left(along).dot(back - e.position) > 0)
+    // The stem's last segment crosses the occluding contour from its right (Rule 1's other half).
+    // A stem within a few degrees of tangent is not decided by it: drawing noise turns either way.
+    const Eigen::Vector2d inner = e.at_start ? stem[1] : stem[stem.size() - 2];
+    const Eigen::Vector2d arriving = (e.position - inner).normalized();
+    if (plane::user_left(along).dot(arriving) < -std::sin(kTangentTeeRadians))
       throw UncompletableDrawing(Reason::tee_from_surface_side, "T-junction at " + plane::describe(e.position) + ": " + strokes_of(j.chains[static_cast<std::size_t>(e.chain)]) +
                                                                     " arrives from the surface side of the contour it ends on, where it would be hidden");
   }

@@ -22,10 +22,15 @@ double angle_between(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   return std::atan2(std::abs(a.x() * b.y() - a.y() * b.x()), a.dot(b));
 }
 
-// The unit tangent at a chain's end, pointing out of the chain (away from its interior).
-Eigen::Vector2d outward_tangent(const std::vector<Eigen::Vector2d>& p, bool at_start) {
-  const Eigen::Vector2d d = at_start ? Eigen::Vector2d(p[0] - p[1]) : Eigen::Vector2d(p[p.size() - 1] - p[p.size() - 2]);
-  return d.normalized();
+// The unit tangent at a chain's end, pointing out of the chain (away from its interior): the chord
+// from the first point at least `chord` back, so that a last sample close to the end (the raw end
+// point kept after resampling, pen jitter) does not turn it.
+Eigen::Vector2d outward_tangent(const std::vector<Eigen::Vector2d>& p, bool at_start, double chord) {
+  const std::size_t n = p.size();
+  const Eigen::Vector2d& end = at_start ? p[0] : p[n - 1];
+  Eigen::Vector2d back = at_start ? p[1] : p[n - 2];
+  for (std::size_t k = 1; k < n && (back - end).norm() < chord; ++k) back = at_start ? p[k] : p[n - 1 - k];
+  return (end - back).normalized();
 }
 
 // Closest point of segment ab to q.
@@ -102,16 +107,18 @@ ContourJunctions find_junctions(const Sketch& sketch, const JunctionOptions& o) 
       ContourEndpoint e;
       e.chain = static_cast<int>(c);
       e.at_start = at_start;
-      e.position = at_start ? pts.front() : pts.back();
-      const Eigen::Vector2d tangent = outward_tangent(pts, at_start);
+      const Eigen::Vector2d end = at_start ? pts.front() : pts.back();
+      e.position = end;
+      const Eigen::Vector2d tangent = outward_tangent(pts, at_start, o.resample_px);
       double best = std::numeric_limits<double>::infinity();
       for (std::size_t k = 0; k < out.chains.size(); ++k) {
         const auto& q = out.chains[k].points;
         const std::size_t segments = out.chains[k].closed ? q.size() : q.size() - 1;
         for (std::size_t i = 0; i < segments; ++i) {
           double t;
-          const Eigen::Vector2d x = closest_on_segment(q[i], q[(i + 1) % q.size()], e.position, t);
-          const double dist = (x - e.position).norm();
+          // Distances from the stroke's own end, not from a point it was snapped to so far.
+          const Eigen::Vector2d x = closest_on_segment(q[i], q[(i + 1) % q.size()], end, t);
+          const double dist = (x - end).norm();
           if (dist > o.tee_px || dist >= best) continue;
           if (k == c) {
             // Along its own chain, the interior starts 3 tee_px of arc length from the endpoint.

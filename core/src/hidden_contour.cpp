@@ -31,30 +31,40 @@ std::vector<Eigen::Vector2d> HiddenContour::polyline(int samples_per_piece) cons
 
 namespace {
 
-// The point of a piece a quarter of the way from the given end: far enough from the endpoint to
-// show which side the piece bends to, near enough to be about that endpoint (our choice for the
-// seed's "Bezier point closest to" the endpoint, Figure 3.16).
-Eigen::Vector2d probe_point(const CubicBezier& piece, bool from_start) { return piece.at(from_start ? 0.25 : 0.75); }
+// The point of a cusp's visible branch level with `probe` along the cusp's direction (the branch
+// leaves the cusp along it): where the branch first comes level, which jitter at its very end does
+// not stop; on the tangent line when it never does.
+Eigen::Vector2d abreast(const ContourChain& chain, const ContourEndpoint& e, const Eigen::Vector2d& probe) {
+  const auto& q = chain.points;
+  const double s = (probe - e.position).dot(e.direction);
+  Eigen::Vector2d prev = e.position;
+  double prev_s = 0;
+  for (std::size_t k = 1; k < q.size(); ++k) {
+    const Eigen::Vector2d& p = e.at_start ? q[k] : q[q.size() - 1 - k];
+    const double ps = (p - e.position).dot(e.direction);
+    if (prev_s < s && ps >= s) return prev + (s - prev_s) / (ps - prev_s) * (p - prev);
+    prev = p;
+    prev_s = ps;
+  }
+  return e.position + s * e.direction;
+}
 
 // Rules 1-3 at one endpoint of the contour; `from_start` when the contour leaves this endpoint.
 PairRule check_endpoint(const ContourJunctions& j, const ContourEndpoint& e, const CubicBezier& piece, bool from_start) {
-  const Eigen::Vector2d b = probe_point(piece, from_start) - e.position;
+  const Eigen::Vector2d probe = rule_probe(piece, from_start);
   if (e.kind == EndpointKind::tee) {
     // Rule 1: the hidden contour continues on the occluding contour's surface side (its left):
     // the stem's visible part is in front of the fold, the hidden part behind it (ALGORITHMS §2.3).
     const auto& q = j.chains[static_cast<std::size_t>(e.touched_chain)].points;
     const Eigen::Vector2d along = q[(e.touched_segment + 1) % q.size()] - q[e.touched_segment];
-    return plane::user_left(along).dot(b) >= 0 ? PairRule::ok : PairRule::rule1_tee_side;
+    return plane::user_left(along).dot(probe - e.position) >= 0 ? PairRule::ok : PairRule::rule1_tee_side;
   }
   // Rule 2: at a cusp the branch that leaves lies on the left of the one that arrives (the wedge
   // between them has two more sheets, ALGORITHMS §1.5). A chain that ends at the cusp arrives
   // along -direction, so the hidden branch lies on the user's right of `direction`; a chain that
   // starts there leaves along `direction` and the hidden branch arrives on its left.
-  const double side = plane::user_left(e.direction).dot(b);
-  if (e.at_start ? side < 0 : side > 0) return PairRule::rule2_cusp_side;
-  // Rule 3: the hidden branch heads back along the visible one, not past the cusp's tip.
-  if (e.direction.dot(b) < 0) return PairRule::rule3_cusp_direction;
-  return PairRule::ok;
+  return cusp_branch_rule(e.position, e.direction, e.at_start ? BranchSide::left : BranchSide::right, probe,
+                          abreast(j.chains[static_cast<std::size_t>(e.chain)], e, probe));
 }
 
 bool near_any(const Eigen::Vector2d& x, std::initializer_list<Eigen::Vector2d> points, double r) {
@@ -90,7 +100,9 @@ PairCompletion complete_pair(const ContourJunctions& j, int a, int b, const Hidd
     // Figure 3.13: through a hidden cusp where the walks from both ends meet with the same heading.
     const ContourEndpoint& tee = tee_from ? from : to;
     const ContourEndpoint& cusp = tee_from ? to : from;
-    const HiddenCusp hc = table.locate(tee.position, tee.direction, cusp.position, cusp.direction);
+    // Rule 2 puts the hidden branch on the surface side: the left of a chain that starts at the cusp.
+    const HiddenCusp hc = table.locate(tee.position, tee.direction, cusp.position, cusp.direction,
+                                       cusp.at_start ? BranchSide::left : BranchSide::right);
     h.hidden_cusp = hc;
     // Both branches arrive at the hidden cusp heading hc.direction; the contour reverses there.
     h.pieces = {completion_curve(from.position, from.direction, hc.position, -hc.direction),
@@ -110,18 +122,41 @@ PairCompletion complete_pair(const ContourJunctions& j, int a, int b, const Hidd
     out.rule = r;
     return out;
   }
-  // Rule 4: no crossing with a visible contour away from the contour's own ends.
+  // Rule 4: no crossing with a visible contour away from the contour's own ends. At a cusp the
+  // hidden branch is tangent to the visible one and runs within a pixel of it for a while, which
+  // the polylines see as crossings: up to the probe point, where Rule 2 has checked the side, they
+  // do not count against the cusp's own branch.
+  const auto hugging = [&](const ContourEndpoint& e, const CubicBezier& piece, bool at_start) {
+    return e.kind == EndpointKind::cusp ? (rule_probe(piece, at_start) - e.position).norm() : 0.0;
+  };
+  const double hug_from = hugging(from, h.pieces.front(), true), hug_to = hugging(to, h.pieces.back(), false);
   const std::vector<Eigen::Vector2d> line = h.polyline(o.samples_per_piece);
-  for (const ContourChain& c : j.chains) {
+  for (std::size_t k = 0; k < j.chains.size(); ++k) {
+    const ContourChain& c = j.chains[k];
     std::vector<Eigen::Vector2d> q = c.points;
     if (c.closed) q.push_back(q.front());
-    for (const Eigen::Vector2d& x : plane::polyline_crossings(line, q))
-      if (!near_any(x, {from.position, to.position}, o.endpoint_clearance_px)) {
-        out.rule = PairRule::rule4_crosses_visible;
-        return out;
-      }
+    const int chain = static_cast<int>(k);
+    for (const Eigen::Vector2d& x : plane::polyline_crossings(line, q)) {
+      if (near_any(x, {from.position, to.position}, o.endpoint_clearance_px)) continue;
+      if (chain == from.chain && (x - from.position).norm() < hug_from) continue;
+      if (chain == to.chain && (x - to.position).norm() < hug_to) continue;
+      out.rule = PairRule::rule4_crosses_visible;
+      return out;
+    }
   }
   return out;
+}
+
+Eigen::Vector2d rule_probe(const CubicBezier& piece, bool at_start) { return piece.at(at_start ? 0.25 : 0.75); }
+
+PairRule cusp_branch_rule(const Eigen::Vector2d& cusp, const Eigen::Vector2d& direction, BranchSide side,
+                          const Eigen::Vector2d& probe, const Eigen::Vector2d& abreast, double margin) {
+  const Eigen::Vector2d b = probe - cusp;
+  const double left = plane::user_left(direction).dot(probe - abreast);
+  if ((side == BranchSide::left ? left : -left) < margin) return PairRule::rule2_cusp_side;
+  // Rule 3: the hidden branch heads back along the visible one, not past the cusp's tip.
+  if (direction.dot(b) < 0) return PairRule::rule3_cusp_direction;
+  return PairRule::ok;
 }
 
 bool hidden_contours_cross(const HiddenContour& a, const HiddenContour& b, const ContourJunctions& j, const HiddenContourOptions& o) {

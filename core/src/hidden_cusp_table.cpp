@@ -13,7 +13,7 @@ namespace inkshape::core {
 namespace {
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
-constexpr int kFormatVersion = 1;
+constexpr int kFormatVersion = 2;  // 2: entries for hidden branches on the cusp's +y side
 
 // The numbers of the text format, // comments skipped, separated by commas and white space.
 std::vector<double> numbers_of(std::string_view text) {
@@ -94,7 +94,8 @@ std::string HiddenCuspTable::to_text() const {
   char line[160];
   out += "// inkshape hidden-cusp table (seed §3.4.3), written by inkshape-cusp-table; regenerate, do not edit.\n";
   out += "// version, alpha bins, phi bins, scales, step px, sigma, mean steps, walks; then the scales (pair\n";
-  out += "// distance in steps); then per scale, alpha, phi: hidden cusp x, y, theta, log density.\n";
+  out += "// distance in steps); then per scale, alpha, phi: hidden cusp x, y, theta, log density, for a\n";
+  out += "// hidden branch on the +y side of the cusp's heading (the other side is the mirror image).\n";
   std::snprintf(line, sizeof line, "%d, %d, %d, %zu, %.9g, %.9g, %.9g, %llu,\n", kFormatVersion, alpha_bins_, phi_bins_,
                 scales_.size(), model_.step_px, model_.sigma, model_.mean_steps, walks_);
   out += line;
@@ -152,8 +153,12 @@ HiddenCuspEntry HiddenCuspTable::normalized(double alpha, double phi, double sca
 // seed §3.4.3: rotate and translate so the tee sits at the origin heading +x, scale so the cusp lies
 // on the unit circle, look up, and map the hidden cusp back.
 HiddenCusp HiddenCuspTable::locate(const Eigen::Vector2d& tee, const Eigen::Vector2d& tee_direction,
-                                   const Eigen::Vector2d& cusp, const Eigen::Vector2d& cusp_direction) const {
-  const Eigen::Vector2d u = tee_direction.normalized(), v(-u.y(), u.x());
+                                   const Eigen::Vector2d& cusp, const Eigen::Vector2d& cusp_direction,
+                                   BranchSide side) const {
+  // v is the user's right of u on the canvas (y down): the table's +y. A left branch is looked up in
+  // the mirror image, whose frame has v flipped.
+  const Eigen::Vector2d u = tee_direction.normalized();
+  const Eigen::Vector2d v = (side == BranchSide::right ? 1.0 : -1.0) * Eigen::Vector2d(-u.y(), u.x());
   const Eigen::Vector2d rel = cusp - tee;
   const double distance = rel.norm();
   if (!(distance > 0)) throw InvalidInput("hidden cusp: the tee and the cusp coincide");

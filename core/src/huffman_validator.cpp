@@ -1,6 +1,8 @@
 #include "inkshape/core/huffman_validator.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <numbers>
 
@@ -10,13 +12,15 @@ namespace inkshape::core {
 
 namespace {
 
-// A point on the edge about a quarter of its length from the given end: where its side of a
-// junction is judged.
-Eigen::Vector2d branch_point(const DrawingEdge& e, bool from_start) {
-  const auto& p = e.points;
+double length_of(const DrawingEdge& e) {
   double total = 0;
-  for (std::size_t i = 1; i < p.size(); ++i) total += (p[i] - p[i - 1]).norm();
-  const double want = std::min(0.25 * total, 20.0);
+  for (std::size_t i = 1; i < e.points.size(); ++i) total += (e.points[i] - e.points[i - 1]).norm();
+  return total;
+}
+
+// The point `want` along the edge from the given end (its far end when it is shorter).
+Eigen::Vector2d point_along(const DrawingEdge& e, bool from_start, double want) {
+  const auto& p = e.points;
   double s = 0;
   for (std::size_t k = 1; k < p.size(); ++k) {
     const std::size_t i = from_start ? k : p.size() - 1 - k;
@@ -28,11 +32,28 @@ Eigen::Vector2d branch_point(const DrawingEdge& e, bool from_start) {
   return from_start ? p.back() : p.front();
 }
 
+// A point on the edge about a quarter of its length (at most 20 px) from the given end: where its
+// side of a junction is judged.
+Eigen::Vector2d branch_point(const DrawingEdge& e, bool from_start) {
+  return point_along(e, from_start, std::min(0.25 * length_of(e), 20.0));
+}
+
 // Direction of travel along the edge where it leaves its start (or arrives at its end).
 Eigen::Vector2d end_direction(const DrawingEdge& e, bool at_start) {
   const Eigen::Vector2d d = at_start ? Eigen::Vector2d(branch_point(e, true) - e.points.front())
                                      : Eigen::Vector2d(e.points.back() - branch_point(e, false));
   return d.normalized();
+}
+
+// Distance from p to the edge's polyline.
+double distance_to(const DrawingEdge& e, const Eigen::Vector2d& p) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 1; i < e.points.size(); ++i) {
+    const Eigen::Vector2d a = e.points[i - 1], ab = e.points[i] - a;
+    const double t = ab.squaredNorm() > 0 ? std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+    best = std::min(best, (a + t * ab - p).norm());
+  }
+  return best;
 }
 
 }  // namespace
@@ -86,8 +107,13 @@ std::vector<std::string> huffman_violations(const LabeledDrawing& d) {
         out.push_back("cusp at " + where + ": branch labels " + std::to_string(a.label) + " and " + std::to_string(b.label) + " differ by other than 1");
       if ((x.kind == VertexKind::visible_cusp) != (a.hidden != b.hidden))
         out.push_back("cusp at " + where + (x.kind == VertexKind::visible_cusp ? ": a visible cusp needs one visible branch" : ": a hidden cusp has a visible branch"));
-      // The leaving branch lies on the left of the arriving one (the wedge has two more sheets).
-      if (plane::user_left(end_direction(a, false)).dot(branch_point(b, true) - x.position) <= 0)
+      // The leaving branch lies on the left of the arriving one (the wedge has two more sheets):
+      // the two compared at the same distance from the cusp, since both may curve the same way, and
+      // a quarter of the shorter branch out: branches leave a cusp tangent, so nearer in they are
+      // closer together than their sampling is fine.
+      const double along = 0.25 * std::min(length_of(a), length_of(b));
+      const Eigen::Vector2d arriving = point_along(a, false, along), leaving = point_along(b, true, along);
+      if (plane::user_left(x.position - arriving).dot(leaving - arriving) <= 0)
         out.push_back("cusp at " + where + ": the leaving branch lies on the right of the arriving one");
     } else if (x.kind == VertexKind::tee) {
       if (in[v].size() != 2) {
@@ -127,13 +153,28 @@ std::vector<std::string> huffman_violations(const LabeledDrawing& d) {
     }
   }
   // Counting (ALGORITHMS §1.2): sheets on both sides of every edge.
+  // Each edge is judged where it is clearest of the others (near a cusp the branches are tangent
+  // and a fixed offset could land beyond the other branch), a little to either side.
   for (std::size_t k = 0; k < ne; ++k) {
     const DrawingEdge& e = d.edges[k];
-    const std::size_t i = e.points.size() / 2;
-    const Eigen::Vector2d a = e.points[i - 1], b = e.points[i];
-    if ((b - a).norm() == 0) continue;
-    const Eigen::Vector2d mid = 0.5 * (a + b), n = plane::user_left(b - a);
-    const int left = sheets_at(d, mid + 0.75 * n), right = sheets_at(d, mid - 0.75 * n);
+    double clearance = -1;
+    Eigen::Vector2d mid = Eigen::Vector2d::Zero(), n = Eigen::Vector2d::Zero();
+    for (std::size_t i = 1; i < e.points.size(); ++i) {
+      const Eigen::Vector2d a = e.points[i - 1], b = e.points[i];
+      if ((b - a).norm() == 0) continue;
+      const Eigen::Vector2d m = 0.5 * (a + b);
+      double c = std::numeric_limits<double>::infinity();
+      for (std::size_t o = 0; o < ne; ++o)
+        if (o != k) c = std::min(c, distance_to(d.edges[o], m));
+      if (c > clearance) {
+        clearance = c;
+        mid = m;
+        n = plane::user_left(b - a);
+      }
+    }
+    if (clearance < 0) continue;
+    const double offset = std::clamp(0.5 * clearance, 0.05, 0.75);
+    const int left = sheets_at(d, mid + offset * n), right = sheets_at(d, mid - offset * n);
     if (right < 0 || left < 0)
       out.push_back("edge " + std::to_string(k) + " near " + plane::describe(mid) + ": a region with " + std::to_string(std::min(left, right)) + " sheets");
     else if (left != right + 2)

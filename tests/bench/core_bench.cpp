@@ -155,7 +155,7 @@ static void BM_HiddenCuspLookup(benchmark::State& state) {
   double a = 0;
   for (auto _ : state) {
     a += 0.001;
-    benchmark::DoNotOptimize(t.locate({400, 300}, {1, 0}, {420 + 100 * std::cos(a), 450}, {std::cos(3 * a), std::sin(3 * a)}));
+    benchmark::DoNotOptimize(t.locate({400, 300}, {1, 0}, {420 + 100 * std::cos(a), 450}, {std::cos(3 * a), std::sin(3 * a)}, BranchSide::right));
   }
 }
 BENCHMARK(BM_HiddenCuspLookup);

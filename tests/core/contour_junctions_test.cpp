@@ -91,6 +91,24 @@ TEST(ContourJunctions, ATeeOnAnotherStroke) {
     }
 }
 
+// A stem ending 7 px from the end of one stroke and 1 px from another: the tee snaps to the nearest
+// point of the contours, measured from the stem's own end whichever stroke is looked at first.
+TEST(ContourJunctions, TeeSnapsToTheNearestContour) {
+  Sketch sk;
+  sk.strokes = {line_stroke({{320, 200}, {305, 295}}), line_stroke({{100, 301}, {500, 301}}), line_stroke({{300, 100}, {300, 300}})};
+  const ContourJunctions j = find_junctions(sk);
+  int stems = 0;
+  for (const auto& e : j.endpoints)
+    if (j.chains[static_cast<std::size_t>(e.chain)].strokes == std::vector<int>{2} && !e.at_start) {
+      ++stems;
+      EXPECT_EQ(e.kind, EndpointKind::tee);
+      EXPECT_EQ(e.touched_chain, 1);
+      EXPECT_NEAR(e.position.x(), 300.0, 1e-9);
+      EXPECT_NEAR(e.position.y(), 301.0, 1e-9);
+    }
+  EXPECT_EQ(stems, 1);
+}
+
 TEST(ContourJunctions, DegenerateStrokesAreRefused) {
   Sketch sk;
   sk.strokes = {line_stroke({{10, 10}, {10, 10}})};

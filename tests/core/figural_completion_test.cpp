@@ -83,10 +83,9 @@ struct OracleCase {
 std::vector<OracleCase> oracle_cases() {
   std::vector<OracleCase> c;
   c.push_back({"ellipsoid", {transformed(ellipsoid(2.0, 1.0, 0.8), rotation_z(20) * rotation_x(30), {0, 0, 0})}});
-  // Tilts: seen from above (two loops), and with two cusps and two tees on the inner contour. (Nearly
-  // edge-on, from about 70 degrees, the inner contour is one arc between two cusps, whose hidden
-  // half a Bezier tangent to the arc at both cusps cannot follow: a known limit, not tested.)
-  for (const auto& [name, tilt] : {std::pair{"torus_0", 0.0}, {"torus_62", 62.0}, {"torus_68", 68.0}})
+  // Tilts: seen from above (two loops), with two cusps and two tees on the inner contour, and nearly
+  // edge-on, where the inner contour is one arc between two cusps.
+  for (const auto& [name, tilt] : {std::pair{"torus_0", 0.0}, {"torus_66", 66.0}, {"torus_78", 78.0}})
     c.push_back({name, {transformed(torus(1.5, 0.55), rotation_x(tilt), {0, 0, 0})}});
   // A bent ellipsoid seen so that one end passes behind the body: one tee and one cusp (Figure 3.3).
   c.push_back({"bean", {transformed(bean(1.5, 0.5, 0.9), rotation_x(60) * rotation_y(-60), {0, 0, 0})}});
@@ -98,25 +97,68 @@ std::vector<OracleCase> oracle_cases() {
   return c;
 }
 
+// The oracle's checks on one drawing; false when the completion failed.
+bool completes_like_the_surface(const OracleDrawing& d) {
+  FiguralCompletion f;
+  try {
+    f = complete_figure(d.sketch);
+  } catch (const InvalidInput& e) {
+    ADD_FAILURE() << e.what();
+    return false;
+  }
+  EXPECT_EQ(static_cast<int>(f.junctions.tees()), d.tees);
+  EXPECT_EQ(static_cast<int>(f.junctions.cusps()), d.cusps);
+  if (f.configurations.empty()) {
+    ADD_FAILURE() << "no configuration";
+    return false;
+  }
+  const CompletionConfiguration& best = f.configurations[0];
+  EXPECT_EQ(huffman_violations(best.drawing), std::vector<std::string>{});
+  // Every closed contour's cusps (visible and hidden) pair up: the hidden cusps make the count even.
+  EXPECT_EQ((d.cusps + static_cast<int>(hidden_cusps(best))) % 2, 0);
+  return true;
+}
+
 TEST(FiguralCompletion, OracleDrawingsOfKnownSurfaces) {
   for (const OracleCase& oc : oracle_cases()) {
     SCOPED_TRACE(oc.name);
     const OracleDrawing d = visible_contours(oc.meshes);
-    FiguralCompletion f;
-    try {
-      f = complete_figure(d.sketch);
-    } catch (const InvalidInput& e) {
-      ADD_FAILURE() << e.what();
-      continue;
-    }
-    EXPECT_EQ(static_cast<int>(f.junctions.tees()), d.tees);
-    EXPECT_EQ(static_cast<int>(f.junctions.cusps()), d.cusps);
-    ASSERT_FALSE(f.configurations.empty());
-    const CompletionConfiguration& best = f.configurations[0];
-    EXPECT_EQ(huffman_violations(best.drawing), std::vector<std::string>{});
-    // Every closed contour's cusps (visible and hidden) pair up: the hidden cusps make the count even.
-    EXPECT_EQ((d.cusps + static_cast<int>(hidden_cusps(best))) % 2, 0);
+    EXPECT_EQ(d.degenerate, "");
+    completes_like_the_surface(d);
   }
+}
+
+// Sweeps of views, each drawing checked as above, skipping views at visual events (where features
+// come closer than a person draws them apart, OracleDrawing::degenerate). The bean is bent both
+// ways and seen from both sides, so the tee/cusp pair occurs in both orientations (the stroke from
+// the cusp to the tee and its mirror image); the torus tilts to nearly edge-on, where the inner
+// contour is one arc between two cusps (the cusp-cusp arc of Figure 3.22).
+TEST(FiguralCompletion, OracleSweepsOfViews) {
+  struct View {
+    std::string name;
+    SurfaceMesh mesh;
+  };
+  std::vector<View> views;
+  for (double bend : {0.9, 1.2})
+    for (double rx : {50.0, 60.0, 70.0})
+      for (double ry : {-75.0, -60.0, -45.0, 45.0, 60.0, 75.0})
+        views.push_back({"bean bend " + std::to_string(bend) + " rx " + std::to_string(rx) + " ry " + std::to_string(ry),
+                         transformed(bean(1.5, 0.5, bend), rotation_x(rx) * rotation_y(ry), {0, 0, 0})});
+  for (double tilt = 50; tilt <= 86; tilt += 4)
+    views.push_back({"torus tilt " + std::to_string(tilt), transformed(torus(1.5, 0.55), rotation_x(tilt), {0, 0, 0})});
+  int generic = 0, with_junctions = 0;
+  for (const View& v : views) {
+    SCOPED_TRACE(v.name);
+    const OracleDrawing d = visible_contours({v.mesh});
+    if (!d.degenerate.empty()) continue;
+    ++generic;
+    with_junctions += d.tees + d.cusps > 0;
+    completes_like_the_surface(d);
+  }
+  // The sweep is not vacuous: over half the views are generic (26 of 46 today) and most of those
+  // need completing (19).
+  EXPECT_GE(generic, 24);
+  EXPECT_GE(with_junctions, 16);
 }
 
 }  // namespace

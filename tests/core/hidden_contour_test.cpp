@@ -100,5 +100,18 @@ TEST(HiddenContour, Rules2And3AtACusp) {
   EXPECT_EQ(rule(V(1400, 390), V(1, 0)), PairRule::rule3_cusp_direction);
 }
 
+// Rule 2 is judged against the visible branch, not its tangent line: a branch that curves up as it
+// leaves the cusp (here leftward, hidden branch on the user's right, i.e. above) puts a probe 5 px
+// above the tangent line but below the branch on the wrong side.
+TEST(HiddenContour, Rule2FollowsACurvedBranch) {
+  const V cusp(500, 400), direction(-1, 0), branch_abreast(400, 390);
+  EXPECT_EQ(cusp_branch_rule(cusp, direction, BranchSide::right, V(400, 395), cusp), PairRule::ok);
+  EXPECT_EQ(cusp_branch_rule(cusp, direction, BranchSide::right, V(400, 395), branch_abreast), PairRule::rule2_cusp_side);
+  EXPECT_EQ(cusp_branch_rule(cusp, direction, BranchSide::right, V(400, 385), branch_abreast), PairRule::ok);
+  EXPECT_EQ(cusp_branch_rule(cusp, direction, BranchSide::left, V(400, 395), branch_abreast), PairRule::ok);
+  // A margin asks for that much clearance.
+  EXPECT_EQ(cusp_branch_rule(cusp, direction, BranchSide::right, V(400, 385), branch_abreast, 6.0), PairRule::rule2_cusp_side);
+}
+
 }  // namespace
 }  // namespace inkshape::core

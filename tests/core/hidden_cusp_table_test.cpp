@@ -32,8 +32,8 @@ TEST(HiddenCuspTable, TextRoundTripAndErrors) {
   EXPECT_EQ(u.walks(), 42u);
   EXPECT_FLOAT_EQ(u.entries()[5].y, -0.25f);
   EXPECT_THROW(HiddenCuspTable::parse("1, 2, 3"), InvalidInput);
-  EXPECT_THROW(HiddenCuspTable::parse("2, 1, 1, 1, 3, 0.15, 60, 1, 10, 0, 0, 0, 0"), InvalidInput);  // other format version
-  EXPECT_THROW(HiddenCuspTable::parse("1, 1, 1, 1, 3, 0.15, 60, 1, 10, 0, 0, x, 0"), InvalidInput);
+  EXPECT_THROW(HiddenCuspTable::parse("1, 1, 1, 1, 3, 0.15, 60, 1, 10, 0, 0, 0, 0"), InvalidInput);  // an older format (no sides)
+  EXPECT_THROW(HiddenCuspTable::parse("2, 1, 1, 1, 3, 0.15, 60, 1, 10, 0, 0, x, 0"), InvalidInput);
   EXPECT_THROW(HiddenCuspTable(RandomWalkModel{}, 2, 3, {10}, std::vector<HiddenCuspEntry>(5), 1), InvalidInput);
 }
 
@@ -57,12 +57,27 @@ TEST(HiddenCuspTable, InterpolatesBetweenNodes) {
 TEST(HiddenCuspTable, LocateIsEquivariantUnderRigidMotion) {
   const HiddenCuspTable t = HiddenCuspTable::bundled();
   const V tee(400, 300), td(1, 0), cusp(420, 450), cd(-0.2, -1);
-  const HiddenCusp h = t.locate(tee, td, cusp, cd);
+  const HiddenCusp h = t.locate(tee, td, cusp, cd, BranchSide::right);
   const Eigen::Rotation2Dd r(0.7);
   const V shift(-55, 130);
-  const HiddenCusp g = t.locate(r * tee + shift, r * td, r * cusp + shift, r * cd);
+  const HiddenCusp g = t.locate(r * tee + shift, r * td, r * cusp + shift, r * cd, BranchSide::right);
   EXPECT_LT((g.position - (r * h.position + shift)).norm(), 1e-3);
   EXPECT_LT((g.direction - r * h.direction).norm(), 1e-6);
+}
+
+// A hidden branch on the left is the mirror image of one on the right: mirroring the pair (here in
+// the canvas's x) mirrors the hidden cusp.
+TEST(HiddenCuspTable, LeftBranchIsTheMirrorOfARightOne) {
+  const HiddenCuspTable t = HiddenCuspTable::bundled();
+  const auto mirror = [](const V& p) { return V(-p.x(), p.y()); };
+  const V tee(400, 300), td(0.6, -0.8), cusp(455, 390), cd(-0.2, -1);
+  const HiddenCusp right = t.locate(tee, td, cusp, cd, BranchSide::right);
+  const HiddenCusp left = t.locate(mirror(tee), mirror(td), mirror(cusp), mirror(cd), BranchSide::left);
+  EXPECT_LT((left.position - mirror(right.position)).norm(), 1e-3);
+  EXPECT_LT((left.direction - mirror(right.direction)).norm(), 1e-6);
+  // ... and differs from a right branch of the same pair: the table knows the side.
+  const HiddenCusp other = t.locate(tee, td, cusp, cd, BranchSide::left);
+  EXPECT_GT((other.position - right.position).norm(), 1.0);
 }
 
 // Figure 3.19's remedy: the same pair shape at two sizes gets hidden cusps that are not simply scaled
@@ -71,7 +86,7 @@ TEST(HiddenCuspTable, ScalesDiffer) {
   const HiddenCuspTable t = HiddenCuspTable::bundled();
   const V tee(0, 0), td(1, 0), cd(-0.3, -1);
   const V small_cusp(20, 40), big_cusp(100, 200);
-  const HiddenCusp s = t.locate(tee, td, small_cusp, cd), b = t.locate(tee, td, big_cusp, cd);
+  const HiddenCusp s = t.locate(tee, td, small_cusp, cd, BranchSide::left), b = t.locate(tee, td, big_cusp, cd, BranchSide::left);
   const V scaled = s.position * 5.0;
   EXPECT_GT((b.position - scaled).norm(), 1.0) << "the table ignores scale";
 }

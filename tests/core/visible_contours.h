@@ -12,6 +12,7 @@
 #include <cmath>
 #include <functional>
 #include <map>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -85,6 +86,14 @@ inline SurfaceMesh transformed(SurfaceMesh m, const Eigen::Matrix3d& r, const Ei
 struct OracleDrawing {
   Sketch sketch;
   int tees = 0, cusps = 0;
+  /// The hidden parts of the contour generators (canvas pixels, unoriented), for comparing with a
+  /// completion.
+  std::vector<std::vector<Eigen::Vector2d>> hidden;
+  /// Empty for a generic view; else why the view is at (or near) a visual event, where features
+  /// are closer than a person can draw them apart (junctions within 20 px, a cusp 15 px from another
+  /// contour, a T whose stem meets the occluding contour within 20 degrees of tangent, a hidden gap
+  /// under 10 px).
+  std::string degenerate;
 };
 
 /// The visible contours of the meshes seen orthographically along -z, on a 1024 x 768 canvas with
@@ -131,7 +140,7 @@ inline OracleDrawing visible_contours(const std::vector<SurfaceMesh>& meshes) {
     std::vector<Eigen::Vector2d> n2;  // projected outward normal (canvas)
     bool loop = false;
   };
-  std::vector<Run> runs;
+  std::vector<Run> runs, hidden_runs;
   for (const auto& m : meshes) {
     // Contour generator: per triangle, the segment where g = n . z crosses zero; linked by edges.
     auto g = [&](int v) { return m.n[v].z(); };
@@ -189,29 +198,43 @@ inline OracleDrawing visible_contours(const std::vector<SurfaceMesh>& meshes) {
           vis.push_back(!occluded(p));
         }
       }
-      // Visible runs; a loop that is visible throughout stays closed.
+      // A single sample whose neighbours both disagree is ray-casting noise at a grazing angle.
       const std::size_t n = pts.size();
+      const std::vector<char> raw = vis;
+      for (std::size_t i = 0; i < n; ++i)
+        if (raw[(i + n - 1) % n] == raw[(i + 1) % n] && raw[i] != raw[(i + 1) % n]) vis[i] = raw[(i + 1) % n];
+      // Visible runs; a loop that is visible throughout stays closed.
       if (std::all_of(vis.begin(), vis.end(), [](char v) { return v; })) {
         runs.push_back({pts, nrm, true});
         continue;
       }
+      // Start at an invisible point after a visible one, so that no run wraps around the start.
       std::size_t first = 0;
-      while (vis[first]) ++first;  // an invisible point: runs start after it
-      Run r;
-      for (std::size_t k = 1; k <= n; ++k) {
+      while (first < n && !(!vis[first] && vis[(first + n - 1) % n])) ++first;
+      if (first == n) first = 0;  // hidden throughout
+      Run r, h;
+      for (std::size_t k = 0; k < n; ++k) {
         const std::size_t i = (first + k) % n;
         if (vis[i]) {
           r.p.push_back(pts[i]);
           r.n2.push_back(nrm[i]);
-        } else if (!r.p.empty()) {
+          if (!h.p.empty()) hidden_runs.push_back(h);
+          h = Run{};
+        } else {
+          h.p.push_back(pts[i]);
           if (r.p.size() >= 4) runs.push_back(r);
           r = Run{};
         }
       }
       if (r.p.size() >= 4) runs.push_back(r);
+      if (!h.p.empty()) hidden_runs.push_back(h);
     }
   }
   OracleDrawing out;
+  for (const Run& r : hidden_runs) {
+    out.hidden.emplace_back();
+    for (const auto& p : r.p) out.hidden.back().push_back(to_canvas(p));
+  }
   std::vector<std::vector<Eigen::Vector2d>> strokes;
   for (auto& r : runs) {
     std::vector<Eigen::Vector2d> q;
@@ -226,27 +249,44 @@ inline OracleDrawing visible_contours(const std::vector<SurfaceMesh>& meshes) {
     for (const auto& p : q) st.points.push_back({p.x(), p.y()});
     out.sketch.strokes.push_back(st);
   }
-  // Run ends: a T where another visible contour passes within 3 px, else a cusp.
+  // Run ends: a T where another visible contour passes within 3 px, else a cusp. Points of a run
+  // count when they are of another run or far along the arc from this end (the bean's tee ends on
+  // its own run); strokes are sampled about 1 px apart.
+  auto nearest_other = [&](std::size_t a, bool at_front, const Eigen::Vector2d& end) {
+    std::pair<double, Eigen::Vector2d> best{1e18, Eigen::Vector2d::Zero()};  // distance, tangent there
+    for (std::size_t b = 0; b < strokes.size(); ++b) {
+      const auto& q = strokes[b];
+      for (std::size_t i = 0; i + 1 < q.size(); ++i) {
+        if (b == a && (at_front ? i : q.size() - 1 - i) <= 40) continue;
+        const double d = (q[i] - end).norm();
+        if (d < best.first) best = {d, (q[i + 1] - q[i]).normalized()};
+      }
+    }
+    return best;
+  };
+  std::vector<Eigen::Vector2d> ends;
   for (std::size_t a = 0; a < runs.size(); ++a) {
     if (runs[a].loop) continue;
-    for (const Eigen::Vector2d& end : {strokes[a].front(), strokes[a].back()}) {
-      bool tee = false;
-      for (std::size_t b = 0; b < strokes.size() && !tee; ++b) {
-        const auto& q = strokes[b];
-        for (std::size_t i = 0; i < q.size() && !tee; ++i) {
-          if ((q[i] - end).norm() > 3) continue;
-          if (b != a) {
-            tee = true;
-          } else {
-            // Its own run counts far along the arc from this end (the bean's tee ends on itself).
-            const double from_front = static_cast<double>(i), from_back = static_cast<double>(q.size() - 1 - i);
-            const bool at_front = (end - q.front()).norm() < 1e-9;
-            if ((at_front ? from_front : from_back) > 40) tee = true;
-          }
-        }
-      }
+    const auto& q = strokes[a];
+    for (const bool at_front : {true, false}) {
+      const Eigen::Vector2d end = at_front ? q.front() : q.back();
+      const Eigen::Vector2d inner = q[at_front ? std::min<std::size_t>(10, q.size() - 1) : q.size() - 1 - std::min<std::size_t>(10, q.size() - 1)];
+      const auto [distance, tangent] = nearest_other(a, at_front, end);
+      const bool tee = distance <= 3;
       (tee ? out.tees : out.cusps)++;
+      for (const Eigen::Vector2d& e : ends)
+        if ((e - end).norm() < 20 && out.degenerate.empty()) out.degenerate = "two junctions within 20 px";
+      ends.push_back(end);
+      if (!tee && distance < 15 && out.degenerate.empty()) out.degenerate = "a cusp within 15 px of another contour";
+      const Eigen::Vector2d stem = (end - inner).normalized();
+      if (tee && std::abs(stem.x() * tangent.y() - stem.y() * tangent.x()) < std::sin(20 * M_PI / 180) && out.degenerate.empty())
+        out.degenerate = "a T-junction within 20 degrees of tangent";
     }
+  }
+  for (const auto& h : out.hidden) {
+    double length = 0;
+    for (std::size_t i = 1; i < h.size(); ++i) length += (h[i] - h[i - 1]).norm();
+    if (length < 10 && out.degenerate.empty()) out.degenerate = "a hidden gap under 10 px";
   }
   return out;
 }

@@ -66,7 +66,7 @@ std::vector<core::HiddenCuspEntry> entries_of(const json& a) {
 
 json config_json(const Config& c) {
   return {{"step_px", c.model.step_px}, {"sigma", c.model.sigma}, {"mean_steps", c.model.mean_steps},
-          {"grid", {c.grid.x_min, c.grid.x_max, c.grid.y_max, c.grid.theta_bins}},
+          {"grid", {c.grid.x_min, c.grid.x_max, c.grid.y_max, c.grid.theta_bins, c.grid.side_steps}},
           {"alpha_bins", c.alpha_bins}, {"phi_bins", c.phi_bins}, {"scales", c.scales}, {"probe", c.probe}};
 }
 
@@ -263,8 +263,15 @@ int main(int argc, char** argv) {
   app.add_option("--threads", c.threads, "threads")->capture_default_str()->check(CLI::Range(1, 256));
   std::vector<int> grid;
   app.add_option("--grid", grid, "walk field box: X_MIN X_MAX Y_MAX THETA_BINS (steps)")->expected(4);
+  app.add_option("--side-steps", c.grid.side_steps, "a walk's side (the side of a cusp its hidden branch lies on) is its lateral offset this many steps out")
+      ->capture_default_str()->check(CLI::Range(1, 1000));
   CLI11_PARSE(app, argc, argv);
-  if (!grid.empty()) c.grid = {grid[0], grid[1], grid[2], grid[3]};
+  if (!grid.empty()) {
+    c.grid.x_min = grid[0];
+    c.grid.x_max = grid[1];
+    c.grid.y_max = grid[2];
+    c.grid.theta_bins = grid[3];
+  }
   if (c.grid.x_min >= 0 || c.grid.x_max <= 0 || c.grid.y_max <= 0 || c.grid.theta_bins < 4) {
     std::fprintf(stderr, "inkshape-cusp-table: --grid needs X_MIN < 0 < X_MAX, Y_MAX > 0, THETA_BINS >= 4\n");
     return 1;

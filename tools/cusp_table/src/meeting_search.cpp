@@ -6,6 +6,8 @@
 #include <limits>
 #include <numbers>
 
+#include "inkshape/core/hidden_contour.h"
+
 namespace inkshape::cusp_table {
 
 namespace {
@@ -22,14 +24,21 @@ core::HiddenCuspEntry find_hidden_cusp(const WalkField& field, double alpha, dou
   const double cx = std::cos(alpha), cy = std::sin(alpha);
   const double cp = std::cos(phi), sp = std::sin(phi);
   // log P_tee(h, theta) + log P_cusp(h, theta) with h in normalized units; the cusp's field is the
-  // tee's moved to the cusp and turned by phi.
+  // walk field moved to the cusp and turned by phi, of the walks that leave it toward +y (its hidden
+  // branch's side); the tee's walks may go either way.
   auto value = [&](double x, double y, double theta) {
     if (std::hypot(x, y) < o.min_distance || std::hypot(x - cx, y - cy) < o.min_distance) return -std::numeric_limits<double>::infinity();
+    // The hidden piece the core will draw from the cusp to here must pass Rules 2 and 3 (by a margin,
+    // so that interpolating between cells keeps it passing).
+    const Eigen::Vector2d cusp(cx, cy), heading(cp, sp);
+    const core::CubicBezier piece = core::completion_curve(cusp, heading, {x, y}, -Eigen::Vector2d(std::cos(theta), std::sin(theta)));
+    if (core::cusp_branch_rule(cusp, heading, core::BranchSide::right, core::rule_probe(piece, true), cusp, o.branch_margin) != core::PairRule::ok)
+      return -std::numeric_limits<double>::infinity();
     const double hx = x * scale_steps, hy = y * scale_steps;
     const double a = field.log_density(hx, hy, theta);
     if (!std::isfinite(a)) return a;
     const double rx = hx - cx * scale_steps, ry = hy - cy * scale_steps;
-    return a + field.log_density(cp * rx + sp * ry, -sp * rx + cp * ry, theta - phi);
+    return a + field.log_density(cp * rx + sp * ry, -sp * rx + cp * ry, theta - phi, WalkSet::positive_side);
   };
   const double two_pi = 2.0 * std::numbers::pi;
   constexpr std::size_t kKeep = 4;

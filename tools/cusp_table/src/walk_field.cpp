@@ -1,12 +1,13 @@
 #include "inkshape/cusp_table/walk_field.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <stdexcept>
-#include <algorithm>
 #include <thread>
 
 namespace inkshape::cusp_table {
@@ -14,7 +15,7 @@ namespace inkshape::cusp_table {
 namespace {
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
-constexpr char kMagic[8] = {'I', 'K', 'W', 'A', 'L', 'K', '0', '1'};
+constexpr char kMagic[8] = {'I', 'K', 'W', 'A', 'L', 'K', '0', '2'};
 
 double wrap(double a) {
   a = std::fmod(a, kTwoPi);
@@ -25,7 +26,7 @@ double wrap(double a) {
 
 WalkField::WalkField(core::RandomWalkModel model, WalkFieldGrid grid)
     : model_(model), grid_(grid), nx_(grid.x_max - grid.x_min + 1), ny_(2 * grid.y_max + 1),
-      counts_(static_cast<std::size_t>(nx_) * ny_ * grid.theta_bins, 0u) {}
+      counts_(static_cast<std::size_t>(nx_) * ny_ * grid.theta_bins, 0u), sided_counts_(counts_.size(), 0u) {}
 
 std::size_t WalkField::index(int ix, int iy, int it) const {
   return (static_cast<std::size_t>(ix) * ny_ + static_cast<std::size_t>(iy)) * grid_.theta_bins + static_cast<std::size_t>(it);
@@ -34,39 +35,68 @@ std::size_t WalkField::index(int ix, int iy, int it) const {
 // seed §3.4.3: C¹ walks, the heading turning by a Gaussian each step, lengths exponential.
 void WalkField::simulate(std::uint64_t walks, std::uint64_t seed, int threads) {
   threads = std::max(1, threads);
-  std::vector<std::vector<std::uint32_t>> partial(static_cast<std::size_t>(threads));
+  struct Partial {
+    std::vector<std::uint32_t> all, sided;
+  };
+  std::vector<Partial> partial(static_cast<std::size_t>(threads));
   const double bin = grid_.theta_bins / kTwoPi;
   const double stop = 1.0 - std::exp(-1.0 / model_.mean_steps);  // geometric hazard per step
+  const std::size_t side_steps = static_cast<std::size_t>(std::max(1, grid_.side_steps));
   auto run = [&](int t, std::uint64_t n) {
-    std::vector<std::uint32_t>& c = partial[static_cast<std::size_t>(t)];
-    c.assign(counts_.size(), 0u);
+    Partial& c = partial[static_cast<std::size_t>(t)];
+    c.all.assign(counts_.size(), 0u);
+    c.sided.assign(counts_.size(), 0u);
     std::mt19937_64 rng(seed * 1000003ULL + static_cast<std::uint64_t>(t));
     std::uniform_real_distribution<double> uniform(0.0, 1.0);
     std::normal_distribution<double> normal(0.0, model_.sigma);
     const double log_keep = std::log1p(-stop);
-    auto count = [&](double x, double y, double theta) {
+    // The cell of a state, or none outside the box.
+    auto cell = [&](double x, double y, double theta) -> std::optional<std::size_t> {
       const int ix = static_cast<int>(std::lround(x)) - grid_.x_min;
       const int iy = static_cast<int>(std::lround(y)) + grid_.y_max;
-      if (ix < 0 || ix >= nx_ || iy < 0 || iy >= ny_) return false;
+      if (ix < 0 || ix >= nx_ || iy < 0 || iy >= ny_) return std::nullopt;
       const int it = static_cast<int>(std::lround(wrap(theta) * bin)) % grid_.theta_bins;
-      ++c[index(ix, iy, it)];
-      return true;
+      return index(ix, iy, it);
+    };
+    struct State {
+      double x, y, theta;
+    };
+    std::vector<State> opening;  // the states before the walk's side is known
+    double side = 0;
+    auto count = [&](const State& s) {
+      const auto direct = cell(s.x, s.y, s.theta), mirrored = cell(s.x, -s.y, -s.theta);
+      if (direct) ++c.all[*direct];
+      if (mirrored) ++c.all[*mirrored];
+      if (const auto& sided = side > 0 ? direct : mirrored) ++c.sided[*sided];
+      return direct.has_value();
+    };
+    auto settle_side = [&](double y) {
+      side = y >= 0 ? 1.0 : -1.0;
+      for (const State& s : opening) count(s);
+      opening.clear();
     };
     for (std::uint64_t w = 0; w < n; ++w) {
       // Geometric length >= 1 (the number of steps before the walk stops).
       const auto steps = 1 + static_cast<std::uint64_t>(std::floor(std::log1p(-uniform(rng)) / log_keep));
       double x = 0, y = 0, theta = 0;
+      side = 0;
       for (std::uint64_t s = 0; s < steps; ++s) {
         x += std::cos(theta);
         y += std::sin(theta);
-        const bool inside = count(x, y, theta);
-        count(x, -y, -theta);
+        bool inside = true;
+        if (side == 0) {
+          opening.push_back({x, y, theta});
+          if (opening.size() == side_steps) settle_side(y);
+        } else {
+          inside = count({x, y, theta});
+        }
         if (!inside) {  // stop simulating a walk that cannot come back into the box before it ends
           const double out = std::max({grid_.x_min - x, x - grid_.x_max, std::abs(y) - grid_.y_max});
           if (out > static_cast<double>(steps - s)) break;
         }
         theta += normal(rng);
       }
+      if (side == 0) settle_side(y);  // shorter than side_steps: its end decides
     }
   };
   std::vector<std::thread> pool;
@@ -76,16 +106,25 @@ void WalkField::simulate(std::uint64_t walks, std::uint64_t seed, int threads) {
   }
   for (auto& th : pool) th.join();
   for (const auto& c : partial)
-    for (std::size_t i = 0; i < counts_.size(); ++i) counts_[i] += c[i];
+    for (std::size_t i = 0; i < counts_.size(); ++i) {
+      counts_[i] += c.all[i];
+      sided_counts_[i] += c.sided[i];
+    }
   walks_ += walks;
   smooth_.clear();
+  sided_smooth_.clear();
 }
 
 void WalkField::prepare() {
+  smooth_ = smoothed_log(counts_);
+  sided_smooth_ = smoothed_log(sided_counts_);
+}
+
+std::vector<float> WalkField::smoothed_log(const std::vector<std::uint32_t>& counts) const {
   // Separable Gaussian, sigma = 1 cell, radius 3; theta wraps around.
   const float k[7] = {0.00443f, 0.05400f, 0.24197f, 0.39894f, 0.24197f, 0.05400f, 0.00443f};
   const int nt = grid_.theta_bins;
-  std::vector<float> a(counts_.begin(), counts_.end()), b(a.size());
+  std::vector<float> a(counts.begin(), counts.end()), b(a.size());
   for (int ix = 0; ix < nx_; ++ix)
     for (int iy = 0; iy < ny_; ++iy)
       for (int it = 0; it < nt; ++it) {
@@ -112,11 +151,12 @@ void WalkField::prepare() {
   // Lookups interpolate the log (the product of densities is a sum there); a floor far below one
   // count keeps unvisited cells finite but hopeless.
   for (float& v : b) v = std::log(v + 1e-6f);
-  smooth_ = std::move(b);
+  return b;
 }
 
-double WalkField::log_density(double x, double y, double theta) const {
-  if (smooth_.empty()) throw std::logic_error("WalkField::log_density before prepare()");
+double WalkField::log_density(double x, double y, double theta, WalkSet set) const {
+  const std::vector<float>& smooth = set == WalkSet::all ? smooth_ : sided_smooth_;
+  if (smooth.empty()) throw std::logic_error("WalkField::log_density before prepare()");
   const double fx = x - grid_.x_min, fy = y + grid_.y_max;
   if (!(fx >= 0 && fx < nx_ - 1 && fy >= 0 && fy < ny_ - 1)) return -std::numeric_limits<double>::infinity();
   const int nt = grid_.theta_bins;
@@ -128,7 +168,7 @@ double WalkField::log_density(double x, double y, double theta) const {
   for (int dx = 0; dx < 2; ++dx)
     for (int dy = 0; dy < 2; ++dy)
       for (int dt = 0; dt < 2; ++dt)
-        v += (dx ? tx : 1 - tx) * (dy ? ty : 1 - ty) * (dt ? tt : 1 - tt) * smooth_[index(ix + dx, iy + dy, (it + dt) % nt)];
+        v += (dx ? tx : 1 - tx) * (dy ? ty : 1 - ty) * (dt ? tt : 1 - tt) * smooth[index(ix + dx, iy + dy, (it + dt) % nt)];
   return v;
 }
 
@@ -139,11 +179,12 @@ std::string WalkField::serialize() const {
   put(&grid_, sizeof grid_);
   put(&walks_, sizeof walks_);
   put(counts_.data(), counts_.size() * sizeof(std::uint32_t));
+  put(sided_counts_.data(), sided_counts_.size() * sizeof(std::uint32_t));
   return out;
 }
 
 bool WalkField::restore(const std::string& bytes) {
-  const std::size_t need = sizeof kMagic + sizeof model_ + sizeof grid_ + sizeof walks_ + counts_.size() * sizeof(std::uint32_t);
+  const std::size_t need = sizeof kMagic + sizeof model_ + sizeof grid_ + sizeof walks_ + 2 * counts_.size() * sizeof(std::uint32_t);
   if (bytes.size() != need || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0) return false;
   const char* p = bytes.data() + sizeof kMagic;
   core::RandomWalkModel m;
@@ -153,8 +194,11 @@ bool WalkField::restore(const std::string& bytes) {
   if (!(m == model_) || !(g == grid_)) return false;
   p += sizeof m + sizeof g;
   std::memcpy(&walks_, p, sizeof walks_);
-  std::memcpy(counts_.data(), p + sizeof walks_, counts_.size() * sizeof(std::uint32_t));
+  const std::size_t bytes_per_histogram = counts_.size() * sizeof(std::uint32_t);
+  std::memcpy(counts_.data(), p + sizeof walks_, bytes_per_histogram);
+  std::memcpy(sided_counts_.data(), p + sizeof walks_ + bytes_per_histogram, bytes_per_histogram);
   smooth_.clear();
+  sided_smooth_.clear();
   return true;
 }
 

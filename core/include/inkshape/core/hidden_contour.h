@@ -52,6 +52,18 @@ struct PairCompletion {
 PairCompletion complete_pair(const ContourJunctions& junctions, int a, int b, const HiddenCuspTable& table,
                              const HiddenContourOptions& options = {});
 
+/// The point of a hidden piece the rules look at near one of its ends: a quarter of the way from it
+/// (our reading of the seed's "Bezier point closest to" the endpoint, Figure 3.16).
+Eigen::Vector2d rule_probe(const CubicBezier& piece, bool at_start);
+
+/// Rules 2 and 3 (seed §3.4.3) at a visible cusp whose completion leaves along `direction`: the
+/// hidden branch's probe point lies on `side` (as the user sees the canvas), by at least `margin`,
+/// of the visible branch, whose point level with the probe is `abreast` (the branch curves: its
+/// tangent line is not the branch), and ahead of the cusp, not past its tip. The table tool holds
+/// its hidden cusps to the same test, against the tangent line (abreast = cusp).
+PairRule cusp_branch_rule(const Eigen::Vector2d& cusp, const Eigen::Vector2d& direction, BranchSide side,
+                          const Eigen::Vector2d& probe, const Eigen::Vector2d& abreast, double margin = 0.0);
+
 /// Rule 5 (seed §3.4.3): whether two hidden contours cross (away from endpoints they share).
 bool hidden_contours_cross(const HiddenContour& a, const HiddenContour& b, const ContourJunctions& junctions,
                            const HiddenContourOptions& options = {});

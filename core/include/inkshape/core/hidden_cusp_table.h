@@ -20,8 +20,10 @@ struct RandomWalkModel {
 };
 
 /// One cell of the table, in the normalized frame of a tee/cusp pair: tee at the origin heading +x,
-/// cusp on the unit circle. (x, y) is the hidden cusp, theta the heading both walks arrive with,
-/// log_p the log of the (unnormalized) meeting density there.
+/// cusp on the unit circle, the frame turned like the canvas (+y is the user's right of +x, the
+/// canvas's y pointing down). (x, y) is the hidden cusp, theta the heading both walks arrive with,
+/// log_p the log of the (unnormalized) meeting density there. Entries are for a hidden branch that
+/// leaves the visible cusp toward +y of the cusp's heading; the other side is the mirror image.
 struct HiddenCuspEntry {
   float x = 0, y = 0, theta = 0, log_p = 0;
 };
@@ -32,6 +34,10 @@ struct HiddenCusp {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();
   Eigen::Vector2d direction = Eigen::Vector2d::UnitX();
 };
+
+/// The side of the visible cusp's completion direction (as the user sees the canvas) the hidden
+/// branch lies on; Rule 2 of seed §3.4.3 fixes it from the drawing's orientation.
+enum class BranchSide { left, right };
 
 /// Precomputed hidden-cusp locations for tee/cusp pairs (seed §3.4.3, Figure 3.14 right): for a
 /// cusp at angle alpha on the unit circle heading phi, the point where the random walks from the
@@ -58,10 +64,11 @@ class HiddenCuspTable {
   HiddenCuspEntry normalized(double alpha, double phi, double scale_steps) const;
 
   /// The hidden cusp of a tee at `tee` whose completion leaves along `tee_direction` and a visible
-  /// cusp at `cusp` whose completion leaves along `cusp_direction` (Figure 3.11), in canvas pixels:
-  /// the pair is rotated, translated and scaled into the table's frame and the result back.
+  /// cusp at `cusp` whose completion leaves along `cusp_direction` (Figure 3.11) with its hidden
+  /// branch on `side` of it, in canvas pixels: the pair is rotated, translated and scaled into the
+  /// table's frame (mirrored for a left branch) and the result mapped back.
   HiddenCusp locate(const Eigen::Vector2d& tee, const Eigen::Vector2d& tee_direction, const Eigen::Vector2d& cusp,
-                    const Eigen::Vector2d& cusp_direction) const;
+                    const Eigen::Vector2d& cusp_direction, BranchSide side) const;
 
   const RandomWalkModel& model() const { return model_; }
   int alpha_bins() const { return alpha_bins_; }

@@ -16,13 +16,20 @@ struct MeetingSearchOptions {
   /// through the first steps after its start, so the product of densities can peak right at one
   /// endpoint, which would make one hidden piece vanish (a degenerate completion, not a cusp).
   double min_distance = 0.3;
+  /// Ours: the hidden piece between the cusp and the hidden cusp, as the core builds it (a Bezier,
+  /// seed §3.4.3), passes Rules 2 and 3 with its probe point this far (normalized) on the branch
+  /// side. The densities alone put the meeting where both walks are likeliest, which for a cusp
+  /// close behind its tee is on the visible branch itself: a completion that breaks Rule 2.
+  double branch_margin = 0.02;
 };
 
 /// The hidden cusp of one table cell (seed §3.4.3, Figure 3.14): the tee's walks start at the origin
 /// heading +x, the cusp's at `scale_steps` * (cos alpha, sin alpha) heading phi; the hidden cusp is
 /// the point and heading where both walks most likely arrive with the same heading (the two branches
 /// of a cusp are tangent and end there from the same side), maximizing the product of the two
-/// densities. A coarse grid over the window, then a pattern search from the best coarse points.
+/// densities. The cusp's walks are those that leave it toward +y of phi (WalkSet::positive_side):
+/// the table is for hidden branches on that side, the other side is its mirror image. Only meetings
+/// whose hidden piece at the cusp passes Rules 2 and 3 count (MeetingSearchOptions::branch_margin). A coarse grid over the window, then a pattern search from the best coarse points.
 core::HiddenCuspEntry find_hidden_cusp(const WalkField& field, double alpha, double phi, double scale_steps,
                                        const MeetingSearchOptions& options = {});
 
