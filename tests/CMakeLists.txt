@@ -37,7 +37,10 @@ inkshape_test(core_tests
   core/figural_completion_test.cpp
   core/hidden_contour_test.cpp
   core/hidden_cusp_table_test.cpp
-  core/pairing_search_test.cpp)
+  core/pairing_search_test.cpp
+  core/huffman_validator_test.cpp
+  core/labeled_drawing_test.cpp
+  core/completability_test.cpp)
 # tinygltf reads the exported .glb back: an independent reader of what we write.
 target_link_libraries(core_tests PRIVATE inkshape::core inkshape::replay TinyGLTF::TinyGLTF)
 

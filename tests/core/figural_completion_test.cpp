@@ -161,5 +161,44 @@ TEST(FiguralCompletion, OracleSweepsOfViews) {
   EXPECT_GE(with_junctions, 16);
 }
 
+// Where the table puts the hidden cusp against where the surface has it: on the oracle's hidden
+// contour, the point where it turns back. The random-walk model knows nothing of the surface, so
+// this is a loose bound that guards against regressions: over the generic tee/cusp views of the
+// bean the error is today 0.55 pair distances on average, 0.99 at most (0.64 for the posterior
+// mean of the meeting point, which we tried and did not ship).
+TEST(FiguralCompletion, HiddenCuspsLieNearTheSurfacesOwn) {
+  double total = 0, worst = 0;
+  int n = 0;
+  for (double bend : {0.9, 1.2})
+    for (double rx : {50.0, 60.0, 70.0})
+      for (double ry : {-60.0, -45.0, 45.0, 60.0}) {
+        const OracleDrawing d = visible_contours({transformed(bean(1.5, 0.5, bend), rotation_x(rx) * rotation_y(ry), {0, 0, 0})});
+        if (!d.degenerate.empty() || d.tees != 1 || d.cusps != 1) continue;
+        Eigen::Vector2d truth = Eigen::Vector2d::Zero();
+        double sharpest = -1;
+        for (const auto& h : d.hidden)
+          for (std::size_t i = 5; i + 5 < h.size(); ++i) {
+            const double turn = 1 - (h[i] - h[i - 5]).normalized().dot((h[i + 5] - h[i]).normalized());
+            if (turn > sharpest) {
+              sharpest = turn;
+              truth = h[i];
+            }
+          }
+        const FiguralCompletion f = complete_figure(d.sketch);
+        for (const HiddenContour& hc : f.configurations.at(0).hidden) {
+          ASSERT_TRUE(hc.hidden_cusp.has_value());
+          const double pair = (f.junctions.endpoints[static_cast<std::size_t>(hc.from)].position -
+                               f.junctions.endpoints[static_cast<std::size_t>(hc.to)].position).norm();
+          const double error = (hc.hidden_cusp->position - truth).norm() / pair;
+          total += error;
+          worst = std::max(worst, error);
+          ++n;
+        }
+      }
+  ASSERT_GE(n, 10);
+  EXPECT_LT(total / n, 0.7);
+  EXPECT_LT(worst, 1.25);
+}
+
 }  // namespace
 }  // namespace inkshape::core
