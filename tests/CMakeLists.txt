@@ -129,7 +129,7 @@ set_tests_properties(cli.complete_open_segment_is_refused PROPERTIES WILL_FAIL T
 add_test(NAME cli.complete_clockwise_names_reason COMMAND inkshape complete ${SKETCHES}/clockwise_outline.json --json)
 set_tests_properties(cli.complete_clockwise_names_reason PROPERTIES PASS_REGULAR_EXPRESSION "\"reason\": \"clockwise_outline\"")
 add_test(NAME cli.cusp_table_small_run COMMAND inkshape-cusp-table -o ${CLI_OUT}/tiny_table.inc --grid -20 40 30 16
-  --alpha-bins 4 --phi-bins 4 --scales 4,8 --min-walks 2000 --max-walks 8000 --probe 2 --threads 1)
+  --alpha-bins 4 --phi-bins 4 --scales 4,8 --min-walks 2000 --max-walks 8000 --probe 2 --threads 1 --min-distance 0.3 --branch-margin 0.02 --side-steps 8)
 set_tests_properties(cli.cusp_table_small_run PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*tiny_table.inc: 32 cells")
 add_test(NAME cli.help COMMAND inkshape run --help)
 set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "session/1")

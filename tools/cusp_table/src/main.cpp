@@ -40,6 +40,7 @@ struct Config {
   double tolerance = 0.02;
   int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   int probe = 12;  // the convergence check looks at probe x probe cells of every scale
+  ct::MeetingSearchOptions search;
 };
 
 // Where the run is: walks done, convergence so far, table cells done.
@@ -67,7 +68,8 @@ std::vector<core::HiddenCuspEntry> entries_of(const json& a) {
 json config_json(const Config& c) {
   return {{"step_px", c.model.step_px}, {"sigma", c.model.sigma}, {"mean_steps", c.model.mean_steps},
           {"grid", {c.grid.x_min, c.grid.x_max, c.grid.y_max, c.grid.theta_bins, c.grid.side_steps}},
-          {"alpha_bins", c.alpha_bins}, {"phi_bins", c.phi_bins}, {"scales", c.scales}, {"probe", c.probe}};
+          {"alpha_bins", c.alpha_bins}, {"phi_bins", c.phi_bins}, {"scales", c.scales}, {"probe", c.probe},
+          {"min_distance", c.search.min_distance}, {"branch_margin", c.search.branch_margin}};
 }
 
 bool save_checkpoint(const Config& c, const ct::WalkField& field, const Progress& p) {
@@ -137,10 +139,10 @@ std::size_t table_size(const Config& c) {
 
 // The table's cell i: (scale, alpha, phi) in the table's order.
 core::HiddenCuspEntry compute_cell(const ct::WalkField& f, std::size_t i, int alpha_bins, int phi_bins,
-                                   const std::vector<double>& scales) {
+                                   const std::vector<double>& scales, const ct::MeetingSearchOptions& search) {
   const std::size_t per_scale = static_cast<std::size_t>(alpha_bins) * static_cast<std::size_t>(phi_bins);
   const std::size_t s = i / per_scale, a = (i % per_scale) / static_cast<std::size_t>(phi_bins), q = i % static_cast<std::size_t>(phi_bins);
-  return ct::find_hidden_cusp(f, kTwoPi * static_cast<double>(a) / alpha_bins, kTwoPi * static_cast<double>(q) / phi_bins, scales[s]);
+  return ct::find_hidden_cusp(f, kTwoPi * static_cast<double>(a) / alpha_bins, kTwoPi * static_cast<double>(q) / phi_bins, scales[s], search);
 }
 
 // Mean and 95th percentile of the hidden cusp's move (normalized units) and of its turn (radians).
@@ -188,7 +190,7 @@ int run(const Config& c) {
     field.simulate(batch, field.walks() + 1, c.threads);  // the batch's seed is where it starts: resumable, reproducible
     field.prepare();
     std::vector<core::HiddenCuspEntry> probe_now(probe_cells);
-    parallel_cells(c.threads, 0, probe_cells, [&](std::size_t i) { probe_now[i] = compute_cell(field, i, probe, probe, c.scales); },
+    parallel_cells(c.threads, 0, probe_cells, [&](std::size_t i) { probe_now[i] = compute_cell(field, i, probe, probe, c.scales, c.search); },
                    [](std::size_t) {});
     json entry = {{"walks", field.walks()}, {"seconds", seconds_since(t0)}};
     if (!p.previous_probe.empty()) {
@@ -214,7 +216,7 @@ int run(const Config& c) {
   const std::size_t chunk = std::max<std::size_t>(1, n / 20);
   for (std::size_t begin = p.table_done; begin < n; begin += chunk) {
     const std::size_t end = std::min(n, begin + chunk);
-    parallel_cells(c.threads, begin, end, [&](std::size_t i) { p.table[i] = compute_cell(field, i, c.alpha_bins, c.phi_bins, c.scales); },
+    parallel_cells(c.threads, begin, end, [&](std::size_t i) { p.table[i] = compute_cell(field, i, c.alpha_bins, c.phi_bins, c.scales, c.search); },
                    [](std::size_t) {});
     p.table_done = end;
     const double el = seconds_since(t_table);
@@ -261,6 +263,10 @@ int main(int argc, char** argv) {
   app.add_option("--tolerance", c.tolerance, "converged when the 95th percentile of the move of the probe cells' hidden cusps between doublings is below this (normalized units)")->capture_default_str();
   app.add_option("--probe", c.probe, "probe cells per axis for the convergence check")->capture_default_str()->check(CLI::Range(1, 256));
   app.add_option("--threads", c.threads, "threads")->capture_default_str()->check(CLI::Range(1, 256));
+  app.add_option("--min-distance", c.search.min_distance, "the hidden cusp keeps this far (normalized) from the tee and the cusp")
+      ->capture_default_str()->check(CLI::Range(0.0, 1.0));
+  app.add_option("--branch-margin", c.search.branch_margin, "clearance (normalized) of the hidden piece on the cusp's branch side (Rule 2)")
+      ->capture_default_str()->check(CLI::Range(0.0, 0.5));
   std::vector<int> grid;
   app.add_option("--grid", grid, "walk field box: X_MIN X_MAX Y_MAX THETA_BINS (steps)")->expected(4);
   app.add_option("--side-steps", c.grid.side_steps, "a walk's side (the side of a cusp its hidden branch lies on) is its lateral offset this many steps out")

@@ -15,6 +15,9 @@ struct MeetingSearchOptions {
   /// Ours: the hidden cusp keeps this far (normalized) from the tee and the cusp. Every walk passes
   /// through the first steps after its start, so the product of densities can peak right at one
   /// endpoint, which would make one hidden piece vanish (a degenerate completion, not a cusp).
+  /// Measured against the surfaces' own hidden cusps (FiguralCompletion.HiddenCuspsLieNearTheSurfacesOwn):
+  /// 0.3 / 0.5 / 0.7 give mean errors of 0.55 / 0.50 / 0.45 pair distances, with 24% / 50% / 64% of
+  /// the cells on the boundary; we keep 0.3, where the walks and not the bound decide most cells.
   double min_distance = 0.3;
   /// Ours: the hidden piece between the cusp and the hidden cusp, as the core builds it (a Bezier,
   /// seed §3.4.3), passes Rules 2 and 3 with its probe point this far (normalized) on the branch
