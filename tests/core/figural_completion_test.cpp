@@ -132,33 +132,45 @@ TEST(FiguralCompletion, OracleDrawingsOfKnownSurfaces) {
 // come closer than a person draws them apart, OracleDrawing::degenerate). The bean is bent both
 // ways and seen from both sides, so the tee/cusp pair occurs in both orientations (the stroke from
 // the cusp to the tee and its mirror image); the torus tilts to nearly edge-on, where the inner
-// contour is one arc between two cusps (the cusp-cusp arc of Figure 3.22).
+// contour is one arc between two cusps (the cusp-cusp arc of Figure 3.22); two bodies and a body
+// with a leg (Figure 3.28) turn about, giving tee-tee pairs.
 TEST(FiguralCompletion, OracleSweepsOfViews) {
   struct View {
     std::string name;
-    SurfaceMesh mesh;
+    std::vector<SurfaceMesh> meshes;
   };
   std::vector<View> views;
   for (double bend : {0.9, 1.2})
     for (double rx : {50.0, 60.0, 70.0})
       for (double ry : {-75.0, -60.0, -45.0, 45.0, 60.0, 75.0})
         views.push_back({"bean bend " + std::to_string(bend) + " rx " + std::to_string(rx) + " ry " + std::to_string(ry),
-                         transformed(bean(1.5, 0.5, bend), rotation_x(rx) * rotation_y(ry), {0, 0, 0})});
+                         {transformed(bean(1.5, 0.5, bend), rotation_x(rx) * rotation_y(ry), {0, 0, 0})}});
   for (double tilt = 50; tilt <= 86; tilt += 4)
-    views.push_back({"torus tilt " + std::to_string(tilt), transformed(torus(1.5, 0.55), rotation_x(tilt), {0, 0, 0})});
+    views.push_back({"torus tilt " + std::to_string(tilt), {transformed(torus(1.5, 0.55), rotation_x(tilt), {0, 0, 0})}});
+  // Two bodies (one in front of the other: two tees each) and a body with a leg, turned about.
+  for (double rx : {0.0, 20.0, 40.0})
+    for (double ry : {-40.0, 0.0, 40.0}) {
+      const Eigen::Matrix3d r = rotation_x(rx) * rotation_y(ry);
+      views.push_back({"two ellipsoids rx " + std::to_string(rx) + " ry " + std::to_string(ry),
+                       {transformed(ellipsoid(1.2, 0.8, 0.8), r, r * Eigen::Vector3d(-0.6, 0, 1.0)),
+                        transformed(ellipsoid(1.3, 0.9, 0.7), r, r * Eigen::Vector3d(0.9, 0.3, -1.0))}});
+      views.push_back({"body with leg rx " + std::to_string(rx) + " ry " + std::to_string(ry),
+                       {transformed(ellipsoid(1.8, 0.8, 0.8), r, r * Eigen::Vector3d(0, 0.4, 0)),
+                        transformed(ellipsoid(0.3, 0.9, 0.3), r * rotation_z(10), r * Eigen::Vector3d(0.9, -0.6, -0.3))}});
+    }
   int generic = 0, with_junctions = 0;
   for (const View& v : views) {
     SCOPED_TRACE(v.name);
-    const OracleDrawing d = visible_contours({v.mesh});
+    const OracleDrawing d = visible_contours(v.meshes);
     if (!d.degenerate.empty()) continue;
     ++generic;
     with_junctions += d.tees + d.cusps > 0;
     completes_like_the_surface(d);
   }
-  // The sweep is not vacuous: over half the views are generic (26 of 46 today) and most of those
-  // need completing (19).
-  EXPECT_GE(generic, 24);
-  EXPECT_GE(with_junctions, 16);
+  // The sweep is not vacuous: over half the views are generic (42 of 64 today) and most of those
+  // need completing (30).
+  EXPECT_GE(generic, 36);
+  EXPECT_GE(with_junctions, 26);
 }
 
 // Where the table puts the hidden cusp against where the surface has it: on the oracle's hidden
