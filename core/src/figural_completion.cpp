@@ -70,6 +70,13 @@ FiguralCompletion complete_figure(const Sketch& sketch, const FiguralCompletionO
   if (out.configurations.empty()) {
     std::string why = "no valid pairing: " + std::to_string(j.endpoints.size()) + " endpoints (" + std::to_string(j.tees()) + " tees, " +
                       std::to_string(j.cusps()) + " cusps), " + std::to_string(out.candidate_pairs) + " pairs pass the rules";
+    // What turned the others down (orientation is left out: half of all pairs fail it by design).
+    std::string rejected;
+    for (PairRule r : {PairRule::rule1_tee_side, PairRule::rule2_cusp_side, PairRule::rule3_cusp_direction, PairRule::rule4_crosses_visible,
+                       PairRule::rule5_crosses_hidden})
+      if (const std::size_t n = out.rejected[static_cast<std::size_t>(r)]; n > 0)
+        rejected += (rejected.empty() ? "" : ", ") + std::to_string(n) + " by " + pair_rule_name(r);
+    if (!rejected.empty()) why += " (rejected: " + rejected + ")";
     if (!first_violation.empty()) why += "; the best configurations break Huffman's rules (" + first_violation + ")";
     throw UncompletableDrawing(UncompletableDrawing::Reason::no_valid_pairing, why);
   }

@@ -1,5 +1,6 @@
 #include "inkshape/core/figural_completion.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "blob_fixtures.h"
@@ -72,6 +73,18 @@ TEST(FiguralCompletion, ImpossibleDrawingsAreRejectedWithTheirReason) {
   // The circle must run counter-clockwise on screen: reverse the points of circle_stroke (y down).
   std::reverse(cusp_out.strokes[0].points.begin(), cusp_out.strokes[0].points.end());
   EXPECT_EQ(reason_of(cusp_out), UncompletableDrawing::Reason::cusp_in_outer_region);
+  // A bean drawn with its cusp 10 px from the body reads as two tees, and no hidden contour between
+  // them passes behind its occluder: the error says how many endpoints there were and which rule
+  // turned their pairings down.
+  const OracleDrawing near_event = visible_contours({transformed(bean(1.5, 0.5, 1.2), rotation_x(60) * rotation_y(45), {0, 0, 0})});
+  try {
+    (void)complete_figure(near_event.sketch);
+    ADD_FAILURE() << "completed";
+  } catch (const UncompletableDrawing& e) {
+    EXPECT_EQ(e.reason(), UncompletableDrawing::Reason::no_valid_pairing);
+    EXPECT_THAT(e.what(), testing::HasSubstr("2 endpoints (2 tees, 0 cusps)"));
+    EXPECT_THAT(e.what(), testing::HasSubstr("rejected: 1 by rule 1"));
+  }
 }
 
 // An independent oracle: drawings computed from known surfaces.
