@@ -6,6 +6,7 @@
 
 #include "inkshape/core/errors.h"
 #include "inkshape/core/inflation.h"
+#include "plane_geometry.h"
 
 namespace inkshape::core {
 
@@ -31,13 +32,6 @@ Eigen::Vector2d outward_tangent(const std::vector<Eigen::Vector2d>& p, bool at_s
   Eigen::Vector2d back = at_start ? p[1] : p[n - 2];
   for (std::size_t k = 1; k < n && (back - end).norm() < chord; ++k) back = at_start ? p[k] : p[n - 1 - k];
   return (end - back).normalized();
-}
-
-// Closest point of segment ab to q.
-Eigen::Vector2d closest_on_segment(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& q, double& t) {
-  const Eigen::Vector2d ab = b - a;
-  t = ab.squaredNorm() > 0 ? std::clamp((q - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
-  return a + t * ab;
 }
 
 }  // namespace
@@ -115,9 +109,10 @@ ContourJunctions find_junctions(const Sketch& sketch, const JunctionOptions& o) 
         const auto& q = out.chains[k].points;
         const std::size_t segments = out.chains[k].closed ? q.size() : q.size() - 1;
         for (std::size_t i = 0; i < segments; ++i) {
-          double t;
           // Distances from the stroke's own end, not from a point it was snapped to so far.
-          const Eigen::Vector2d x = closest_on_segment(q[i], q[(i + 1) % q.size()], end, t);
+          const Eigen::Vector2d& a = q[i], & b = q[(i + 1) % q.size()];
+          const double t = plane::segment_parameter(a, b, end);
+          const Eigen::Vector2d x = a + t * (b - a);
           const double dist = (x - end).norm();
           if (dist > o.tee_px || dist >= best) continue;
           if (k == c) {

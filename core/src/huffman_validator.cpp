@@ -49,9 +49,8 @@ Eigen::Vector2d end_direction(const DrawingEdge& e, bool at_start) {
 double distance_to(const DrawingEdge& e, const Eigen::Vector2d& p) {
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t i = 1; i < e.points.size(); ++i) {
-    const Eigen::Vector2d a = e.points[i - 1], ab = e.points[i] - a;
-    const double t = ab.squaredNorm() > 0 ? std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
-    best = std::min(best, (a + t * ab - p).norm());
+    const Eigen::Vector2d& a = e.points[i - 1], & b = e.points[i];
+    best = std::min(best, (a + plane::segment_parameter(a, b, p) * (b - a) - p).norm());
   }
   return best;
 }

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "inkshape/core/errors.h"
+#include "plane_geometry.h"
 
 namespace inkshape::core {
 
@@ -51,9 +52,8 @@ LabeledDrawing label_drawing(const ContourJunctions& j, const std::vector<Hidden
     for (std::size_t e = 0; e < n; ++e) {
       const ContourEndpoint& p = j.endpoints[e];
       if (p.kind != EndpointKind::tee || p.touched_chain != static_cast<int>(c)) continue;
-      const Eigen::Vector2d a = q[p.touched_segment], b = q[(p.touched_segment + 1) % q.size()];
-      const double len2 = (b - a).squaredNorm();
-      cuts.push_back({p.touched_segment, len2 > 0 ? std::clamp((p.position - a).dot(b - a) / len2, 0.0, 1.0) : 0.0, endpoint_vertex[e]});
+      cuts.push_back({p.touched_segment, plane::segment_parameter(q[p.touched_segment], q[(p.touched_segment + 1) % q.size()], p.position),
+                      endpoint_vertex[e]});
     }
     std::sort(cuts.begin(), cuts.end(), [](const Cut& l, const Cut& r) { return l.segment != r.segment ? l.segment < r.segment : l.t < r.t; });
     const std::size_t first_edge = d.edges.size();

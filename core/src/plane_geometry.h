@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <cstdio>
 #include <optional>
 #include <string>
@@ -17,6 +18,12 @@ inline double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return
 /// The unit normal on the left of direction d as the user sees the canvas (the surface side of a
 /// contour drawn along d; design "Coordinates").
 inline Eigen::Vector2d user_left(const Eigen::Vector2d& d) { return Eigen::Vector2d(d.y(), -d.x()).normalized(); }
+
+/// The parameter in [0, 1] of the point of segment [a, b] closest to q (0 for a degenerate segment).
+inline double segment_parameter(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& q) {
+  const Eigen::Vector2d ab = b - a;
+  return ab.squaredNorm() > 0 ? std::clamp((q - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+}
 
 /// A canvas point as messages show it: "(x, y)" in whole pixels.
 inline std::string describe(const Eigen::Vector2d& p) {

@@ -124,30 +124,27 @@ std::vector<float> WalkField::smoothed_log(const std::vector<std::uint32_t>& cou
   // Separable Gaussian, sigma = 1 cell, radius 3; theta wraps around.
   const float k[7] = {0.00443f, 0.05400f, 0.24197f, 0.39894f, 0.24197f, 0.05400f, 0.00443f};
   const int nt = grid_.theta_bins;
+  // One pass along one axis: theta wraps around, x and y end at the box.
+  const auto pass = [&](const std::vector<float>& from, std::vector<float>& to, int axis) {
+    const int size[3] = {nx_, ny_, nt};
+    for (int ix = 0; ix < nx_; ++ix)
+      for (int iy = 0; iy < ny_; ++iy)
+        for (int it = 0; it < nt; ++it) {
+          float s = 0;
+          for (int d = -3; d <= 3; ++d) {
+            int at[3] = {ix, iy, it};
+            at[axis] += d;
+            if (axis == 2) at[2] = (at[2] + nt) % nt;
+            else if (at[axis] < 0 || at[axis] >= size[axis]) continue;
+            s += k[d + 3] * from[index(at[0], at[1], at[2])];
+          }
+          to[index(ix, iy, it)] = s;
+        }
+  };
   std::vector<float> a(counts.begin(), counts.end()), b(a.size());
-  for (int ix = 0; ix < nx_; ++ix)
-    for (int iy = 0; iy < ny_; ++iy)
-      for (int it = 0; it < nt; ++it) {
-        float s = 0;
-        for (int d = -3; d <= 3; ++d) s += k[d + 3] * a[index(ix, iy, (it + d + nt) % nt)];
-        b[index(ix, iy, it)] = s;
-      }
-  for (int ix = 0; ix < nx_; ++ix)
-    for (int iy = 0; iy < ny_; ++iy)
-      for (int it = 0; it < nt; ++it) {
-        float s = 0;
-        for (int d = -3; d <= 3; ++d)
-          if (iy + d >= 0 && iy + d < ny_) s += k[d + 3] * b[index(ix, iy + d, it)];
-        a[index(ix, iy, it)] = s;
-      }
-  for (int ix = 0; ix < nx_; ++ix)
-    for (int iy = 0; iy < ny_; ++iy)
-      for (int it = 0; it < nt; ++it) {
-        float s = 0;
-        for (int d = -3; d <= 3; ++d)
-          if (ix + d >= 0 && ix + d < nx_) s += k[d + 3] * a[index(ix + d, iy, it)];
-        b[index(ix, iy, it)] = s;
-      }
+  pass(a, b, 2);
+  pass(b, a, 1);
+  pass(a, b, 0);
   // Lookups interpolate the log (the product of densities is a sum there); a floor far below one
   // count keeps unvisited cells finite but hopeless.
   for (float& v : b) v = std::log(v + 1e-6f);
