@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "plane_geometry.h"
+
 namespace inkshape::core {
 
 Eigen::Vector2d CubicBezier::at(double t) const {
@@ -31,7 +33,7 @@ CurveMeasure measure_curve(const std::vector<Eigen::Vector2d>& c, const Completi
     if (i + 1 < c.size()) {
       const Eigen::Vector2d e0 = c[i] - c[i - 1], e1 = c[i + 1] - c[i];
       if (e0.squaredNorm() > 0 && e1.squaredNorm() > 0)
-        turning += std::abs(std::atan2(e0.x() * e1.y() - e0.y() * e1.x(), e0.dot(e1)));
+        turning += plane::angle_between(e0, e1);
     }
   }
   return {length, turning};
@@ -45,7 +47,7 @@ double curve_energy(const std::vector<Eigen::Vector2d>& c, const CompletionEnerg
 
 double endpoint_energy(const Eigen::Vector2d& da, const Eigen::Vector2d& db, const CompletionEnergyOptions& o) {
   const Eigen::Vector2d ta = da.normalized(), tb = -db.normalized();
-  const double angle = std::atan2(std::abs(ta.x() * tb.y() - ta.y() * tb.x()), ta.dot(tb));
+  const double angle = plane::angle_between(ta, tb);
   if (angle <= o.epsilon1) return 0.0;
   if (angle < o.epsilon2) return 1.0;
   return std::exp(angle - o.epsilon2);

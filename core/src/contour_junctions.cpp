@@ -19,10 +19,6 @@ std::size_t ContourJunctions::cusps() const { return endpoints.size() - tees(); 
 
 namespace {
 
-double angle_between(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  return std::atan2(std::abs(a.x() * b.y() - a.y() * b.x()), a.dot(b));
-}
-
 // The unit tangent at a chain's end, pointing out of the chain (away from its interior): the chord
 // from the first point at least `chord` back, so that a last sample close to the end (the raw end
 // point kept after resampling, pen jitter) does not turn it.
@@ -66,7 +62,7 @@ ContourJunctions find_junctions(const Sketch& sketch, const JunctionOptions& o) 
         if (!regular) {
           // Figure 3.10 (right): the joining vector against the two end segments.
           const Eigen::Vector2d before = a.back() - a[a.size() - 2], after = b[1] - b.front();
-          regular = angle_between(gap, before) < o.regular_angle && angle_between(gap, after) < o.regular_angle;
+          regular = plane::angle_between(gap, before) < o.regular_angle && plane::angle_between(gap, after) < o.regular_angle;
         }
         if (!regular) continue;
         if (i == j) {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <optional>
 #include <string>
@@ -14,6 +15,9 @@ namespace inkshape::core::plane {
 /// z of the numeric cross product a x b. Note: canvas y points down, so a visually
 /// counter-clockwise turn has a negative numeric cross.
 inline double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+/// The angle between directions a and b, in [0, pi].
+inline double angle_between(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return std::atan2(std::abs(cross(a, b)), a.dot(b)); }
 
 /// The unit normal on the left of direction d as the user sees the canvas (the surface side of a
 /// contour drawn along d; design "Coordinates").
