@@ -1,54 +1,45 @@
-add_library(inkshape_core
-  src/sketch_json.cpp
-  src/json_stroke.cpp
-  src/session_json.cpp
-  src/mesh.cpp
-  src/variational_implicit.cpp
-  src/polygonizer.cpp
-  src/inflation.cpp
-  src/blob.cpp
-  src/silhouette.cpp
-  src/scene.cpp
-  src/hierarchy.cpp
-  src/part_motion.cpp
-  src/symmetrize.cpp
-  src/scene_export.cpp
-  src/mesh/openmesh_export.cpp
-  src/centre_selection.cpp
-  src/merged_part.cpp
-  src/merge.cpp
-  src/guided_merge.cpp
-  src/stroke_projection.cpp
-  src/oversketch.cpp
-  src/session.cpp
-  src/picking.cpp
-  src/contour_junctions.cpp
-  src/completion_energy.cpp
-  src/hidden_cusp_table.cpp
-  src/hidden_contour.cpp
-  src/pairing_search.cpp
-  src/labeled_drawing.cpp
-  src/huffman_validator.cpp
-  src/completability.cpp
-  src/figural_completion.cpp)
+# The inference core, one static library per system (docs/architecture.md, "Core"). Each folder
+# sees only its own headers and those of the folders it links, so an include across the
+# dependency rule fails to compile:
+#   sketch <- geometry <- {implicit <- blobs | completion} <- scene <- io
+# inkshape::core is the umbrella that embedders link (find_package(inkshape), pkg-config).
+
+include(GNUInstallDirs)
+
+# inkshape_core_folder(NAME SOURCES ... [PUBLIC targets...] [PRIVATE targets...])
+function(inkshape_core_folder name)
+  cmake_parse_arguments(F "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
+  set(target inkshape_core_${name})
+  add_library(${target} STATIC ${F_SOURCES})
+  add_library(inkshape::core_${name} ALIAS ${target})
+  target_include_directories(${target} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(${target} PUBLIC ${F_PUBLIC} PRIVATE $<BUILD_INTERFACE:inkshape_warnings> ${F_PRIVATE})
+  set_target_properties(${target} PROPERTIES EXPORT_NAME core_${name} POSITION_INDEPENDENT_CODE ON)
+  # Field evaluation is the hot loop: let sqrt vectorize (no errno).
+  target_compile_options(${target} PRIVATE -fno-math-errno -fopenmp-simd)
+  install(TARGETS ${target} EXPORT inkshapeTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(DIRECTORY include/inkshape DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+endfunction()
+
+add_subdirectory(sketch)
+add_subdirectory(geometry)
+add_subdirectory(implicit)
+add_subdirectory(blobs)
+add_subdirectory(completion)
+add_subdirectory(scene)
+add_subdirectory(io)
+
+add_library(inkshape_core INTERFACE)
 add_library(inkshape::core ALIAS inkshape_core)
-target_include_directories(inkshape_core PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include>)
-# The hidden-cusp table (core/data, made by tools/cusp_table) is compiled in as an initializer.
-target_include_directories(inkshape_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/data)
-target_link_libraries(inkshape_core PUBLIC Eigen3::Eigen
-  PRIVATE $<BUILD_INTERFACE:inkshape_warnings> nlohmann_json::nlohmann_json OpenMeshCore TinyGLTF::TinyGLTF)
-set_target_properties(inkshape_core PROPERTIES OUTPUT_NAME inkshape_core EXPORT_NAME core)
-# Field evaluation is the hot loop: let sqrt vectorize (no errno).
-target_compile_options(inkshape_core PRIVATE -fno-math-errno -fopenmp-simd)
+target_link_libraries(inkshape_core INTERFACE inkshape::core_io inkshape::core_scene)
+set_target_properties(inkshape_core PROPERTIES EXPORT_NAME core)
 
 # Embedding (kiosks): `cmake --install` ships the core with its headers, a CMake package
 # (find_package(inkshape) -> inkshape::core) and a pkg-config file (inkshape-core).
-include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(TARGETS inkshape_core EXPORT inkshapeTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY include/inkshape DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS inkshape_core EXPORT inkshapeTargets)
 install(EXPORT inkshapeTargets NAMESPACE inkshape:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/inkshape)
 configure_package_config_file(inkshapeConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/inkshapeConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/inkshape)

@@ -14,35 +14,54 @@ function(inkshape_test name)
 endfunction()
 
 inkshape_test(core_tests
-  core/sketch_json_test.cpp
-  core/mesh_test.cpp
-  core/variational_implicit_test.cpp
-  core/polygonizer_test.cpp
-  core/blob_test.cpp
-  core/hierarchy_test.cpp
-  core/symmetrize_test.cpp
-  core/merge_test.cpp
-  core/guided_merge_test.cpp
-  core/oversketch_test.cpp
-  core/session_test.cpp
-  core/session_json_test.cpp
-  core/scene_export_test.cpp
-  core/part_motion_test.cpp
-  core/scene_test.cpp
-  core/inflation_test.cpp
-  core/centre_selection_test.cpp
-  core/contour_junctions_test.cpp
-  core/completion_energy_test.cpp
-  core/picking_test.cpp
-  core/figural_completion_test.cpp
-  core/hidden_contour_test.cpp
-  core/hidden_cusp_table_test.cpp
-  core/pairing_search_test.cpp
-  core/huffman_validator_test.cpp
-  core/labeled_drawing_test.cpp
-  core/completability_test.cpp)
+  core/sketch/sketch_test.cpp
+  core/geometry/mesh_test.cpp
+  core/geometry/mesh_topology_test.cpp
+  core/geometry/polyline_test.cpp
+  core/implicit/centre_selection_test.cpp
+  core/implicit/polygonizer_test.cpp
+  core/implicit/variational_implicit_test.cpp
+  core/blobs/blob_test.cpp
+  core/blobs/guided_merge_test.cpp
+  core/blobs/inflation_test.cpp
+  core/blobs/merge_test.cpp
+  core/blobs/oversketch_test.cpp
+  core/completion/completability_test.cpp
+  core/completion/completion_energy_test.cpp
+  core/completion/contour_junctions_test.cpp
+  core/completion/figural_completion_test.cpp
+  core/completion/hidden_contour_test.cpp
+  core/completion/hidden_cusp_table_test.cpp
+  core/completion/huffman_validator_test.cpp
+  core/completion/labeled_drawing_test.cpp
+  core/completion/pairing_search_test.cpp
+  core/scene/hierarchy_test.cpp
+  core/scene/part_motion_test.cpp
+  core/scene/picking_test.cpp
+  core/scene/scene_test.cpp
+  core/scene/session_test.cpp
+  core/scene/symmetrize_test.cpp
+  core/io/scene_export_test.cpp
+  core/io/session_json_test.cpp
+  core/io/sketch_json_test.cpp)
 # tinygltf reads the exported .glb back: an independent reader of what we write.
 target_link_libraries(core_tests PRIVATE inkshape::core inkshape::replay TinyGLTF::TinyGLTF)
+
+# The core's dependency rule (core/CMakeLists.txt): an include across it does not compile.
+function(inkshape_layering_case name folder expect header)
+  add_library(layering_${name} OBJECT EXCLUDE_FROM_ALL core/layering/${name}.cpp)
+  target_link_libraries(layering_${name} PRIVATE inkshape::core_${folder})
+  add_test(NAME core.layering.${name}
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DTARGET=layering_${name} -DEXPECT=${expect}
+            -DHEADER=${header} -P ${CMAKE_CURRENT_SOURCE_DIR}/core/layering/layering.cmake)
+  # One build at a time in the build tree.
+  set_tests_properties(core.layering.${name} PROPERTIES RESOURCE_LOCK build_tree)
+endfunction()
+inkshape_layering_case(completion_includes_blobs completion fail inkshape/core/blobs/blob.h)
+inkshape_layering_case(blobs_includes_completion blobs fail inkshape/core/completion/figural_completion.h)
+inkshape_layering_case(geometry_includes_implicit geometry fail inkshape/core/implicit/variational_implicit.h)
+inkshape_layering_case(scene_includes_io scene fail inkshape/core/io/scene_export.h)
+inkshape_layering_case(completion_includes_geometry completion pass none)
 
 inkshape_test(device_proto_tests device_proto/firmware_test.cpp)
 target_link_libraries(device_proto_tests PRIVATE inkshape::device_proto inkshape::host)
@@ -85,7 +104,7 @@ inkshape_test(cusp_table_tests
   cusp_table/walk_field_test.cpp
   cusp_table/meeting_search_test.cpp)
 target_link_libraries(cusp_table_tests PRIVATE inkshape::cusp_table)
-target_include_directories(core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/core)
 target_include_directories(device_proto_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(host_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(replay_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -8,11 +8,11 @@
 #include <mutex>
 #include <thread>
 
-#include "inkshape/core/errors.h"
-#include "inkshape/core/picking.h"
-#include "inkshape/core/scene_export.h"
-#include "inkshape/core/session.h"
-#include "inkshape/core/session_json.h"
+#include "inkshape/core/sketch/errors.h"
+#include "inkshape/core/scene/picking.h"
+#include "inkshape/core/io/scene_export.h"
+#include "inkshape/core/scene/session.h"
+#include "inkshape/core/io/session_json.h"
 #include "inkshape/host/atomic_file.h"
 #include "inkshape/host/mesh_server.h"
 #include "inkshape/host/pen_gestures.h"

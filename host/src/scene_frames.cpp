@@ -12,14 +12,14 @@ protocol::MeshFrame mesh_frame(const core::Scene& scene, core::PartId id) {
   const Eigen::Matrix4d m = scene.world_transform(id).matrix();
   for (int c = 0; c < 4; ++c)
     for (int r = 0; r < 4; ++r) f.transform[static_cast<std::size_t>(c * 4 + r)] = static_cast<float>(m(r, c));
-  f.positions.reserve(3 * p.mesh.positions.size());
-  for (const Eigen::Vector3d& v : p.mesh.positions)
+  f.positions.reserve(3 * p.mesh().positions.size());
+  for (const Eigen::Vector3d& v : p.mesh().positions)
     for (int k = 0; k < 3; ++k) f.positions.push_back(static_cast<float>(v[k]));
-  f.normals.reserve(3 * p.mesh.normals.size());
-  for (const Eigen::Vector3d& v : p.mesh.normals)
+  f.normals.reserve(3 * p.mesh().normals.size());
+  for (const Eigen::Vector3d& v : p.mesh().normals)
     for (int k = 0; k < 3; ++k) f.normals.push_back(static_cast<float>(v[k]));
-  f.indices.reserve(3 * p.mesh.triangles.size());
-  for (const auto& t : p.mesh.triangles) f.indices.insert(f.indices.end(), t.begin(), t.end());
+  f.indices.reserve(3 * p.mesh().triangles.size());
+  for (const auto& t : p.mesh().triangles) f.indices.insert(f.indices.end(), t.begin(), t.end());
   return f;
 }
 
@@ -36,8 +36,8 @@ std::uint64_t fingerprint(const core::Scene& scene, core::PartId id) {
   mix(m.data(), sizeof(double) * 16);
   const core::Part& p = scene.part(id);
   mix(&p.parent, sizeof p.parent);
-  if (!p.mesh.positions.empty()) mix(p.mesh.positions.data(), sizeof(Eigen::Vector3d) * p.mesh.positions.size());
-  if (!p.mesh.triangles.empty()) mix(p.mesh.triangles.data(), sizeof(p.mesh.triangles[0]) * p.mesh.triangles.size());
+  if (!p.mesh().positions.empty()) mix(p.mesh().positions.data(), sizeof(Eigen::Vector3d) * p.mesh().positions.size());
+  if (!p.mesh().triangles.empty()) mix(p.mesh().triangles.data(), sizeof(p.mesh().triangles[0]) * p.mesh().triangles.size());
   return h;
 }
 

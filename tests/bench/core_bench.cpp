@@ -6,9 +6,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "inkshape/core/blob.h"
-#include "inkshape/core/merge.h"
-#include "inkshape/core/sketch.h"
+#include "inkshape/core/blobs/blob.h"
+#include "inkshape/core/scene/blob_parts.h"
+#include "inkshape/core/io/sketch_json.h"
 
 namespace {
 
@@ -124,7 +124,7 @@ BENCHMARK_MAIN();
 
 // Figural completion (seed §3.4): the bean, and rows of overlapping ellipsoids (oracle drawings)
 // with 2 (n - 1) tees: 10 and 16 endpoints.
-#include "inkshape/core/figural_completion.h"
+#include "inkshape/core/completion/figural_completion.h"
 #include "../core/visible_contours.h"
 
 static void BM_CompleteBean(benchmark::State& state) {

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "inkshape/core/sketch.h"
+#include "inkshape/core/sketch/sketch.h"
 #include "inkshape/host/pen_pipeline.h"
 #include "inkshape/replay/recording.h"
 #include "inkshape/replay/synth.h"

@@ -3,8 +3,9 @@
 #include <cmath>
 #include <string>
 
-#include "inkshape/core/session.h"
-#include "inkshape/core/sketch.h"
+#include "inkshape/core/scene/session.h"
+#include "inkshape/core/io/sketch_json.h"
+#include "inkshape/core/scene/blob_parts.h"
 #include "test_data.h"
 
 namespace inkshape::core::test_fixtures {

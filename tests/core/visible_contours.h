@@ -18,7 +18,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "inkshape/core/sketch.h"
+#include "inkshape/core/sketch/sketch.h"
 
 namespace inkshape::core::test_oracle {
 

@@ -11,7 +11,7 @@
 #include <sstream>
 #include <vector>
 
-#include "inkshape/core/sketch.h"
+#include "inkshape/core/io/sketch_json.h"
 
 namespace {
 

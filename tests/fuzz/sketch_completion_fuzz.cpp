@@ -5,10 +5,10 @@
 #include <cstdint>
 #include <string_view>
 
-#include "inkshape/core/errors.h"
-#include "inkshape/core/figural_completion.h"
-#include "inkshape/core/huffman_validator.h"
-#include "inkshape/core/sketch.h"
+#include "inkshape/core/sketch/errors.h"
+#include "inkshape/core/completion/figural_completion.h"
+#include "inkshape/core/completion/huffman_validator.h"
+#include "inkshape/core/io/sketch_json.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);

@@ -5,7 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "inkshape/core/errors.h"
+#include "inkshape/core/io/sketch_json.h"
+#include "inkshape/core/sketch/errors.h"
 
 #include "inkshape/replay/trace_decode.h"
 #include "test_data.h"

@@ -14,7 +14,7 @@
 #include <thread>
 #include <vector>
 
-#include "inkshape/core/hidden_cusp_table.h"
+#include "inkshape/core/completion/hidden_cusp_table.h"
 #include "inkshape/cusp_table/meeting_search.h"
 #include "inkshape/cusp_table/walk_field.h"
 #include "inkshape/host/atomic_file.h"

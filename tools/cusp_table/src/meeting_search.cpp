@@ -6,7 +6,7 @@
 #include <limits>
 #include <numbers>
 
-#include "inkshape/core/hidden_contour.h"
+#include "inkshape/core/completion/hidden_contour.h"
 
 namespace inkshape::cusp_table {
 

@@ -8,11 +8,13 @@
 #include <string>
 #include <vector>
 
-#include "inkshape/core/errors.h"
-#include "inkshape/core/figural_completion.h"
-#include "inkshape/core/scene_export.h"
-#include "inkshape/core/session.h"
-#include "inkshape/core/session_json.h"
+#include "inkshape/core/completion/figural_completion.h"
+#include "inkshape/core/geometry/mesh_topology.h"
+#include "inkshape/core/io/scene_export.h"
+#include "inkshape/core/io/session_json.h"
+#include "inkshape/core/io/sketch_json.h"
+#include "inkshape/core/scene/session.h"
+#include "inkshape/core/sketch/errors.h"
 #include "inkshape/host/atomic_file.h"
 
 namespace {
@@ -61,12 +63,14 @@ double elapsed_ms(std::chrono::steady_clock::time_point since) {
 
 json part_report(const core::Scene& scene, core::PartId id) {
   const core::Part& p = scene.part(id);
-  const core::MeshTopology t = core::mesh_topology(p.mesh);
+  const core::MeshTopology t = core::mesh_topology(p.mesh());
   json parent = p.parent == core::kNoPart ? json(nullptr) : json(p.parent);
-  return {{"id", id},           {"name", p.name},         {"origin", p.origin},       {"parent", parent},
-          {"children", p.children}, {"vertices", p.mesh.positions.size()}, {"faces", p.mesh.triangles.size()},
-          {"closed", t.closed}, {"manifold", t.manifold}, {"oriented", t.oriented}, {"components", t.components},
-          {"genus", t.genus},   {"centres", p.surface.centre_count()}};
+  json r = {{"id", id},           {"name", p.name},         {"origin", p.origin},       {"parent", parent},
+            {"children", p.children}, {"vertices", p.mesh().positions.size()}, {"faces", p.mesh().triangles.size()},
+            {"closed", t.closed}, {"manifold", t.manifold}, {"oriented", t.oriented}, {"components", t.components},
+            {"genus", t.genus}};
+  if (const core::BlobPayload* blob = p.blob()) r["centres"] = blob->surface.centre_count();
+  return r;
 }
 
 struct Outputs {
@@ -130,8 +134,8 @@ bool apply_all(core::Session& session, const std::vector<std::pair<std::string, 
 int cmd_inflate(const std::string& path, const std::string& mode, const Outputs& out) {
   core::Sketch sketch;
   if (!load_document(path, core::parse_sketch_json, sketch)) return 1;
-  const std::string m = mode.empty() ? sketch.mode : mode;
-  if (m != "blobs")
+  const std::string m = mode.empty() ? std::string(core::mode_name(sketch.mode)) : mode;
+  if (core::parse_mode(m) != core::Mode::blobs)
     return fail("mode \"" + m + "\" is not available yet (contour and curves modes are their own issues); use --mode blobs");
   if (sketch.strokes.empty()) return fail(path + ": the sketch has no strokes");
   core::SessionOptions options;

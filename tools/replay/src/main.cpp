@@ -6,8 +6,8 @@
 #include <fstream>
 #include <iostream>
 
-#include "inkshape/core/errors.h"
-#include "inkshape/core/sketch.h"
+#include "inkshape/core/sketch/errors.h"
+#include "inkshape/core/io/sketch_json.h"
 #include "inkshape/host/atomic_file.h"
 #include "inkshape/host/hid_pen_source.h"
 #include "inkshape/replay/recording.h"

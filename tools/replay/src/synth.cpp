@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "inkshape/core/errors.h"
+#include "inkshape/core/sketch/errors.h"
 #include "inkshape/device_proto/firmware.h"
 #include "inkshape/device_proto/report_descriptor.h"
 #include "inkshape/host/canvas_mapping.h"

@@ -30,7 +30,7 @@ host::DeviceInfo device_info(const Recording& rec, std::size_t index, const Deco
 TraceDecode decode_trace(const Recording& rec, const DecodeOptions& options) {
   TraceDecode out;
   out.sketch.canvas = options.normalizer.canvas;
-  out.sketch.mode = "blobs";
+  out.sketch.mode = core::Mode::blobs;
   std::vector<std::unique_ptr<host::PenPipeline>> pipes;
   for (std::size_t i = 0; i < rec.devices.size(); ++i) {
     DeviceDecode dd;

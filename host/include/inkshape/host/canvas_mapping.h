@@ -1,6 +1,6 @@
 #pragma once
 
-#include "inkshape/core/sketch.h"
+#include "inkshape/core/sketch/sketch.h"
 
 namespace inkshape::host {
 

@@ -2,8 +2,8 @@
 
 #include <optional>
 
-#include "inkshape/core/sketch.h"
-#include "inkshape/core/stroke.h"
+#include "inkshape/core/sketch/sketch.h"
+#include "inkshape/core/sketch/stroke.h"
 #include "inkshape/host/canvas_mapping.h"
 #include "inkshape/host/pen_layout.h"
 #include "inkshape/host/pressure_curve.h"

@@ -5,7 +5,7 @@
 #include <variant>
 #include <vector>
 
-#include "inkshape/core/stroke.h"
+#include "inkshape/core/sketch/stroke.h"
 #include "inkshape/host/stroke_builder.h"
 
 namespace inkshape::host {

@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <map>
 
-#include "inkshape/core/scene.h"
+#include "inkshape/core/scene/scene.h"
 #include "inkshape/host/protocol.h"
 
 namespace inkshape::host {

@@ -2,7 +2,7 @@
 
 #include <vector>
 
-#include "inkshape/core/stroke.h"
+#include "inkshape/core/sketch/stroke.h"
 #include "inkshape/host/normalizer.h"
 
 namespace inkshape::host {

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "inkshape/core/sketch.h"
+#include "inkshape/core/sketch/sketch.h"
 
 namespace inkshape::viewer {
 

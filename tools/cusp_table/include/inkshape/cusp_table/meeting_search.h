@@ -1,6 +1,6 @@
 #pragma once
 
-#include "inkshape/core/hidden_cusp_table.h"
+#include "inkshape/core/completion/hidden_cusp_table.h"
 #include "inkshape/cusp_table/walk_field.h"
 
 namespace inkshape::cusp_table {

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "inkshape/core/hidden_cusp_table.h"
+#include "inkshape/core/completion/hidden_cusp_table.h"
 
 namespace inkshape::cusp_table {
 

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "inkshape/core/sketch.h"
+#include "inkshape/core/sketch/sketch.h"
 #include "inkshape/host/device_info.h"
 #include "inkshape/host/pen_pipeline.h"
 #include "inkshape/host/quirks.h"

@@ -1,0 +1,198 @@
+#include "inkshape/core/io/session_json.h"
+
+#include "inkshape/core/sketch/errors.h"
+#include "json_stroke.h"
+
+namespace inkshape::core {
+
+namespace {
+
+using nlohmann::json;
+using detail::finite_number;
+
+PartId part_id(const json& o, const char* key, const std::string& where, bool required) {
+  if (!o.contains(key)) {
+    if (required) throw InvalidInput(where + ": missing \"" + key + "\"");
+    return kNoPart;
+  }
+  const double v = finite_number(o[key], where + "." + key);
+  if (v < 0 || v != std::floor(v) || v > 4e9) throw InvalidInput(where + "." + key + ": expected a part id");
+  return static_cast<PartId>(v);
+}
+
+Eigen::Vector3d vec3(const json& v, const std::string& where) {
+  if (!v.is_array() || v.size() != 3) throw InvalidInput(where + ": expected [x, y, z]");
+  return {finite_number(v[0], where), finite_number(v[1], where), finite_number(v[2], where)};
+}
+
+Operation parse_operation(const json& o, const std::string& where) {
+  if (!o.is_object() || !o.contains("op") || !o["op"].is_string()) throw InvalidInput(where + ": expected {\"op\": NAME, ...}");
+  const std::string name = o["op"].get<std::string>();
+  if (name == "stroke") return op::StrokeOp{detail::stroke_from_json(o, where)};
+  if (name == "view") {
+    op::ViewOp v;
+    if (o.contains("rotation")) {
+      const json& r = o["rotation"];
+      if (!r.is_array() || r.size() != 3) throw InvalidInput(where + ".rotation: expected 3 rows of 3 numbers");
+      for (int i = 0; i < 3; ++i) v.rotation.row(i) = vec3(r[static_cast<std::size_t>(i)], where + ".rotation").transpose();
+    } else {
+      // Orbit angles: yaw about the world's y axis, then pitch about the view's x axis.
+      const double yaw = o.contains("yaw") ? finite_number(o["yaw"], where + ".yaw") : 0.0;
+      const double pitch = o.contains("pitch") ? finite_number(o["pitch"], where + ".pitch") : 0.0;
+      const Eigen::Matrix3d world_to_view =
+          (Eigen::AngleAxisd(pitch * M_PI / 180, Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(yaw * M_PI / 180, Eigen::Vector3d::UnitY()))
+              .toRotationMatrix();
+      v.rotation = world_to_view;
+    }
+    return v;
+  }
+  if (name == "select") return op::Select{part_id(o, "part", where, false)};
+  if (name == "translate") {
+    op::Translate t;
+    t.part = part_id(o, "part", where, false);
+    t.dx = o.contains("dx") ? finite_number(o["dx"], where + ".dx") : 0.0;
+    t.dy = o.contains("dy") ? finite_number(o["dy"], where + ".dy") : 0.0;
+    const std::string plane = o.value("plane", std::string("view"));
+    if (plane != "view" && plane != "ground") throw InvalidInput(where + ".plane: expected view or ground");
+    t.ground = plane == "ground";
+    if (o.contains("from")) {
+      const json& f = o["from"];
+      if (!f.is_array() || f.size() != 2) throw InvalidInput(where + ".from: expected [x, y]");
+      t.from = {finite_number(f[0], where + ".from"), finite_number(f[1], where + ".from")};
+    }
+    return t;
+  }
+  if (name == "rotate") {
+    op::Rotate r;
+    r.part = part_id(o, "part", where, false);
+    if (o.contains("axis")) r.axis = vec3(o["axis"], where + ".axis");
+    r.angle_deg = o.contains("angle") ? finite_number(o["angle"], where + ".angle") : 0.0;
+    const std::string pivot = o.value("pivot", std::string("centre_of_mass"));
+    if (pivot == "centre_of_mass") r.pivot = Pivot::centre_of_mass;
+    else if (pivot == "parent_intersection") r.pivot = Pivot::parent_intersection;
+    else throw InvalidInput(where + ".pivot: expected centre_of_mass or parent_intersection");
+    return r;
+  }
+  if (name == "symmetrize") return op::Symmetrize{part_id(o, "part", where, false)};
+  if (name == "merge") {
+    op::Merge m;
+    if (!o.contains("parts") || !o["parts"].is_array()) throw InvalidInput(where + ": merge needs \"parts\": [id, id, ...]");
+    for (std::size_t i = 0; i < o["parts"].size(); ++i) {
+      const json wrap = {{"part", o["parts"][i]}};
+      m.parts.push_back(part_id(wrap, "part", where + ".parts[" + std::to_string(i) + "]", true));
+    }
+    return m;
+  }
+  if (name == "merge_guided") {
+    op::MergeGuided m;
+    if (!o.contains("parts") || !o["parts"].is_array() || o["parts"].size() != 2)
+      throw InvalidInput(where + ": merge_guided needs \"parts\": [first, second]");
+    m.first = part_id(json{{"p", o["parts"][0]}}, "p", where + ".parts[0]", true);
+    m.second = part_id(json{{"p", o["parts"][1]}}, "p", where + ".parts[1]", true);
+    m.guide = detail::stroke_from_json(o, where);
+    return m;
+  }
+  if (name == "oversketch") return op::Oversketch{part_id(o, "part", where, false), detail::stroke_from_json(o, where)};
+  if (name == "delete") return op::Delete{part_id(o, "part", where, false)};
+  if (name == "undo") return op::Undo{};
+  if (name == "redo") return op::Redo{};
+  throw InvalidInput(where + ": unknown operation \"" + name + "\"");
+}
+
+json operation_json(const Operation& operation) {
+  json o = {{"op", operation_name(operation)}};
+  auto stroke_into = [&](const Stroke& s) {
+    const json js = detail::stroke_to_json(s, detail::Precision::exact);
+    for (auto it = js.begin(); it != js.end(); ++it) o[it.key()] = it.value();
+  };
+  auto part_into = [&](PartId p) {
+    if (p != kNoPart) o["part"] = p;
+  };
+  if (auto* s = std::get_if<op::StrokeOp>(&operation)) stroke_into(s->stroke);
+  if (auto* v = std::get_if<op::ViewOp>(&operation)) {
+    json rows = json::array();
+    for (int i = 0; i < 3; ++i) rows.push_back({v->rotation(i, 0), v->rotation(i, 1), v->rotation(i, 2)});
+    o["rotation"] = rows;
+  }
+  if (auto* s = std::get_if<op::Select>(&operation)) part_into(s->part);
+  if (auto* t = std::get_if<op::Translate>(&operation)) {
+    part_into(t->part);
+    o["dx"] = t->dx;
+    o["dy"] = t->dy;
+    o["plane"] = t->ground ? "ground" : "view";
+    if (t->ground) o["from"] = {t->from.x(), t->from.y()};
+  }
+  if (auto* r = std::get_if<op::Rotate>(&operation)) {
+    part_into(r->part);
+    o["axis"] = {r->axis.x(), r->axis.y(), r->axis.z()};
+    o["angle"] = r->angle_deg;
+    o["pivot"] = r->pivot == Pivot::centre_of_mass ? "centre_of_mass" : "parent_intersection";
+  }
+  if (auto* s = std::get_if<op::Symmetrize>(&operation)) part_into(s->part);
+  if (auto* m = std::get_if<op::Merge>(&operation)) o["parts"] = m->parts;
+  if (auto* m = std::get_if<op::MergeGuided>(&operation)) {
+    o["parts"] = {m->first, m->second};
+    stroke_into(m->guide);
+  }
+  if (auto* s = std::get_if<op::Oversketch>(&operation)) {
+    part_into(s->part);
+    stroke_into(s->target);
+  }
+  if (auto* d = std::get_if<op::Delete>(&operation)) part_into(d->part);
+  return o;
+}
+
+}  // namespace
+
+SessionDocument parse_session_json(std::string_view text) {
+  json doc = json::parse(text, nullptr, false);
+  if (doc.is_discarded()) throw InvalidInput("session: not valid JSON");
+  if (!doc.is_object()) throw InvalidInput("session: expected a JSON object");
+  const auto tag = doc.find("inkshape");
+  const std::string t = tag != doc.end() && tag->is_string() ? tag->get<std::string>() : "";
+  if (t.rfind("session/1", 0) != 0 && t.rfind("sketch/1", 0) != 0)
+    throw InvalidInput("session: missing \"inkshape\": \"session/1\" (or \"sketch/1\")");
+  SessionDocument out;
+  if (!doc.contains("strokes")) doc["strokes"] = json::array();
+  out.sketch = detail::sketch_fields_from_json(doc);
+  if (doc.contains("operations")) {
+    const json& ops = doc["operations"];
+    if (!ops.is_array()) throw InvalidInput("operations: expected an array");
+    for (std::size_t i = 0; i < ops.size(); ++i) out.operations.push_back(parse_operation(ops[i], "operations[" + std::to_string(i) + "]"));
+  }
+  return out;
+}
+
+std::string to_session_json(const Canvas& canvas, const std::vector<Operation>& operations) {
+  json ops = json::array();
+  for (const Operation& o : operations) ops.push_back(operation_json(o));
+  json doc = {{"inkshape", "session/1"},
+              {"canvas", {{"width", canvas.width}, {"height", canvas.height}}},
+              {"mode", "blobs"},
+              {"strokes", json::array()},
+              {"operations", ops}};
+  return doc.dump(1);
+}
+
+Session replay_session(const SessionDocument& doc, SessionOptions options) {
+  options.canvas = doc.sketch.canvas;
+  Session session(std::move(options));
+  std::size_t index = 0;
+  auto apply = [&](const Operation& o, const std::string& where) {
+    try {
+      session.apply(o);
+    } catch (const InvalidInput& e) {
+      throw InvalidInput(where + " (" + operation_name(o) + "): " + e.what());
+    } catch (const InvalidOperation& e) {
+      throw InvalidOperation(where + " (" + operation_name(o) + "): " + e.what());
+    } catch (const NumericalFailure& e) {
+      throw NumericalFailure(where + " (" + operation_name(o) + "): " + e.what());
+    }
+  };
+  for (const Stroke& s : doc.sketch.strokes) apply(op::StrokeOp{s}, "strokes[" + std::to_string(index++) + "]");
+  index = 0;
+  for (const Operation& o : doc.operations) apply(o, "operations[" + std::to_string(index++) + "]");
+  return session;
+}
+
+}  // namespace inkshape::core

@@ -1,0 +1,77 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "inkshape/core/geometry/mesh.h"
+#include "inkshape/core/implicit/variational_implicit.h"
+
+namespace inkshape::core {
+
+using PartId = std::uint32_t;
+inline constexpr PartId kNoPart = 0;  // ids start at 1 and are never reused
+
+/// What a blob part carries beyond its mesh (seed §4.2): the implicit surface the mesh is a
+/// polygonization of, and the width that sets its polygonizer cell. In the part frame.
+struct BlobPayload {
+  VariationalImplicit surface;
+  double width = 0.0;  // world units
+  friend bool operator==(const BlobPayload&, const BlobPayload&) = default;
+};
+
+/// Each modelling system's data of a part: the contour-surface (seed chapter 3) and curves
+/// (chapter 5) systems add their own alternative here, with their own operations.
+using PartPayload = std::variant<BlobPayload>;
+
+/// A part's geometry: its display mesh and its system's payload, in the part frame. Immutable
+/// once made and shared between the scene's undo states: an edit makes a new shape, so an undo
+/// state costs only what changed (docs/architecture.md, "Undo").
+struct PartShape {
+  Mesh mesh;
+  PartPayload payload;
+
+  friend bool operator==(const PartShape& a, const PartShape& b) {
+    return a.mesh.positions == b.mesh.positions && a.mesh.normals == b.mesh.normals &&
+           a.mesh.triangles == b.mesh.triangles && a.payload == b.payload;
+  }
+};
+
+/// Makes a shared shape of a mesh and a payload.
+inline std::shared_ptr<const PartShape> make_shape(Mesh mesh, PartPayload payload) {
+  return std::make_shared<const PartShape>(PartShape{std::move(mesh), std::move(payload)});
+}
+
+/// One node of the modelling hierarchy (seed §4.3.2, Figure 4.9): a shape with its transform
+/// relative to its parent, its children, and what it came from. Cheap to copy: the shape is shared.
+struct Part {
+  PartId id = kNoPart;
+  std::string name;
+  PartId parent = kNoPart;
+  std::vector<PartId> children;
+  Eigen::Isometry3d local = Eigen::Isometry3d::Identity();  // part frame -> parent frame (world for roots)
+  std::shared_ptr<const PartShape> shape;                   // never null for a part in a scene
+  /// Normal of the plane (through the part's origin, in its frame) the part is symmetric about:
+  /// an inflated blob is symmetric about the plane it was drawn on (seed §4.3.2, symmetrize).
+  Eigen::Vector3d symmetry_normal = Eigen::Vector3d::UnitZ();
+  std::string origin;  // what made it: inflate, merge, merge_guided, symmetrize, oversketch
+
+  /// The display mesh, in the part frame.
+  const Mesh& mesh() const { return shape->mesh; }
+  /// The blob payload, or null for a part of another system.
+  const BlobPayload* blob() const { return std::get_if<BlobPayload>(&shape->payload); }
+
+  friend bool operator==(const Part& a, const Part& b) {
+    const bool same_shape = a.shape == b.shape || (a.shape && b.shape && *a.shape == *b.shape);
+    return a.id == b.id && a.name == b.name && a.parent == b.parent && a.children == b.children &&
+           a.local.matrix() == b.local.matrix() && same_shape && a.symmetry_normal == b.symmetry_normal &&
+           a.origin == b.origin;
+  }
+};
+
+}  // namespace inkshape::core

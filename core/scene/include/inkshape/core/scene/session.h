@@ -1,0 +1,65 @@
+#pragma once
+
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "inkshape/core/blobs/blob.h"
+#include "inkshape/core/scene/blob_operations.h"
+#include "inkshape/core/scene/hierarchy.h"
+#include "inkshape/core/scene/scene.h"
+#include "inkshape/core/scene/scene_operations.h"
+#include "inkshape/core/scene/session_state.h"
+#include "inkshape/core/sketch/sketch.h"
+#include "inkshape/core/sketch/view.h"
+
+namespace inkshape::core {
+
+/// Every session operation: the scene-wide ones (scene_operations.h) and each modelling
+/// system's (blob_operations.h; the contour and curves systems add theirs here). Parts are named
+/// by id; ids are assigned in order, so a replay of the same operations names the same parts.
+using Operation = std::variant<op::ViewOp, op::Select, op::Translate, op::Rotate, op::Delete, op::Undo, op::Redo,
+                               op::StrokeOp, op::Symmetrize, op::Merge, op::MergeGuided, op::Oversketch>;
+
+/// The operation's name as the session document spells it.
+std::string operation_name(const Operation& op);
+
+struct SessionOptions {
+  Canvas canvas;
+  BlobOptions blobs;
+  HierarchyOptions hierarchy;
+  std::size_t max_undo = 200;
+};
+
+/// A modelling session (seed §4.1): applies operations to a scene with undo and redo. Every
+/// operation either succeeds or throws (InvalidInput, InvalidOperation, NumericalFailure)
+/// leaving the scene, view, selection and history exactly as they were. Undo states share the
+/// parts an operation did not change, so a long session's history costs only what changed.
+class Session {
+ public:
+  explicit Session(SessionOptions options = {});
+
+  /// Applies one operation and records it in the log. Throws as described above; undo and redo
+  /// with nothing to undo or redo throw InvalidOperation.
+  OperationResult apply(const Operation& op);
+  bool can_undo() const { return !undo_.empty(); }
+  bool can_redo() const { return !redo_.empty(); }
+
+  const Scene& scene() const { return state_.scene; }
+  const View& view() const { return state_.view; }
+  PartId selected() const { return state_.selected; }
+  const SessionOptions& options() const { return options_; }
+  /// Every operation applied successfully, in order (undo and redo included): saving this and
+  /// replaying it rebuilds the same scene.
+  const std::vector<Operation>& log() const { return log_; }
+
+ private:
+  OperationResult run(const Operation& op, SessionState& s) const;
+
+  SessionOptions options_;
+  SessionState state_;
+  std::vector<SessionState> undo_, redo_;
+  std::vector<Operation> log_;
+};
+
+}  // namespace inkshape::core

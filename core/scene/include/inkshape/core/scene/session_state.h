@@ -1,0 +1,37 @@
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "inkshape/core/scene/hierarchy.h"
+#include "inkshape/core/scene/scene.h"
+#include "inkshape/core/sketch/view.h"
+
+namespace inkshape::core {
+
+/// What a session's operations act on: the scene, the camera and the selection. A value: the
+/// session keeps one per undo step, and parts share their shapes, so each costs only what its
+/// operation changed.
+struct SessionState {
+  Scene scene;
+  View view;
+  PartId selected = kNoPart;
+};
+
+/// What one operation did: for the report, the log and the viewer's flash.
+struct OperationResult {
+  std::string operation;
+  std::vector<PartId> created;
+  std::vector<PartId> removed;
+  ParentChoice parent;  // for strokes: the inferred parent
+  double milliseconds = 0;
+  /// Stage timings of a stroke: fit, polygonize, hierarchy (milliseconds).
+  std::vector<std::pair<std::string, double>> stages;
+};
+
+/// The part an operation names, kNoPart meaning the selected one. Throws InvalidOperation when
+/// nothing is selected or the part does not exist.
+PartId resolve_part(PartId part, const SessionState& state);
+
+}  // namespace inkshape::core

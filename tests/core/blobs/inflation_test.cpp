@@ -1,0 +1,45 @@
+#include "inkshape/core/blobs/inflation.h"
+
+#include <gtest/gtest.h>
+
+#include "blob_fixtures.h"
+#include "inkshape/core/sketch/errors.h"
+
+namespace inkshape::core {
+namespace {
+
+using namespace test_fixtures;
+
+TEST(Inflation, ConstraintsOfTheWidthMethod) {
+  const View view{};
+  const InflationInput in = prepare_inflation(circle_stroke(512, 384, 170.6667, 200), view, {});
+  EXPECT_NEAR(in.width, 1.0, 0.01);
+  EXPECT_LT(in.centroid.norm(), 1e-3);
+  const auto c = inflation_constraints(in, view, {});
+  ASSERT_EQ(c.size(), 2 * in.contour.size() + 2);
+  // Zero points on the contour at z = 0, plus points 0.05 outward, and +-1.5 width on the axis.
+  for (std::size_t i = 0; i < in.contour.size(); ++i) {
+    EXPECT_EQ(c[2 * i].value, 0.0);
+    EXPECT_NEAR(c[2 * i].position.z(), 0.0, 1e-12);
+    EXPECT_NEAR(c[2 * i + 1].position.head<2>().norm() - c[2 * i].position.head<2>().norm(), 0.05, 1e-3);
+  }
+  EXPECT_NEAR(std::abs(c[c.size() - 1].position.z()), 1.5 * in.width, 1e-9);
+}
+
+TEST(Inflation, ClockwiseStrokesAreTurnedAround) {
+  Stroke cw = circle_stroke(512, 384, 100);
+  std::reverse(cw.points.begin(), cw.points.end());
+  const InflationInput a = prepare_inflation(cw, View{}, {});
+  const InflationInput b = prepare_inflation(circle_stroke(512, 384, 100), View{}, {});
+  double area_a = 0;
+  for (std::size_t i = 0; i < a.contour.size(); ++i) {
+    const auto& p = a.contour[i];
+    const auto& q = a.contour[(i + 1) % a.contour.size()];
+    area_a += p.x() * q.y() - p.y() * q.x();
+  }
+  EXPECT_GT(area_a, 0.0);
+  EXPECT_NEAR(a.width, b.width, 1e-3);
+}
+
+}  // namespace
+}  // namespace inkshape::core

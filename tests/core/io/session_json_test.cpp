@@ -1,0 +1,55 @@
+#include "inkshape/core/io/session_json.h"
+
+#include <gtest/gtest.h>
+
+#include "blob_fixtures.h"
+#include "inkshape/core/sketch/errors.h"
+
+namespace inkshape::core {
+namespace {
+
+using namespace test_fixtures;
+
+TEST(SessionJson, SaveLoadReplayGivesTheSameMeshes) {
+  Session s = session_of("animal_blobs");
+  s.apply(op::Translate{2, 10, 0, false, {0, 0}});
+  s.apply(op::Translate{2, 0, 30, true, {330, 520}});
+  s.apply(op::Symmetrize{1});
+  s.apply(op::Delete{3});
+  s.apply(op::Undo{});
+  s.apply(op::Rotate{4, Eigen::Vector3d(0, 0, 1), 20, Pivot::centre_of_mass});
+  const std::string text = to_session_json(s.options().canvas, s.log());
+  const SessionDocument doc = parse_session_json(text);
+  EXPECT_EQ(doc.operations.size(), s.log().size());
+  const Session replayed = replay_session(doc);
+  EXPECT_EQ(replayed.scene(), s.scene());
+  // And writing the replay's log again gives the same document.
+  EXPECT_EQ(to_session_json(replayed.options().canvas, replayed.log()), text);
+}
+
+TEST(SessionJson, ASketchIsASessionOfStrokes) {
+  const SessionDocument doc = parse_session_json(test::read_file("sketches/two_blobs.json"));
+  EXPECT_EQ(doc.sketch.strokes.size(), 2u);
+  EXPECT_TRUE(doc.operations.empty());
+  EXPECT_EQ(replay_session(doc).scene().size(), 2u);
+}
+
+TEST(SessionJson, BadDocumentsNameTheOperation) {
+  auto error = [](const std::string& text) {
+    try {
+      replay_session(parse_session_json(text));
+    } catch (const std::exception& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(error("{\"inkshape\":\"session/1\",\"operations\":[{\"op\":\"fly\"}]}").find("operations[0]: unknown operation"), std::string::npos);
+  EXPECT_NE(error("{\"inkshape\":\"session/1\",\"operations\":[{\"op\":\"undo\"}]}").find("nothing to undo"), std::string::npos);
+  EXPECT_NE(error("{\"inkshape\":\"session/1\",\"operations\":[{\"op\":\"merge\",\"parts\":[1,2]}]}").find("operations[0] (merge)"), std::string::npos);
+  EXPECT_NE(error("{\"inkshape\":\"session/1\",\"operations\":[{\"op\":\"view\",\"rotation\":[[2,0,0],[0,1,0],[0,0,1]]}]}").find("not a rotation"), std::string::npos);
+  EXPECT_NE(error("[1,2]").find("JSON object"), std::string::npos);
+  EXPECT_NE(error("{\"inkshape\":\"other\"}").find("session/1"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace inkshape::core
