@@ -39,6 +39,8 @@ endif()
 # Where the programs find their bundled data (quirks, traces) when run from the build tree.
 set(INKSHAPE_SOURCE_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 
+add_subdirectory(util)
+add_subdirectory(protocol)
 add_subdirectory(device-proto)
 add_subdirectory(core)
 add_subdirectory(host)

@@ -1,3 +1,5 @@
+# The pen path: HID descriptors, generic decoding, quirks, normalization into strokes, and the
+# sources of raw reports that need no device library (traces, several tablets at once).
 add_library(inkshape_host
   src/report_descriptor.cpp
   src/pen_layout.cpp
@@ -9,15 +11,14 @@ add_library(inkshape_host
   src/quirks.cpp
   src/pen_pipeline.cpp
   src/uclogic_params.cpp
-  src/atomic_file.cpp
   src/pen_gestures.cpp
-  src/mesh_server.cpp
-  src/scene_frames.cpp
-  src/daemon.cpp
-  src/multi_pen_source.cpp)
+  src/multi_pen_source.cpp
+  src/hid_recording.cpp
+  src/usbhid_dump.cpp
+  src/trace_pen_source.cpp)
 add_library(inkshape::host ALIAS inkshape_host)
 target_include_directories(inkshape_host PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(inkshape_host PUBLIC inkshape::core inkshape::protocol PRIVATE inkshape_warnings)
+target_link_libraries(inkshape_host PUBLIC inkshape::core_sketch inkshape::util PRIVATE inkshape_warnings)
 target_compile_definitions(inkshape_host PRIVATE INKSHAPE_QUIRKS_SOURCE_DIR="${INKSHAPE_SOURCE_DATA_DIR}/quirks")
 
 # The device side: hidapi (only hid_pen_source.cpp includes hidapi.h) and libusb control transfers.
@@ -27,12 +28,15 @@ add_library(inkshape_host_hid
 add_library(inkshape::host_hid ALIAS inkshape_host_hid)
 target_link_libraries(inkshape_host_hid PUBLIC inkshape::host PRIVATE inkshape_warnings PkgConfig::HIDAPI PkgConfig::LIBUSB)
 
-# The daemon <-> viewer protocol: plain C++, shared with the viewer (no hidapi, no core).
-add_library(inkshape_protocol src/protocol.cpp)
-add_library(inkshape::protocol ALIAS inkshape_protocol)
-target_include_directories(inkshape_protocol PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(inkshape_protocol PRIVATE inkshape_warnings)
+# The daemon's engine: pen path -> modelling session -> viewers on the socket and exports.
+add_library(inkshape_daemon
+  src/daemon.cpp
+  src/mesh_server.cpp
+  src/scene_frames.cpp)
+add_library(inkshape::daemon ALIAS inkshape_daemon)
+target_link_libraries(inkshape_daemon PUBLIC inkshape::host inkshape::protocol inkshape::core_scene
+  PRIVATE inkshape::core inkshape_warnings)
 
 add_executable(inkshaped src/inkshaped.cpp)
-target_link_libraries(inkshaped PRIVATE inkshape::host inkshape::host_hid inkshape::replay inkshape::core CLI11::CLI11 inkshape_warnings)
+target_link_libraries(inkshaped PRIVATE inkshape::daemon inkshape::host_hid CLI11::CLI11 inkshape_warnings)
 install(TARGETS inkshaped RUNTIME DESTINATION bin)

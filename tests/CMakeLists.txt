@@ -86,20 +86,23 @@ inkshape_test(host_tests
   host/quirks_test.cpp
   host/uclogic_params_test.cpp
   host/hid_pen_source_test.cpp
-  host/atomic_file_test.cpp
-  host/protocol_test.cpp
   host/mesh_server_test.cpp
   host/pen_gestures_test.cpp
-  host/multi_pen_source_test.cpp)
-target_link_libraries(host_tests PRIVATE inkshape::host inkshape::host_hid inkshape::protocol inkshape::replay inkshape::device_proto)
+  host/multi_pen_source_test.cpp
+  host/hid_recording_test.cpp
+  host/usbhid_dump_test.cpp
+  host/trace_pen_source_test.cpp)
+target_link_libraries(host_tests PRIVATE inkshape::host inkshape::host_hid inkshape::daemon inkshape::replay inkshape::device_proto)
+
+inkshape_test(util_tests util/text_file_test.cpp util/config_lines_test.cpp)
+target_link_libraries(util_tests PRIVATE inkshape::util)
+inkshape_test(protocol_tests protocol/protocol_test.cpp)
+target_link_libraries(protocol_tests PRIVATE inkshape::protocol)
 
 inkshape_test(replay_tests
-  replay/hid_recording_test.cpp
-  replay/usbhid_dump_test.cpp
   replay/synth_test.cpp
-  replay/trace_decode_test.cpp
-  replay/trace_pen_source_test.cpp)
-target_link_libraries(replay_tests PRIVATE inkshape::replay inkshape::host inkshape::device_proto)
+  replay/trace_decode_test.cpp)
+target_link_libraries(replay_tests PRIVATE inkshape::replay inkshape::host inkshape::core_io inkshape::device_proto)
 inkshape_test(cusp_table_tests
   cusp_table/walk_field_test.cpp
   cusp_table/meeting_search_test.cpp)
@@ -108,18 +111,20 @@ target_include_directories(core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAK
 target_include_directories(device_proto_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(host_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(replay_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(util_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(protocol_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 if(INKSHAPE_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(host_bench bench/host_bench.cpp)
-  target_link_libraries(host_bench PRIVATE benchmark::benchmark inkshape::replay inkshape::host inkshape_warnings)
+  target_link_libraries(host_bench PRIVATE benchmark::benchmark inkshape::host inkshape::replay inkshape_warnings)
   set_target_properties(host_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bench)
   add_executable(core_bench bench/core_bench.cpp)
   target_link_libraries(core_bench PRIVATE benchmark::benchmark inkshape::core inkshape_warnings)
   target_compile_definitions(core_bench PRIVATE INKSHAPE_SKETCHES="${INKSHAPE_TEST_DATA}/sketches")
   set_target_properties(core_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bench)
   add_executable(daemon_bench bench/daemon_bench.cpp)
-  target_link_libraries(daemon_bench PRIVATE benchmark::benchmark inkshape::host inkshape::replay inkshape_warnings)
+  target_link_libraries(daemon_bench PRIVATE benchmark::benchmark inkshape::daemon inkshape::replay inkshape::core_io inkshape_warnings)
   set_target_properties(daemon_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bench)
 endif()
 

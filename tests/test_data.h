@@ -5,14 +5,14 @@
 #include <vector>
 
 #include "inkshape/host/report_descriptor.h"
-#include "inkshape/replay/recording.h"
+#include "inkshape/util/text_file.h"
 
 namespace inkshape::test {
 
 inline std::string data_path(const std::string& rel) { return std::string(INKSHAPE_TEST_DATA) + "/" + rel; }
 
 inline std::string read_file(const std::string& rel) {
-  auto t = replay::read_text_file(data_path(rel));
+  auto t = util::read_text_file(data_path(rel));
   if (!t) throw std::runtime_error(t.error().message);
   return *t;
 }

@@ -3,9 +3,10 @@ add_library(inkshape_viewer
   src/ink_image.cpp)
 add_library(inkshape::viewer ALIAS inkshape_viewer)
 target_include_directories(inkshape_viewer PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(inkshape_viewer PUBLIC inkshape::core PRIVATE inkshape_warnings PNG::PNG)
+target_link_libraries(inkshape_viewer PUBLIC inkshape::core_sketch inkshape::util PRIVATE inkshape_warnings PNG::PNG)
 
-# inkshape-view: GLFW + OpenGL 3.3 core. It speaks the protocol only (no core meshing, no OpenMesh).
+# inkshape-view: GLFW + OpenGL 3.3 core. It speaks the protocol only: strokes from the sketch
+# folder of the core, nothing of its meshing (no OpenMesh, no tinygltf).
 find_package(glfw3 3.3 REQUIRED)
 find_package(OpenGL REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)  # stb_truetype for the status line

@@ -13,7 +13,7 @@
 #include "inkshape/core/io/scene_export.h"
 #include "inkshape/core/scene/session.h"
 #include "inkshape/core/io/session_json.h"
-#include "inkshape/host/atomic_file.h"
+#include "inkshape/util/text_file.h"
 #include "inkshape/host/mesh_server.h"
 #include "inkshape/host/pen_gestures.h"
 #include "inkshape/host/pen_pipeline.h"
@@ -64,7 +64,7 @@ class WorkQueue {
 struct Daemon::Impl {
   Impl(DaemonOptions o, LogSink log) : o_(std::move(o)), log_(std::move(log)) {}
 
-  Status start(std::unique_ptr<PenSource> source) {
+  Expected<void> start(std::unique_ptr<PenSource> source) {
     int w = 0, h = 0;
     if (std::sscanf(o_.canvas.c_str(), "%dx%d", &w, &h) != 2 || w < 16 || h < 16) return make_error("--canvas needs WxH");
     core::SessionOptions so;
@@ -131,7 +131,7 @@ struct Daemon::Impl {
     }
   }
 
-  void status(const std::string& text) { server_->publish(protocol::Status{"blobs", text}); }
+  void status(const std::string& text) { server_->publish(protocol::StatusMessage{"blobs", text}); }
 
   // The pen path: never waits on the model, a viewer or the disk.
   void input_loop() {
@@ -141,7 +141,7 @@ struct Daemon::Impl {
     while (!stop_) {
       const ReadResult r = source_->read(100);
       events.clear();
-      if (r.status == ReadResult::Status::end_of_stream) {
+      if (r.status == ReadResult::Kind::end_of_stream) {
         // A trace that stops mid-stroke is a device lost mid-stroke: the stroke is cancelled.
         for (auto& p : pipelines_) if (p) p->device_lost(events);
         for (const StrokeEvent& e : events)
@@ -153,17 +153,17 @@ struct Daemon::Impl {
         queue_.push({Work::Kind::input_ended, {}});
         return;
       }
-      if (r.status == ReadResult::Status::device_lost) {
+      if (r.status == ReadResult::Kind::device_lost) {
         log_(LogLevel::warning, "device lost: " + r.message);
         if (r.device < pipelines_.size() && pipelines_[r.device]) pipelines_[r.device]->device_lost(events);
-      } else if (r.status == ReadResult::Status::device_added) {
+      } else if (r.status == ReadResult::Kind::device_added) {
         if (source_->devices().size() > pipelines_.size()) {
           log_(LogLevel::info, "tablet connected: " + r.message);
           open_pipelines();  // the new devices
         } else {
           log_(LogLevel::info, "device back: " + r.message);
         }
-      } else if (r.status == ReadResult::Status::report) {
+      } else if (r.status == ReadResult::Kind::report) {
         if (r.report.device >= pipelines_.size() || !pipelines_[r.report.device]) continue;
         if (auto s = pipelines_[r.report.device]->feed(r.report.bytes, r.report.t, events); !s)
           log_(LogLevel::debug, "report ignored: " + s.error().message);
@@ -242,12 +242,12 @@ struct Daemon::Impl {
     if (dir.empty()) return;
     std::lock_guard lock(export_mutex_);
     const std::string session_doc = core::to_session_json(session_->options().canvas, session_->log());
-    if (auto s = write_file_atomic(dir + "/session.json", session_doc + "\n"); !s) log_(LogLevel::error, s.error().message);
+    if (auto s = util::write_file_atomic(dir + "/session.json", session_doc + "\n"); !s) log_(LogLevel::error, s.error().message);
     if (session_->scene().size() == 0) return;
     for (const char* name : {"scene.glb", "scene.obj"}) {
       try {
         const std::string path = dir + "/" + name;
-        if (auto s = write_file_atomic(path, core::export_scene(session_->scene(), core::mesh_format_for(path))); !s)
+        if (auto s = util::write_file_atomic(path, core::export_scene(session_->scene(), core::mesh_format_for(path))); !s)
           log_(LogLevel::error, s.error().message);
       } catch (const std::exception& e) {
         log_(LogLevel::error, std::string("export failed: ") + e.what());
@@ -291,7 +291,7 @@ Daemon::Daemon(DaemonOptions options, LogSink log) : impl_(std::make_unique<Impl
   if (!impl_->log_) impl_->log_ = [](LogLevel, const std::string&) {};
 }
 Daemon::~Daemon() { impl_->shutdown(); }
-Status Daemon::start(std::unique_ptr<PenSource> source) { return impl_->start(std::move(source)); }
+Expected<void> Daemon::start(std::unique_ptr<PenSource> source) { return impl_->start(std::move(source)); }
 bool Daemon::finished() const { return impl_->finished_; }
 void Daemon::shutdown() { impl_->shutdown(); }
 

@@ -26,7 +26,7 @@ std::string narrow(const wchar_t* w) {
 }
 
 // hidapi initializes itself on first use; hid_init here makes a failure visible as an error.
-Status ensure_hidapi() {
+Expected<void> ensure_hidapi() {
   if (hid_init() != 0) return make_error("hidapi: cannot initialize: " + narrow(hid_error(nullptr)));
   return Ok{};
 }
@@ -109,7 +109,7 @@ Expected<std::unique_ptr<HidPenSource>> HidPenSource::open(const HidOpenOptions&
     hid_close(h);
     return make_error("cannot read the report descriptor of " + path + " (neither sysfs nor libusb)");
   }
-  const Status init = initialize_uclogic_device(info, options.quirks, open_usb_control);
+  const Expected<void> init = initialize_uclogic_device(info, options.quirks, open_usb_control);
   HidOpenOptions o = options;
   o.vendor_id = info.vendor_id;
   o.product_id = info.product_id;
@@ -138,7 +138,7 @@ bool HidPenSource::try_reopen() {
   if (!handle_) return false;
   devices_[0].path = path;
   // A replugged UC-Logic tablet is back in firmware mode: initialize it again.
-  const Status init = initialize_uclogic_device(devices_[0], options_.quirks, open_usb_control);
+  const Expected<void> init = initialize_uclogic_device(devices_[0], options_.quirks, open_usb_control);
   init_warning_ = init ? std::string() : init.error().message;
   return true;
 }
@@ -150,20 +150,20 @@ ReadResult HidPenSource::read(int timeout_ms) {
     if (now - last_poll_ >= std::chrono::milliseconds(options_.reopen_poll_ms)) {
       last_poll_ = now;
       if (try_reopen()) {
-        r.status = ReadResult::Status::device_added;
+        r.status = ReadResult::Kind::device_added;
         r.message = devices_[0].path;
         return r;
       }
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(timeout_ms < 0 ? options_.reopen_poll_ms
                                                                           : std::min(timeout_ms, options_.reopen_poll_ms)));
-    r.status = ReadResult::Status::timeout;
+    r.status = ReadResult::Kind::timeout;
     return r;
   }
   std::uint8_t buf[4096];
   const int n = hid_read_timeout(handle_, buf, sizeof buf, timeout_ms);
   if (n < 0) {
-    r.status = ReadResult::Status::device_lost;
+    r.status = ReadResult::Kind::device_lost;
     r.message = devices_[0].path + ": " + narrow(hid_error(handle_));
     hid_close(handle_);
     handle_ = nullptr;
@@ -171,7 +171,7 @@ ReadResult HidPenSource::read(int timeout_ms) {
     return r;
   }
   if (n == 0) return r;
-  r.status = ReadResult::Status::report;
+  r.status = ReadResult::Kind::report;
   r.report.t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   r.report.bytes.assign(buf, buf + n);
   return r;

@@ -9,13 +9,14 @@
 #include <mutex>
 #include <string>
 
+#include "inkshape/util/text_file.h"
 #include "inkshape/host/daemon.h"
 #include "inkshape/host/hid_pen_source.h"
 #include "inkshape/host/multi_pen_source.h"
-#include "inkshape/host/protocol.h"
+#include "inkshape/protocol/protocol.h"
 #include "inkshape/host/quirks.h"
-#include "inkshape/replay/recording.h"
-#include "inkshape/replay/trace_pen_source.h"
+#include "inkshape/host/recording.h"
+#include "inkshape/host/trace_pen_source.h"
 
 namespace {
 
@@ -97,19 +98,19 @@ class Log {
 };
 
 // The trace (--replay) or the tablet.
-host::Expected<std::unique_ptr<host::PenSource>> open_source(const Options& o, const host::LogSink& log) {
+Expected<std::unique_ptr<host::PenSource>> open_source(const Options& o, const host::LogSink& log) {
   if (!o.replay.empty()) {
-    auto text = replay::read_text_file(o.replay);
+    auto text = util::read_text_file(o.replay);
     if (!text) return text.error();
-    auto rec = replay::parse_trace(*text);
-    if (!rec) return host::make_error(o.replay + ": " + rec.error().message);
-    replay::PlaybackOptions po;
+    auto rec = host::parse_trace(*text);
+    if (!rec) return make_error(o.replay + ": " + rec.error().message);
+    host::PlaybackOptions po;
     po.speed = o.speed;
-    return std::unique_ptr<host::PenSource>(std::make_unique<replay::TracePenSource>(std::move(*rec), po));
+    return std::unique_ptr<host::PenSource>(std::make_unique<host::TracePenSource>(std::move(*rec), po));
   }
   auto quirks = host::load_quirks_dir(o.quirks_dir.empty() ? host::default_quirks_dir() : o.quirks_dir);
   std::vector<host::Quirk> q = quirks ? std::move(*quirks) : std::vector<host::Quirk>{};
-  auto open_path = [q, log](const std::string& path) -> host::Expected<std::unique_ptr<host::PenSource>> {
+  auto open_path = [q, log](const std::string& path) -> Expected<std::unique_ptr<host::PenSource>> {
     host::HidOpenOptions ho;
     ho.path = path;
     ho.quirks = q;
@@ -143,7 +144,7 @@ host::Expected<std::unique_ptr<host::PenSource>> open_source(const Options& o, c
 int main(int argc, char** argv) {
   CLI::App app{"inkshaped: pens in, a modelling session, meshes out to viewers (Unix socket) and an export folder"};
   Options o;
-  o.socket = host::protocol::default_socket_path();
+  o.socket = protocol::default_socket_path();
   app.add_option("--replay", o.replay, "play a hid-recorder or usbhid-dump trace instead of reading tablets");
   app.add_option("--speed", o.speed, "replay speed: 1 real time, 2 twice as fast, 0 as fast as possible")->capture_default_str();
   app.add_flag("--once", o.once, "exit when the replayed trace ends (after writing the scene)");

@@ -120,7 +120,7 @@ void MeshServer::publish(protocol::Frame frame) {
   Outgoing o{0, ink, protocol::encode(frame)};
   {
     std::lock_guard lock(mutex_);
-    if (std::holds_alternative<protocol::Status>(frame)) last_status_ = o.bytes;
+    if (std::holds_alternative<protocol::StatusMessage>(frame)) last_status_ = o.bytes;
     if (auto* e = std::get_if<protocol::SceneEnd>(&frame)) input_ended_ = e->input_ended;
     enqueue_all(std::move(o));
   }

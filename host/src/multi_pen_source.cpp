@@ -49,8 +49,8 @@ void MultiPenSource::start_reader(std::size_t index, std::unique_ptr<PenSource> 
   r->thread = std::thread([this, index, src] {
     while (!stop_) {
       ReadResult res = src->read(250);
-      if (res.status == ReadResult::Status::timeout) continue;
-      const bool ended = res.status == ReadResult::Status::end_of_stream;
+      if (res.status == ReadResult::Kind::timeout) continue;
+      const bool ended = res.status == ReadResult::Kind::end_of_stream;
       res.report.device += index;  // a source's own device numbers, shifted to ours
       res.device += index;
       std::lock_guard lock(mutex_);
@@ -75,7 +75,7 @@ ReadResult MultiPenSource::read(int timeout_ms) {
     for (const DeviceInfo& d : src->devices()) devices_.push_back(d);
     start_reader(index, std::move(src));
     ReadResult r;
-    r.status = ReadResult::Status::device_added;
+    r.status = ReadResult::Kind::device_added;
     r.device = index;
     r.message = path;
     return r;

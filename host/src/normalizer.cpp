@@ -63,7 +63,7 @@ Normalizer::Normalizer(const PenLayout& layout, const NormalizerConfig& config)
   if (ranges_.empty()) ranges_.push_back({});
 }
 
-PenSample Normalizer::normalize(const PenReport& rep, double t) {
+PenSample Normalizer::normalize(const DecodedPenReport& rep, double t) {
   const Ranges& r = ranges_[std::min(rep.layout_index, ranges_.size() - 1)];
   PenSample s;
   if (!have_t_ || t > last_t_) last_t_ = t;  // traces may go back in time: time never does here

@@ -63,7 +63,7 @@ PenPipeline PenPipeline::from_resolved(ResolvedDevice r) {
 PenPipeline::PenPipeline(PenLayout layout, const NormalizerConfig& config, std::vector<std::string> applied)
     : decoder_(std::move(layout)), normalizer_(decoder_.layout(), config), quirks_applied_(std::move(applied)) {}
 
-Status PenPipeline::feed(std::span<const std::uint8_t> report, double t, std::vector<StrokeEvent>& out) {
+Expected<void> PenPipeline::feed(std::span<const std::uint8_t> report, double t, std::vector<StrokeEvent>& out) {
   ++stats_.reports;
   auto decoded = decoder_.decode(report);
   if (!decoded) {

@@ -43,22 +43,22 @@ ReportDecoder::ReportDecoder(PenLayout layout) : layout_(std::move(layout)) {
   }
 }
 
-Expected<std::optional<PenReport>> ReportDecoder::decode(std::span<const std::uint8_t> report) {
+Expected<std::optional<DecodedPenReport>> ReportDecoder::decode(std::span<const std::uint8_t> report) {
   if (report.empty()) return make_error("empty report");
   const bool ids = !layout_.reports.empty() && layout_.reports.front().uses_report_id;
   const std::uint8_t id = ids ? report[0] : 0;
   const std::int16_t index = by_id_[id];
-  if (index < 0) return std::optional<PenReport>{};
+  if (index < 0) return std::optional<DecodedPenReport>{};
   const PenReportLayout& l = layout_.reports[static_cast<std::size_t>(index)];
   if (report.size() * 8 < min_bits_[id])
     return make_error("report " + std::to_string(id) + " has " + std::to_string(report.size()) +
                       " bytes; its layout needs " + std::to_string((min_bits_[id] + 7) / 8));
   for (const ReportFilter& f : l.skip_if)
-    if ((report[f.byte] & f.mask) == f.value) return std::optional<PenReport>{};
-  if (l.rank < best_rank_seen_) return std::optional<PenReport>{};
+    if ((report[f.byte] & f.mask) == f.value) return std::optional<DecodedPenReport>{};
+  if (l.rank < best_rank_seen_) return std::optional<DecodedPenReport>{};
   best_rank_seen_ = l.rank;
 
-  PenReport r;
+  DecodedPenReport r;
   r.layout_index = static_cast<std::size_t>(index);
   auto flag = [&](const std::optional<FieldLocation>& f) { return f && extract_field(report, *f) != 0; };
   auto value = [&](const std::optional<FieldLocation>& f) -> std::int64_t { return f ? extract_field(report, *f) : 0; };
@@ -73,7 +73,7 @@ Expected<std::optional<PenReport>> ReportDecoder::decode(std::span<const std::ui
   r.pressure = value(l.pressure);
   r.tilt_x = value(l.tilt_x);
   r.tilt_y = value(l.tilt_y);
-  return std::optional<PenReport>{r};
+  return std::optional<DecodedPenReport>{r};
 }
 
 }  // namespace inkshape::host

@@ -56,7 +56,7 @@ Expected<UclogicParams> uclogic_init(UsbControl& usb, UclogicInit protocol) {
   return parse_uclogic_params(*raw, protocol);
 }
 
-Status initialize_uclogic_device(DeviceInfo& device, const std::vector<Quirk>& quirks,
+Expected<void> initialize_uclogic_device(DeviceInfo& device, const std::vector<Quirk>& quirks,
                                  const UsbControlOpener& open_control) {
   device.vendor_params.clear();
   UclogicInit protocol = UclogicInit::none;

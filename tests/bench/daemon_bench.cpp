@@ -21,7 +21,7 @@
 #include <thread>
 
 #include "inkshape/host/daemon.h"
-#include "inkshape/host/protocol.h"
+#include "inkshape/protocol/protocol.h"
 #include "inkshape/replay/synth.h"
 
 namespace {
@@ -48,7 +48,7 @@ class QueueSource final : public host::PenSource {
     q_.pop_front();
     lock.unlock();
     std::this_thread::sleep_until(due);
-    r.status = host::ReadResult::Status::report;
+    r.status = host::ReadResult::Kind::report;
     r.report.bytes = std::move(bytes);
     r.report.t = std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
     std::lock_guard l2(log_m_);
@@ -86,7 +86,7 @@ void BM_PenUpToMeshFrame(benchmark::State& state) {
   for (int i = 0; i <= 120; ++i)  // a 400 px circle
     s.points.push_back({512 + 200 * std::cos(2 * M_PI * i / 120), 384 + 200 * std::sin(2 * M_PI * i / 120)});
   sk.strokes.push_back(s);
-  const replay::Recording rec = replay::synthesize_trace(sk, {});
+  const host::Recording rec = replay::synthesize_trace(sk, {});
   host::DeviceInfo dev;
   dev.name = rec.devices[0].name;
   dev.vendor_id = rec.devices[0].vendor_id;
@@ -106,7 +106,7 @@ void BM_PenUpToMeshFrame(benchmark::State& state) {
     return;
   }
   const int fd = connect_to(sock);
-  host::protocol::FrameReader reader;
+  protocol::FrameReader reader;
   std::vector<double> ink_ms;
   std::vector<double> mesh_ms;
   std::uint32_t parts_seen = 0;
@@ -121,11 +121,11 @@ void BM_PenUpToMeshFrame(benchmark::State& state) {
       while (true) {
         auto f = reader.next();
         if (!f || !f->has_value()) break;
-        if (auto* ink = std::get_if<host::protocol::Ink>(&**f)) {
+        if (auto* ink = std::get_if<protocol::Ink>(&**f)) {
           const Clock::time_point handed = src->last_before(now);
-          if (ink->state == host::protocol::Ink::State::drawing) ink_ms.push_back(std::chrono::duration<double, std::milli>(now - handed).count());
+          if (ink->state == protocol::Ink::State::drawing) ink_ms.push_back(std::chrono::duration<double, std::milli>(now - handed).count());
           else pen_up = handed;  // the lift-off report
-        } else if (auto* m = std::get_if<host::protocol::MeshFrame>(&**f)) {
+        } else if (auto* m = std::get_if<protocol::MeshFrame>(&**f)) {
           if (m->part > parts_seen && pen_up != Clock::time_point{}) {
             parts_seen = m->part;
             return std::chrono::duration<double>(now - pen_up).count();

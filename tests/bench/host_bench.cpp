@@ -4,14 +4,14 @@
 
 #include "inkshape/core/sketch/sketch.h"
 #include "inkshape/host/pen_pipeline.h"
-#include "inkshape/replay/recording.h"
+#include "inkshape/host/recording.h"
 #include "inkshape/replay/synth.h"
 
 namespace {
 
 using namespace inkshape;
 
-replay::Recording synthetic_trace() {
+host::Recording synthetic_trace() {
   core::Sketch sk;
   for (int s = 0; s < 20; ++s) {
     core::Stroke st;
@@ -24,7 +24,7 @@ replay::Recording synthetic_trace() {
 
 // Decode + normalize + stroke building, per report.
 void BM_PenPipeline(benchmark::State& state) {
-  const replay::Recording rec = synthetic_trace();
+  const host::Recording rec = synthetic_trace();
   host::DeviceInfo d;
   d.report_descriptor = rec.devices[0].descriptor;
   auto pipe = host::PenPipeline::create(d, {}, {});
@@ -43,9 +43,9 @@ void BM_PenPipeline(benchmark::State& state) {
 BENCHMARK(BM_PenPipeline);
 
 void BM_HidRecorderParse(benchmark::State& state) {
-  const std::string text = replay::write_hid_recording(synthetic_trace());
+  const std::string text = host::write_hid_recording(synthetic_trace());
   for (auto _ : state) {
-    auto r = replay::parse_hid_recording(text);
+    auto r = host::parse_hid_recording(text);
     benchmark::DoNotOptimize(r);
   }
   state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * text.size()));

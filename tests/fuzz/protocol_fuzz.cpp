@@ -5,10 +5,10 @@
 #include <cstdint>
 #include <cstring>
 
-#include "inkshape/host/protocol.h"
+#include "inkshape/protocol/protocol.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  using namespace inkshape::host::protocol;
+  using namespace inkshape::protocol;
   FrameReader reader(1 << 20);
   reader.feed(std::span(data, size));
   for (int i = 0; i < 64; ++i) {

@@ -4,17 +4,17 @@
 #include <cstdint>
 #include <string_view>
 
-#include "inkshape/replay/recording.h"
+#include "inkshape/host/recording.h"
 #include "inkshape/replay/trace_decode.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
-  (void)inkshape::replay::parse_hid_recording(text);
-  (void)inkshape::replay::parse_usbhid_dump(text);
-  auto recording = inkshape::replay::parse_trace(text);
+  (void)inkshape::host::parse_hid_recording(text);
+  (void)inkshape::host::parse_usbhid_dump(text);
+  auto recording = inkshape::host::parse_trace(text);
   if (!recording) return 0;
-  const std::string written = inkshape::replay::write_hid_recording(*recording);
-  auto again = inkshape::replay::parse_hid_recording(written);
+  const std::string written = inkshape::host::write_hid_recording(*recording);
+  auto again = inkshape::host::parse_hid_recording(written);
   if (!again) __builtin_trap();  // what we write must read back
   (void)inkshape::replay::decode_trace(*recording, {});
   return 0;

@@ -31,7 +31,7 @@ class FakeSource final : public PenSource {
 
 ReadResult report(std::uint8_t tag) {
   ReadResult r;
-  r.status = ReadResult::Status::report;
+  r.status = ReadResult::Kind::report;
   r.report.bytes = {tag};
   return r;
 }
@@ -51,7 +51,7 @@ TEST(MultiPenSource, SeveralTabletsAndHotPlug) {
     std::vector<ReadResult> script = {report(path.back() == '1' ? 1 : path.back() == '2' ? 2 : 3)};
     if (path == "/dev/hidraw2") {
       ReadResult lost;
-      lost.status = ReadResult::Status::device_lost;
+      lost.status = ReadResult::Kind::device_lost;
       script.push_back(lost);
     }
     return std::unique_ptr<PenSource>(new FakeSource(path, script));
@@ -64,9 +64,9 @@ TEST(MultiPenSource, SeveralTabletsAndHotPlug) {
     const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(ms);
     while (std::chrono::steady_clock::now() < until) {
       const ReadResult r = src.read(20);
-      if (r.status == ReadResult::Status::device_added) index_of[src.devices()[r.device].name] = r.device;
-      if (r.status == ReadResult::Status::report) reported[r.report.device] = r.report.bytes[0];
-      if (r.status == ReadResult::Status::device_lost) lost_2 = src.devices()[r.device].name == "/dev/hidraw2";
+      if (r.status == ReadResult::Kind::device_added) index_of[src.devices()[r.device].name] = r.device;
+      if (r.status == ReadResult::Kind::report) reported[r.report.device] = r.report.bytes[0];
+      if (r.status == ReadResult::Kind::device_lost) lost_2 = src.devices()[r.device].name == "/dev/hidraw2";
     }
   };
   drain(300);

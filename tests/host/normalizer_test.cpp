@@ -18,8 +18,8 @@ PenLayout layout_with(bool tip, bool pressure) {
   return l;
 }
 
-PenReport at(std::int64_t x, std::int64_t y, std::int64_t p, bool tip, bool in_range = true) {
-  PenReport r;
+DecodedPenReport at(std::int64_t x, std::int64_t y, std::int64_t p, bool tip, bool in_range = true) {
+  DecodedPenReport r;
   r.x = x;
   r.y = y;
   r.pressure = p;
@@ -94,7 +94,7 @@ TEST(Normalizer, TimeIsMonotonic) {
 
 TEST(Normalizer, EraserIsADistinctTool) {
   Normalizer n(layout_with(true, true), {});
-  PenReport r = at(1, 1, 0, false);
+  DecodedPenReport r = at(1, 1, 0, false);
   r.invert = true;
   EXPECT_EQ(n.normalize(r, 0).tool, core::Tool::eraser);
   r.invert = false;

@@ -47,7 +47,7 @@ TEST(ReportDecoder, DecodesWhatTheFirmwareEncodes) {
     ASSERT_EQ(device_proto::encode_pen_report(in, buf), device_proto::Status::ok);
     auto out = dec.decode(buf);
     ASSERT_TRUE(out && *out);
-    const PenReport& r = **out;
+    const DecodedPenReport& r = **out;
     EXPECT_EQ(r.x, in.x);
     EXPECT_EQ(r.y, in.y);
     EXPECT_EQ(r.pressure, in.pressure);

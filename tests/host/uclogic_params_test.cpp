@@ -138,7 +138,7 @@ TEST(Uclogic, InitializationAtOpenFeedsTheRealRangesToTheLayout) {
   const auto quirks = native_mode_quirk("v2");
   DeviceInfo d = hs610_vendor_interface();
   int opened = 0;
-  const Status s = initialize_uclogic_device(d, quirks, [&](std::uint16_t vid, std::uint16_t pid) -> Expected<std::unique_ptr<UsbControl>> {
+  const Expected<void> s = initialize_uclogic_device(d, quirks, [&](std::uint16_t vid, std::uint16_t pid) -> Expected<std::unique_ptr<UsbControl>> {
     ++opened;
     EXPECT_EQ(vid, 0x256c);
     EXPECT_EQ(pid, 0x006d);
@@ -162,7 +162,7 @@ TEST(Uclogic, NoQuirkMeansNoInitialization) {
   DeviceInfo d = hs610_vendor_interface();
   d.vendor_id = 0x1234;
   bool opened = false;
-  const Status s = initialize_uclogic_device(d, native_mode_quirk("v2"), [&](std::uint16_t, std::uint16_t) -> Expected<std::unique_ptr<UsbControl>> {
+  const Expected<void> s = initialize_uclogic_device(d, native_mode_quirk("v2"), [&](std::uint16_t, std::uint16_t) -> Expected<std::unique_ptr<UsbControl>> {
     opened = true;
     return make_error("unexpected");
   });
@@ -174,7 +174,7 @@ TEST(Uclogic, NoQuirkMeansNoInitialization) {
 TEST(Uclogic, UnreachableDeviceKeepsTheQuirkRanges) {
   const auto quirks = native_mode_quirk("v2");
   DeviceInfo d = hs610_vendor_interface();
-  const Status s = initialize_uclogic_device(d, quirks, [](std::uint16_t, std::uint16_t) -> Expected<std::unique_ptr<UsbControl>> {
+  const Expected<void> s = initialize_uclogic_device(d, quirks, [](std::uint16_t, std::uint16_t) -> Expected<std::unique_ptr<UsbControl>> {
     return make_error("LIBUSB_ERROR_ACCESS");
   });
   ASSERT_FALSE(s);

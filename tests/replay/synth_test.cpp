@@ -40,8 +40,8 @@ Nearest nearest_on(const core::Stroke& s, double x, double y, std::size_t& curso
 }
 
 TraceDecode through_text(const core::Sketch& sk) {
-  const Recording rec = synthesize_trace(sk);
-  auto parsed = parse_hid_recording(write_hid_recording(rec));
+  const host::Recording rec = synthesize_trace(sk);
+  auto parsed = host::parse_hid_recording(host::write_hid_recording(rec));
   EXPECT_TRUE(parsed);
   DecodeOptions o;
   o.normalizer.canvas = sk.canvas;

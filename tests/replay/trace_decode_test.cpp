@@ -35,15 +35,15 @@ const std::vector<Case> kCases = {
 };
 
 TraceDecode decode(const Case& c, DecodeOptions& o) {
-  auto rec = parse_trace(test::read_file("hid/recordings/" + c.file));
+  auto rec = host::parse_trace(test::read_file("hid/recordings/" + c.file));
   EXPECT_TRUE(rec) << c.file << ": " << rec.error().message;
   auto quirks = host::load_quirks_dir(INKSHAPE_QUIRKS_DIR);
   EXPECT_TRUE(quirks);
   o.quirks = *quirks;
-  if (!c.descriptor.empty()) o.descriptor = test::descriptor(c.descriptor);
+  if (!c.descriptor.empty()) o.overrides.descriptor = test::descriptor(c.descriptor);
   if (c.vid) {
-    o.vendor_id = c.vid;
-    o.product_id = c.pid;
+    o.overrides.vendor_id = c.vid;
+    o.overrides.product_id = c.pid;
   }
   return decode_trace(*rec, o);
 }
@@ -81,16 +81,16 @@ TEST(TraceDecode, HuionNativePressureReachesFullScale) {
 
 TEST(TraceDecode, WithoutQuirksAnOpaqueVendorInterfaceHasNoPen) {
   DecodeOptions o;
-  auto rec = parse_trace(test::read_file("hid/recordings/" + kCases[0].file));
+  auto rec = host::parse_trace(test::read_file("hid/recordings/" + kCases[0].file));
   ASSERT_TRUE(rec);
-  o.descriptor = test::descriptor(kCases[0].descriptor);
+  o.overrides.descriptor = test::descriptor(kCases[0].descriptor);
   const TraceDecode td = decode_trace(*rec, o);
   EXPECT_EQ(td.pen_devices(), 0u);
   EXPECT_NE(td.devices[0].error.find("no pen collection"), std::string::npos);
 }
 
 TEST(TraceDecode, RecordingWithoutDescriptorSaysSo) {
-  auto rec = parse_trace(test::read_file("hid/recordings/lkml_wacom_aes_eraser_prox_fragment.hid.txt"));
+  auto rec = host::parse_trace(test::read_file("hid/recordings/lkml_wacom_aes_eraser_prox_fragment.hid.txt"));
   ASSERT_TRUE(rec);
   const TraceDecode td = decode_trace(*rec, {});
   ASSERT_EQ(td.pen_devices(), 0u);
@@ -99,12 +99,12 @@ TEST(TraceDecode, RecordingWithoutDescriptorSaysSo) {
 
 // Reports shorter than the layout are counted and named with their line; the rest decodes.
 TEST(TraceDecode, MalformedReportsAreCountedNotFatal) {
-  auto rec = parse_trace(test::read_file("hid/recordings/digimend_huion_hs610_firmware_pen_pressure.usbhid-dump.txt"));
+  auto rec = host::parse_trace(test::read_file("hid/recordings/digimend_huion_hs610_firmware_pen_pressure.usbhid-dump.txt"));
   ASSERT_TRUE(rec);
   rec->events[100].bytes.resize(4);
   rec->events[200].bytes[0] = 0x42;  // unknown report ID
   DecodeOptions o;
-  o.descriptor = test::descriptor("digimend_huion_hs610_if1_pen.hex");
+  o.overrides.descriptor = test::descriptor("digimend_huion_hs610_if1_pen.hex");
   const TraceDecode td = decode_trace(*rec, o);
   EXPECT_EQ(td.devices[0].stats.bad_reports, 1u);
   EXPECT_EQ(td.devices[0].stats.other_reports, 1u);
@@ -115,10 +115,10 @@ TEST(TraceDecode, MalformedReportsAreCountedNotFatal) {
 
 // The trace ends while the pen is down (device gone): the stroke is cancelled, earlier ones stay.
 TEST(TraceDecode, DeviceLostMidStrokeCancelsOnlyThatStroke) {
-  auto rec = parse_trace(test::read_file("hid/recordings/digimend_ugee_m708v2_pen_pressure.usbhid-dump.txt"));
+  auto rec = host::parse_trace(test::read_file("hid/recordings/digimend_ugee_m708v2_pen_pressure.usbhid-dump.txt"));
   ASSERT_TRUE(rec);
   DecodeOptions o;
-  o.descriptor = test::descriptor("digimend_ugee_m708v2_if1_pen.hex");
+  o.overrides.descriptor = test::descriptor("digimend_ugee_m708v2_if1_pen.hex");
   const TraceDecode full = decode_trace(*rec, o);
   ASSERT_EQ(full.sketch.strokes.size(), 2u);
   // cut the recording in the middle of the second stroke

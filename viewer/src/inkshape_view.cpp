@@ -56,7 +56,7 @@ int write_screenshot(int w, int h, const std::string& path) {
 
 int main(int argc, char** argv) {
   CLI::App app{"inkshape-view: shows the parts, live ink and status that inkshaped serves"};
-  std::string socket = host::protocol::default_socket_path(), screenshot, size = "1024x768";
+  std::string socket = protocol::default_socket_path(), screenshot, size = "1024x768";
   double timeout = 60;
   bool no_grid = false;
   std::vector<double> orbit;
@@ -131,7 +131,7 @@ int main(int argc, char** argv) {
       if (action == GLFW_RELEASE) return;
       auto* s = static_cast<State*>(glfwGetWindowUserPointer(w));
       s->dirty = true;
-      using K = host::protocol::Command::Kind;
+      using K = protocol::Command::Kind;
       switch (key) {
         case GLFW_KEY_LEFT: s->camera.yaw -= 5; break;
         case GLFW_KEY_RIGHT: s->camera.yaw += 5; break;
@@ -140,9 +140,9 @@ int main(int argc, char** argv) {
         case GLFW_KEY_EQUAL: case GLFW_KEY_KP_ADD: s->camera.zoom *= 1.1; break;
         case GLFW_KEY_MINUS: case GLFW_KEY_KP_SUBTRACT: s->camera.zoom /= 1.1; break;
         case GLFW_KEY_R: s->camera = {}; break;
-        case GLFW_KEY_U: s->client->send(host::protocol::Command{K::undo, ""}); break;
-        case GLFW_KEY_Y: s->client->send(host::protocol::Command{K::redo, ""}); break;
-        case GLFW_KEY_E: s->client->send(host::protocol::Command{K::export_scene, ""}); break;
+        case GLFW_KEY_U: s->client->send(protocol::Command{K::undo, ""}); break;
+        case GLFW_KEY_Y: s->client->send(protocol::Command{K::redo, ""}); break;
+        case GLFW_KEY_E: s->client->send(protocol::Command{K::export_scene, ""}); break;
         case GLFW_KEY_ESCAPE: case GLFW_KEY_Q: glfwSetWindowShouldClose(w, GLFW_TRUE); break;
         default: break;
       }
@@ -154,7 +154,7 @@ int main(int argc, char** argv) {
     // The network thread blocks on the socket and wakes the UI when frames arrive, so an idle
     // viewer sleeps in glfwWaitEvents (no busy loop, no redraw without a change).
     std::mutex inbox_mutex;
-    std::deque<host::protocol::Frame> inbox;
+    std::deque<protocol::Frame> inbox;
     std::atomic<bool> quit{false}, disconnected{false};
     std::thread net([&] {
       while (!quit) {
@@ -179,20 +179,20 @@ int main(int argc, char** argv) {
     while (!glfwWindowShouldClose(window)) {
       if (screenshot.empty()) glfwWaitEvents();
       else glfwWaitEventsTimeout(0.25);  // also watch the timeout
-      std::deque<host::protocol::Frame> frames;
+      std::deque<protocol::Frame> frames;
       {
         std::lock_guard lock(inbox_mutex);
         frames.swap(inbox);
       }
       if (!frames.empty()) state.dirty = true;
       for (const auto& f : frames) {
-        if (auto* m = std::get_if<host::protocol::MeshFrame>(&f)) renderer.set_mesh(*m);
-        else if (auto* r = std::get_if<host::protocol::Remove>(&f)) renderer.remove(r->part);
-        else if (auto* i = std::get_if<host::protocol::Ink>(&f)) renderer.ink(*i);
-        else if (auto* ov = std::get_if<host::protocol::Overlay>(&f)) renderer.overlay(*ov);
-        else if (auto* st = std::get_if<host::protocol::Status>(&f)) status = st->mode + ": " + st->text;
-        else if (std::holds_alternative<host::protocol::Hello>(f)) status = "connected";
-        else if (auto* e = std::get_if<host::protocol::SceneEnd>(&f)) {
+        if (auto* m = std::get_if<protocol::MeshFrame>(&f)) renderer.set_mesh(*m);
+        else if (auto* r = std::get_if<protocol::Remove>(&f)) renderer.remove(r->part);
+        else if (auto* i = std::get_if<protocol::Ink>(&f)) renderer.ink(*i);
+        else if (auto* ov = std::get_if<protocol::Overlay>(&f)) renderer.overlay(*ov);
+        else if (auto* st = std::get_if<protocol::StatusMessage>(&f)) status = st->mode + ": " + st->text;
+        else if (std::holds_alternative<protocol::Hello>(f)) status = "connected";
+        else if (auto* e = std::get_if<protocol::SceneEnd>(&f)) {
           have_scene = true;
           final_scene = final_scene || e->input_ended;
         }

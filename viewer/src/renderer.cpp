@@ -93,7 +93,7 @@ Renderer::~Renderer() {
   glDeleteProgram(flat_program_);
 }
 
-void Renderer::set_mesh(const host::protocol::MeshFrame& m) {
+void Renderer::set_mesh(const protocol::MeshFrame& m) {
   Part& p = parts_[m.part];
   if (!p.vao) {
     glGenVertexArrays(1, &p.vao);
@@ -142,8 +142,8 @@ void Renderer::clear() {
   ink_.clear();
 }
 
-void Renderer::ink(const host::protocol::Ink& ink) {
-  if (ink.state != host::protocol::Ink::State::drawing) {
+void Renderer::ink(const protocol::Ink& ink) {
+  if (ink.state != protocol::Ink::State::drawing) {
     ink_.clear();
     return;
   }

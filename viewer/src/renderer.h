@@ -7,7 +7,7 @@
 
 #include <Eigen/Core>
 
-#include "inkshape/host/protocol.h"
+#include "inkshape/protocol/protocol.h"
 
 namespace inkshape::viewer {
 
@@ -27,13 +27,13 @@ class Renderer {
  public:
   Renderer();
   ~Renderer();
-  void set_mesh(const host::protocol::MeshFrame& m);
+  void set_mesh(const protocol::MeshFrame& m);
   void remove(std::uint32_t part);
   void clear();
   /// Live ink: points of the stroke being drawn (canvas px); cleared when it ends.
-  void ink(const host::protocol::Ink& ink);
+  void ink(const protocol::Ink& ink);
   /// 2D curves over the drawing (hidden contours): label 1 blue, 2 red, others grey.
-  void overlay(const host::protocol::Overlay& o) { overlay_ = o; }
+  void overlay(const protocol::Overlay& o) { overlay_ = o; }
   void draw(const Camera& camera, int width, int height, int canvas_width, int canvas_height, bool grid);
   std::size_t part_count() const { return parts_.size(); }
 
@@ -49,7 +49,7 @@ class Renderer {
   unsigned line_vao_ = 0, line_vbo_ = 0;
   std::map<std::uint32_t, Part> parts_;
   std::vector<std::array<float, 3>> ink_;
-  host::protocol::Overlay overlay_;
+  protocol::Overlay overlay_;
 };
 
 }  // namespace inkshape::viewer

@@ -42,8 +42,8 @@ bool ViewerClient::ensure_connected() {
     return false;
   }
   fd_ = fd;
-  reader_ = host::protocol::FrameReader();
-  send_locked(host::protocol::Hello{host::protocol::kVersion, "inkshape-view 0.1"});
+  reader_ = protocol::FrameReader();
+  send_locked(protocol::Hello{protocol::kVersion, "inkshape-view 0.1"});
   return true;
 }
 
@@ -54,9 +54,9 @@ void ViewerClient::close_connection(const std::string& why) {
   error_ = why;
 }
 
-std::vector<host::protocol::Frame> ViewerClient::poll() {
+std::vector<protocol::Frame> ViewerClient::poll() {
   std::lock_guard lock(mutex_);
-  std::vector<host::protocol::Frame> out;
+  std::vector<protocol::Frame> out;
   if (fd_ < 0) return out;
   std::uint8_t buf[1 << 16];
   while (true) {
@@ -85,14 +85,14 @@ std::vector<host::protocol::Frame> ViewerClient::poll() {
   return out;
 }
 
-void ViewerClient::send(const host::protocol::Frame& frame) {
+void ViewerClient::send(const protocol::Frame& frame) {
   std::lock_guard lock(mutex_);
   send_locked(frame);
 }
 
-void ViewerClient::send_locked(const host::protocol::Frame& frame) {
+void ViewerClient::send_locked(const protocol::Frame& frame) {
   if (fd_ < 0) return;
-  const auto bytes = host::protocol::encode(frame);
+  const auto bytes = protocol::encode(frame);
   std::size_t done = 0;
   while (done < bytes.size()) {
     const ssize_t n = ::send(fd_, bytes.data() + done, bytes.size() - done, MSG_NOSIGNAL);

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "inkshape/host/protocol.h"
+#include "inkshape/protocol/protocol.h"
 
 namespace inkshape::viewer {
 
@@ -25,8 +25,8 @@ class ViewerClient {
     return fd_ >= 0;
   }
   /// Frames that arrived; on a broken stream the connection is closed (and retried later).
-  std::vector<host::protocol::Frame> poll();
-  void send(const host::protocol::Frame& frame);
+  std::vector<protocol::Frame> poll();
+  void send(const protocol::Frame& frame);
   /// Blocks until the socket has data or the timeout passes (no lock held while waiting).
   bool wait_readable(int timeout_ms) const;
   /// Set when the connection was lost since the last call.
@@ -41,11 +41,11 @@ class ViewerClient {
 
  private:
   void close_connection(const std::string& why);
-  void send_locked(const host::protocol::Frame& frame);
+  void send_locked(const protocol::Frame& frame);
   std::string path_;
   mutable std::mutex mutex_;  // the network thread reads, the UI thread sends
   int fd_ = -1;
-  host::protocol::FrameReader reader_;
+  protocol::FrameReader reader_;
   std::chrono::steady_clock::time_point last_try_{};
   bool disconnected_ = false;
   std::string error_;

@@ -17,7 +17,7 @@
 #include "inkshape/core/completion/hidden_cusp_table.h"
 #include "inkshape/cusp_table/meeting_search.h"
 #include "inkshape/cusp_table/walk_field.h"
-#include "inkshape/host/atomic_file.h"
+#include "inkshape/util/text_file.h"
 
 namespace {
 
@@ -77,7 +77,7 @@ bool save_checkpoint(const Config& c, const ct::WalkField& field, const Progress
                      {"converged", p.converged}, {"table", entries_json(std::vector(p.table.begin(), p.table.begin() + static_cast<std::ptrdiff_t>(p.table_done)))}};
   const std::string m = meta.dump();
   std::string bytes = kCheckpointMagic + std::to_string(m.size()) + "\n" + m + field.serialize();
-  if (auto s = inkshape::host::write_file_atomic(c.checkpoint, bytes); !s) {
+  if (auto s = inkshape::util::write_file_atomic(c.checkpoint, bytes); !s) {
     std::fprintf(stderr, "inkshape-cusp-table: checkpoint not saved: %s\n", s.error().message.c_str());
     return false;
   }
@@ -232,7 +232,7 @@ int run(const Config& c) {
   std::string text = "// convergence (hidden cusp move between successive doublings of the walks, normalized units):\n";
   for (const auto& h : p.history) text += "//   " + h.dump() + "\n";
   text += table.to_text();
-  if (auto s = inkshape::host::write_file_atomic(c.output, text); !s) {
+  if (auto s = inkshape::util::write_file_atomic(c.output, text); !s) {
     std::fprintf(stderr, "inkshape-cusp-table: %s (the checkpoint %s is kept)\n", s.error().message.c_str(), c.checkpoint.c_str());
     return 1;
   }

@@ -15,7 +15,7 @@
 #include "inkshape/core/io/sketch_json.h"
 #include "inkshape/core/scene/session.h"
 #include "inkshape/core/sketch/errors.h"
-#include "inkshape/host/atomic_file.h"
+#include "inkshape/util/text_file.h"
 
 namespace {
 
@@ -88,7 +88,7 @@ int finish(const core::Session& session, const Outputs& out, json report, double
     } catch (const std::exception& e) {
       return fail(path + ": " + e.what());
     }
-    if (auto s = inkshape::host::write_file_atomic(path, bytes); !s) return fail(s.error().message);
+    if (auto s = inkshape::util::write_file_atomic(path, bytes); !s) return fail(s.error().message);
     std::fprintf(stderr, "wrote %s (%zu parts, %zu bytes)\n", path.c_str(), session.scene().size(), bytes.size());
   }
   json parts = json::array();
@@ -96,7 +96,7 @@ int finish(const core::Session& session, const Outputs& out, json report, double
   report["parts"] = parts;
   report["stages"] = {{"model_ms", model_ms}, {"export_ms", elapsed_ms(t0)}};
   if (!out.report.empty()) {
-    if (auto s = inkshape::host::write_file_atomic(out.report, report.dump(2) + "\n"); !s) return fail(s.error().message);
+    if (auto s = inkshape::util::write_file_atomic(out.report, report.dump(2) + "\n"); !s) return fail(s.error().message);
   }
   return 0;
 }
@@ -166,7 +166,7 @@ int cmd_run(const std::string& path, const Outputs& out, const std::string& save
   const double ms = elapsed_ms(t0);
   if (!ok) return 1;
   if (!save.empty()) {
-    if (auto s = inkshape::host::write_file_atomic(save, core::to_session_json(session.options().canvas, session.log()) + "\n"); !s)
+    if (auto s = inkshape::util::write_file_atomic(save, core::to_session_json(session.options().canvas, session.log()) + "\n"); !s)
       return fail(s.error().message);
   }
   if (session.scene().size() == 0) return fail(path + ": the session leaves an empty scene: nothing to write");
@@ -291,7 +291,7 @@ int cmd_complete(const std::string& path, bool as_json, const std::string& svg, 
     }
   }
   if (!svg.empty()) {
-    if (auto s = inkshape::host::write_file_atomic(svg, completion_svg(f, sketch.canvas)); !s) return fail(s.error().message);
+    if (auto s = inkshape::util::write_file_atomic(svg, completion_svg(f, sketch.canvas)); !s) return fail(s.error().message);
     std::fprintf(stderr, "wrote %s\n", svg.c_str());
   }
   return 0;

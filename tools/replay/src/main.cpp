@@ -8,20 +8,23 @@
 
 #include "inkshape/core/sketch/errors.h"
 #include "inkshape/core/io/sketch_json.h"
-#include "inkshape/host/atomic_file.h"
+#include "inkshape/util/text_file.h"
 #include "inkshape/host/hid_pen_source.h"
-#include "inkshape/replay/recording.h"
+#include "inkshape/host/recording.h"
 #include "inkshape/replay/synth.h"
 #include "inkshape/replay/trace_decode.h"
 #include "inkshape/viewer/ink_image.h"
 
 namespace {
 
-using inkshape::host::Expected;
+using inkshape::Error;
+using inkshape::Expected;
+using inkshape::make_error;
 using nlohmann::json;
 namespace host = inkshape::host;
 namespace replay = inkshape::replay;
 namespace core = inkshape::core;
+namespace util = inkshape::util;
 
 int fail(const std::string& what) {
   std::cerr << "inkshape-replay: " << what << "\n";
@@ -32,7 +35,7 @@ int fail(const std::string& what) {
 // half a file where a good one was.
 // Atomic writes (host/atomic_file.h), with the error as text for fail().
 std::string write_file_atomic(const std::string& path, const std::string& data) {
-  const host::Status s = host::write_file_atomic(path, data);
+  const Expected<void> s = util::write_file_atomic(path, data);
   return s ? std::string() : s.error().message;
 }
 
@@ -59,42 +62,42 @@ Expected<replay::DecodeOptions> make_decode_options(const CommonOptions& o) {
   replay::DecodeOptions d;
   int w = 0, h = 0;
   if (std::sscanf(o.canvas.c_str(), "%dx%d", &w, &h) != 2 || w < 16 || h < 16 || w > 16384 || h > 16384)
-    return host::make_error("--canvas needs WxH between 16 and 16384, got \"" + o.canvas + "\"");
+    return make_error("--canvas needs WxH between 16 and 16384, got \"" + o.canvas + "\"");
   d.normalizer.canvas = {w, h};
   auto quirks = host::load_quirks_dir(o.quirks_dir.empty() ? host::default_quirks_dir() : o.quirks_dir);
   if (!quirks) return quirks.error();
   d.quirks = std::move(*quirks);
   if (!o.descriptor_file.empty()) {
-    auto text = replay::read_text_file(o.descriptor_file);
+    auto text = util::read_text_file(o.descriptor_file);
     if (!text) return text.error();
     // Either plain hex or a usbhid-dump with a DESCRIPTOR block.
-    if (replay::detect_trace_format(*text) == replay::TraceFormat::usbhid_dump) {
-      auto rec = replay::parse_usbhid_dump(*text);
-      if (!rec) return host::make_error(o.descriptor_file + ": " + rec.error().message);
+    if (host::detect_trace_format(*text) == host::TraceFormat::usbhid_dump) {
+      auto rec = host::parse_usbhid_dump(*text);
+      if (!rec) return make_error(o.descriptor_file + ": " + rec.error().message);
       for (const auto& dev : rec->devices)
-        if (!dev.descriptor.empty()) { d.descriptor = dev.descriptor; break; }
+        if (!dev.descriptor.empty()) { d.overrides.descriptor = dev.descriptor; break; }
     } else {
       auto bytes = host::parse_hex_bytes(*text);
-      if (!bytes) return host::make_error(o.descriptor_file + ": " + bytes.error().message);
-      d.descriptor = std::move(*bytes);
+      if (!bytes) return make_error(o.descriptor_file + ": " + bytes.error().message);
+      d.overrides.descriptor = std::move(*bytes);
     }
-    if (!d.descriptor || d.descriptor->empty()) return host::make_error(o.descriptor_file + ": no descriptor bytes");
+    if (!d.overrides.descriptor || d.overrides.descriptor->empty()) return make_error(o.descriptor_file + ": no descriptor bytes");
   }
   if (!o.vid_pid.empty()) {
     unsigned v = 0, p = 0;
     if (std::sscanf(o.vid_pid.c_str(), "%x:%x", &v, &p) != 2 || v > 0xFFFF || p > 0xFFFF)
-      return host::make_error("--vid-pid needs VVVV:PPPP in hex, got \"" + o.vid_pid + "\"");
-    d.vendor_id = static_cast<std::uint16_t>(v);
-    d.product_id = static_cast<std::uint16_t>(p);
+      return make_error("--vid-pid needs VVVV:PPPP in hex, got \"" + o.vid_pid + "\"");
+    d.overrides.vendor_id = static_cast<std::uint16_t>(v);
+    d.overrides.product_id = static_cast<std::uint16_t>(p);
   }
   return d;
 }
 
-Expected<replay::Recording> load_recording(const std::string& path) {
-  auto text = replay::read_text_file(path);
+Expected<host::Recording> load_recording(const std::string& path) {
+  auto text = util::read_text_file(path);
   if (!text) return text.error();
-  auto rec = replay::parse_trace(*text);
-  if (!rec) return host::make_error(path + ": " + rec.error().message);
+  auto rec = host::parse_trace(*text);
+  if (!rec) return make_error(path + ": " + rec.error().message);
   return rec;
 }
 
@@ -106,7 +109,7 @@ json field_json(const std::optional<host::FieldLocation>& f) {
   return j;
 }
 
-json info_json(const replay::Recording& rec, const replay::TraceDecode& td) {
+json info_json(const host::Recording& rec, const replay::TraceDecode& td) {
   json devs = json::array();
   for (std::size_t i = 0; i < rec.devices.size(); ++i) {
     const replay::DeviceDecode& dd = td.devices[i];
@@ -227,15 +230,15 @@ int cmd_strokes(const CommonOptions& o, const std::string& out, const std::strin
 }
 
 int cmd_synth(const std::string& sketch_path, const std::string& out, unsigned rate) {
-  auto text = replay::read_text_file(sketch_path);
+  auto text = util::read_text_file(sketch_path);
   if (!text) return fail(text.error().message);
   try {
     const core::Sketch sketch = core::parse_sketch_json(*text);
     replay::SynthOptions so;
     if (rate < 10 || rate > 2000) return fail("--rate must be 10..2000 Hz");
     so.rate_hz = static_cast<std::uint16_t>(rate);
-    const replay::Recording rec = replay::synthesize_trace(sketch, so);
-    if (auto err = write_file_atomic(out, replay::write_hid_recording(rec)); !err.empty()) return fail(err);
+    const host::Recording rec = replay::synthesize_trace(sketch, so);
+    if (auto err = write_file_atomic(out, host::write_hid_recording(rec)); !err.empty()) return fail(err);
     std::fprintf(stderr, "synth: %zu strokes -> %zu reports, %.2f s, %s\n", sketch.strokes.size(), rec.events.size(),
                  rec.duration_s(), out.c_str());
   } catch (const core::InvalidInput& e) {
@@ -283,9 +286,9 @@ int cmd_record(const std::string& device, const std::string& vid_pid, const std:
   auto src = host::HidPenSource::open(oo);
   if (!src) return fail(src.error().message);
   if (!(*src)->init_warning().empty()) std::fprintf(stderr, "warning: %s\n", (*src)->init_warning().c_str());
-  replay::Recording rec;
+  host::Recording rec;
   for (const auto& d : (*src)->devices()) {
-    replay::RecordedDevice rd;
+    host::RecordedDevice rd;
     rd.name = d.name;
     rd.phys = d.path;
     rd.bus = d.bus;
@@ -298,15 +301,15 @@ int cmd_record(const std::string& device, const std::string& vid_pid, const std:
   const auto start = std::chrono::steady_clock::now();
   while (seconds <= 0 || std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < seconds) {
     const host::ReadResult r = (*src)->read(200);
-    if (r.status == host::ReadResult::Status::report) {
+    if (r.status == host::ReadResult::Kind::report) {
       rec.events.push_back({r.report.device, static_cast<std::int64_t>(r.report.t * 1e6), r.report.bytes, 0});
       // Written as it goes so that an interrupted recording is not lost.
-      if (rec.events.size() % 200 == 0) (void)write_file_atomic(out, replay::write_hid_recording(rec));
-    } else if (r.status == host::ReadResult::Status::device_lost) {
+      if (rec.events.size() % 200 == 0) (void)write_file_atomic(out, host::write_hid_recording(rec));
+    } else if (r.status == host::ReadResult::Kind::device_lost) {
       std::fprintf(stderr, "device lost: %s; waiting for it to come back\n", r.message.c_str());
     }
   }
-  if (auto err = write_file_atomic(out, replay::write_hid_recording(rec)); !err.empty()) return fail(err);
+  if (auto err = write_file_atomic(out, host::write_hid_recording(rec)); !err.empty()) return fail(err);
   return 0;
 }
 

@@ -45,9 +45,9 @@ std::vector<TimedPoint> timed_points(const core::Stroke& s, double speed) {
 
 }  // namespace
 
-Recording synthesize_trace(const core::Sketch& sketch, const SynthOptions& options) {
-  Recording rec;
-  RecordedDevice dev;
+host::Recording synthesize_trace(const core::Sketch& sketch, const SynthOptions& options) {
+  host::Recording rec;
+  host::RecordedDevice dev;
   dev.name = dp::kProductName;
   dev.vendor_id = dp::kVendorId;
   dev.product_id = dp::kProductId;

@@ -10,31 +10,14 @@ std::size_t TraceDecode::pen_devices() const {
   return n;
 }
 
-host::DeviceInfo device_info(const Recording& rec, std::size_t index, const DecodeOptions& options) {
-  const RecordedDevice& d = rec.devices[index];
-  host::DeviceInfo info;
-  info.name = d.name;
-  info.path = "trace#" + std::to_string(index);
-  info.bus = d.bus;
-  info.vendor_id = d.vendor_id;
-  info.product_id = d.product_id;
-  info.interface = d.interface;
-  info.report_descriptor = options.descriptor ? *options.descriptor : d.descriptor;
-  if (options.vendor_id) {
-    info.vendor_id = *options.vendor_id;
-    info.product_id = *options.product_id;
-  }
-  return info;
-}
-
-TraceDecode decode_trace(const Recording& rec, const DecodeOptions& options) {
+TraceDecode decode_trace(const host::Recording& rec, const DecodeOptions& options) {
   TraceDecode out;
   out.sketch.canvas = options.normalizer.canvas;
   out.sketch.mode = core::Mode::blobs;
   std::vector<std::unique_ptr<host::PenPipeline>> pipes;
   for (std::size_t i = 0; i < rec.devices.size(); ++i) {
     DeviceDecode dd;
-    dd.info = device_info(rec, i, options);
+    dd.info = host::recorded_device_info(rec, i, options.overrides);
     // Resolved once: `info` shows the layout, the pipeline decodes with it.
     auto resolved = host::resolve_device(dd.info, options.quirks, options.normalizer);
     if (resolved) {
@@ -58,7 +41,7 @@ TraceDecode decode_trace(const Recording& rec, const DecodeOptions& options) {
     }
     events.clear();
   };
-  for (const RecordedEvent& e : rec.events) {
+  for (const host::RecordedEvent& e : rec.events) {
     if (e.device >= pipes.size() || !pipes[e.device]) continue;
     DeviceDecode& dd = out.devices[e.device];
     auto s = pipes[e.device]->feed(e.bytes, static_cast<double>(e.time_us) / 1e6, events);

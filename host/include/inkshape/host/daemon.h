@@ -5,7 +5,7 @@
 #include <string>
 
 #include "inkshape/host/canvas_mapping.h"
-#include "inkshape/host/expected.h"
+#include "inkshape/util/expected.h"
 #include "inkshape/host/pressure_curve.h"
 #include "inkshape/host/mesh_server.h"
 #include "inkshape/host/pen_source.h"
@@ -35,7 +35,7 @@ class Daemon {
   Daemon& operator=(const Daemon&) = delete;
 
   /// Builds the pipelines for the source's devices, starts serving and the threads.
-  Status start(std::unique_ptr<PenSource> source);
+  Expected<void> start(std::unique_ptr<PenSource> source);
   /// With `once`: the input ended and its last stroke is modelled and published.
   bool finished() const;
   /// Stops input and model, writes the last scene, flushes viewers, removes the socket.

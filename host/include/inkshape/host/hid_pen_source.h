@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "inkshape/host/expected.h"
+#include "inkshape/util/expected.h"
 #include "inkshape/host/pen_source.h"
 #include "inkshape/host/quirks.h"
 

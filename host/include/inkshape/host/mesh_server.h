@@ -10,8 +10,8 @@
 #include <thread>
 #include <vector>
 
-#include "inkshape/host/expected.h"
-#include "inkshape/host/protocol.h"
+#include "inkshape/util/expected.h"
+#include "inkshape/protocol/protocol.h"
 
 namespace inkshape::host {
 

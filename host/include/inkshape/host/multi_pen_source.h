@@ -11,7 +11,7 @@
 #include <thread>
 #include <vector>
 
-#include "inkshape/host/expected.h"
+#include "inkshape/util/expected.h"
 #include "inkshape/host/pen_source.h"
 
 namespace inkshape::host {

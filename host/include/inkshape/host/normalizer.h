@@ -43,7 +43,7 @@ class Normalizer {
   Normalizer(const PenLayout& layout, const NormalizerConfig& config);
 
   /// Normalizes one report decoded with `layout` (the one given at construction).
-  PenSample normalize(const PenReport& report, double t);
+  PenSample normalize(const DecodedPenReport& report, double t);
 
   /// The tablet's extent in its units (mm when the descriptor or a quirk says so).
   TabletArea tablet_area() const { return tablet_; }

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "inkshape/host/expected.h"
+#include "inkshape/util/expected.h"
 #include "inkshape/host/report_descriptor.h"
 
 namespace inkshape::host {

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "inkshape/host/device_info.h"
-#include "inkshape/host/expected.h"
+#include "inkshape/util/expected.h"
 #include "inkshape/host/normalizer.h"
 #include "inkshape/host/quirks.h"
 #include "inkshape/host/report_decoder.h"
@@ -46,7 +46,7 @@ class PenPipeline {
 
   /// Feeds one input report received at `t` seconds. A malformed report is counted and reported
   /// as an error; the pipeline's state is untouched by it.
-  Status feed(std::span<const std::uint8_t> report, double t, std::vector<StrokeEvent>& out);
+  Expected<void> feed(std::span<const std::uint8_t> report, double t, std::vector<StrokeEvent>& out);
 
   /// The device is gone: a stroke in progress is cancelled.
   void device_lost(std::vector<StrokeEvent>& out) { builder_.device_lost(out); }

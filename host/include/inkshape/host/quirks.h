@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "inkshape/host/device_info.h"
-#include "inkshape/host/expected.h"
+#include "inkshape/util/expected.h"
 #include "inkshape/host/normalizer.h"
 #include "inkshape/host/pen_layout.h"
 

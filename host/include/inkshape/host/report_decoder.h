@@ -4,13 +4,13 @@
 #include <optional>
 #include <span>
 
-#include "inkshape/host/expected.h"
+#include "inkshape/util/expected.h"
 #include "inkshape/host/pen_layout.h"
 
 namespace inkshape::host {
 
 /// One decoded pen report, in the device's logical units.
-struct PenReport {
+struct DecodedPenReport {
   std::size_t layout_index = 0;  // which PenReportLayout of the PenLayout decoded it
   bool in_range = true;          // devices without In Range are in range whenever they report
   bool tip = false, barrel = false, secondary_barrel = false, invert = false, eraser = false;
@@ -31,7 +31,7 @@ class ReportDecoder {
   /// are decoded (KYE M406 sends 8 bytes for a 6-byte report). Once a report of a higher-ranked
   /// layout has arrived, reports of lower-ranked ones are not pen data any more (the same motion
   /// sent twice under two IDs, as 10moons does, is taken once).
-  Expected<std::optional<PenReport>> decode(std::span<const std::uint8_t> report);
+  Expected<std::optional<DecodedPenReport>> decode(std::span<const std::uint8_t> report);
 
   const PenLayout& layout() const { return layout_; }
 

@@ -6,7 +6,7 @@
 #include <string_view>
 #include <vector>
 
-#include "inkshape/host/expected.h"
+#include "inkshape/util/expected.h"
 
 namespace inkshape::host {
 

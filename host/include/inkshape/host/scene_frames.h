@@ -4,7 +4,7 @@
 #include <map>
 
 #include "inkshape/core/scene/scene.h"
-#include "inkshape/host/protocol.h"
+#include "inkshape/protocol/protocol.h"
 
 namespace inkshape::host {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "inkshape/host/expected.h"
+#include "inkshape/util/expected.h"
 #include "inkshape/host/pen_layout.h"
 #include "inkshape/host/quirks.h"
 #include "inkshape/host/usb_control.h"
@@ -43,7 +43,7 @@ using UsbControlOpener = std::function<Expected<std::unique_ptr<UsbControl>>(std
 /// descriptor through `open_control`, which switches the tablet to native mode, and keeps the raw
 /// answer in `device.vendor_params`. Ok when no quirk asks for it; an error (the caller logs it
 /// and goes on with the quirk's ranges) when the device cannot be reached.
-Status initialize_uclogic_device(DeviceInfo& device, const std::vector<Quirk>& quirks,
+Expected<void> initialize_uclogic_device(DeviceInfo& device, const std::vector<Quirk>& quirks,
                                  const UsbControlOpener& open_control);
 
 /// Puts the ranges the tablet reported into a native-mode layout (X, Y, pressure, physical size).

@@ -4,7 +4,7 @@
 #include <memory>
 #include <vector>
 
-#include "inkshape/host/expected.h"
+#include "inkshape/util/expected.h"
 
 namespace inkshape::host {
 

@@ -1,7 +1,7 @@
 #pragma once
 
 #include "inkshape/core/sketch/sketch.h"
-#include "inkshape/replay/recording.h"
+#include "inkshape/host/recording.h"
 
 namespace inkshape::replay {
 
@@ -21,6 +21,6 @@ double default_pressure(double u);
 /// the stroke's pressure or default_pressure, lift-off, out of proximity) and records what it
 /// sends: a trace with the reference tablet's descriptor. Throws core::InvalidInput for a stroke
 /// with no points.
-Recording synthesize_trace(const core::Sketch& sketch, const SynthOptions& options = {});
+host::Recording synthesize_trace(const core::Sketch& sketch, const SynthOptions& options = {});
 
 }  // namespace inkshape::replay

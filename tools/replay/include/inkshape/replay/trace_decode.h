@@ -8,17 +8,15 @@
 #include "inkshape/host/device_info.h"
 #include "inkshape/host/pen_pipeline.h"
 #include "inkshape/host/quirks.h"
-#include "inkshape/replay/recording.h"
+#include "inkshape/host/recording.h"
 
 namespace inkshape::replay {
 
 struct DecodeOptions {
   host::NormalizerConfig normalizer;
   std::vector<host::Quirk> quirks;
-  /// Replaces every device's descriptor (usbhid-dump captures of one interface, traces without R:).
-  std::optional<std::vector<std::uint8_t>> descriptor;
-  /// Sets VID:PID where the trace has none (usbhid-dump), so that quirks can match.
-  std::optional<std::uint16_t> vendor_id, product_id;
+  /// The devices' identity as the trace should be read (descriptor, VID:PID).
+  host::RecordedDeviceOverrides overrides;
 };
 
 /// What decoding did with one device of a recording.
@@ -38,11 +36,9 @@ struct TraceDecode {
   std::size_t pen_devices() const;
 };
 
-/// The DeviceInfo of device `index` of a recording, with the options' overrides applied.
-host::DeviceInfo device_info(const Recording& rec, std::size_t index, const DecodeOptions& options);
 
 /// Runs the whole host pipeline over a recording: every device with a pen gets its own
 /// PenPipeline; finished strokes of all of them are collected in time order as a sketch.
-TraceDecode decode_trace(const Recording& rec, const DecodeOptions& options);
+TraceDecode decode_trace(const host::Recording& rec, const DecodeOptions& options);
 
 }  // namespace inkshape::replay

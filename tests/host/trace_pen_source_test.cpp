@@ -1,10 +1,10 @@
-#include "inkshape/replay/trace_pen_source.h"
+#include "inkshape/host/trace_pen_source.h"
 
 #include <gtest/gtest.h>
 
 #include <chrono>
 
-namespace inkshape::replay {
+namespace inkshape::host {
 namespace {
 
 Recording three_events() {
@@ -22,8 +22,8 @@ TEST(TracePenSource, AsFastAsPossibleKeepsOrderAndCapsGaps) {
   std::vector<double> ts;
   for (;;) {
     const host::ReadResult r = src.read(-1);
-    if (r.status == host::ReadResult::Status::end_of_stream) break;
-    ASSERT_EQ(r.status, host::ReadResult::Status::report);
+    if (r.status == host::ReadResult::Kind::end_of_stream) break;
+    ASSERT_EQ(r.status, host::ReadResult::Kind::report);
     ts.push_back(r.report.t);
   }
   ASSERT_EQ(ts.size(), 4u);
@@ -38,8 +38,8 @@ TEST(TracePenSource, RealTimeWaitsAndTimesOut) {
   r.devices.resize(1);
   r.events = {{0, 0, {1}, 1}, {0, 1000000, {2}, 2}};
   TracePenSource src(r, {});
-  EXPECT_EQ(src.read(0).status, host::ReadResult::Status::report);
-  EXPECT_EQ(src.read(0).status, host::ReadResult::Status::timeout);
+  EXPECT_EQ(src.read(0).status, host::ReadResult::Kind::report);
+  EXPECT_EQ(src.read(0).status, host::ReadResult::Kind::timeout);
 }
 
 TEST(TracePenSource, DescriptorOverride) {
@@ -50,4 +50,4 @@ TEST(TracePenSource, DescriptorOverride) {
 }
 
 }  // namespace
-}  // namespace inkshape::replay
+}  // namespace inkshape::host

@@ -1,17 +1,15 @@
-#include "inkshape/replay/trace_pen_source.h"
+#include "inkshape/host/trace_pen_source.h"
 
 #include <algorithm>
 #include <thread>
 
-#include "inkshape/replay/trace_decode.h"
 
-namespace inkshape::replay {
+namespace inkshape::host {
 
 TracePenSource::TracePenSource(Recording recording, const PlaybackOptions& options)
     : recording_(std::move(recording)), options_(options) {
-  DecodeOptions d;
-  d.descriptor = options.descriptor;
-  for (std::size_t i = 0; i < recording_.devices.size(); ++i) devices_.push_back(device_info(recording_, i, d));
+  const RecordedDeviceOverrides overrides{options.descriptor, std::nullopt, std::nullopt};
+  for (std::size_t i = 0; i < recording_.devices.size(); ++i) devices_.push_back(recorded_device_info(recording_, i, overrides));
   double t = 0;
   for (std::size_t i = 0; i < recording_.events.size(); ++i) {
     if (i > 0) {
@@ -22,10 +20,10 @@ TracePenSource::TracePenSource(Recording recording, const PlaybackOptions& optio
   }
 }
 
-host::ReadResult TracePenSource::read(int timeout_ms) {
-  host::ReadResult r;
+ReadResult TracePenSource::read(int timeout_ms) {
+  ReadResult r;
   if (next_ >= recording_.events.size()) {
-    r.status = host::ReadResult::Status::end_of_stream;
+    r.status = ReadResult::Kind::end_of_stream;
     return r;
   }
   const auto now = std::chrono::steady_clock::now();
@@ -45,7 +43,7 @@ host::ReadResult TracePenSource::read(int timeout_ms) {
     }
   }
   const RecordedEvent& e = recording_.events[next_];
-  r.status = host::ReadResult::Status::report;
+  r.status = ReadResult::Kind::report;
   r.report.device = e.device;
   r.report.t = play_t_[next_];
   r.report.bytes = e.bytes;
@@ -54,4 +52,4 @@ host::ReadResult TracePenSource::read(int timeout_ms) {
   return r;
 }
 
-}  // namespace inkshape::replay
+}  // namespace inkshape::host

@@ -1,16 +1,15 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
-#include "inkshape/host/expected.h"
+#include "inkshape/host/device_info.h"
+#include "inkshape/util/expected.h"
 
-namespace inkshape::replay {
-
-using host::Error;
-using host::Expected;
+namespace inkshape::host {
 
 /// One HID node of a recording (a `D:` block of hid-recorder, an interface of usbhid-dump).
 struct RecordedDevice {
@@ -59,7 +58,15 @@ TraceFormat detect_trace_format(std::string_view text);
 /// Parses a trace of either supported format; evemu and unknown formats are a clear error.
 Expected<Recording> parse_trace(std::string_view text);
 
-/// Reads a file into memory (errors name the path and the reason).
-Expected<std::string> read_text_file(const std::string& path);
+/// What replaces a recorded device's own identity when it is played or decoded.
+struct RecordedDeviceOverrides {
+  /// Replaces every device's descriptor (usbhid-dump captures of one interface, traces without R:).
+  std::optional<std::vector<std::uint8_t>> descriptor;
+  /// Sets VID:PID where the trace has none (usbhid-dump), so that quirks can match.
+  std::optional<std::uint16_t> vendor_id, product_id;
+};
 
-}  // namespace inkshape::replay
+/// The DeviceInfo of device `index` of a recording (path "trace#N"), with the overrides applied.
+DeviceInfo recorded_device_info(const Recording& recording, std::size_t index, const RecordedDeviceOverrides& overrides = {});
+
+}  // namespace inkshape::host

@@ -1,4 +1,4 @@
-#include "inkshape/host/atomic_file.h"
+#include "inkshape/util/text_file.h"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -6,10 +6,21 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
+#include <sstream>
 
-namespace inkshape::host {
+namespace inkshape::util {
 
-Status write_file_atomic(const std::string& path, std::string_view data) {
+Expected<std::string> read_text_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return make_error("cannot open " + path);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) return make_error("cannot read " + path);
+  return ss.str();
+}
+
+Expected<void> write_file_atomic(const std::string& path, std::string_view data) {
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) return make_error("cannot create " + tmp + ": " + std::strerror(errno));
@@ -42,4 +53,4 @@ Status write_file_atomic(const std::string& path, std::string_view data) {
   return Ok{};
 }
 
-}  // namespace inkshape::host
+}  // namespace inkshape::util

@@ -1,11 +1,11 @@
-#include "inkshape/host/protocol.h"
+#include "inkshape/protocol/protocol.h"
 
 #include <algorithm>
 #include <bit>
 #include <cstdlib>
 #include <cstring>
 
-namespace inkshape::host::protocol {
+namespace inkshape::protocol {
 
 namespace {
 
@@ -126,7 +126,7 @@ std::vector<std::uint8_t> encode(const Frame& frame) {
                      w.array(c.points);
                    }
                  },
-                 [&](const Status& s) {
+                 [&](const StatusMessage& s) {
                    w.u16(static_cast<std::uint16_t>(Type::status));
                    w.str(s.mode);
                    w.str(s.text);
@@ -208,7 +208,7 @@ Expected<Frame> decode(std::uint16_t type, std::span<const std::uint8_t> payload
     }
     case Type::status: {
       Reader r(payload, "status");
-      Status s;
+      StatusMessage s;
       if (!r.str(s.mode) || !r.str(s.text)) return r.error("truncated");
       return done(r, s);
     }
@@ -254,4 +254,4 @@ Expected<std::optional<Frame>> FrameReader::next() {
   return std::optional<Frame>(std::move(*frame));
 }
 
-}  // namespace inkshape::host::protocol
+}  // namespace inkshape::protocol

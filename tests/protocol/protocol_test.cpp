@@ -1,11 +1,11 @@
-#include "inkshape/host/protocol.h"
+#include "inkshape/protocol/protocol.h"
 
 #include <gtest/gtest.h>
 
 #include <cstring>
 #include <random>
 
-namespace inkshape::host::protocol {
+namespace inkshape::protocol {
 namespace {
 
 std::vector<Frame> samples() {
@@ -19,7 +19,7 @@ std::vector<Frame> samples() {
   Overlay o;
   o.curves = {{1, {{1, 2}, {3, 4}}}, {2, {}}};
   return {Hello{kVersion, "inkshaped test"}, Ink{3, Ink::State::drawing, {{1, 2, 0.5f}, {3, 4, 0.75f}}},
-          Ink{3, Ink::State::cancelled, {}}, m, Remove{9}, o, Status{"blobs", "7 parts"}, SceneEnd{7},
+          Ink{3, Ink::State::cancelled, {}}, m, Remove{9}, o, StatusMessage{"blobs", "7 parts"}, SceneEnd{7},
           Command{Command::Kind::mode, "contour"}, Command{Command::Kind::undo, ""}};
 }
 
@@ -113,4 +113,4 @@ TEST(Protocol, RandomGarbageNeverCrashes) {
 }
 
 }  // namespace
-}  // namespace inkshape::host::protocol
+}  // namespace inkshape::protocol

@@ -3,14 +3,14 @@
 #include <map>
 #include <sstream>
 
-#include "inkshape/replay/recording.h"
+#include "inkshape/host/recording.h"
 #include "text_lines.h"
 
-namespace inkshape::replay {
+namespace inkshape::host {
 namespace {
 
 Error line_error(std::size_t line, const std::string& what) {
-  return host::make_error("line " + std::to_string(line) + ": " + what);
+  return make_error("line " + std::to_string(line) + ": " + what);
 }
 
 struct BlockHeader {
@@ -75,8 +75,8 @@ Expected<Recording> parse_usbhid_dump(std::string_view text) {
   std::size_t block_line = 0;
   bool have_first = false;
   std::int64_t first_us = 0;
-  auto flush = [&]() -> Expected<host::Ok> {
-    if (!in_block) return host::Ok{};
+  auto flush = [&]() -> Expected<void> {
+    if (!in_block) return Ok{};
     in_block = false;
     if (bytes.empty()) return line_error(block_line, "usbhid-dump block has no bytes");
     const std::size_t d = device(h.interface);
@@ -87,7 +87,7 @@ Expected<Recording> parse_usbhid_dump(std::string_view text) {
       rec.events.push_back({d, h.time_us - first_us, bytes, block_line});
     }
     bytes.clear();
-    return host::Ok{};
+    return Ok{};
   };
   while (lines.next(raw)) {
     const std::size_t ln = lines.number();
@@ -117,7 +117,7 @@ Expected<Recording> parse_usbhid_dump(std::string_view text) {
     block_line = ln;
   }
   if (auto s = flush(); !s) return s.error();
-  if (rec.devices.empty()) return host::make_error("usbhid-dump capture has no blocks");
+  if (rec.devices.empty()) return make_error("usbhid-dump capture has no blocks");
   return rec;
 }
 
@@ -158,19 +158,10 @@ Expected<Recording> parse_trace(std::string_view text) {
     case TraceFormat::hid_recorder: return parse_hid_recording(text);
     case TraceFormat::usbhid_dump: return parse_usbhid_dump(text);
     case TraceFormat::evemu:
-      return host::make_error("this is an evemu recording of kernel input events, not of HID reports; record the tablet with hid-recorder or usbhid-dump");
+      return make_error("this is an evemu recording of kernel input events, not of HID reports; record the tablet with hid-recorder or usbhid-dump");
     case TraceFormat::unknown: break;
   }
-  return host::make_error("unknown trace format: expected hid-recorder (R:/N:/I:/E: lines) or usbhid-dump (IFACE:STREAM blocks)");
+  return make_error("unknown trace format: expected hid-recorder (R:/N:/I:/E: lines) or usbhid-dump (IFACE:STREAM blocks)");
 }
 
-Expected<std::string> read_text_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return host::make_error("cannot open " + path);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) return host::make_error("cannot read " + path);
-  return ss.str();
-}
-
-}  // namespace inkshape::replay
+}  // namespace inkshape::host

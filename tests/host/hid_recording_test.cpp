@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <regex>
 
-#include "inkshape/replay/recording.h"
+#include "inkshape/host/recording.h"
 #include "test_data.h"
 
-namespace inkshape::replay {
+namespace inkshape::host {
 namespace {
 
 TEST(HidRecording, OldToolUnpaddedTimestamps) {
@@ -142,4 +142,4 @@ TEST(TraceFormat, Detection) {
 }
 
 }  // namespace
-}  // namespace inkshape::replay
+}  // namespace inkshape::host

@@ -4,14 +4,12 @@
 #include <cstddef>
 #include <string_view>
 
-// Small line and number helpers shared by the trace readers.
-namespace inkshape::replay::text {
+#include "inkshape/util/config_lines.h"
 
-inline std::string_view trim(std::string_view s) {
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
-  return s;
-}
+// Small line and number helpers shared by the trace readers.
+namespace inkshape::host::text {
+
+using util::trim;
 
 inline int hex_digit(char c) {
   if (c >= '0' && c <= '9') return c - '0';
@@ -71,4 +69,4 @@ inline bool parse_hex_triple(std::string_view s, unsigned& a, unsigned& b, unsig
   return parse_hex_token(s, a) && parse_hex_token(s, b) && parse_hex_token(s, c) && trim(s).empty();
 }
 
-}  // namespace inkshape::replay::text
+}  // namespace inkshape::host::text

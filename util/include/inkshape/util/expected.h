@@ -1,18 +1,20 @@
 #pragma once
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <variant>
 
-namespace inkshape::host {
+namespace inkshape {
 
 /// Why an I/O or decoding step failed, in words a user can act on.
 struct Error {
   std::string message;
 };
 
-/// The value of a fallible host operation, or the Error that prevented it (std::expected
-/// arrives with C++23; this is the subset host code needs).
+/// The value of a fallible step of the host, the tools or the viewer, or the Error that
+/// prevented it: their one error convention (docs/architecture.md, "Errors"). std::expected
+/// arrives with C++23; this is the subset inkshape needs.
 template <class T>
 class [[nodiscard]] Expected {
  public:
@@ -34,11 +36,26 @@ class [[nodiscard]] Expected {
   std::variant<T, Error> v_;
 };
 
-/// Success without a value.
+/// Success without a value: `return Ok{};`.
 struct Ok {};
-using Status = Expected<Ok>;
+
+/// A step that yields nothing but can fail.
+template <>
+class [[nodiscard]] Expected<void> {
+ public:
+  Expected() = default;
+  Expected(Ok) {}
+  Expected(Error error) : error_(std::move(error)) {}
+
+  bool has_value() const { return !error_; }
+  explicit operator bool() const { return has_value(); }
+  const Error& error() const { return *error_; }
+
+ private:
+  std::optional<Error> error_;
+};
 
 /// Shorthand for returning an error.
 inline Error make_error(std::string message) { return Error{std::move(message)}; }
 
-}  // namespace inkshape::host
+}  // namespace inkshape

@@ -5,9 +5,9 @@
 #include <vector>
 
 #include "inkshape/host/pen_source.h"
-#include "inkshape/replay/recording.h"
+#include "inkshape/host/recording.h"
 
-namespace inkshape::replay {
+namespace inkshape::host {
 
 struct PlaybackOptions {
   /// 1 plays in real time, 2 twice as fast; 0 plays as fast as possible.
@@ -21,21 +21,21 @@ struct PlaybackOptions {
 /// A PenSource that plays a recording instead of a tablet: real time, scaled, or as fast as
 /// possible. Reports arrive with the recording's timestamps (gaps capped); after the last one,
 /// read() says end_of_stream.
-class TracePenSource final : public host::PenSource {
+class TracePenSource final : public PenSource {
  public:
   TracePenSource(Recording recording, const PlaybackOptions& options = {});
 
-  const std::vector<host::DeviceInfo>& devices() const override { return devices_; }
-  host::ReadResult read(int timeout_ms) override;
+  const std::vector<DeviceInfo>& devices() const override { return devices_; }
+  ReadResult read(int timeout_ms) override;
 
  private:
   Recording recording_;
   PlaybackOptions options_;
-  std::vector<host::DeviceInfo> devices_;
+  std::vector<DeviceInfo> devices_;
   std::vector<double> play_t_;  // playback time of each event, gaps capped, never decreasing
   std::size_t next_ = 0;
   bool started_ = false;
   std::chrono::steady_clock::time_point start_;
 };
 
-}  // namespace inkshape::replay
+}  // namespace inkshape::host

@@ -1,4 +1,4 @@
-#include "inkshape/host/atomic_file.h"
+#include "inkshape/util/text_file.h"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-namespace inkshape::host {
+namespace inkshape::util {
 namespace {
 
 std::string slurp(const std::filesystem::path& p) {
@@ -38,13 +38,13 @@ TEST_F(AtomicFile, ReplacesTheWholeFile) {
 TEST_F(AtomicFile, AFailureLeavesTheOldFileAndNoLitter) {
   const auto blocked = dir_ / "blocked";
   std::filesystem::create_directories(blocked / "inside");  // a non-empty directory where the file should go
-  const Status s = write_file_atomic(blocked.string(), "data");
+  const Expected<void> s = write_file_atomic(blocked.string(), "data");
   ASSERT_FALSE(s);
   EXPECT_NE(s.error().message.find("blocked"), std::string::npos) << s.error().message;
   EXPECT_TRUE(std::filesystem::is_directory(blocked));
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir_), {}), 1);
 
-  const Status missing = write_file_atomic((dir_ / "no" / "such" / "dir.obj").string(), "x");
+  const Expected<void> missing = write_file_atomic((dir_ / "no" / "such" / "dir.obj").string(), "x");
   ASSERT_FALSE(missing);
   EXPECT_NE(missing.error().message.find("No such file"), std::string::npos) << missing.error().message;
 }
@@ -56,11 +56,22 @@ TEST_F(AtomicFile, AFullDiskIsAnErrorNotATruncatedFile) {
   const auto target = dir_ / "model.glb";
   ASSERT_TRUE(write_file_atomic(target.string(), "previous"));
   std::filesystem::create_symlink("/dev/full", target.string() + ".tmp." + std::to_string(::getpid()));
-  const Status s = write_file_atomic(target.string(), std::string(1 << 16, 'x'));
+  const Expected<void> s = write_file_atomic(target.string(), std::string(1 << 16, 'x'));
   ASSERT_FALSE(s);
   EXPECT_NE(s.error().message.find("No space"), std::string::npos) << s.error().message;
   EXPECT_EQ(slurp(target), "previous");
 }
 
+TEST_F(AtomicFile, ReadsBackWhatItWroteAndNamesMissingFiles) {
+  const std::string path = (dir_ / "round.txt").string();
+  ASSERT_TRUE(write_file_atomic(path, std::string("a\0b\n", 4)));
+  auto back = read_text_file(path);
+  ASSERT_TRUE(back) << back.error().message;
+  EXPECT_EQ(*back, std::string("a\0b\n", 4));
+  auto missing = read_text_file((dir_ / "nope.txt").string());
+  ASSERT_FALSE(missing);
+  EXPECT_NE(missing.error().message.find("nope.txt"), std::string::npos);
+}
+
 }  // namespace
-}  // namespace inkshape::host
+}  // namespace inkshape::util

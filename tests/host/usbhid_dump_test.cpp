@@ -1,9 +1,9 @@
 #include <gtest/gtest.h>
 
-#include "inkshape/replay/recording.h"
+#include "inkshape/host/recording.h"
 #include "test_data.h"
 
-namespace inkshape::replay {
+namespace inkshape::host {
 namespace {
 
 TEST(UsbhidDump, NewAndOldHeaders) {
@@ -53,4 +53,4 @@ TEST(UsbhidDump, EpochSecondsAndNanosecondFractions) {
 }
 
 }  // namespace
-}  // namespace inkshape::replay
+}  // namespace inkshape::host

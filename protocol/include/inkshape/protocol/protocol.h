@@ -8,12 +8,12 @@
 #include <variant>
 #include <vector>
 
-#include "inkshape/host/expected.h"
+#include "inkshape/util/expected.h"
 
 /// The daemon <-> viewer wire protocol (docs/protocol.md): length-prefixed, versioned binary
 /// frames over a Unix domain socket. Little-endian throughout.
 ///   frame = u32 length (of what follows) | u16 type | payload
-namespace inkshape::host::protocol {
+namespace inkshape::protocol {
 
 inline constexpr std::uint16_t kVersion = 1;
 /// Frames longer than this are refused (a mesh of ~1.5 M triangles fits).
@@ -72,10 +72,10 @@ struct Overlay {
   friend bool operator==(const Overlay&, const Overlay&) = default;
 };
 
-struct Status {
+struct StatusMessage {
   std::string mode;  // blobs, contour, curves
   std::string text;
-  friend bool operator==(const Status&, const Status&) = default;
+  friend bool operator==(const StatusMessage&, const StatusMessage&) = default;
 };
 
 struct SceneEnd {
@@ -95,7 +95,7 @@ struct Command {
 /// /tmp/inkshape.sock without a runtime folder.
 std::string default_socket_path();
 
-using Frame = std::variant<Hello, Ink, MeshFrame, Remove, Overlay, Status, SceneEnd, Command>;
+using Frame = std::variant<Hello, Ink, MeshFrame, Remove, Overlay, StatusMessage, SceneEnd, Command>;
 
 /// The frame's bytes on the wire, header included.
 std::vector<std::uint8_t> encode(const Frame& frame);
@@ -121,4 +121,4 @@ class FrameReader {
   std::size_t start_ = 0;
 };
 
-}  // namespace inkshape::host::protocol
+}  // namespace inkshape::protocol

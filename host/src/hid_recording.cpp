@@ -3,10 +3,10 @@
 #include <cstdio>
 #include <string>
 
-#include "inkshape/replay/recording.h"
+#include "inkshape/host/recording.h"
 #include "text_lines.h"
 
-namespace inkshape::replay {
+namespace inkshape::host {
 
 double Recording::duration_s() const {
   if (events.empty()) return 0;
@@ -21,7 +21,7 @@ double Recording::duration_s() const {
 namespace {
 
 Error line_error(std::size_t line, const std::string& what) {
-  return host::make_error("line " + std::to_string(line) + ": " + what);
+  return make_error("line " + std::to_string(line) + ": " + what);
 }
 
 // "<decimal length> <hex bytes...>" with spaces optional between hex pairs, as the Rust reader.
@@ -156,7 +156,7 @@ Expected<Recording> parse_hid_recording(std::string_view text) {
       default: break;  // unknown tags of newer writers are skipped
     }
   }
-  if (rec.devices.empty()) return host::make_error("not a hid-recorder file: no R:, N:, I: or E: line");
+  if (rec.devices.empty()) return make_error("not a hid-recorder file: no R:, N:, I: or E: line");
   return rec;
 }
 
@@ -202,4 +202,21 @@ std::string write_hid_recording(const Recording& rec) {
   return out;
 }
 
-}  // namespace inkshape::replay
+DeviceInfo recorded_device_info(const Recording& rec, std::size_t index, const RecordedDeviceOverrides& overrides) {
+  const RecordedDevice& d = rec.devices[index];
+  DeviceInfo info;
+  info.name = d.name;
+  info.path = "trace#" + std::to_string(index);
+  info.bus = d.bus;
+  info.vendor_id = d.vendor_id;
+  info.product_id = d.product_id;
+  info.interface = d.interface;
+  info.report_descriptor = overrides.descriptor ? *overrides.descriptor : d.descriptor;
+  if (overrides.vendor_id) {
+    info.vendor_id = *overrides.vendor_id;
+    info.product_id = overrides.product_id.value_or(0);
+  }
+  return info;
+}
+
+}  // namespace inkshape::host
