@@ -9,6 +9,7 @@ add_library(inkshape_host
   src/normalizer.cpp
   src/stroke_builder.cpp
   src/quirks.cpp
+  src/quirk_values.cpp
   src/pen_pipeline.cpp
   src/uclogic_params.cpp
   src/pen_gestures.cpp

@@ -14,6 +14,7 @@ function(inkshape_test name)
 endfunction()
 
 inkshape_test(core_tests
+  core/sketch/errors_test.cpp
   core/sketch/sketch_test.cpp
   core/geometry/mesh_test.cpp
   core/geometry/mesh_topology_test.cpp

@@ -3,13 +3,13 @@
 #include <signal.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
+#include <iterator>
 #include <mutex>
 #include <string>
 
-#include "inkshape/util/text_file.h"
 #include "inkshape/host/daemon.h"
 #include "inkshape/host/hid_pen_source.h"
 #include "inkshape/host/multi_pen_source.h"
@@ -17,6 +17,8 @@
 #include "inkshape/host/quirks.h"
 #include "inkshape/host/recording.h"
 #include "inkshape/host/trace_pen_source.h"
+#include "inkshape/util/config_lines.h"
+#include "inkshape/util/text_file.h"
 
 namespace {
 
@@ -38,48 +40,44 @@ LogLevel g_level_for_parse(const std::string& s) {
   return LogLevel::info;
 }
 
-// Kiosk config: "key = value" lines, # comments; keys are the long option names.
-std::string apply_config(const std::string& path, Options& o) {
-  std::ifstream in(path);
-  if (!in) return "cannot open config " + path;
-  std::string line;
-  int n = 0;
-  while (std::getline(in, line)) {
-    ++n;
-    const auto hash = line.find('#');
-    if (hash != std::string::npos) line.resize(hash);
-    const auto eq = line.find('=');
-    auto trim = [](std::string s) {
-      const auto a = s.find_first_not_of(" \t\r"), b = s.find_last_not_of(" \t\r");
-      return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
-    };
-    if (trim(line).empty()) continue;
-    if (eq == std::string::npos) return path + ":" + std::to_string(n) + ": expected key = value";
-    const std::string k = trim(line.substr(0, eq)), v = trim(line.substr(eq + 1));
-    if (k == "canvas") o.canvas = v;
-    else if (k == "export") o.export_dir = v;
-    else if (k == "socket") o.socket = v;
-    else if (k == "log-level") o.log_level = v;
-    else if (k == "quirks") o.quirks_dir = v;
-    else if (k == "device") o.device = v;
-    else if (k == "barrel") o.barrel = v;
-    else if (k == "secondary-barrel") o.secondary_barrel = v;
-    else if (k == "active-area" || k == "pressure-curve") {
-      double a, b, c, d;
-      if (std::sscanf(v.c_str(), "%lf , %lf , %lf , %lf", &a, &b, &c, &d) != 4)
-        return path + ":" + std::to_string(n) + ": " + k + " needs four numbers a, b, c, d";
-      if (k == "active-area") {
-        if (c <= a || d <= b) return path + ":" + std::to_string(n) + ": active-area needs x0, y0, x1, y1 with x1 > x0, y1 > y0";
-        o.active_area = host::TabletArea{a, b, c - a, d - b};
-      } else {
-        if (a < 0 || a > 1 || c < 0 || c > 1 || b < 0 || b > 1 || d < 0 || d > 1)
-          return path + ":" + std::to_string(n) + ": pressure-curve control points lie in [0, 1]";
-        o.pressure_curve = host::PressureCurve{a, b, c, d};
-      }
-    }
-    else return path + ":" + std::to_string(n) + ": unknown key \"" + k + "\"";
+/// The four numbers of an active-area or pressure-curve line, checked for their key.
+Expected<void> apply_four_numbers(const std::string& k, const std::string& v, Options& o) {
+  double a, b, c, d;
+  if (std::sscanf(v.c_str(), "%lf , %lf , %lf , %lf", &a, &b, &c, &d) != 4) return make_error(k + " needs four numbers a, b, c, d");
+  if (k == "active-area") {
+    if (c <= a || d <= b) return make_error("active-area needs x0, y0, x1, y1 with x1 > x0, y1 > y0");
+    o.active_area = host::TabletArea{a, b, c - a, d - b};
+    return Ok{};
   }
-  return {};
+  if (a < 0 || a > 1 || c < 0 || c > 1 || b < 0 || b > 1 || d < 0 || d > 1)
+    return make_error("pressure-curve control points lie in [0, 1]");
+  o.pressure_curve = host::PressureCurve{a, b, c, d};
+  return Ok{};
+}
+
+/// Kiosk config: "key = value" lines, # comments; keys are the long option names. Errors name
+/// the file and line.
+Expected<void> apply_config(const std::string& path, Options& o) {
+  auto text = util::read_text_file(path);
+  if (!text) return make_error("cannot open config " + path);
+  auto lines = util::parse_config_lines(*text, path, {.trailing_comments = true});
+  if (!lines) return lines.error();
+  const std::pair<const char*, std::string Options::*> strings[] = {
+      {"canvas", &Options::canvas},   {"export", &Options::export_dir}, {"socket", &Options::socket},
+      {"log-level", &Options::log_level}, {"quirks", &Options::quirks_dir}, {"device", &Options::device},
+      {"barrel", &Options::barrel},   {"secondary-barrel", &Options::secondary_barrel}};
+  for (const util::ConfigLine& line : *lines) {
+    const std::string where = path + ":" + std::to_string(line.number) + ": ";
+    const auto* text_key = std::find_if(std::begin(strings), std::end(strings), [&](const auto& e) { return line.key == e.first; });
+    if (text_key != std::end(strings)) {
+      o.*(text_key->second) = line.value;
+    } else if (line.key == "active-area" || line.key == "pressure-curve") {
+      if (auto r = apply_four_numbers(line.key, line.value, o); !r) return make_error(where + r.error().message);
+    } else {
+      return make_error(where + "unknown key \"" + line.key + "\"");
+    }
+  }
+  return Ok{};
 }
 
 class Log {
@@ -160,8 +158,8 @@ int main(int argc, char** argv) {
   // The config file is read first, so that command-line options override it.
   for (int i = 1; i + 1 < argc; ++i)
     if (std::string(argv[i]) == "--config") {
-      if (auto err = apply_config(argv[i + 1], o); !err.empty()) {
-        std::fprintf(stderr, "inkshaped: error: %s\n", err.c_str());
+      if (auto r = apply_config(argv[i + 1], o); !r) {
+        std::fprintf(stderr, "inkshaped: error: %s\n", r.error().message.c_str());
         return 2;
       }
     }

@@ -60,20 +60,20 @@ Image draw_sketch(const core::Sketch& sketch, const InkStyle& style) {
   return img;
 }
 
-std::string write_png(const Image& img, const std::string& path) {
+Expected<void> write_png(const Image& img, const std::string& path) {
   FILE* f = std::fopen(path.c_str(), "wb");
-  if (!f) return "cannot open " + path + " for writing";
+  if (!f) return make_error("cannot open " + path + " for writing");
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!png || !info) {
     std::fclose(f);
     png_destroy_write_struct(&png, &info);
-    return "libpng could not start";
+    return make_error("libpng could not start");
   }
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_write_struct(&png, &info);
     std::fclose(f);
-    return "libpng failed writing " + path;
+    return make_error("libpng failed writing " + path);
   }
   png_init_io(png, f);
   png_set_IHDR(png, info, static_cast<png_uint_32>(img.width), static_cast<png_uint_32>(img.height), 8,
@@ -83,8 +83,8 @@ std::string write_png(const Image& img, const std::string& path) {
     png_write_row(png, img.rgb.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(img.width) * 3);
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
-  if (std::fclose(f) != 0) return "failed to finish writing " + path + " (disk full?)";
-  return {};
+  if (std::fclose(f) != 0) return make_error("failed to finish writing " + path + " (disk full?)");
+  return Ok{};
 }
 
 }  // namespace inkshape::viewer

@@ -44,8 +44,8 @@ int write_screenshot(int w, int h, const std::string& path) {
   for (int y = 0; y < h; ++y)  // GL's first row is the bottom one
     std::copy_n(raw.data() + static_cast<std::size_t>(h - 1 - y) * w * 3, static_cast<std::size_t>(w) * 3,
                 img.rgb.data() + static_cast<std::size_t>(y) * w * 3);
-  if (auto err = viewer::write_png(img, path); !err.empty()) {
-    std::fprintf(stderr, "inkshape-view: %s\n", err.c_str());
+  if (auto r = viewer::write_png(img, path); !r) {
+    std::fprintf(stderr, "inkshape-view: %s\n", r.error().message.c_str());
     return 1;
   }
   std::fprintf(stderr, "inkshape-view: wrote %s\n", path.c_str());

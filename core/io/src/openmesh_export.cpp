@@ -44,7 +44,7 @@ std::string write_with_openmesh(const std::vector<Mesh>& meshes, const std::stri
   if (extension == ".ply") opt += OpenMesh::IO::Options::VertexNormal;
   std::ostringstream out(std::ios::binary);
   omlog().disable();  // OpenMesh's STL writer logs "write binary file" to stderr on every call
-  if (!OpenMesh::IO::write_mesh(om, out, extension, opt)) throw std::runtime_error("OpenMesh could not write " + extension);
+  if (!OpenMesh::IO::write_mesh(om, out, extension, opt)) throw ExportFailure("OpenMesh could not write " + extension);
   return out.str();
 }
 

@@ -142,7 +142,7 @@ std::string write_glb(const Scene& scene) {
   model.defaultScene = 0;
   std::ostringstream out(std::ios::binary);
   tinygltf::TinyGLTF writer;
-  if (!writer.WriteGltfSceneToStream(&model, out, false, true)) throw std::runtime_error("tinygltf could not write the scene");
+  if (!writer.WriteGltfSceneToStream(&model, out, false, true)) throw ExportFailure("tinygltf could not write the scene");
   return out.str();
 }
 

@@ -27,34 +27,16 @@ int fail(const std::string& message) {
   return 1;
 }
 
-// Reads a whole file, or says why not.
-bool read_file(const std::string& path, std::string& out, std::string& error) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    error = "cannot open " + path;
-    return false;
-  }
-  std::stringstream ss;
-  ss << in.rdbuf();
-  out = ss.str();
-  return true;
-}
-
-// Reads and parses a document; on failure says why (naming the file) and returns false.
-template <class Document, class Parse>
-bool load_document(const std::string& path, Parse parse, Document& out) {
-  std::string text, error;
-  if (!read_file(path, text, error)) {
-    fail(error);
-    return false;
-  }
+// Reads and parses a document; the error names the file and says why.
+template <class Parse>
+auto load_document(const std::string& path, Parse parse) -> inkshape::Expected<decltype(parse(std::string_view{}))> {
+  auto text = inkshape::util::read_text_file(path);
+  if (!text) return text.error();
   try {
-    out = parse(text);
+    return parse(*text);
   } catch (const core::InvalidInput& e) {
-    fail(path + ": " + e.what());
-    return false;
+    return inkshape::make_error(path + ": " + e.what());
   }
-  return true;
 }
 
 double elapsed_ms(std::chrono::steady_clock::time_point since) {
@@ -132,8 +114,9 @@ bool apply_all(core::Session& session, const std::vector<std::pair<std::string, 
 }
 
 int cmd_inflate(const std::string& path, const std::string& mode, const Outputs& out) {
-  core::Sketch sketch;
-  if (!load_document(path, core::parse_sketch_json, sketch)) return 1;
+  auto loaded = load_document(path, core::parse_sketch_json);
+  if (!loaded) return fail(loaded.error().message);
+  const core::Sketch& sketch = *loaded;
   const std::string m = mode.empty() ? std::string(core::mode_name(sketch.mode)) : mode;
   if (core::parse_mode(m) != core::Mode::blobs)
     return fail("mode \"" + m + "\" is not available yet (contour and curves modes are their own issues); use --mode blobs");
@@ -152,8 +135,9 @@ int cmd_inflate(const std::string& path, const std::string& mode, const Outputs&
 }
 
 int cmd_run(const std::string& path, const Outputs& out, const std::string& save) {
-  core::SessionDocument doc;
-  if (!load_document(path, core::parse_session_json, doc)) return 1;
+  auto loaded = load_document(path, core::parse_session_json);
+  if (!loaded) return fail(loaded.error().message);
+  const core::SessionDocument& doc = *loaded;
   core::SessionOptions options;
   options.canvas = doc.sketch.canvas;
   core::Session session(options);
@@ -174,18 +158,6 @@ int cmd_run(const std::string& path, const Outputs& out, const std::string& save
 }
 
 
-const char* reason_name(core::UncompletableDrawing::Reason r) {
-  using R = core::UncompletableDrawing::Reason;
-  switch (r) {
-    case R::open_segment: return "open_segment";
-    case R::cusp_in_outer_region: return "cusp_in_outer_region";
-    case R::tee_in_outer_region: return "tee_in_outer_region";
-    case R::clockwise_outline: return "clockwise_outline";
-    case R::tee_from_surface_side: return "tee_from_surface_side";
-    case R::no_valid_pairing: return "no_valid_pairing";
-  }
-  return "?";
-}
 
 json point_json(const Eigen::Vector2d& p) { return {p.x(), p.y()}; }
 
@@ -262,8 +234,9 @@ std::string completion_svg(const core::FiguralCompletion& f, const core::Canvas&
 }
 
 int cmd_complete(const std::string& path, bool as_json, const std::string& svg, int alternatives, int beam) {
-  core::Sketch sketch;
-  if (!load_document(path, core::parse_sketch_json, sketch)) return 1;
+  auto loaded = load_document(path, core::parse_sketch_json);
+  if (!loaded) return fail(loaded.error().message);
+  const core::Sketch& sketch = *loaded;
   core::FiguralCompletionOptions o;
   o.alternatives = alternatives;
   o.search.beam_width = beam;
@@ -272,7 +245,7 @@ int cmd_complete(const std::string& path, bool as_json, const std::string& svg, 
   try {
     f = core::complete_figure(sketch, o);
   } catch (const core::UncompletableDrawing& e) {
-    if (as_json) std::printf("%s\n", json{{"input", path}, {"error", {{"reason", reason_name(e.reason())}, {"message", e.what()}}}}.dump(2).c_str());
+    if (as_json) std::printf("%s\n", json{{"input", path}, {"error", {{"reason", std::string(core::reason_name(e.reason()))}, {"message", e.what()}}}}.dump(2).c_str());
     return fail(path + ": " + e.what());
   } catch (const core::InvalidInput& e) {
     return fail(path + ": " + e.what());

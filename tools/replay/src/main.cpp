@@ -34,10 +34,6 @@ int fail(const std::string& what) {
 // Writes a file atomically: a temporary next to it, then rename, so a full disk never leaves
 // half a file where a good one was.
 // Atomic writes (host/atomic_file.h), with the error as text for fail().
-std::string write_file_atomic(const std::string& path, const std::string& data) {
-  const Expected<void> s = util::write_file_atomic(path, data);
-  return s ? std::string() : s.error().message;
-}
 
 struct CommonOptions {
   std::string trace;
@@ -218,11 +214,11 @@ int cmd_strokes(const CommonOptions& o, const std::string& out, const std::strin
   }
   const std::string doc = core::to_sketch_json(td.sketch);
   if (!out.empty()) {
-    if (auto err = write_file_atomic(out, doc + "\n"); !err.empty()) return fail(err);
+    if (auto r = util::write_file_atomic(out, doc + "\n"); !r) return fail(r.error().message);
   }
   if (!png.empty()) {
-    if (auto err = inkshape::viewer::write_png(inkshape::viewer::draw_sketch(td.sketch), png); !err.empty())
-      return fail(err);
+    if (auto r = inkshape::viewer::write_png(inkshape::viewer::draw_sketch(td.sketch), png); !r)
+      return fail(r.error().message);
   }
   if (o.json) std::cout << json{{"devices", summary}, {"sketch", json::parse(doc)}}.dump() << "\n";
   else if (out.empty()) std::cout << doc << "\n";
@@ -238,7 +234,7 @@ int cmd_synth(const std::string& sketch_path, const std::string& out, unsigned r
     if (rate < 10 || rate > 2000) return fail("--rate must be 10..2000 Hz");
     so.rate_hz = static_cast<std::uint16_t>(rate);
     const host::Recording rec = replay::synthesize_trace(sketch, so);
-    if (auto err = write_file_atomic(out, host::write_hid_recording(rec)); !err.empty()) return fail(err);
+    if (auto r = util::write_file_atomic(out, host::write_hid_recording(rec)); !r) return fail(r.error().message);
     std::fprintf(stderr, "synth: %zu strokes -> %zu reports, %.2f s, %s\n", sketch.strokes.size(), rec.events.size(),
                  rec.duration_s(), out.c_str());
   } catch (const core::InvalidInput& e) {
@@ -304,12 +300,12 @@ int cmd_record(const std::string& device, const std::string& vid_pid, const std:
     if (r.status == host::ReadResult::Kind::report) {
       rec.events.push_back({r.report.device, static_cast<std::int64_t>(r.report.t * 1e6), r.report.bytes, 0});
       // Written as it goes so that an interrupted recording is not lost.
-      if (rec.events.size() % 200 == 0) (void)write_file_atomic(out, host::write_hid_recording(rec));
+      if (rec.events.size() % 200 == 0) (void)util::write_file_atomic(out, host::write_hid_recording(rec));
     } else if (r.status == host::ReadResult::Kind::device_lost) {
       std::fprintf(stderr, "device lost: %s; waiting for it to come back\n", r.message.c_str());
     }
   }
-  if (auto err = write_file_atomic(out, host::write_hid_recording(rec)); !err.empty()) return fail(err);
+  if (auto r = util::write_file_atomic(out, host::write_hid_recording(rec)); !r) return fail(r.error().message);
   return 0;
 }
 

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "inkshape/core/sketch/sketch.h"
+#include "inkshape/util/expected.h"
 
 namespace inkshape::viewer {
 
@@ -27,7 +28,7 @@ struct InkStyle {
 /// (anti-aliased round-capped segments).
 Image draw_sketch(const core::Sketch& sketch, const InkStyle& style = {});
 
-/// Writes an image as PNG; returns an error message, empty on success.
-std::string write_png(const Image& image, const std::string& path);
+/// Writes an image as PNG; the error names the path and what failed (a full disk among them).
+Expected<void> write_png(const Image& image, const std::string& path);
 
 }  // namespace inkshape::viewer

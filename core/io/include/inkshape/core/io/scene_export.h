@@ -11,11 +11,11 @@ enum class MeshFormat { obj, ply, stl, glb };
 /// The format a file name asks for (.obj, .ply, .stl, .glb). Throws InvalidInput for others.
 MeshFormat mesh_format_for(const std::string& path);
 
-/// The scene as a file's bytes, in world units (design "Coordinates"), so that a mesh seen from
+/// The scene as a file's bytes, in world units (docs/coordinates.md), so that a mesh seen from
 /// +z lies over the drawing. OBJ: one group per part (written by hand: OpenMesh's writer has no
 /// groups). PLY (binary) and STL (binary): every part in one mesh, through OpenMesh's writers.
 /// glb: one glTF node per part carrying its local transform, nested as the hierarchy, through
-/// tinygltf. Throws InvalidOperation for an empty scene.
+/// tinygltf. Throws InvalidOperation for an empty scene, ExportFailure when a writer fails.
 std::string export_scene(const Scene& scene, MeshFormat format);
 
 }  // namespace inkshape::core

@@ -2,10 +2,12 @@
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace inkshape::core {
 
-/// The core's exceptions. Every core function documents which of these it throws.
+/// The core's exceptions: every `throw` in core/ is one of these, and every function that throws
+/// names which in its `///` line (docs/architecture.md, "Errors").
 /// InvalidInput: a document or stroke that cannot be used (malformed JSON, too few points, ...).
 class InvalidInput : public std::runtime_error {
  public:
@@ -38,6 +40,16 @@ class UncompletableDrawing : public InvalidInput {
 
  private:
   Reason reason_;
+};
+
+/// The reason as reports and `--json` output spell it ("open_segment", "clockwise_outline", ...).
+std::string_view reason_name(UncompletableDrawing::Reason reason);
+
+/// ExportFailure: a mesh writer (OpenMesh, tinygltf) could not serialize the scene. The scene is
+/// unchanged; nothing was written.
+class ExportFailure : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 }  // namespace inkshape::core
