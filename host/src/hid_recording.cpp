@@ -61,16 +61,122 @@ Expected<std::vector<std::uint8_t>> parse_counted_bytes(std::string_view rest, s
 
 }  // namespace
 
+namespace {
+
+/// An E: line's "<seconds>.<microseconds>" in microseconds, and where the bytes after it start:
+/// two integers, never one float (hid-replay wrote no padding).
+Expected<std::pair<std::int64_t, std::size_t>> parse_event_time(std::string_view rest, std::size_t ln) {
+  std::size_t i = 0;
+  std::int64_t sec = 0, usec = 0;
+  std::size_t usec_digits = 0;
+  while (i < rest.size() && std::isdigit(static_cast<unsigned char>(rest[i]))) {
+    sec = sec * 10 + (rest[i] - '0');
+    if (sec > 999999999999) return line_error(ln, "E: timestamp is too large");  // 12 digits, as usbhid-dump
+    ++i;
+  }
+  if (i == 0 || i >= rest.size() || rest[i] != '.') return line_error(ln, "E: needs a timestamp <seconds>.<microseconds>");
+  ++i;
+  while (i < rest.size() && std::isdigit(static_cast<unsigned char>(rest[i]))) {
+    if (++usec_digits > 6) return line_error(ln, "E: more than 6 microsecond digits");
+    usec = usec * 10 + (rest[i] - '0');
+    ++i;
+  }
+  if (usec_digits == 0) return line_error(ln, "E: timestamp has no microseconds");
+  for (std::size_t k = usec_digits; k < 6; ++k) usec *= 10;
+  return std::pair{sec * 1000000 + usec, i};
+}
+
+/// The reader's state between lines: the device that header lines and events belong to.
+/// Without D: lines, a second R: starts a new device (a multi-node header written without
+/// indices), and N: and I: name every device that has no name or IDs yet.
+class HidRecorderReader {
+ public:
+  Expected<void> line(char tag, std::string_view rest, std::size_t ln) {
+    switch (tag) {
+      case 'D': return device_index(rest, ln);
+      case 'R': return descriptor(rest, ln);
+      case 'N': return name(rest);
+      case 'P': ensure(current_); rec_.devices[current_].phys = std::string(rest); return Ok{};
+      case 'I': return ids(rest, ln);
+      case 'E': return event(rest, ln);
+      default: return Ok{};  // unknown tags of newer writers are skipped
+    }
+  }
+  Recording take() { return std::move(rec_); }
+
+ private:
+  void ensure(std::size_t index) {
+    while (rec_.devices.size() <= index) rec_.devices.push_back({});
+  }
+  Expected<void> device_index(std::string_view rest, std::size_t ln) {
+    std::size_t idx = 0;
+    if (!text::parse_decimal(rest, idx) || idx > 255) return line_error(ln, "D: needs a device index 0..255");
+    seen_d_ = true;
+    current_ = idx;
+    if (!header_done_) ensure(idx);
+    else if (idx >= rec_.devices.size()) return line_error(ln, "D: " + std::to_string(idx) + " names no device of the header");
+    return Ok{};
+  }
+  Expected<void> descriptor(std::string_view rest, std::size_t ln) {
+    if (!seen_d_ && !rec_.devices.empty() && !rec_.devices[current_].descriptor.empty()) current_ = rec_.devices.size();
+    // D: indices go to 255, so a file can hold 256 devices (and what we write reads back).
+    if (current_ > 255) return line_error(ln, "R: more than 256 devices in one recording");
+    ensure(current_);
+    auto bytes = parse_counted_bytes(rest, ln, "R:");
+    if (!bytes) return bytes.error();
+    if (bytes->empty()) return line_error(ln, "R: descriptor is empty");
+    rec_.devices[current_].descriptor = std::move(*bytes);
+    return Ok{};
+  }
+  Expected<void> name(std::string_view rest) {
+    ensure(current_);
+    if (seen_d_) {
+      rec_.devices[current_].name = std::string(rest);
+      return Ok{};
+    }
+    for (RecordedDevice& d : rec_.devices)
+      if (d.name.empty()) d.name = std::string(rest);
+    return Ok{};
+  }
+  Expected<void> ids(std::string_view rest, std::size_t ln) {
+    ensure(current_);
+    unsigned bus = 0, vid = 0, pid = 0;
+    if (!text::parse_hex_triple(rest, bus, vid, pid) || bus > 0xFFFF || vid > 0xFFFF || pid > 0xFFFF)
+      return line_error(ln, "I: needs \"<bus> <vendor> <product>\" in hex");
+    auto assign = [&](RecordedDevice& d) {
+      d.bus = static_cast<std::uint16_t>(bus);
+      d.vendor_id = static_cast<std::uint16_t>(vid);
+      d.product_id = static_cast<std::uint16_t>(pid);
+      d.has_ids = true;
+    };
+    if (seen_d_) assign(rec_.devices[current_]);
+    else
+      for (RecordedDevice& d : rec_.devices)
+        if (!d.has_ids) assign(d);
+    return Ok{};
+  }
+  Expected<void> event(std::string_view rest, std::size_t ln) {
+    header_done_ = true;
+    ensure(current_);
+    auto time = parse_event_time(rest, ln);
+    if (!time) return time.error();
+    auto bytes = parse_counted_bytes(text::trim(rest.substr(time->second)), ln, "E:");
+    if (!bytes) return bytes.error();
+    if (bytes->empty()) return line_error(ln, "E: report is empty");
+    rec_.events.push_back({current_, time->first, std::move(*bytes), ln});
+    return Ok{};
+  }
+
+  Recording rec_;
+  std::size_t current_ = 0;
+  bool seen_d_ = false;
+  bool header_done_ = false;
+};
+
+}  // namespace
+
 Expected<Recording> parse_hid_recording(std::string_view text) {
-  Recording rec;
-  // Current device for header lines and for events. Without D: lines, a second R: starts a
-  // new device (a multi-node header written without indices).
-  std::size_t current = 0;
-  bool seen_d = false;
-  bool header_done = false;
-  auto ensure = [&](std::size_t index) {
-    while (rec.devices.size() <= index) rec.devices.push_back({});
-  };
+  HidRecorderReader reader;
   text::Lines lines(text);
   std::string_view raw;
   while (lines.next(raw)) {
@@ -79,83 +185,9 @@ Expected<Recording> parse_hid_recording(std::string_view text) {
     if (line.empty() || line.front() == '#') continue;
     if (line.size() < 2 || line[1] != ':' || !std::isalpha(static_cast<unsigned char>(line[0])))
       return line_error(ln, "not a hid-recorder line (expected a tag such as \"E:\" or a '#' comment)");
-    const char tag = line[0];
-    const std::string_view rest = text::trim(line.substr(2));
-    switch (tag) {
-      case 'D': {
-        std::size_t idx = 0;
-        if (!text::parse_decimal(rest, idx) || idx > 255) return line_error(ln, "D: needs a device index 0..255");
-        seen_d = true;
-        current = idx;
-        if (!header_done) ensure(idx);
-        else if (idx >= rec.devices.size()) return line_error(ln, "D: " + std::to_string(idx) + " names no device of the header");
-        break;
-      }
-      case 'R': {
-        if (!seen_d && !rec.devices.empty() && !rec.devices[current].descriptor.empty()) current = rec.devices.size();
-        // D: indices go to 255, so a file can hold 256 devices (and what we write reads back).
-        if (current > 255) return line_error(ln, "R: more than 256 devices in one recording");
-        ensure(current);
-        auto bytes = parse_counted_bytes(rest, ln, "R:");
-        if (!bytes) return bytes.error();
-        if (bytes->empty()) return line_error(ln, "R: descriptor is empty");
-        rec.devices[current].descriptor = std::move(*bytes);
-        break;
-      }
-      case 'N':
-        ensure(current);
-        if (!seen_d) {
-          for (RecordedDevice& d : rec.devices) if (d.name.empty()) d.name = std::string(rest);
-        } else {
-          rec.devices[current].name = std::string(rest);
-        }
-        break;
-      case 'P': ensure(current); rec.devices[current].phys = std::string(rest); break;
-      case 'I': {
-        ensure(current);
-        unsigned bus = 0, vid = 0, pid = 0;
-        if (!text::parse_hex_triple(rest, bus, vid, pid) || bus > 0xFFFF || vid > 0xFFFF || pid > 0xFFFF)
-          return line_error(ln, "I: needs \"<bus> <vendor> <product>\" in hex");
-        auto assign = [&](RecordedDevice& d) {
-          d.bus = static_cast<std::uint16_t>(bus);
-          d.vendor_id = static_cast<std::uint16_t>(vid);
-          d.product_id = static_cast<std::uint16_t>(pid);
-          d.has_ids = true;
-        };
-        if (!seen_d) { for (RecordedDevice& d : rec.devices) if (!d.has_ids) assign(d); }
-        else assign(rec.devices[current]);
-        break;
-      }
-      case 'E': {
-        header_done = true;
-        ensure(current);
-        // seconds '.' microseconds: two integers, never one float (hid-replay wrote no padding).
-        std::size_t i = 0;
-        std::int64_t sec = 0, usec = 0;
-        std::size_t usec_digits = 0;
-        while (i < rest.size() && std::isdigit(static_cast<unsigned char>(rest[i]))) {
-          sec = sec * 10 + (rest[i] - '0');
-          if (sec > 999999999999) return line_error(ln, "E: timestamp is too large");  // 12 digits, as usbhid-dump
-          ++i;
-        }
-        if (i == 0 || i >= rest.size() || rest[i] != '.') return line_error(ln, "E: needs a timestamp <seconds>.<microseconds>");
-        ++i;
-        while (i < rest.size() && std::isdigit(static_cast<unsigned char>(rest[i]))) {
-          if (++usec_digits > 6) return line_error(ln, "E: more than 6 microsecond digits");
-          usec = usec * 10 + (rest[i] - '0');
-          ++i;
-        }
-        if (usec_digits == 0) return line_error(ln, "E: timestamp has no microseconds");
-        for (std::size_t k = usec_digits; k < 6; ++k) usec *= 10;
-        auto bytes = parse_counted_bytes(text::trim(rest.substr(i)), ln, "E:");
-        if (!bytes) return bytes.error();
-        if (bytes->empty()) return line_error(ln, "E: report is empty");
-        rec.events.push_back({current, sec * 1000000 + usec, std::move(*bytes), ln});
-        break;
-      }
-      default: break;  // unknown tags of newer writers are skipped
-    }
+    if (auto r = reader.line(line[0], text::trim(line.substr(2)), ln); !r) return r.error();
   }
+  Recording rec = reader.take();
   if (rec.devices.empty()) return make_error("not a hid-recorder file: no R:, N:, I: or E: line");
   return rec;
 }

@@ -100,104 +100,128 @@ std::string usage_name(Usage u) {
   return buf;
 }
 
-Expected<PenLayout> discover_pen(const ReportDescriptor& d) {
-  std::map<int, Candidate> candidates;  // by application collection
+namespace {
+
+using RoleMap = std::map<Role, FieldLocation>;
+
+/// Where element `i` of a field sits in the wire report, with its ranges in millimetres or
+/// degrees where the field's unit says so (HID 1.11 §6.2.2.7); nothing for unusable sizes.
+std::optional<FieldLocation> element_location(const ReportDescriptor& d, const ReportField& f, std::uint32_t i, Role role) {
+  if (f.bit_size == 0 || f.bit_size > 32) return std::nullopt;
+  FieldLocation loc;
+  loc.bit_offset = f.bit_offset + i * f.bit_size + (d.uses_report_ids ? 8 : 0);
+  loc.bit_size = f.bit_size;
+  loc.logical_min = f.logical_min;
+  loc.logical_max = f.logical_max;
+  loc.is_signed = f.logical_min < 0;
+  const bool has_physical = !(f.physical_min == 0 && f.physical_max == 0);
+  const std::int64_t pmin = has_physical ? f.physical_min : f.logical_min;
+  const std::int64_t pmax = has_physical ? f.physical_max : f.logical_max;
+  if (role == Role::x || role == Role::y) {
+    loc.physical_min = field_length_mm(f, pmin);
+    loc.physical_max = field_length_mm(f, pmax);
+  } else if (role == Role::tilt_x || role == Role::tilt_y) {
+    // Tilt without a unit is taken to be in degrees, as every tablet seen so far means it.
+    const bool unitless = f.unit == 0;
+    loc.physical_min = unitless ? static_cast<double>(pmin) : field_angle_deg(f, pmin);
+    loc.physical_max = unitless ? static_cast<double>(pmax) : field_angle_deg(f, pmax);
+  }
+  return loc;
+}
+
+/// The pen roles of every input report, grouped by application collection (touch screens and
+/// touch pads report fingers, not pens, and are left out).
+std::map<int, Candidate> pen_candidates(const ReportDescriptor& d) {
+  std::map<int, Candidate> candidates;
   for (const ReportField& f : d.fields) {
     if (f.kind != ReportKind::input || f.is_constant() || !f.is_variable() || f.application < 0) continue;
     const Usage app = equivalent_usage(d.collections[static_cast<std::size_t>(f.application)].usage);
-    // Touch screens and touch pads report fingers, not pens.
     if (app == make_usage(kDigitizers, 0x04) || app == make_usage(kDigitizers, 0x05)) continue;
-    Candidate& c = candidates[f.application];
-    auto& roles = c.roles[f.report_id];
+    RoleMap& roles = candidates[f.application].roles[f.report_id];
     for (std::uint32_t i = 0; i < f.count && i < 64; ++i) {
       const auto role = role_of(equivalent_usage(f.usage_at(i)));
       if (!role || roles.count(*role)) continue;
-      FieldLocation loc;
-      loc.bit_offset = f.bit_offset + i * f.bit_size + (d.uses_report_ids ? 8 : 0);
-      loc.bit_size = f.bit_size;
-      loc.logical_min = f.logical_min;
-      loc.logical_max = f.logical_max;
-      loc.is_signed = f.logical_min < 0;
-      if (f.bit_size == 0 || f.bit_size > 32) continue;
-      const bool has_physical = !(f.physical_min == 0 && f.physical_max == 0);
-      const std::int64_t pmin = has_physical ? f.physical_min : f.logical_min;
-      const std::int64_t pmax = has_physical ? f.physical_max : f.logical_max;
-      if (*role == Role::x || *role == Role::y) {
-        loc.physical_min = field_length_mm(f, pmin);
-        loc.physical_max = field_length_mm(f, pmax);
-      } else if (*role == Role::tilt_x || *role == Role::tilt_y) {
-        // Tilt without a unit is taken to be in degrees, as every tablet seen so far means it.
-        const bool unitless = f.unit == 0;
-        loc.physical_min = unitless ? static_cast<double>(pmin) : field_angle_deg(f, pmin);
-        loc.physical_max = unitless ? static_cast<double>(pmax) : field_angle_deg(f, pmax);
-      }
-      roles[*role] = loc;
+      if (auto loc = element_location(d, f, i, *role)) roles[*role] = *loc;
     }
   }
+  return candidates;
+}
 
-  std::map<int, PenLayout> built;
-  for (auto& [app_index, c] : candidates) {
-    const Usage app = equivalent_usage(d.collections[static_cast<std::size_t>(app_index)].usage);
-    const bool digitizer_app = usage_page(app) == kDigitizers;
-    int score = app == make_usage(kDigitizers, 0x02) ? 100
-                : app == make_usage(kDigitizers, 0x01) ? 90
-                : digitizer_app ? 80 : 40;
-    if (usage_page(d.collections[static_cast<std::size_t>(app_index)].usage) == kWacomDigitizers) score -= 5;
+/// The pen report layout of one report's roles, or nothing when it is not a pen: it needs X, Y
+/// and a tip, pressure or in-range (outside the Digitizers page, pressure or in-range: Huion
+/// H610 and KYE M406 send their pen as such a "mouse", whose buttons are the tip and barrels).
+std::optional<PenReportLayout> report_layout(const ReportDescriptor& d, std::uint8_t rid, const RoleMap& roles,
+                                             bool digitizer_app) {
+  auto get = [&](Role r) -> std::optional<FieldLocation> {
+    const auto it = roles.find(r);
+    return it == roles.end() ? std::nullopt : std::optional(it->second);
+  };
+  PenReportLayout r;
+  r.report_id = rid;
+  r.uses_report_id = d.uses_report_ids;
+  if (const ReportInfo* info = d.find_report(ReportKind::input, rid)) r.report_bytes = info->wire_bytes(d.uses_report_ids);
+  r.x = get(Role::x);
+  r.y = get(Role::y);
+  r.pressure = get(Role::pressure);
+  r.tilt_x = get(Role::tilt_x);
+  r.tilt_y = get(Role::tilt_y);
+  r.in_range = get(Role::in_range);
+  r.tip = get(Role::tip);
+  r.barrel = get(Role::barrel);
+  r.secondary_barrel = get(Role::secondary_barrel);
+  if (!r.secondary_barrel) r.secondary_barrel = get(Role::secondary_tip);  // Huion's second button
+  r.invert = get(Role::invert);
+  r.eraser = get(Role::eraser);
+  if (!digitizer_app) {
+    if (!r.tip) r.tip = get(Role::button1);
+    if (!r.barrel) r.barrel = get(Role::button2);
+    if (!r.secondary_barrel) r.secondary_barrel = get(Role::button3);
+  }
+  const bool pen_like = digitizer_app ? (r.tip || r.pressure || r.in_range) : (r.pressure || r.in_range);
+  if (!(r.x && r.y) || !pen_like) return std::nullopt;
+  return r;
+}
+
+/// How much an application collection looks like a pen: Pen over Digitizer over other
+/// digitizers over pointers; Wacom's vendor page a little less.
+int application_rank(Usage declared) {
+  const Usage app = equivalent_usage(declared);
+  int score = app == make_usage(kDigitizers, 0x02) ? 100
+              : app == make_usage(kDigitizers, 0x01) ? 90
+              : usage_page(app) == kDigitizers ? 80 : 40;
+  if (usage_page(declared) == kWacomDigitizers) score -= 5;
+  return score;
+}
+
+}  // namespace
+
+Expected<PenLayout> discover_pen(const ReportDescriptor& d) {
+  std::vector<PenLayout> built;
+  for (const auto& [app_index, c] : pen_candidates(d)) {
+    const Usage declared = d.collections[static_cast<std::size_t>(app_index)].usage;
+    const bool digitizer_app = usage_page(equivalent_usage(declared)) == kDigitizers;
     PenLayout layout;
-    layout.application = usage_name(d.collections[static_cast<std::size_t>(app_index)].usage);
-    for (auto& [rid, report_roles] : c.roles) {
-      const auto& roles = report_roles;  // a plain reference: structured bindings are not capturable before C++20 in clang 14
-      auto get = [&](Role r) -> std::optional<FieldLocation> {
-        const auto it = roles.find(r);
-        return it == roles.end() ? std::nullopt : std::optional(it->second);
-      };
-      PenReportLayout r;
-      r.report_id = rid;
-      r.uses_report_id = d.uses_report_ids;
-      if (const ReportInfo* info = d.find_report(ReportKind::input, rid)) r.report_bytes = info->wire_bytes(d.uses_report_ids);
-      r.x = get(Role::x);
-      r.y = get(Role::y);
-      r.pressure = get(Role::pressure);
-      r.tilt_x = get(Role::tilt_x);
-      r.tilt_y = get(Role::tilt_y);
-      r.in_range = get(Role::in_range);
-      r.tip = get(Role::tip);
-      r.barrel = get(Role::barrel);
-      r.secondary_barrel = get(Role::secondary_barrel);
-      if (!r.secondary_barrel) r.secondary_barrel = get(Role::secondary_tip);  // Huion's second button
-      r.invert = get(Role::invert);
-      r.eraser = get(Role::eraser);
-      if (!digitizer_app) {
-        // A pointer with Tip Pressure (Huion H610): its buttons are the pen's tip and barrels.
-        if (!r.tip) r.tip = get(Role::button1);
-        if (!r.barrel) r.barrel = get(Role::button2);
-        if (!r.secondary_barrel) r.secondary_barrel = get(Role::button3);
-      }
-      const bool positioned = r.x && r.y;
-      // Outside the Digitizers page a pointer is a pen when it has Tip Pressure or In Range
-      // (Huion H610 and KYE M406 send their pen as such a "mouse").
-      const bool pen_like = digitizer_app ? (r.tip || r.pressure || r.in_range) : (r.pressure || r.in_range);
-      if (!positioned || !pen_like) continue;
-      r.source = layout.application + " collection";
-      r.rank = score;
-      layout.reports.push_back(std::move(r));
+    layout.application = usage_name(declared);
+    for (const auto& [rid, roles] : c.roles) {
+      std::optional<PenReportLayout> r = report_layout(d, rid, roles, digitizer_app);
+      if (!r) continue;
+      r->source = layout.application + " collection";
+      r->rank = application_rank(declared);
+      layout.reports.push_back(std::move(*r));
     }
-    if (layout.reports.empty()) continue;
-    built[app_index] = std::move(layout);
+    if (!layout.reports.empty()) built.push_back(std::move(layout));
   }
   if (built.empty()) return make_error("no pen collection: the descriptor has no application with X, Y and a pen's tip, pressure or in-range usage");
   // Every candidate is kept, best first: devices do not always send the collection that looks
   // best (KYE M406 and Huion H610 declare a Pen but send their pen as a pointer), and the
   // decoder follows the best one that actually arrives.
-  std::vector<PenLayout*> order;
-  for (auto& [index, l] : built) order.push_back(&l);
-  std::stable_sort(order.begin(), order.end(), [](const PenLayout* a, const PenLayout* b) {
-    return a->reports.front().rank > b->reports.front().rank;
+  std::stable_sort(built.begin(), built.end(), [](const PenLayout& a, const PenLayout& b) {
+    return a.reports.front().rank > b.reports.front().rank;
   });
   PenLayout out;
-  out.application = order.front()->application;
-  for (PenLayout* l : order)
-    for (auto& r : l->reports) out.reports.push_back(std::move(r));
+  out.application = built.front().application;
+  for (PenLayout& l : built)
+    for (auto& r : l.reports) out.reports.push_back(std::move(r));
   return out;
 }
 
