@@ -149,87 +149,105 @@ std::vector<std::uint8_t> encode(const Frame& frame) {
   return std::move(b);
 }
 
+namespace {
+
+Expected<Frame> read_hello(Reader& r) {
+  Hello h;
+  if (!r.u16(h.version) || !r.str(h.name)) return r.error("truncated");
+  return Frame{std::move(h)};
+}
+
+Expected<Frame> read_ink(Reader& r) {
+  Ink i;
+  std::uint8_t state;
+  std::uint32_t n;
+  if (!r.u32(i.stroke) || !r.u8(state) || !r.u32(n)) return r.error("truncated");
+  if (state > 2) return r.error("unknown stroke state " + std::to_string(state));
+  i.state = static_cast<Ink::State>(state);
+  if (!r.array(i.points, n)) return r.error("point count " + std::to_string(n) + " exceeds the frame");
+  return Frame{std::move(i)};
+}
+
+Expected<Frame> read_mesh(Reader& r) {
+  MeshFrame m;
+  if (!r.u32(m.part) || !r.u32(m.parent)) return r.error("truncated");
+  for (float& v : m.transform)
+    if (!r.f32(v)) return r.error("truncated transform");
+  std::uint32_t nv, nt;
+  if (!r.u32(nv)) return r.error("truncated");
+  if (!r.array(m.positions, 3ull * nv) || !r.array(m.normals, 3ull * nv))
+    return r.error("vertex count " + std::to_string(nv) + " exceeds the frame");
+  if (!r.u32(nt) || !r.array(m.indices, 3ull * nt)) return r.error("triangle count exceeds the frame");
+  for (std::uint32_t idx : m.indices)
+    if (idx >= nv) return r.error("index " + std::to_string(idx) + " out of range (" + std::to_string(nv) + " vertices)");
+  return Frame{std::move(m)};
+}
+
+Expected<Frame> read_remove(Reader& r) {
+  Remove x;
+  if (!r.u32(x.part)) return r.error("truncated");
+  return Frame{std::move(x)};
+}
+
+Expected<Frame> read_overlay(Reader& r) {
+  Overlay o;
+  std::uint32_t nc;
+  if (!r.u32(nc)) return r.error("truncated");
+  if (nc > r.remaining() / 5) return r.error("curve count exceeds the frame");
+  o.curves.resize(nc);
+  for (auto& c : o.curves) {
+    std::uint32_t n;
+    if (!r.u8(c.label) || !r.u32(n) || !r.array(c.points, n)) return r.error("truncated curve");
+  }
+  return Frame{std::move(o)};
+}
+
+Expected<Frame> read_status(Reader& r) {
+  StatusMessage s;
+  if (!r.str(s.mode) || !r.str(s.text)) return r.error("truncated");
+  return Frame{std::move(s)};
+}
+
+Expected<Frame> read_scene_end(Reader& r) {
+  SceneEnd e;
+  std::uint8_t ended;
+  if (!r.u32(e.parts) || !r.u8(ended)) return r.error("truncated");
+  if (ended > 1) return r.error("input_ended must be 0 or 1");
+  e.input_ended = ended == 1;
+  return Frame{std::move(e)};
+}
+
+Expected<Frame> read_command(Reader& r) {
+  Command c;
+  std::uint8_t kind;
+  if (!r.u8(kind) || !r.str(c.argument)) return r.error("truncated");
+  if (kind < 1 || kind > 5) return r.error("unknown command " + std::to_string(kind));
+  c.kind = static_cast<Command::Kind>(kind);
+  return Frame{std::move(c)};
+}
+
+/// Each frame type's name (for errors) and payload reader (docs/protocol.md).
+struct FrameType {
+  Type type;
+  const char* name;
+  Expected<Frame> (*read)(Reader&);
+};
+constexpr FrameType kFrameTypes[] = {
+    {Type::hello, "hello", read_hello},       {Type::ink, "ink", read_ink},
+    {Type::mesh, "mesh", read_mesh},          {Type::remove, "remove", read_remove},
+    {Type::overlay, "overlay", read_overlay}, {Type::status, "status", read_status},
+    {Type::scene_end, "scene_end", read_scene_end}, {Type::command, "command", read_command},
+};
+
+}  // namespace
+
 Expected<Frame> decode(std::uint16_t type, std::span<const std::uint8_t> payload) {
-  auto done = [](Reader& r, Frame f) -> Expected<Frame> {
-    if (r.remaining() != 0) return r.error(std::to_string(r.remaining()) + " trailing bytes");
-    return f;
-  };
-  switch (static_cast<Type>(type)) {
-    case Type::hello: {
-      Reader r(payload, "hello");
-      Hello h;
-      if (!r.u16(h.version) || !r.str(h.name)) return r.error("truncated");
-      return done(r, h);
-    }
-    case Type::ink: {
-      Reader r(payload, "ink");
-      Ink i;
-      std::uint8_t state;
-      std::uint32_t n;
-      if (!r.u32(i.stroke) || !r.u8(state) || !r.u32(n)) return r.error("truncated");
-      if (state > 2) return r.error("unknown stroke state " + std::to_string(state));
-      i.state = static_cast<Ink::State>(state);
-      if (!r.array(i.points, n)) return r.error("point count " + std::to_string(n) + " exceeds the frame");
-      return done(r, i);
-    }
-    case Type::mesh: {
-      Reader r(payload, "mesh");
-      MeshFrame m;
-      if (!r.u32(m.part) || !r.u32(m.parent)) return r.error("truncated");
-      for (float& v : m.transform)
-        if (!r.f32(v)) return r.error("truncated transform");
-      std::uint32_t nv, nt;
-      if (!r.u32(nv)) return r.error("truncated");
-      if (!r.array(m.positions, 3ull * nv) || !r.array(m.normals, 3ull * nv))
-        return r.error("vertex count " + std::to_string(nv) + " exceeds the frame");
-      if (!r.u32(nt) || !r.array(m.indices, 3ull * nt)) return r.error("triangle count exceeds the frame");
-      for (std::uint32_t idx : m.indices)
-        if (idx >= nv) return r.error("index " + std::to_string(idx) + " out of range (" + std::to_string(nv) + " vertices)");
-      return done(r, std::move(m));
-    }
-    case Type::remove: {
-      Reader r(payload, "remove");
-      Remove x;
-      if (!r.u32(x.part)) return r.error("truncated");
-      return done(r, x);
-    }
-    case Type::overlay: {
-      Reader r(payload, "overlay");
-      Overlay o;
-      std::uint32_t nc;
-      if (!r.u32(nc)) return r.error("truncated");
-      if (nc > r.remaining() / 5) return r.error("curve count exceeds the frame");
-      o.curves.resize(nc);
-      for (auto& c : o.curves) {
-        std::uint32_t n;
-        if (!r.u8(c.label) || !r.u32(n) || !r.array(c.points, n)) return r.error("truncated curve");
-      }
-      return done(r, std::move(o));
-    }
-    case Type::status: {
-      Reader r(payload, "status");
-      StatusMessage s;
-      if (!r.str(s.mode) || !r.str(s.text)) return r.error("truncated");
-      return done(r, s);
-    }
-    case Type::scene_end: {
-      Reader r(payload, "scene_end");
-      SceneEnd e;
-      std::uint8_t ended;
-      if (!r.u32(e.parts) || !r.u8(ended)) return r.error("truncated");
-      if (ended > 1) return r.error("input_ended must be 0 or 1");
-      e.input_ended = ended == 1;
-      return done(r, e);
-    }
-    case Type::command: {
-      Reader r(payload, "command");
-      Command c;
-      std::uint8_t kind;
-      if (!r.u8(kind) || !r.str(c.argument)) return r.error("truncated");
-      if (kind < 1 || kind > 5) return r.error("unknown command " + std::to_string(kind));
-      c.kind = static_cast<Command::Kind>(kind);
-      return done(r, c);
-    }
+  for (const FrameType& t : kFrameTypes) {
+    if (static_cast<std::uint16_t>(t.type) != type) continue;
+    Reader r(payload, t.name);
+    auto frame = t.read(r);
+    if (frame && r.remaining() != 0) return r.error(std::to_string(r.remaining()) + " trailing bytes");
+    return frame;
   }
   return make_error("unknown frame type " + std::to_string(type));
 }
