@@ -50,9 +50,6 @@ void GestureMapper::feed(const StrokeEvent& e, std::vector<Gesture>& out) {
       out.push_back(gesture::Draw{e.stroke});
       break;
     }
-    case T::proximity_out:
-      barrel_down_ = secondary_down_ = false;
-      break;
     default:
       break;
   }

@@ -1,5 +1,7 @@
 #include "inkshape/host/stroke_builder.h"
 
+#include <utility>
+
 namespace inkshape::host {
 
 void StrokeBuilder::finish(StrokeEvent::Type type, std::vector<StrokeEvent>& out) {
@@ -13,19 +15,34 @@ void StrokeBuilder::finish(StrokeEvent::Type type, std::vector<StrokeEvent>& out
   out.push_back(std::move(e));
 }
 
+void StrokeBuilder::leave_proximity(const core::StrokePoint& p, std::vector<StrokeEvent>& out) {
+  if (in_stroke_) finish(StrokeEvent::Type::cancelled, out);
+  // Buttons held as the pen leaves are released first, as libinput does on proximity out: what
+  // listens never sees a button that stays down while no pen is there.
+  for (auto [held, b] : {std::pair{&barrel_, PenButton::barrel}, std::pair{&secondary_, PenButton::secondary_barrel}}) {
+    if (!*held) continue;
+    *held = false;
+    StrokeEvent e;
+    e.type = StrokeEvent::Type::button_released;
+    e.point = p;
+    e.tool = tool_;
+    e.button = b;
+    out.push_back(e);
+  }
+  if (in_range_) {
+    StrokeEvent e;
+    e.type = StrokeEvent::Type::proximity_out;
+    e.point = p;
+    e.tool = tool_;
+    out.push_back(e);
+  }
+  in_range_ = false;
+}
+
 void StrokeBuilder::feed(const PenSample& s, std::vector<StrokeEvent>& out) {
   const core::StrokePoint p{s.x, s.y, s.pressure, s.t};
   if (!s.in_range) {
-    if (in_stroke_) finish(StrokeEvent::Type::cancelled, out);
-    if (in_range_) {
-      StrokeEvent e;
-      e.type = StrokeEvent::Type::proximity_out;
-      e.point = p;
-      e.tool = tool_;
-      out.push_back(e);
-    }
-    in_range_ = false;
-    barrel_ = secondary_ = false;
+    leave_proximity(p, out);
     return;
   }
   if (!in_range_) {
@@ -83,15 +100,7 @@ void StrokeBuilder::feed(const PenSample& s, std::vector<StrokeEvent>& out) {
 }
 
 void StrokeBuilder::device_lost(std::vector<StrokeEvent>& out) {
-  if (in_stroke_) finish(StrokeEvent::Type::cancelled, out);
-  if (in_range_) {
-    StrokeEvent e;
-    e.type = StrokeEvent::Type::proximity_out;
-    e.tool = tool_;
-    out.push_back(e);
-  }
-  in_range_ = false;
-  barrel_ = secondary_ = false;
+  leave_proximity(stroke_.points.empty() ? core::StrokePoint{} : stroke_.points.back(), out);
 }
 
 }  // namespace inkshape::host

@@ -1,5 +1,7 @@
 #include "inkshape/host/pen_gestures.h"
 
+#include "inkshape/host/stroke_builder.h"
+
 #include <gtest/gtest.h>
 
 namespace inkshape::host {
@@ -38,6 +40,32 @@ TEST(PenGestures, TipDrawsEraserErasesBarrelDrags) {
   const auto& d = std::get<gesture::Drag>(out[0]);
   EXPECT_EQ(d.x1 - d.x0, 50);
   EXPECT_EQ(d.y1 - d.y0, 20);
+}
+
+// The barrel held while the pen leaves: the builder's release ends the drag mode, so the next
+// stroke draws.
+TEST(PenGestures, LeavingWithTheBarrelHeldEndsTheDrag) {
+  StrokeBuilder b;
+  GestureMapper g;
+  std::vector<StrokeEvent> ev;
+  auto sample = [](double x, bool in_range, bool contact, bool barrel) {
+    PenSample p;
+    p.x = x;
+    p.y = x;
+    p.in_range = in_range;
+    p.contact = contact;
+    p.pressure = contact ? 0.5 : 0;
+    p.barrel = barrel;
+    return p;
+  };
+  b.feed(sample(10, true, false, true), ev);
+  b.feed(sample(10, false, false, true), ev);  // leaves, button still held
+  for (double x : {10.0, 60.0, 120.0}) b.feed(sample(x, true, true, false), ev);
+  b.feed(sample(120, true, false, false), ev);
+  std::vector<Gesture> out;
+  for (const StrokeEvent& e : ev) g.feed(e, out);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_TRUE(std::holds_alternative<gesture::Draw>(out[0]));
 }
 
 TEST(PenGestures, ButtonClicksAndTaps) {

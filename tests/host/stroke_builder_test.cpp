@@ -87,6 +87,38 @@ TEST(StrokeBuilder, ButtonsAndToolChanges) {
   EXPECT_EQ(ev[5].tool, core::Tool::eraser);
 }
 
+// libinput's rule: a button held as the pen leaves is released, with its own event, before
+// proximity out; a new proximity starts with every button up.
+TEST(StrokeBuilder, ProximityOutReleasesHeldButtons) {
+  StrokeBuilder b;
+  std::vector<StrokeEvent> ev;
+  PenSample p = s(1, true, false);
+  p.barrel = p.secondary_barrel = true;
+  b.feed(p, ev);
+  b.feed(s(1, false, false), ev);
+  EXPECT_EQ(types(ev), (std::vector<T>{T::proximity_in, T::button_pressed, T::button_pressed, T::button_released,
+                                       T::button_released, T::proximity_out}));
+  EXPECT_EQ(ev[3].button, PenButton::barrel);
+  EXPECT_EQ(ev[4].button, PenButton::secondary_barrel);
+  ev.clear();
+  b.feed(p, ev);  // back, still holding both: pressed again, not silently down
+  EXPECT_EQ(types(ev), (std::vector<T>{T::proximity_in, T::button_pressed, T::button_pressed}));
+}
+
+TEST(StrokeBuilder, DeviceLostReleasesHeldButtonsAfterCancelling) {
+  StrokeBuilder b;
+  std::vector<StrokeEvent> ev;
+  PenSample p = s(1, true, true);
+  p.barrel = true;
+  b.feed(p, ev);
+  ev.clear();
+  b.device_lost(ev);
+  EXPECT_EQ(types(ev), (std::vector<T>{T::cancelled, T::button_released, T::proximity_out}));
+  ev.clear();
+  b.device_lost(ev);  // nothing left to release
+  EXPECT_TRUE(ev.empty());
+}
+
 TEST(StrokeBuilder, ToolChangeMidStrokeEndsTheStroke) {
   StrokeBuilder b;
   std::vector<StrokeEvent> ev;

@@ -30,7 +30,9 @@ struct StrokeEvent {
 
 /// A pure state machine from samples to stroke events: no clock, no I/O. A stroke begins on
 /// contact, moves while in contact, ends on lift, and is cancelled when proximity or the device is
-/// lost mid-stroke; button and tool changes are events of their own.
+/// lost mid-stroke; button and tool changes are events of their own. Leaving proximity (or losing
+/// the device) releases every held button with its own event before proximity_out, as libinput
+/// does, so listeners need no reset of their own.
 class StrokeBuilder {
  public:
   /// Feeds one sample; appends the events it causes to `out`.
@@ -43,6 +45,7 @@ class StrokeBuilder {
 
  private:
   void finish(StrokeEvent::Type type, std::vector<StrokeEvent>& out);
+  void leave_proximity(const core::StrokePoint& p, std::vector<StrokeEvent>& out);
 
   bool in_range_ = false;
   bool in_stroke_ = false;
