@@ -54,13 +54,13 @@ PairRule check_endpoint(const ContourJunctions& j, const ContourEndpoint& e, con
   const Eigen::Vector2d probe = rule_probe(piece, from_start);
   if (e.kind == EndpointKind::tee) {
     // Rule 1: the hidden contour continues on the occluding contour's surface side (its left):
-    // the stem's visible part is in front of the fold, the hidden part behind it (ALGORITHMS §2.3).
+    // the stem's visible part is in front of the fold, the hidden part behind it (docs/contour_labels.md §2.3).
     const auto& q = j.chains[static_cast<std::size_t>(e.touched_chain)].points;
     const Eigen::Vector2d along = q[(e.touched_segment + 1) % q.size()] - q[e.touched_segment];
     return plane::user_left(along).dot(probe - e.position) >= 0 ? PairRule::ok : PairRule::rule1_tee_side;
   }
   // Rule 2: at a cusp the branch that leaves lies on the left of the one that arrives (the wedge
-  // between them has two more sheets, ALGORITHMS §1.5). A chain that ends at the cusp arrives
+  // between them has two more sheets, docs/contour_labels.md §1.5). A chain that ends at the cusp arrives
   // along -direction, so the hidden branch lies on the user's right of `direction`; a chain that
   // starts there leaves along `direction` and the hidden branch arrives on its left.
   return cusp_branch_rule(e.position, e.direction, e.at_start ? BranchSide::left : BranchSide::right, probe,

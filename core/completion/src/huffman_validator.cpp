@@ -196,7 +196,7 @@ ClearPoint clearest_point(const LabeledDrawing& d, std::size_t k) {
   return best;
 }
 
-/// Counting (ALGORITHMS §1.2): the surface side of every edge has two more sheets than the other,
+/// Counting (docs/contour_labels.md §1.2): the surface side of every edge has two more sheets than the other,
 /// and an edge's label is at most the sheets in front of it.
 void check_sheet_counts(const LabeledDrawing& d, Violations& out) {
   for (std::size_t k = 0; k < d.edges.size(); ++k) {

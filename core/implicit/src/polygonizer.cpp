@@ -65,7 +65,7 @@ class Polygonizer {
     ++out_.field_evaluations;
     const double v = f_.value(p);
     // A corner exactly on the surface would make the piecewise-linear level set singular: nudge it
-    // outside (ALGORITHMS.md §4, recipe step 3). NaN (far outside the data) counts as outside too.
+    // outside (docs/implicit_surfaces.md §3, step 3). NaN (far outside the data) counts as outside too.
     return (v == 0.0 || std::isnan(v)) ? 1e-12 : v;
   }
 

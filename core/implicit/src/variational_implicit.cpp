@@ -26,7 +26,7 @@ void store_centres(const std::vector<Constraint>& c, std::vector<double>& x, std
 
 }  // namespace
 
-// seed §4.2; conditioning and the null-space solve: ALGORITHMS.md §6.
+// seed §4.2; conditioning and the null-space solve: docs/implicit_surfaces.md §1.
 VariationalImplicit VariationalImplicit::fit(const std::vector<Constraint>& constraints) {
   const Eigen::Index n = static_cast<Eigen::Index>(constraints.size());
   if (n < 5) throw NumericalFailure("a variational implicit surface needs at least 5 constraints, got " + std::to_string(n));
@@ -107,7 +107,7 @@ double VariationalImplicit::value(const Eigen::Vector3d& x) const {
   const double* cz = cz_.data();
   const double* w = weights_.data();
   double sum = 0.0;
-  // The hot loop of polygonizing (ALGORITHMS.md §8): vectorized (the reduction order may change,
+  // The hot loop of polygonizing (docs/implicit_surfaces.md §4): vectorized (the reduction order may change,
   // which moves the result by rounding only).
 #pragma omp simd reduction(+ : sum)
   for (std::size_t j = 0; j < n; ++j) {

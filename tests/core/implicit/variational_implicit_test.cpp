@@ -10,7 +10,7 @@
 namespace inkshape::core {
 namespace {
 
-// Zero points on a unit sphere and plus points 0.1 outside (ALGORITHMS.md §6's test data).
+// Zero points on a unit sphere and plus points 0.1 outside (docs/implicit_surfaces.md §1).
 std::vector<Constraint> sphere(int n, double radius = 1.0, Eigen::Vector3d centre = Eigen::Vector3d::Zero()) {
   std::vector<Constraint> c;
   const double golden = M_PI * (3.0 - std::sqrt(5.0));

@@ -249,7 +249,7 @@ int main(int argc, char** argv) {
   Config c;
   CLI::App app{"inkshape-cusp-table: computes the hidden-cusp table for tee/cusp completions (seed §3.4.3) from directional random walks; "
                "shows progress, checkpoints, and resumes with --resume"};
-  app.add_option("-o,--output", c.output, "table to write (the repository's is core/data/hidden_cusp_table.inc)")->required();
+  app.add_option("-o,--output", c.output, "table to write (the repository's is core/completion/data/hidden_cusp_table.inc)")->required();
   app.add_option("--checkpoint", c.checkpoint, "checkpoint file (default: OUTPUT.checkpoint)");
   app.add_flag("--resume", c.resume, "continue from the checkpoint if there is one");
   app.add_option("--step-px", c.model.step_px, "canvas pixels per walk step")->capture_default_str()->check(CLI::PositiveNumber);

@@ -37,7 +37,7 @@ struct Recording {
   double duration_s() const;
 };
 
-/// Reads hid-tools' hid-recorder text format (see shared data FORMAT.md §1): several devices,
+/// Reads hid-tools' hid-recorder text format (docs/trace_formats.md §1): several devices,
 /// comments, unpadded timestamps and IDs, glued hex pairs; unknown `X:` tags are skipped for
 /// forward compatibility. Any other line, a wrong byte count or bad hex is an error naming the line.
 Expected<Recording> parse_hid_recording(std::string_view text);

@@ -15,7 +15,7 @@ struct CompletabilityOptions {
 /// would lie in the outer region (which has no sheets, so no hidden contour fits there); a contour
 /// with the outer region on its surface side (a clockwise outermost contour); a tee whose stroke
 /// arrives from the surface side of the contour it ends on (the visible part of an occluded contour
-/// lies on the occluder's right, ALGORITHMS §2.3). The outer region is found by a
+/// lies on the occluder's right, docs/contour_labels.md §2.3). The outer region is found by a
 /// flood fill of the visible contours rasterized at one pixel (tees joined to the contour they touch).
 void check_completable(const ContourJunctions& junctions, const CompletabilityOptions& options = {});
 

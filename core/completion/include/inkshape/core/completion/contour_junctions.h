@@ -18,7 +18,7 @@ struct JunctionOptions {
 };
 
 /// One piece of visible contour after gluing: a polyline in canvas pixels, in the direction drawn
-/// (the surface on its left as the user sees it, design "Coordinates"); closed when its ends met.
+/// (the surface on its left as the user sees it, docs/coordinates.md); closed when its ends met.
 struct ContourChain {
   std::vector<Eigen::Vector2d> points;
   bool closed = false;

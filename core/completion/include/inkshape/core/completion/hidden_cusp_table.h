@@ -51,7 +51,7 @@ class HiddenCuspTable {
   HiddenCuspTable(RandomWalkModel model, int alpha_bins, int phi_bins, std::vector<double> scales_steps,
                   std::vector<HiddenCuspEntry> entries, unsigned long long walks);
 
-  /// The table that ships with inkshape (core/data/hidden_cusp_table.inc, made by inkshape-cusp-table).
+  /// The table that ships with inkshape (core/completion/data/hidden_cusp_table.inc, made by inkshape-cusp-table).
   static HiddenCuspTable bundled();
   /// Reads the text format written by to_text(). Throws InvalidInput naming what is wrong.
   static HiddenCuspTable parse(std::string_view text);

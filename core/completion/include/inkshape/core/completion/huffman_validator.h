@@ -17,7 +17,7 @@ namespace inkshape::core {
 std::vector<std::string> huffman_violations(const LabeledDrawing& drawing);
 
 /// The number of surface sheets over point p: twice the winding number of the drawing's oriented
-/// contours around p (ALGORITHMS §1.2), counter-clockwise as the user sees it being positive.
+/// contours around p (docs/contour_labels.md §1.2), counter-clockwise as the user sees it being positive.
 int sheets_at(const LabeledDrawing& drawing, const Eigen::Vector2d& p);
 
 }  // namespace inkshape::core

@@ -13,7 +13,7 @@ namespace inkshape::core {
 enum class VertexKind { tee, visible_cusp, hidden_cusp, loop };
 
 /// A vertex of the complete drawing: a T-junction, a visible or hidden cusp, or the one point of a
-/// closed contour that has none (ALGORITHMS §1.1).
+/// closed contour that has none (docs/contour_labels.md §1.1).
 struct DrawingVertex {
   VertexKind kind = VertexKind::loop;
   Eigen::Vector2d position = Eigen::Vector2d::Zero();

@@ -20,7 +20,7 @@ inline double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return
 inline double angle_between(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return std::atan2(std::abs(cross(a, b)), a.dot(b)); }
 
 /// The unit normal on the left of direction d as the user sees the canvas (the surface side of a
-/// contour drawn along d; design "Coordinates").
+/// contour drawn along d; docs/coordinates.md).
 inline Eigen::Vector2d user_left(const Eigen::Vector2d& d) { return Eigen::Vector2d(d.y(), -d.x()).normalized(); }
 
 /// The parameter in [0, 1] of the point of segment [a, b] closest to q (0 for a degenerate segment).

@@ -26,7 +26,7 @@ struct CentreSelection {
   double max_error = 0.0;  // world units, over all candidates, at the end
 };
 
-/// Greedy centre selection in the manner of Carr et al. (seed [19], ALGORITHMS.md §6): fit a
+/// Greedy centre selection in the manner of Carr et al. (seed [19], docs/implicit_surfaces.md §2): fit a
 /// spread-out subset of the constraints, measure the error at every constraint, add the worst
 /// ones above the tolerance and refit, until every constraint is within tolerance or the fit
 /// reaches max_centres. Zero/plus pairs are added together (the plus point is what orients the

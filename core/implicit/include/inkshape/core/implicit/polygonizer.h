@@ -37,7 +37,7 @@ struct Polygonization {
 };
 
 /// Polygonizes the zero set of `field` by continuation in the spirit of Bloomenthal's polygonizer
-/// (seed [13], ALGORITHMS.md §4): starting from the cubes around each seed point, only cubes the
+/// (seed [13], docs/implicit_surfaces.md §3): starting from the cubes around each seed point, only cubes the
 /// surface passes through are visited, corner values and edge vertices are shared through hashes,
 /// and each cube is split into the six tetrahedra of the Kuhn triangulation, which is consistent
 /// across neighbouring cubes, so the result has no cracks and no ambiguous cases: for a regular

@@ -7,7 +7,7 @@
 
 namespace inkshape::core {
 
-/// The world width the canvas spans at the drawing plane (design "Coordinates", seed §4.3: the
+/// The world width the canvas spans at the drawing plane (docs/coordinates.md, seed §4.3: the
 /// initially visible world is about 6 units wide).
 inline constexpr double kCanvasWorldWidth = 6.0;
 
