@@ -28,9 +28,7 @@ Firmware::Firmware(const FirmwareConfig& config)
 
 std::uint32_t Firmware::sample_period_us() const { return 1000000u / config_.report_rate_hz; }
 
-Capabilities Firmware::capabilities() const {
-  return {kUnitsPerMm, config_.report_rate_hz, config_.firmware_version};
-}
+Capabilities Firmware::capabilities() const { return {kUnitsPerMm, config_.report_rate_hz, config_.firmware_version}; }
 
 Status Firmware::sample(const PenState& pen, std::span<std::uint8_t> out, std::size_t* written) {
   *written = 0;

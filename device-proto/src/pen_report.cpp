@@ -27,16 +27,14 @@ constexpr std::uint16_t get_le16(std::span<const std::uint8_t> in, std::size_t a
 
 Status encode_pen_report(const PenReport& r, std::span<std::uint8_t> out) {
   if (out.size() < kPenReportSize) return Status::buffer_too_small;
-  if (r.x > kLogicalMaxX || r.y > kLogicalMaxY || r.pressure > kPressureMax ||
-      r.tilt_x < -kTiltMaxDegrees || r.tilt_x > kTiltMaxDegrees || r.tilt_y < -kTiltMaxDegrees ||
-      r.tilt_y > kTiltMaxDegrees) {
+  if (r.x > kLogicalMaxX || r.y > kLogicalMaxY || r.pressure > kPressureMax || r.tilt_x < -kTiltMaxDegrees ||
+      r.tilt_x > kTiltMaxDegrees || r.tilt_y < -kTiltMaxDegrees || r.tilt_y > kTiltMaxDegrees) {
     return Status::value_out_of_range;
   }
   out[0] = kPenReportId;
-  out[kButtons] = static_cast<std::uint8_t>((r.tip ? 0x01 : 0) | (r.barrel ? 0x02 : 0) |
-                                            (r.secondary_barrel ? 0x04 : 0) |
-                                            (r.invert ? 0x08 : 0) | (r.eraser ? 0x10 : 0) |
-                                            (r.in_range ? 0x20 : 0));
+  out[kButtons] =
+      static_cast<std::uint8_t>((r.tip ? 0x01 : 0) | (r.barrel ? 0x02 : 0) | (r.secondary_barrel ? 0x04 : 0) |
+                                (r.invert ? 0x08 : 0) | (r.eraser ? 0x10 : 0) | (r.in_range ? 0x20 : 0));
   put_le16(out, kX, r.x);
   put_le16(out, kY, r.y);
   put_le16(out, kPressure, r.pressure);

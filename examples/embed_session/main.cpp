@@ -6,9 +6,9 @@
 #include <fstream>
 
 #include "inkshape/core/geometry/mesh_topology.h"
-#include "inkshape/core/sketch/errors.h"
 #include "inkshape/core/io/scene_export.h"
 #include "inkshape/core/scene/session.h"
+#include "inkshape/core/sketch/errors.h"
 
 namespace core = inkshape::core;
 
@@ -41,7 +41,8 @@ int main(int argc, char** argv) {
   }
   for (core::PartId id : session.scene().ids()) {
     const core::MeshTopology t = core::mesh_topology(session.scene().part(id).mesh());
-    std::printf("part %u: %zu triangles, closed %d, genus %d\n", id, session.scene().part(id).mesh().triangles.size(), t.closed, t.genus);
+    std::printf("part %u: %zu triangles, closed %d, genus %d\n", id, session.scene().part(id).mesh().triangles.size(),
+                t.closed, t.genus);
     if (!t.closed || t.genus != 0) return 1;
   }
   return session.scene().size() == 2 ? 0 : 1;

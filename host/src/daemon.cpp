@@ -8,17 +8,17 @@
 #include <mutex>
 #include <thread>
 
-#include "inkshape/core/sketch/errors.h"
-#include "inkshape/core/scene/picking.h"
 #include "inkshape/core/io/scene_export.h"
-#include "inkshape/core/scene/session.h"
 #include "inkshape/core/io/session_json.h"
-#include "inkshape/util/text_file.h"
+#include "inkshape/core/scene/picking.h"
+#include "inkshape/core/scene/session.h"
+#include "inkshape/core/sketch/errors.h"
 #include "inkshape/host/mesh_server.h"
 #include "inkshape/host/pen_gestures.h"
 #include "inkshape/host/pen_pipeline.h"
 #include "inkshape/host/quirks.h"
 #include "inkshape/host/scene_frames.h"
+#include "inkshape/util/text_file.h"
 
 namespace inkshape::host {
 
@@ -39,9 +39,7 @@ class WorkQueue {
     }
     cv_.notify_one();
   }
-  void poke() {
-    push({Work::Kind::command, {}});
-  }
+  void poke() { push({Work::Kind::command, {}}); }
   // Blocks until there is work or stop (no polling: an idle daemon sleeps).
   bool pop(Work& w, const std::atomic<bool>& stop) {
     std::unique_lock lock(m_);
@@ -66,7 +64,8 @@ struct Daemon::Impl {
 
   Expected<void> start(std::unique_ptr<PenSource> source) {
     int w = 0, h = 0;
-    if (std::sscanf(o_.canvas.c_str(), "%dx%d", &w, &h) != 2 || w < 16 || h < 16) return make_error("--canvas needs WxH");
+    if (std::sscanf(o_.canvas.c_str(), "%dx%d", &w, &h) != 2 || w < 16 || h < 16)
+      return make_error("--canvas needs WxH");
     core::SessionOptions so;
     so.canvas = {w, h};
     session_ = std::make_unique<core::Session>(so);
@@ -115,7 +114,6 @@ struct Daemon::Impl {
     log_(LogLevel::info, "stopped");
   }
 
-
   // Pipelines for the source's devices that have none yet (at start, and as tablets are plugged in).
   void open_pipelines() {
     for (std::size_t i = pipelines_.size(); i < source_->devices().size(); ++i) {
@@ -143,7 +141,8 @@ struct Daemon::Impl {
       events.clear();
       if (r.status == ReadResult::Kind::end_of_stream) {
         // A trace that stops mid-stroke is a device lost mid-stroke: the stroke is cancelled.
-        for (auto& p : pipelines_) if (p) p->device_lost(events);
+        for (auto& p : pipelines_)
+          if (p) p->device_lost(events);
         for (const StrokeEvent& e : events)
           if (e.type == StrokeEvent::Type::cancelled) {
             log_(LogLevel::info, "stroke cancelled: the input ended mid-stroke");
@@ -175,11 +174,12 @@ struct Daemon::Impl {
         }
         if (e.type == T::began || e.type == T::moved) {
           protocol::Ink ink{stroke_id, protocol::Ink::State::drawing, {}};
-          ink.points.push_back({static_cast<float>(e.point.x), static_cast<float>(e.point.y), static_cast<float>(e.point.pressure)});
+          ink.points.push_back(
+              {static_cast<float>(e.point.x), static_cast<float>(e.point.y), static_cast<float>(e.point.pressure)});
           server_->publish(std::move(ink));
         } else if (e.type == T::ended || e.type == T::cancelled) {
-          server_->publish(protocol::Ink{stroke_id, e.type == T::ended ? protocol::Ink::State::ended
-                                                                             : protocol::Ink::State::cancelled, {}});
+          server_->publish(protocol::Ink{
+              stroke_id, e.type == T::ended ? protocol::Ink::State::ended : protocol::Ink::State::cancelled, {}});
           if (e.type == T::cancelled) log_(LogLevel::info, "stroke cancelled (pen left or device lost)");
         }
         gestures.clear();
@@ -205,7 +205,8 @@ struct Daemon::Impl {
   void handle(const Gesture& g) {
     const core::Scene& scene = session_->scene();
     const core::View& view = session_->view();
-    if (auto* d = std::get_if<gesture::Draw>(&g)) apply(core::op::StrokeOp{d->stroke});
+    if (auto* d = std::get_if<gesture::Draw>(&g))
+      apply(core::op::StrokeOp{d->stroke});
     else if (auto* e = std::get_if<gesture::Erase>(&g)) {
       const core::PartId id = core::part_at(scene, view, e->x, e->y);
       if (id != core::kNoPart) apply(core::op::Delete{id});
@@ -213,19 +214,27 @@ struct Daemon::Impl {
       const core::PartId id = core::part_at(scene, view, drag->x0, drag->y0);
       if (id != core::kNoPart)
         apply(core::op::Translate{id, drag->x1 - drag->x0, drag->y1 - drag->y0, false, {drag->x0, drag->y0}});
-    } else if (std::holds_alternative<gesture::Undo>(g)) apply(core::op::Undo{});
-    else if (std::holds_alternative<gesture::Redo>(g)) apply(core::op::Redo{});
-    else if (std::holds_alternative<gesture::NextMode>(g)) status("only blobs mode is available in this version");
+    } else if (std::holds_alternative<gesture::Undo>(g))
+      apply(core::op::Undo{});
+    else if (std::holds_alternative<gesture::Redo>(g))
+      apply(core::op::Redo{});
+    else if (std::holds_alternative<gesture::NextMode>(g))
+      status("only blobs mode is available in this version");
   }
 
   void handle_commands() {
     for (const auto& c : server_->take_commands()) {
       using K = protocol::Command::Kind;
-      if (c.kind == K::undo) apply(core::op::Undo{});
-      else if (c.kind == K::redo) apply(core::op::Redo{});
-      else if (c.kind == K::export_scene) export_scene(c.argument);
-      else if (c.kind == K::mode) status(c.argument == "blobs" ? "mode: blobs" : "mode \"" + c.argument + "\" is not available yet");
-      else status("no alternative completions in blobs mode");
+      if (c.kind == K::undo)
+        apply(core::op::Undo{});
+      else if (c.kind == K::redo)
+        apply(core::op::Redo{});
+      else if (c.kind == K::export_scene)
+        export_scene(c.argument);
+      else if (c.kind == K::mode)
+        status(c.argument == "blobs" ? "mode: blobs" : "mode \"" + c.argument + "\" is not available yet");
+      else
+        status("no alternative completions in blobs mode");
     }
   }
 
@@ -242,12 +251,14 @@ struct Daemon::Impl {
     if (dir.empty()) return;
     std::lock_guard lock(export_mutex_);
     const std::string session_doc = core::to_session_json(session_->options().canvas, session_->log());
-    if (auto s = util::write_file_atomic(dir + "/session.json", session_doc + "\n"); !s) log_(LogLevel::error, s.error().message);
+    if (auto s = util::write_file_atomic(dir + "/session.json", session_doc + "\n"); !s)
+      log_(LogLevel::error, s.error().message);
     if (session_->scene().size() == 0) return;
     for (const char* name : {"scene.glb", "scene.obj"}) {
       try {
         const std::string path = dir + "/" + name;
-        if (auto s = util::write_file_atomic(path, core::export_scene(session_->scene(), core::mesh_format_for(path))); !s)
+        if (auto s = util::write_file_atomic(path, core::export_scene(session_->scene(), core::mesh_format_for(path)));
+            !s)
           log_(LogLevel::error, s.error().message);
       } catch (const std::exception& e) {
         log_(LogLevel::error, std::string("export failed: ") + e.what());
@@ -285,7 +296,6 @@ struct Daemon::Impl {
   std::atomic<bool> stop_{false}, finished_{false};
   std::thread model_, input_;
 };
-
 
 Daemon::Daemon(DaemonOptions options, LogSink log) : impl_(std::make_unique<Impl>(std::move(options), std::move(log))) {
   if (!impl_->log_) impl_->log_ = [](LogLevel, const std::string&) {};

@@ -1,13 +1,13 @@
 #include "inkshape/host/hid_pen_source.h"
 
-#include <hidapi.h>
-
 #include <cstdio>
 #include <cwchar>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <thread>
+
+#include <hidapi.h>
 
 #include "inkshape/host/uclogic_params.h"
 #include "inkshape/host/usb_control.h"
@@ -102,7 +102,8 @@ Expected<std::unique_ptr<HidPenSource>> HidPenSource::open(const HidOpenOptions&
   } else if (info.vendor_id) {
     auto usb = open_usb_control(info.vendor_id, info.product_id);
     if (usb) {
-      if (auto rd = (*usb)->report_descriptor(info.interface < 0 ? 0 : info.interface)) info.report_descriptor = std::move(*rd);
+      if (auto rd = (*usb)->report_descriptor(info.interface < 0 ? 0 : info.interface))
+        info.report_descriptor = std::move(*rd);
     }
   }
   if (info.report_descriptor.empty()) {
@@ -131,7 +132,10 @@ bool HidPenSource::try_reopen() {
   hid_device_info* list = hid_enumerate(devices_[0].vendor_id, devices_[0].product_id);
   std::string path;
   for (hid_device_info* d = list; d; d = d->next)
-    if (d->interface_number == devices_[0].interface && d->path) { path = d->path; break; }
+    if (d->interface_number == devices_[0].interface && d->path) {
+      path = d->path;
+      break;
+    }
   hid_free_enumeration(list);
   if (path.empty()) return false;
   handle_ = hid_open_path(path.c_str());
@@ -155,8 +159,8 @@ ReadResult HidPenSource::read(int timeout_ms) {
         return r;
       }
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(timeout_ms < 0 ? options_.reopen_poll_ms
-                                                                          : std::min(timeout_ms, options_.reopen_poll_ms)));
+    std::this_thread::sleep_for(std::chrono::milliseconds(
+        timeout_ms < 0 ? options_.reopen_poll_ms : std::min(timeout_ms, options_.reopen_poll_ms)));
     r.status = ReadResult::Kind::timeout;
     return r;
   }

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "inkshape/host/recording.h"
+
 #include "text_lines.h"
 
 namespace inkshape::host {
@@ -54,8 +55,8 @@ Expected<std::vector<std::uint8_t>> parse_counted_bytes(std::string_view rest, s
   }
   if (hi >= 0) return line_error(line, std::string(what) + ": odd number of hex digits");
   if (bytes.size() != n)
-    return line_error(line, std::string(what) + " declares " + std::to_string(n) + " bytes but has " +
-                                std::to_string(bytes.size()));
+    return line_error(
+        line, std::string(what) + " declares " + std::to_string(n) + " bytes but has " + std::to_string(bytes.size()));
   return bytes;
 }
 
@@ -74,7 +75,8 @@ Expected<std::pair<std::int64_t, std::size_t>> parse_event_time(std::string_view
     if (sec > 999999999999) return line_error(ln, "E: timestamp is too large");  // 12 digits, as usbhid-dump
     ++i;
   }
-  if (i == 0 || i >= rest.size() || rest[i] != '.') return line_error(ln, "E: needs a timestamp <seconds>.<microseconds>");
+  if (i == 0 || i >= rest.size() || rest[i] != '.')
+    return line_error(ln, "E: needs a timestamp <seconds>.<microseconds>");
   ++i;
   while (i < rest.size() && std::isdigit(static_cast<unsigned char>(rest[i]))) {
     if (++usec_digits > 6) return line_error(ln, "E: more than 6 microsecond digits");
@@ -96,7 +98,10 @@ class HidRecorderReader {
       case 'D': return device_index(rest, ln);
       case 'R': return descriptor(rest, ln);
       case 'N': return name(rest);
-      case 'P': ensure(current_); rec_.devices[current_].phys = std::string(rest); return Ok{};
+      case 'P':
+        ensure(current_);
+        rec_.devices[current_].phys = std::string(rest);
+        return Ok{};
       case 'I': return ids(rest, ln);
       case 'E': return event(rest, ln);
       default: return Ok{};  // unknown tags of newer writers are skipped
@@ -113,8 +118,10 @@ class HidRecorderReader {
     if (!text::parse_decimal(rest, idx) || idx > 255) return line_error(ln, "D: needs a device index 0..255");
     seen_d_ = true;
     current_ = idx;
-    if (!header_done_) ensure(idx);
-    else if (idx >= rec_.devices.size()) return line_error(ln, "D: " + std::to_string(idx) + " names no device of the header");
+    if (!header_done_)
+      ensure(idx);
+    else if (idx >= rec_.devices.size())
+      return line_error(ln, "D: " + std::to_string(idx) + " names no device of the header");
     return Ok{};
   }
   Expected<void> descriptor(std::string_view rest, std::size_t ln) {
@@ -149,7 +156,8 @@ class HidRecorderReader {
       d.product_id = static_cast<std::uint16_t>(pid);
       d.has_ids = true;
     };
-    if (seen_d_) assign(rec_.devices[current_]);
+    if (seen_d_)
+      assign(rec_.devices[current_]);
     else
       for (RecordedDevice& d : rec_.devices)
         if (!d.has_ids) assign(d);

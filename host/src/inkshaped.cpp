@@ -1,22 +1,22 @@
 // inkshaped: the command line, config file and signals around host::Daemon (pens in, a modelling
 // session, meshes out to viewers over a Unix socket and to an export folder).
-#include <signal.h>
-
-#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <iterator>
 #include <mutex>
+#include <signal.h>
 #include <string>
+
+#include <CLI/CLI.hpp>
 
 #include "inkshape/host/daemon.h"
 #include "inkshape/host/hid_pen_source.h"
 #include "inkshape/host/multi_pen_source.h"
-#include "inkshape/protocol/protocol.h"
 #include "inkshape/host/quirks.h"
 #include "inkshape/host/recording.h"
 #include "inkshape/host/trace_pen_source.h"
+#include "inkshape/protocol/protocol.h"
 #include "inkshape/util/config_lines.h"
 #include "inkshape/util/text_file.h"
 
@@ -43,7 +43,8 @@ LogLevel g_level_for_parse(const std::string& s) {
 /// The four numbers of an active-area or pressure-curve line, checked for their key.
 Expected<void> apply_four_numbers(const std::string& k, const std::string& v, Options& o) {
   double a, b, c, d;
-  if (std::sscanf(v.c_str(), "%lf , %lf , %lf , %lf", &a, &b, &c, &d) != 4) return make_error(k + " needs four numbers a, b, c, d");
+  if (std::sscanf(v.c_str(), "%lf , %lf , %lf , %lf", &a, &b, &c, &d) != 4)
+    return make_error(k + " needs four numbers a, b, c, d");
   if (k == "active-area") {
     if (c <= a || d <= b) return make_error("active-area needs x0, y0, x1, y1 with x1 > x0, y1 > y0");
     o.active_area = host::TabletArea{a, b, c - a, d - b};
@@ -63,12 +64,14 @@ Expected<void> apply_config(const std::string& path, Options& o) {
   auto lines = util::parse_config_lines(*text, path, {.trailing_comments = true});
   if (!lines) return lines.error();
   const std::pair<const char*, std::string Options::*> strings[] = {
-      {"canvas", &Options::canvas},   {"export", &Options::export_dir}, {"socket", &Options::socket},
-      {"log-level", &Options::log_level}, {"quirks", &Options::quirks_dir}, {"device", &Options::device},
-      {"barrel", &Options::barrel},   {"secondary-barrel", &Options::secondary_barrel}};
+      {"canvas", &Options::canvas},     {"export", &Options::export_dir},
+      {"socket", &Options::socket},     {"log-level", &Options::log_level},
+      {"quirks", &Options::quirks_dir}, {"device", &Options::device},
+      {"barrel", &Options::barrel},     {"secondary-barrel", &Options::secondary_barrel}};
   for (const util::ConfigLine& line : *lines) {
     const std::string where = path + ":" + std::to_string(line.number) + ": ";
-    const auto* text_key = std::find_if(std::begin(strings), std::end(strings), [&](const auto& e) { return line.key == e.first; });
+    const auto* text_key =
+        std::find_if(std::begin(strings), std::end(strings), [&](const auto& e) { return line.key == e.first; });
     if (text_key != std::end(strings)) {
       o.*(text_key->second) = line.value;
     } else if (line.key == "active-area" || line.key == "pressure-curve") {
@@ -144,16 +147,21 @@ int main(int argc, char** argv) {
   Options o;
   o.socket = protocol::default_socket_path();
   app.add_option("--replay", o.replay, "play a hid-recorder or usbhid-dump trace instead of reading tablets");
-  app.add_option("--speed", o.speed, "replay speed: 1 real time, 2 twice as fast, 0 as fast as possible")->capture_default_str();
+  app.add_option("--speed", o.speed, "replay speed: 1 real time, 2 twice as fast, 0 as fast as possible")
+      ->capture_default_str();
   app.add_flag("--once", o.once, "exit when the replayed trace ends (after writing the scene)");
   app.add_option("--device", o.device, "the tablet's hidraw node (default: the first pen tablet found)");
   app.add_option("--socket", o.socket, "Unix socket viewers connect to (mode 0600)")->capture_default_str();
-  app.add_option("--export", o.export_dir, "folder where scene.glb, scene.obj and session.json are written after each change");
-  app.add_option("--config", o.config, "kiosk config file (key = value: canvas, active-area, pressure-curve, export, socket, log-level, quirks, device, barrel, secondary-barrel)");
+  app.add_option("--export", o.export_dir,
+                 "folder where scene.glb, scene.obj and session.json are written after each change");
+  app.add_option("--config", o.config,
+                 "kiosk config file (key = value: canvas, active-area, pressure-curve, export, socket, log-level, "
+                 "quirks, device, barrel, secondary-barrel)");
   app.add_option("--log-level", o.log_level, "error, warning, info or debug")->capture_default_str();
   app.add_option("--canvas", o.canvas, "canvas size WxH in pixels")->capture_default_str();
   app.add_option("--quirks", o.quirks_dir, "folder of .quirks files (default: the bundled ones)");
-  app.add_option("--barrel", o.barrel, "what the barrel button does: drag, undo, redo, next_mode, none")->capture_default_str();
+  app.add_option("--barrel", o.barrel, "what the barrel button does: drag, undo, redo, next_mode, none")
+      ->capture_default_str();
   app.add_option("--secondary-barrel", o.secondary_barrel, "what the second button does")->capture_default_str();
   // The config file is read first, so that command-line options override it.
   for (int i = 1; i + 1 < argc; ++i)

@@ -1,5 +1,8 @@
 #include "inkshape/host/mesh_server.h"
 
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <fcntl.h>
 #include <poll.h>
 #include <sys/eventfd.h>
@@ -7,10 +10,6 @@
 #include <sys/stat.h>
 #include <sys/un.h>
 #include <unistd.h>
-
-#include <algorithm>
-#include <cerrno>
-#include <cstring>
 
 namespace inkshape::host {
 
@@ -23,7 +22,7 @@ Expected<std::unique_ptr<MeshServer>> MeshServer::start(const MeshServerOptions&
   addr.sun_family = AF_UNIX;
   std::strncpy(addr.sun_path, options.socket_path.c_str(), sizeof(addr.sun_path) - 1);
   // A socket file left by a daemon that died: replace it (only if it is a socket).
-  struct stat st{};
+  struct stat st {};
   if (::lstat(options.socket_path.c_str(), &st) == 0) {
     if (!S_ISSOCK(st.st_mode)) {
       ::close(fd);
@@ -80,7 +79,8 @@ void MeshServer::enqueue(Client& c, Outgoing o) {
   }
   if (c.outbox.size() >= options_.max_queued_frames) {
     // A viewer this far behind loses live ink first (it is transient); meshes are kept.
-    auto it = std::find_if(c.outbox.begin() + (c.sent > 0 ? 1 : 0), c.outbox.end(), [](const Outgoing& x) { return x.ink; });
+    auto it =
+        std::find_if(c.outbox.begin() + (c.sent > 0 ? 1 : 0), c.outbox.end(), [](const Outgoing& x) { return x.ink; });
     if (it != c.outbox.end()) c.outbox.erase(it);
   }
   c.outbox.push_back(std::move(o));
@@ -107,8 +107,10 @@ void MeshServer::publish_remove(std::uint32_t part) {
     for (auto& c : clients_) {
       // An unsent mesh of a removed part need not be sent at all.
       for (std::size_t i = c->sent > 0 ? 1 : 0; i < c->outbox.size();)
-        if (c->outbox[i].mesh_part == part) c->outbox.erase(c->outbox.begin() + static_cast<std::ptrdiff_t>(i));
-        else ++i;
+        if (c->outbox[i].mesh_part == part)
+          c->outbox.erase(c->outbox.begin() + static_cast<std::ptrdiff_t>(i));
+        else
+          ++i;
     }
     enqueue_all({0, false, protocol::encode(protocol::Remove{part})});
   }
@@ -186,8 +188,8 @@ bool MeshServer::service_read(Client& c) {
     if (auto* cmd = std::get_if<protocol::Command>(&**f)) {
       commands_.push_back(*cmd);
       got_command_ = true;
-    }
-    else if (auto* h = std::get_if<protocol::Hello>(&**f)) c.name = h->name.empty() ? c.name : h->name;
+    } else if (auto* h = std::get_if<protocol::Hello>(&**f))
+      c.name = h->name.empty() ? c.name : h->name;
     else {
       log_(LogLevel::warning, c.name + " dropped: it sent a frame only the daemon sends");
       return false;
@@ -222,7 +224,8 @@ void MeshServer::run() {
       std::lock_guard lock(mutex_);
       fds.push_back({listen_fd_, POLLIN, 0});
       fds.push_back({wake_fd_, POLLIN, 0});
-      for (auto& c : clients_) fds.push_back({c->fd, static_cast<short>(POLLIN | (c->outbox.empty() ? 0 : POLLOUT)), 0});
+      for (auto& c : clients_)
+        fds.push_back({c->fd, static_cast<short>(POLLIN | (c->outbox.empty() ? 0 : POLLOUT)), 0});
     }
     // No timeout: the eventfd wakes us for new frames and for stop (idle costs no CPU).
     if (::poll(fds.data(), fds.size(), -1) < 0) {
@@ -243,8 +246,10 @@ void MeshServer::run() {
       bool ok = true;
       if (re & (POLLIN | POLLHUP | POLLERR)) ok = service_read(c);
       if (ok && !c.outbox.empty()) ok = service_write(c);
-      if (ok) kept.push_back(std::move(clients_[i]));
-      else ::close(c.fd);
+      if (ok)
+        kept.push_back(std::move(clients_[i]));
+      else
+        ::close(c.fd);
     }
     clients_ = std::move(kept);
     if (got_command_ && options_.on_command) {

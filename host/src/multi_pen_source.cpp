@@ -4,7 +4,8 @@
 
 namespace inkshape::host {
 
-MultiPenSource::MultiPenSource(PenBackend backend, int rescan_ms) : backend_(std::move(backend)), rescan_ms_(rescan_ms) {
+MultiPenSource::MultiPenSource(PenBackend backend, int rescan_ms)
+    : backend_(std::move(backend)), rescan_ms_(rescan_ms) {
   rescan();  // the devices present at start are opened before the first read
   scanner_ = std::thread([this] {
     std::unique_lock lock(mutex_);
@@ -65,8 +66,10 @@ void MultiPenSource::start_reader(std::size_t index, std::unique_ptr<PenSource> 
 ReadResult MultiPenSource::read(int timeout_ms) {
   std::unique_lock lock(mutex_);
   auto ready = [&] { return !queue_.empty() || !opened_.empty(); };
-  if (timeout_ms < 0) cv_.wait(lock, ready);
-  else cv_.wait_for(lock, std::chrono::milliseconds(timeout_ms), ready);
+  if (timeout_ms < 0)
+    cv_.wait(lock, ready);
+  else
+    cv_.wait_for(lock, std::chrono::milliseconds(timeout_ms), ready);
   if (!opened_.empty()) {
     // Announce one new device: it joins devices() here, on the reading thread.
     auto [src, path] = std::move(opened_.front());

@@ -39,8 +39,14 @@ Normalizer::Normalizer(const PenLayout& layout, const NormalizerConfig& config)
   }
   for (const PenReportLayout& l : layout.reports) {
     Ranges r;
-    if (l.x) { r.x_min = static_cast<double>(l.x->logical_min); r.x_span = span_of(*l.x); }
-    if (l.y) { r.y_min = static_cast<double>(l.y->logical_min); r.y_span = span_of(*l.y); }
+    if (l.x) {
+      r.x_min = static_cast<double>(l.x->logical_min);
+      r.x_span = span_of(*l.x);
+    }
+    if (l.y) {
+      r.y_min = static_cast<double>(l.y->logical_min);
+      r.y_span = span_of(*l.y);
+    }
     if (l.pressure) {
       r.has_pressure = true;
       r.p_min = static_cast<double>(l.pressure->logical_min);
@@ -123,8 +129,10 @@ PenSample Normalizer::normalize(const DecodedPenReport& rep, double t) {
 
   if (r.has_pressure) {
     const bool switch_ok = r.has_tip ? switch_down : true;
-    if (!contact_) contact_ = switch_ok && p >= config_.contact_down;
-    else contact_ = switch_ok && p > config_.contact_up;
+    if (!contact_)
+      contact_ = switch_ok && p >= config_.contact_down;
+    else
+      contact_ = switch_ok && p > config_.contact_up;
   } else {
     contact_ = switch_down;
     p = contact_ ? 1.0 : 0.0;

@@ -1,8 +1,8 @@
 #include "inkshape/host/pen_layout.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <algorithm>
 #include <map>
 
 namespace inkshape::host {
@@ -23,8 +23,23 @@ Usage equivalent_usage(Usage u) {
   return u;
 }
 
-enum class Role { x, y, pressure, tilt_x, tilt_y, in_range, tip, barrel, secondary_barrel,
-                  secondary_tip, invert, eraser, button1, button2, button3 };
+enum class Role {
+  x,
+  y,
+  pressure,
+  tilt_x,
+  tilt_y,
+  in_range,
+  tip,
+  barrel,
+  secondary_barrel,
+  secondary_tip,
+  invert,
+  eraser,
+  button1,
+  button2,
+  button3
+};
 
 std::optional<Role> role_of(Usage u) {
   switch (u) {
@@ -49,7 +64,7 @@ std::optional<Role> role_of(Usage u) {
 
 std::optional<double> field_angle_deg(const ReportField& f, std::int64_t value) {
   const double v = static_cast<double>(value) * std::pow(10.0, f.unit_exponent);
-  if (f.unit == 0x14) return v;                       // English rotation: degrees
+  if (f.unit == 0x14) return v;                                   // English rotation: degrees
   if (f.unit == 0x12) return v * 180.0 / 3.14159265358979323846;  // SI rotation: radians
   return std::nullopt;
 }
@@ -65,8 +80,8 @@ struct Candidate {
 std::optional<double> field_length_mm(const ReportField& f, std::int64_t value) {
   if ((f.unit & ~0xFFu) != 0 || ((f.unit >> 4) & 0xF) != 1) return std::nullopt;
   const double v = static_cast<double>(value) * std::pow(10.0, f.unit_exponent);
-  if ((f.unit & 0xF) == 1) return v * 10.0;   // SI linear: centimetres
-  if ((f.unit & 0xF) == 3) return v * 25.4;   // English linear: inches
+  if ((f.unit & 0xF) == 1) return v * 10.0;  // SI linear: centimetres
+  if ((f.unit & 0xF) == 3) return v * 25.4;  // English linear: inches
   return std::nullopt;
 }
 
@@ -106,7 +121,8 @@ using RoleMap = std::map<Role, FieldLocation>;
 
 /// Where element `i` of a field sits in the wire report, with its ranges in millimetres or
 /// degrees where the field's unit says so (HID 1.11 §6.2.2.7); nothing for unusable sizes.
-std::optional<FieldLocation> element_location(const ReportDescriptor& d, const ReportField& f, std::uint32_t i, Role role) {
+std::optional<FieldLocation> element_location(const ReportDescriptor& d, const ReportField& f, std::uint32_t i,
+                                              Role role) {
   if (f.bit_size == 0 || f.bit_size > 32) return std::nullopt;
   FieldLocation loc;
   loc.bit_offset = f.bit_offset + i * f.bit_size + (d.uses_report_ids ? 8 : 0);
@@ -159,7 +175,8 @@ std::optional<PenReportLayout> report_layout(const ReportDescriptor& d, std::uin
   PenReportLayout r;
   r.report_id = rid;
   r.uses_report_id = d.uses_report_ids;
-  if (const ReportInfo* info = d.find_report(ReportKind::input, rid)) r.report_bytes = info->wire_bytes(d.uses_report_ids);
+  if (const ReportInfo* info = d.find_report(ReportKind::input, rid))
+    r.report_bytes = info->wire_bytes(d.uses_report_ids);
   r.x = get(Role::x);
   r.y = get(Role::y);
   r.pressure = get(Role::pressure);
@@ -186,9 +203,10 @@ std::optional<PenReportLayout> report_layout(const ReportDescriptor& d, std::uin
 /// digitizers over pointers; Wacom's vendor page a little less.
 int application_rank(Usage declared) {
   const Usage app = equivalent_usage(declared);
-  int score = app == make_usage(kDigitizers, 0x02) ? 100
+  int score = app == make_usage(kDigitizers, 0x02)   ? 100
               : app == make_usage(kDigitizers, 0x01) ? 90
-              : usage_page(app) == kDigitizers ? 80 : 40;
+              : usage_page(app) == kDigitizers       ? 80
+                                                     : 40;
   if (usage_page(declared) == kWacomDigitizers) score -= 5;
   return score;
 }
@@ -211,7 +229,9 @@ Expected<PenLayout> discover_pen(const ReportDescriptor& d) {
     }
     if (!layout.reports.empty()) built.push_back(std::move(layout));
   }
-  if (built.empty()) return make_error("no pen collection: the descriptor has no application with X, Y and a pen's tip, pressure or in-range usage");
+  if (built.empty())
+    return make_error(
+        "no pen collection: the descriptor has no application with X, Y and a pen's tip, pressure or in-range usage");
   // Every candidate is kept, best first: devices do not always send the collection that looks
   // best (KYE M406 and Huion H610 declare a Pen but send their pen as a pointer), and the
   // decoder follows the best one that actually arrives.

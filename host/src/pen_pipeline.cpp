@@ -20,9 +20,11 @@ Expected<ResolvedDevice> resolve_device(const DeviceInfo& device, const std::vec
     r.layout.application = layout_quirk->layout->source;
     r.layout.reports.push_back(*layout_quirk->layout);
   } else {
-    const std::vector<std::uint8_t>& bytes = descriptor_quirk ? *descriptor_quirk->descriptor : device.report_descriptor;
+    const std::vector<std::uint8_t>& bytes =
+        descriptor_quirk ? *descriptor_quirk->descriptor : device.report_descriptor;
     if (bytes.empty())
-      return make_error("device \"" + device.name + "\" has no report descriptor and no quirk describes its reports; give one with --descriptor");
+      return make_error("device \"" + device.name +
+                        "\" has no report descriptor and no quirk describes its reports; give one with --descriptor");
     auto parsed = parse_report_descriptor(bytes);
     if (!parsed) return parsed.error();
     auto pen = discover_pen(*parsed);

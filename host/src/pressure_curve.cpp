@@ -7,8 +7,7 @@ namespace inkshape::host {
 
 bool PressureCurve::is_linear() const {
   constexpr double e = 1e-12;
-  return std::abs(x1 - y1) < e && std::abs(x2 - y2) < e && std::abs(x1 - 1.0 / 3) < e &&
-         std::abs(x2 - 2.0 / 3) < e;
+  return std::abs(x1 - y1) < e && std::abs(x2 - y2) < e && std::abs(x1 - 1.0 / 3) < e && std::abs(x2 - 2.0 / 3) < e;
 }
 
 double PressureCurve::apply(double p) const {

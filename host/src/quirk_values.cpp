@@ -18,16 +18,25 @@ std::optional<std::int64_t> parse_quirk_int(std::string_view s) {
   s = trim(s);
   if (s.empty()) return std::nullopt;
   bool neg = false;
-  if (s.front() == '-') { neg = true; s.remove_prefix(1); }
+  if (s.front() == '-') {
+    neg = true;
+    s.remove_prefix(1);
+  }
   int base = 10;
-  if (s.size() > 2 && s[0] == '0' && (s[1] == 'x' || s[1] == 'X')) { base = 16; s.remove_prefix(2); }
+  if (s.size() > 2 && s[0] == '0' && (s[1] == 'x' || s[1] == 'X')) {
+    base = 16;
+    s.remove_prefix(2);
+  }
   if (s.empty() || s.size() > 16) return std::nullopt;
   std::int64_t v = 0;
   for (char c : s) {
     int d;
-    if (c >= '0' && c <= '9') d = c - '0';
-    else if (base == 16 && std::isxdigit(static_cast<unsigned char>(c))) d = std::tolower(c) - 'a' + 10;
-    else return std::nullopt;
+    if (c >= '0' && c <= '9')
+      d = c - '0';
+    else if (base == 16 && std::isxdigit(static_cast<unsigned char>(c)))
+      d = std::tolower(c) - 'a' + 10;
+    else
+      return std::nullopt;
     v = v * base + d;
   }
   return neg ? -v : v;
@@ -99,19 +108,20 @@ Expected<FieldLocation> parse_field(std::string_view spec) {
 namespace {
 
 /// The pen fields a ReportLayout names, each with where it goes.
-constexpr std::array<std::pair<std::string_view, std::optional<FieldLocation> PenReportLayout::*>, 11> kLayoutFields = {{
-    {"x", &PenReportLayout::x},
-    {"y", &PenReportLayout::y},
-    {"pressure", &PenReportLayout::pressure},
-    {"tilt_x", &PenReportLayout::tilt_x},
-    {"tilt_y", &PenReportLayout::tilt_y},
-    {"in_range", &PenReportLayout::in_range},
-    {"tip", &PenReportLayout::tip},
-    {"barrel", &PenReportLayout::barrel},
-    {"secondary_barrel", &PenReportLayout::secondary_barrel},
-    {"invert", &PenReportLayout::invert},
-    {"eraser", &PenReportLayout::eraser},
-}};
+constexpr std::array<std::pair<std::string_view, std::optional<FieldLocation> PenReportLayout::*>, 11> kLayoutFields = {
+    {
+        {"x", &PenReportLayout::x},
+        {"y", &PenReportLayout::y},
+        {"pressure", &PenReportLayout::pressure},
+        {"tilt_x", &PenReportLayout::tilt_x},
+        {"tilt_y", &PenReportLayout::tilt_y},
+        {"in_range", &PenReportLayout::in_range},
+        {"tip", &PenReportLayout::tip},
+        {"barrel", &PenReportLayout::barrel},
+        {"secondary_barrel", &PenReportLayout::secondary_barrel},
+        {"invert", &PenReportLayout::invert},
+        {"eraser", &PenReportLayout::eraser},
+    }};
 
 /// One non-field token of a ReportLayout (id, bytes, skip_if, in_range_inverted); false when the
 /// key is not one of them.
@@ -134,7 +144,8 @@ Expected<bool> parse_layout_setting(const std::string& key, std::string_view v, 
     const auto val = parts.size() == 3 ? parse_quirk_int(parts[2]) : std::nullopt;
     if (!b || !m || !val || *b < 0 || *m < 0 || *m > 255 || *val < 0 || *val > 255)
       return make_error("skip_if needs BYTE:MASK:VALUE");
-    l.skip_if.push_back({static_cast<std::uint32_t>(*b), static_cast<std::uint8_t>(*m), static_cast<std::uint8_t>(*val)});
+    l.skip_if.push_back(
+        {static_cast<std::uint32_t>(*b), static_cast<std::uint8_t>(*m), static_cast<std::uint8_t>(*val)});
   } else {
     return false;
   }
@@ -157,7 +168,8 @@ Expected<PenReportLayout> parse_layout(std::string_view value) {
     if (!setting) return setting.error();
     have_id = have_id || key == "id";
     if (*setting) continue;
-    const auto field = std::find_if(kLayoutFields.begin(), kLayoutFields.end(), [&](const auto& e) { return e.first == key; });
+    const auto field =
+        std::find_if(kLayoutFields.begin(), kLayoutFields.end(), [&](const auto& e) { return e.first == key; });
     if (field == kLayoutFields.end()) return make_error("unknown layout key \"" + key + "\"");
     auto f = parse_field(v);
     if (!f) return make_error(key + ": " + f.error().message);

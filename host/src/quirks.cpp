@@ -8,6 +8,7 @@
 
 #include "inkshape/util/config_lines.h"
 #include "inkshape/util/text_file.h"
+
 #include "quirk_values.h"
 
 namespace inkshape::host {
@@ -116,10 +117,14 @@ Expected<void> boolean(std::string_view key, std::string_view value, Quirk& q) {
 }
 
 Expected<void> uclogic_init(std::string_view, std::string_view value, Quirk& q) {
-  if (value == "v1") q.uclogic = UclogicInit::v1;
-  else if (value == "v2") q.uclogic = UclogicInit::v2;
-  else if (value == "none") q.uclogic = UclogicInit::none;
-  else return make_error("UclogicInit needs v1, v2 or none");
+  if (value == "v1")
+    q.uclogic = UclogicInit::v1;
+  else if (value == "v2")
+    q.uclogic = UclogicInit::v2;
+  else if (value == "none")
+    q.uclogic = UclogicInit::none;
+  else
+    return make_error("UclogicInit needs v1, v2 or none");
   return Ok{};
 }
 
@@ -192,7 +197,10 @@ std::vector<const Quirk*> match_quirks(const std::vector<Quirk>& quirks, const D
   std::optional<std::uint16_t> page;
   if (auto parsed = parse_report_descriptor(d.report_descriptor)) {
     for (const Collection& c : parsed->collections)
-      if (c.type == 1) { page = usage_page(c.usage); break; }
+      if (c.type == 1) {
+        page = usage_page(c.usage);
+        break;
+      }
   }
   std::vector<const Quirk*> out;
   for (const Quirk& q : quirks) {
@@ -206,8 +214,14 @@ std::vector<const Quirk*> match_quirks(const std::vector<Quirk>& quirks, const D
 
 void apply_layout_quirk(const Quirk& q, PenLayout& layout) {
   for (PenReportLayout& r : layout.reports) {
-    if (q.width_mm && r.x) { r.x->physical_min = 0.0; r.x->physical_max = *q.width_mm; }
-    if (q.height_mm && r.y) { r.y->physical_min = 0.0; r.y->physical_max = *q.height_mm; }
+    if (q.width_mm && r.x) {
+      r.x->physical_min = 0.0;
+      r.x->physical_max = *q.width_mm;
+    }
+    if (q.height_mm && r.y) {
+      r.y->physical_min = 0.0;
+      r.y->physical_max = *q.height_mm;
+    }
     if (q.pressure_max && r.pressure) r.pressure->logical_max = *q.pressure_max;
     if (q.tilt_min) {
       // The hardware sends degrees in the real range: the declared logical range is wrong.
@@ -224,7 +238,10 @@ void apply_layout_quirk(const Quirk& q, PenLayout& layout) {
 
 void apply_normalizer_quirk(const Quirk& q, NormalizerConfig& c) {
   if (q.pressure_offset) c.pressure_offset = q.pressure_offset;
-  if (q.contact_down) { c.contact_down = *q.contact_down; c.contact_up = *q.contact_up; }
+  if (q.contact_down) {
+    c.contact_down = *q.contact_down;
+    c.contact_up = *q.contact_up;
+  }
   if (q.swap_axes) c.swap_axes = true;
   if (q.invert_x) c.invert_x = !c.invert_x;
   if (q.invert_y) c.invert_y = !c.invert_y;

@@ -22,9 +22,7 @@ std::int64_t extract_field(std::span<const std::uint8_t> report, const FieldLoca
 
 namespace {
 
-std::uint32_t end_bit(const std::optional<FieldLocation>& f) {
-  return f ? f->bit_offset + f->bit_size : 0;
-}
+std::uint32_t end_bit(const std::optional<FieldLocation>& f) { return f ? f->bit_offset + f->bit_size : 0; }
 
 }  // namespace
 

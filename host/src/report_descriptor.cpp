@@ -12,9 +12,9 @@ namespace {
 // without bound (the largest descriptor in our corpus has 55 report IDs and 513-byte reports).
 constexpr std::size_t kMaxPushDepth = 32;
 constexpr std::size_t kMaxCollectionDepth = 64;
-constexpr std::uint32_t kMaxReportSize = 256 * 8;     // bits in one element
+constexpr std::uint32_t kMaxReportSize = 256 * 8;  // bits in one element
 constexpr std::uint32_t kMaxReportCount = 16384;
-constexpr std::uint32_t kMaxReportBits = 65536 * 8;   // one report
+constexpr std::uint32_t kMaxReportBits = 65536 * 8;  // one report
 constexpr std::size_t kMaxRangeUsages = 4096;
 
 struct Globals {
@@ -118,13 +118,15 @@ class DescriptorParser {
   Globals g_;
   std::vector<Globals> stack_;
   Locals l_;
-  std::vector<int> open_;  // indices of open collections
+  std::vector<int> open_;                                  // indices of open collections
   std::map<std::pair<int, int>, std::uint32_t> next_bit_;  // next free bit per (kind, report id)
 };
 
 Expected<void> DescriptorParser::main_item(const Item& it) {
   switch (it.tag) {
-    case 0x8: case 0x9: case 0xB: return data_field(it);  // Input, Output, Feature
+    case 0x8:
+    case 0x9:
+    case 0xB: return data_field(it);  // Input, Output, Feature
     case 0xA: return collection(it);
     case 0xC:  // End Collection
       if (open_.empty()) return error_at(it.at, "End Collection without an open collection");
@@ -162,7 +164,10 @@ ReportField DescriptorParser::field_from_state(const Item& it, ReportKind kind) 
   }
   f.collection = open_.empty() ? -1 : open_.back();
   for (auto c = open_.rbegin(); c != open_.rend(); ++c)
-    if (out_.collections[static_cast<std::size_t>(*c)].type == 1) { f.application = *c; break; }
+    if (out_.collections[static_cast<std::size_t>(*c)].type == 1) {
+      f.application = *c;
+      break;
+    }
   f.byte_offset = it.at;
   return f;
 }
@@ -218,7 +223,8 @@ Expected<void> DescriptorParser::global_item(const Item& it) {
       break;
     case 0x5:
       // HID 1.11 §6.2.2.7: a 4-bit signed nibble; some devices write a whole signed byte.
-      g_.unit_exponent = (u & ~0xFu) == 0 ? (u >= 8 ? static_cast<int>(u) - 16 : static_cast<int>(u)) : static_cast<int>(s);
+      g_.unit_exponent =
+          (u & ~0xFu) == 0 ? (u >= 8 ? static_cast<int>(u) - 16 : static_cast<int>(u)) : static_cast<int>(s);
       break;
     case 0x6: g_.unit = u; break;
     case 0x7: g_.report_size = u; break;
@@ -253,17 +259,25 @@ Expected<void> DescriptorParser::local_item(const Item& it) {
       }
       l_.usages.push_back(pu);
       break;
-    case 0x1: l_.min = pu; l_.have_min = true; break;
+    case 0x1:
+      l_.min = pu;
+      l_.have_min = true;
+      break;
     case 0x2:
       if (!l_.have_min) return error_at(it.at, "Usage Maximum without Usage Minimum");
-      if (resolve(pu, g_.usage_page) < resolve(l_.min, g_.usage_page)) return error_at(it.at, "Usage Maximum below Usage Minimum");
+      if (resolve(pu, g_.usage_page) < resolve(l_.min, g_.usage_page))
+        return error_at(it.at, "Usage Maximum below Usage Minimum");
       l_.ranges.emplace_back(l_.min, pu);
       l_.have_min = false;
       break;
     case 0xA:  // Delimiter: 1 opens a set, 0 closes it
-      if (it.u == 1) { ++l_.delimiter_depth; l_.delimiter_taken = false; }
-      else if (l_.delimiter_depth > 0) --l_.delimiter_depth;
-      else return error_at(it.at, "Delimiter close without open");
+      if (it.u == 1) {
+        ++l_.delimiter_depth;
+        l_.delimiter_taken = false;
+      } else if (l_.delimiter_depth > 0)
+        --l_.delimiter_depth;
+      else
+        return error_at(it.at, "Delimiter close without open");
       break;
     default: break;  // designators and strings carry nothing a decoder needs
   }
@@ -272,7 +286,8 @@ Expected<void> DescriptorParser::local_item(const Item& it) {
 
 Expected<ReportDescriptor> DescriptorParser::finish() {
   if (!open_.empty())
-    return error_at(out_.collections[static_cast<std::size_t>(open_.back())].byte_offset, "collection opened here is never closed");
+    return error_at(out_.collections[static_cast<std::size_t>(open_.back())].byte_offset,
+                    "collection opened here is never closed");
   if (out_.fields.empty()) return make_error("report descriptor: declares no Input, Output or Feature items");
   for (const auto& [key, bits] : next_bit_) {
     ReportInfo r;
@@ -307,7 +322,8 @@ Expected<ReportDescriptor> parse_report_descriptor(std::span<const std::uint8_t>
     it.type = (it.prefix >> 2) & 3;
     it.tag = it.prefix >> 4;
     if (pos + it.size > bytes.size())
-      return error_at(it.at, "item " + hex(it.prefix) + " needs " + std::to_string(it.size) + " data bytes but the descriptor ends");
+      return error_at(it.at, "item " + hex(it.prefix) + " needs " + std::to_string(it.size) +
+                                 " data bytes but the descriptor ends");
     for (unsigned i = 0; i < it.size; ++i) it.u |= static_cast<std::uint32_t>(bytes[pos + i]) << (8 * i);
     it.s = sign_extend(it.u, it.size);
     pos += it.size;
@@ -328,19 +344,32 @@ Expected<std::vector<std::uint8_t>> parse_hex_bytes(std::string_view text) {
   };
   while (i < text.size()) {
     const char c = text[i];
-    if (c == '\n') { ++line; ++i; continue; }
-    if (c == '#') { while (i < text.size() && text[i] != '\n') ++i; continue; }
-    if (std::isspace(static_cast<unsigned char>(c)) || c == ',') { ++i; continue; }
+    if (c == '\n') {
+      ++line;
+      ++i;
+      continue;
+    }
+    if (c == '#') {
+      while (i < text.size() && text[i] != '\n') ++i;
+      continue;
+    }
+    if (std::isspace(static_cast<unsigned char>(c)) || c == ',') {
+      ++i;
+      continue;
+    }
     std::size_t j = i;
-    while (j < text.size() && !std::isspace(static_cast<unsigned char>(text[j])) && text[j] != ',' && text[j] != '#') ++j;
+    while (j < text.size() && !std::isspace(static_cast<unsigned char>(text[j])) && text[j] != ',' && text[j] != '#')
+      ++j;
     std::string_view tok = text.substr(i, j - i);
     if (tok.size() > 2 && tok[0] == '0' && (tok[1] == 'x' || tok[1] == 'X')) tok.remove_prefix(2);
     if (tok.size() % 2 != 0)
-      return make_error("hex bytes: odd number of digits in \"" + std::string(text.substr(i, j - i)) + "\" on line " + std::to_string(line));
+      return make_error("hex bytes: odd number of digits in \"" + std::string(text.substr(i, j - i)) + "\" on line " +
+                        std::to_string(line));
     for (std::size_t k = 0; k < tok.size(); k += 2) {
       const int hi = hexval(tok[k]), lo = hexval(tok[k + 1]);
       if (hi < 0 || lo < 0)
-        return make_error("hex bytes: \"" + std::string(text.substr(i, j - i)) + "\" is not hex on line " + std::to_string(line));
+        return make_error("hex bytes: \"" + std::string(text.substr(i, j - i)) + "\" is not hex on line " +
+                          std::to_string(line));
       out.push_back(static_cast<std::uint8_t>(hi << 4 | lo));
     }
     i = j;

@@ -37,7 +37,8 @@ std::uint64_t fingerprint(const core::Scene& scene, core::PartId id) {
   const core::Part& p = scene.part(id);
   mix(&p.parent, sizeof p.parent);
   if (!p.mesh().positions.empty()) mix(p.mesh().positions.data(), sizeof(Eigen::Vector3d) * p.mesh().positions.size());
-  if (!p.mesh().triangles.empty()) mix(p.mesh().triangles.data(), sizeof(p.mesh().triangles[0]) * p.mesh().triangles.size());
+  if (!p.mesh().triangles.empty())
+    mix(p.mesh().triangles.data(), sizeof(p.mesh().triangles[0]) * p.mesh().triangles.size());
   return h;
 }
 

@@ -19,21 +19,27 @@ Expected<UclogicParams> parse_uclogic_params(std::span<const std::uint8_t> d, Uc
   if (protocol == UclogicInit::none) return make_error("uclogic: no protocol given");
   const char* which = protocol == UclogicInit::v1 ? "string descriptor 0x64" : "string descriptor 0xC8";
   if (d.size() < 2 || d[1] != 0x03) return make_error(std::string("uclogic: ") + which + " is not a string descriptor");
-  if (d[0] != d.size()) return make_error(std::string("uclogic: ") + which + " declares " + std::to_string(d[0]) +
-                                          " bytes but has " + std::to_string(d.size()));
-  if (is_utf16_text(d)) return make_error(std::string("uclogic: ") + which + " holds only text: the tablet does not speak this protocol");
+  if (d[0] != d.size())
+    return make_error(std::string("uclogic: ") + which + " declares " + std::to_string(d[0]) + " bytes but has " +
+                      std::to_string(d.size()));
+  if (is_utf16_text(d))
+    return make_error(std::string("uclogic: ") + which + " holds only text: the tablet does not speak this protocol");
   auto le16 = [&](std::size_t at) { return static_cast<std::uint32_t>(d[at] | (d[at + 1] << 8)); };
   UclogicParams p;
   p.protocol = protocol;
   if (protocol == UclogicInit::v1) {
-    if (d.size() < 12) return make_error("uclogic: string descriptor 0x64 is too short for v1 parameters (" + std::to_string(d.size()) + " bytes, need 12)");
+    if (d.size() < 12)
+      return make_error("uclogic: string descriptor 0x64 is too short for v1 parameters (" + std::to_string(d.size()) +
+                        " bytes, need 12)");
     p.x_max = le16(2);
     p.y_max = le16(4);
     p.pressure_max = static_cast<std::uint16_t>(le16(8));
     p.resolution_lpi = static_cast<std::uint16_t>(le16(10));
   } else {
     // hid-uclogic accepts 18 to 32 bytes for v2.
-    if (d.size() < 18) return make_error("uclogic: string descriptor 0xC8 is too short for v2 parameters (" + std::to_string(d.size()) + " bytes, need 18)");
+    if (d.size() < 18)
+      return make_error("uclogic: string descriptor 0xC8 is too short for v2 parameters (" + std::to_string(d.size()) +
+                        " bytes, need 18)");
     p.x_max = le16(2) | static_cast<std::uint32_t>(d[4]) << 16;
     p.y_max = le16(5) | static_cast<std::uint32_t>(d[7]) << 16;
     p.pressure_max = static_cast<std::uint16_t>(le16(8));
@@ -57,7 +63,7 @@ Expected<UclogicParams> uclogic_init(UsbControl& usb, UclogicInit protocol) {
 }
 
 Expected<void> initialize_uclogic_device(DeviceInfo& device, const std::vector<Quirk>& quirks,
-                                 const UsbControlOpener& open_control) {
+                                         const UsbControlOpener& open_control) {
   device.vendor_params.clear();
   UclogicInit protocol = UclogicInit::none;
   for (const Quirk* q : match_quirks(quirks, device))
@@ -73,8 +79,12 @@ Expected<void> initialize_uclogic_device(DeviceInfo& device, const std::vector<Q
 
 void apply_uclogic_params(const UclogicParams& p, PenLayout& layout) {
   for (PenReportLayout& r : layout.reports) {
-    if (r.x) { r.x->logical_max = p.x_max; }
-    if (r.y) { r.y->logical_max = p.y_max; }
+    if (r.x) {
+      r.x->logical_max = p.x_max;
+    }
+    if (r.y) {
+      r.y->logical_max = p.y_max;
+    }
     if (r.pressure) r.pressure->logical_max = p.pressure_max;
     if (p.resolution_lpi && r.x && r.y) {
       r.x->physical_min = 0.0;

@@ -1,9 +1,9 @@
 #include "inkshape/host/usb_control.h"
 
-#include <libusb.h>
-
 #include <cstdio>
 #include <string>
+
+#include <libusb.h>
 
 namespace inkshape::host {
 namespace {
@@ -28,17 +28,19 @@ class LibusbControl final : public UsbControl {
     std::vector<std::uint8_t> buf(256);
     const int n = libusb_get_string_descriptor(handle_, index, 0x0409, buf.data(), static_cast<int>(buf.size()));
     if (n < 0)
-      return make_error("string descriptor " + std::to_string(index) + ": " + libusb_strerror(static_cast<libusb_error>(n)));
+      return make_error("string descriptor " + std::to_string(index) + ": " +
+                        libusb_strerror(static_cast<libusb_error>(n)));
     buf.resize(static_cast<std::size_t>(n));
     return buf;
   }
 
   Expected<std::vector<std::uint8_t>> report_descriptor(int interface) override {
     std::vector<std::uint8_t> buf(4096);
-    const int n = libusb_control_transfer(handle_, static_cast<std::uint8_t>(static_cast<int>(LIBUSB_ENDPOINT_IN) | static_cast<int>(LIBUSB_RECIPIENT_INTERFACE)),
-                                          LIBUSB_REQUEST_GET_DESCRIPTOR, LIBUSB_DT_REPORT << 8,
-                                          static_cast<std::uint16_t>(interface), buf.data(),
-                                          static_cast<std::uint16_t>(buf.size()), 1000);
+    const int n = libusb_control_transfer(
+        handle_,
+        static_cast<std::uint8_t>(static_cast<int>(LIBUSB_ENDPOINT_IN) | static_cast<int>(LIBUSB_RECIPIENT_INTERFACE)),
+        LIBUSB_REQUEST_GET_DESCRIPTOR, LIBUSB_DT_REPORT << 8, static_cast<std::uint16_t>(interface), buf.data(),
+        static_cast<std::uint16_t>(buf.size()), 1000);
     if (n < 0) return make_error(std::string("report descriptor: ") + libusb_strerror(static_cast<libusb_error>(n)));
     buf.resize(static_cast<std::size_t>(n));
     return buf;

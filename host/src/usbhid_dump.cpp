@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "inkshape/host/recording.h"
+
 #include "text_lines.h"
 
 namespace inkshape::host {
@@ -83,7 +84,10 @@ Expected<Recording> parse_usbhid_dump(std::string_view text) {
     if (h.descriptor) {
       rec.devices[d].descriptor = bytes;
     } else {
-      if (!have_first) { first_us = h.time_us; have_first = true; }
+      if (!have_first) {
+        first_us = h.time_us;
+        have_first = true;
+      }
       rec.events.push_back({d, h.time_us - first_us, bytes, block_line});
     }
     bytes.clear();
@@ -112,7 +116,8 @@ Expected<Recording> parse_usbhid_dump(std::string_view text) {
       continue;
     }
     if (auto s = flush(); !s) return s.error();
-    if (!parse_header(line, h)) return line_error(ln, "not a usbhid-dump block header (IFACE:STREAM or IFACE:DESCRIPTOR)");
+    if (!parse_header(line, h))
+      return line_error(ln, "not a usbhid-dump block header (IFACE:STREAM or IFACE:DESCRIPTOR)");
     in_block = true;
     block_line = ln;
   }
@@ -158,10 +163,13 @@ Expected<Recording> parse_trace(std::string_view text) {
     case TraceFormat::hid_recorder: return parse_hid_recording(text);
     case TraceFormat::usbhid_dump: return parse_usbhid_dump(text);
     case TraceFormat::evemu:
-      return make_error("this is an evemu recording of kernel input events, not of HID reports; record the tablet with hid-recorder or usbhid-dump");
+      return make_error(
+          "this is an evemu recording of kernel input events, not of HID reports; record the tablet with hid-recorder "
+          "or usbhid-dump");
     case TraceFormat::unknown: break;
   }
-  return make_error("unknown trace format: expected hid-recorder (R:/N:/I:/E: lines) or usbhid-dump (IFACE:STREAM blocks)");
+  return make_error(
+      "unknown trace format: expected hid-recorder (R:/N:/I:/E: lines) or usbhid-dump (IFACE:STREAM blocks)");
 }
 
 }  // namespace inkshape::host

@@ -179,7 +179,8 @@ Expected<Frame> read_mesh(Reader& r) {
     return r.error("vertex count " + std::to_string(nv) + " exceeds the frame");
   if (!r.u32(nt) || !r.array(m.indices, 3ull * nt)) return r.error("triangle count exceeds the frame");
   for (std::uint32_t idx : m.indices)
-    if (idx >= nv) return r.error("index " + std::to_string(idx) + " out of range (" + std::to_string(nv) + " vertices)");
+    if (idx >= nv)
+      return r.error("index " + std::to_string(idx) + " out of range (" + std::to_string(nv) + " vertices)");
   return Frame{std::move(m)};
 }
 
@@ -233,10 +234,14 @@ struct FrameType {
   Expected<Frame> (*read)(Reader&);
 };
 constexpr FrameType kFrameTypes[] = {
-    {Type::hello, "hello", read_hello},       {Type::ink, "ink", read_ink},
-    {Type::mesh, "mesh", read_mesh},          {Type::remove, "remove", read_remove},
-    {Type::overlay, "overlay", read_overlay}, {Type::status, "status", read_status},
-    {Type::scene_end, "scene_end", read_scene_end}, {Type::command, "command", read_command},
+    {Type::hello, "hello", read_hello},
+    {Type::ink, "ink", read_ink},
+    {Type::mesh, "mesh", read_mesh},
+    {Type::remove, "remove", read_remove},
+    {Type::overlay, "overlay", read_overlay},
+    {Type::status, "status", read_status},
+    {Type::scene_end, "scene_end", read_scene_end},
+    {Type::command, "command", read_command},
 };
 
 }  // namespace
@@ -257,7 +262,9 @@ Expected<std::optional<Frame>> FrameReader::next() {
   std::uint32_t length;
   std::memcpy(&length, buffer_.data() + start_, 4);
   if (length < 2) return make_error("frame length " + std::to_string(length) + " is too short");
-  if (length > max_frame_) return make_error("frame of " + std::to_string(length) + " bytes refused (limit " + std::to_string(max_frame_) + ")");
+  if (length > max_frame_)
+    return make_error("frame of " + std::to_string(length) + " bytes refused (limit " + std::to_string(max_frame_) +
+                      ")");
   if (buffered() < 4u + length) return std::optional<Frame>{};
   std::uint16_t type;
   std::memcpy(&type, buffer_.data() + start_ + 4, 2);

@@ -1,14 +1,14 @@
 // Benchmarks of the blob modelling hot paths (seed chapter 4): stroke -> mesh, thin-plate fits of
 // 500/1000/2000 constraints, polygonizing, merging two blobs.
-#include <benchmark/benchmark.h>
-
 #include <cmath>
 #include <fstream>
 #include <sstream>
 
+#include <benchmark/benchmark.h>
+
 #include "inkshape/core/blobs/blob.h"
-#include "inkshape/core/scene/blob_parts.h"
 #include "inkshape/core/io/sketch_json.h"
+#include "inkshape/core/scene/blob_parts.h"
 
 namespace {
 
@@ -23,7 +23,8 @@ Sketch load(const std::string& name) {
 
 Stroke circle(double cx, double cy, double r, int n = 400) {
   Stroke s;
-  for (int i = 0; i <= n; ++i) s.points.push_back({cx + r * std::cos(2 * M_PI * i / n), cy + r * std::sin(2 * M_PI * i / n)});
+  for (int i = 0; i <= n; ++i)
+    s.points.push_back({cx + r * std::cos(2 * M_PI * i / n), cy + r * std::sin(2 * M_PI * i / n)});
   return s;
 }
 
@@ -125,6 +126,7 @@ BENCHMARK_MAIN();
 // Figural completion (seed §3.4): the bean, and rows of overlapping ellipsoids (oracle drawings)
 // with 2 (n - 1) tees: 10 and 16 endpoints.
 #include "inkshape/core/completion/figural_completion.h"
+
 #include "../core/visible_contours.h"
 
 static void BM_CompleteBean(benchmark::State& state) {
@@ -155,7 +157,8 @@ static void BM_HiddenCuspLookup(benchmark::State& state) {
   double a = 0;
   for (auto _ : state) {
     a += 0.001;
-    benchmark::DoNotOptimize(t.locate({400, 300}, {1, 0}, {420 + 100 * std::cos(a), 450}, {std::cos(3 * a), std::sin(3 * a)}, BranchSide::right));
+    benchmark::DoNotOptimize(t.locate({400, 300}, {1, 0}, {420 + 100 * std::cos(a), 450},
+                                      {std::cos(3 * a), std::sin(3 * a)}, BranchSide::right));
   }
 }
 BENCHMARK(BM_HiddenCuspLookup);

@@ -2,11 +2,6 @@
 //  - pen-up -> mesh frame received, for one 400 px blob stroke (median over the iterations);
 //  - ink latency: a pen report handed to the daemon -> its ink frame received by the viewer.
 // The pen is the device-proto firmware model (inkshape-replay synth) played at its real 200 Hz.
-#include <benchmark/benchmark.h>
-#include <sys/socket.h>
-#include <sys/un.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -18,7 +13,12 @@
 #include <deque>
 #include <filesystem>
 #include <mutex>
+#include <sys/socket.h>
+#include <sys/un.h>
 #include <thread>
+#include <unistd.h>
+
+#include <benchmark/benchmark.h>
 
 #include "inkshape/host/daemon.h"
 #include "inkshape/protocol/protocol.h"
@@ -37,7 +37,9 @@ class QueueSource final : public host::PenSource {
   void push(std::vector<std::pair<double, std::vector<std::uint8_t>>> reports) {
     std::lock_guard lock(m_);
     const Clock::time_point base = Clock::now();
-    for (auto& [t, b] : reports) q_.push_back({base + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(t)), std::move(b)});
+    for (auto& [t, b] : reports)
+      q_.push_back(
+          {base + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(t)), std::move(b)});
     cv_.notify_one();
   }
   host::ReadResult read(int timeout_ms) override {
@@ -93,14 +95,18 @@ void BM_PenUpToMeshFrame(benchmark::State& state) {
   dev.product_id = rec.devices[0].product_id;
   dev.report_descriptor = rec.devices[0].descriptor;
   std::vector<std::pair<double, std::vector<std::uint8_t>>> reports;
-  for (const auto& e : rec.events) reports.emplace_back(static_cast<double>(e.time_us - rec.events[0].time_us) / 1e6, e.bytes);
+  for (const auto& e : rec.events)
+    reports.emplace_back(static_cast<double>(e.time_us - rec.events[0].time_us) / 1e6, e.bytes);
 
-  const std::string sock = (std::filesystem::temp_directory_path() / ("inkshape_bench_" + std::to_string(::getpid()) + ".sock")).string();
+  const std::string sock =
+      (std::filesystem::temp_directory_path() / ("inkshape_bench_" + std::to_string(::getpid()) + ".sock")).string();
   auto source = std::make_unique<QueueSource>(dev);
   QueueSource* src = source.get();
   host::DaemonOptions o;
   o.socket = sock;
-  host::Daemon daemon(o, [](host::LogLevel l, const std::string& m) { if (std::getenv("INKSHAPE_BENCH_LOG") && l <= host::LogLevel::info) std::fprintf(stderr, "%s\n", m.c_str()); });
+  host::Daemon daemon(o, [](host::LogLevel l, const std::string& m) {
+    if (std::getenv("INKSHAPE_BENCH_LOG") && l <= host::LogLevel::info) std::fprintf(stderr, "%s\n", m.c_str());
+  });
   if (!daemon.start(std::move(source))) {
     state.SkipWithError("daemon did not start");
     return;
@@ -123,8 +129,10 @@ void BM_PenUpToMeshFrame(benchmark::State& state) {
         if (!f || !f->has_value()) break;
         if (auto* ink = std::get_if<protocol::Ink>(&**f)) {
           const Clock::time_point handed = src->last_before(now);
-          if (ink->state == protocol::Ink::State::drawing) ink_ms.push_back(std::chrono::duration<double, std::milli>(now - handed).count());
-          else pen_up = handed;  // the lift-off report
+          if (ink->state == protocol::Ink::State::drawing)
+            ink_ms.push_back(std::chrono::duration<double, std::milli>(now - handed).count());
+          else
+            pen_up = handed;  // the lift-off report
         } else if (auto* m = std::get_if<protocol::MeshFrame>(&**f)) {
           if (m->part > parts_seen && pen_up != Clock::time_point{}) {
             parts_seen = m->part;

@@ -1,6 +1,6 @@
-#include <benchmark/benchmark.h>
-
 #include <cmath>
+
+#include <benchmark/benchmark.h>
 
 #include "inkshape/core/sketch/sketch.h"
 #include "inkshape/host/pen_pipeline.h"

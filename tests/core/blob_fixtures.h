@@ -3,14 +3,17 @@
 #include <cmath>
 #include <string>
 
-#include "inkshape/core/scene/session.h"
 #include "inkshape/core/io/sketch_json.h"
 #include "inkshape/core/scene/blob_parts.h"
+#include "inkshape/core/scene/session.h"
+
 #include "test_data.h"
 
 namespace inkshape::core::test_fixtures {
 
-inline Sketch sketch(const std::string& name) { return parse_sketch_json(test::read_file("sketches/" + name + ".json")); }
+inline Sketch sketch(const std::string& name) {
+  return parse_sketch_json(test::read_file("sketches/" + name + ".json"));
+}
 
 /// A closed circle of n points in canvas pixels.
 inline Stroke circle_stroke(double cx, double cy, double r, int n = 64, double turns = 1.0) {

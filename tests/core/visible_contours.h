@@ -36,7 +36,8 @@ inline SurfaceMesh torus_like(const std::function<Eigen::Vector3d(double, double
     for (int j = 0; j < nv; ++j) m.p.push_back(f(2 * M_PI * i / nu, 2 * M_PI * j / nv));
   for (int i = 0; i < nu; ++i)
     for (int j = 0; j < nv; ++j) {
-      const int a = i * nv + j, b = ((i + 1) % nu) * nv + j, c = ((i + 1) % nu) * nv + (j + 1) % nv, d = i * nv + (j + 1) % nv;
+      const int a = i * nv + j, b = ((i + 1) % nu) * nv + j, c = ((i + 1) % nu) * nv + (j + 1) % nv,
+                d = i * nv + (j + 1) % nv;
       m.t.push_back({a, b, c});
       m.t.push_back({a, c, d});
     }
@@ -115,7 +116,8 @@ inline OracleDrawing visible_contours(const std::vector<SurfaceMesh>& meshes) {
     const double x0 = std::min({T.a.x(), T.b.x(), T.c.x()}), x1 = std::max({T.a.x(), T.b.x(), T.c.x()});
     const double y0 = std::min({T.a.y(), T.b.y(), T.c.y()}), y1 = std::max({T.a.y(), T.b.y(), T.c.y()});
     for (int i = static_cast<int>(std::floor(x0 / cell)); i <= static_cast<int>(std::floor(x1 / cell)); ++i)
-      for (int j = static_cast<int>(std::floor(y0 / cell)); j <= static_cast<int>(std::floor(y1 / cell)); ++j) grid[{i, j}].push_back(k);
+      for (int j = static_cast<int>(std::floor(y0 / cell)); j <= static_cast<int>(std::floor(y1 / cell)); ++j)
+        grid[{i, j}].push_back(k);
   }
   auto occluded = [&](const Eigen::Vector3d& p) {
     const auto it = grid.find({static_cast<int>(std::floor(p.x() / cell)), static_cast<int>(std::floor(p.y() / cell))});
@@ -241,7 +243,8 @@ inline OracleDrawing visible_contours(const std::vector<SurfaceMesh>& meshes) {
     for (const auto& p : r.p) q.push_back(to_canvas(p));
     // Surface on the left (as seen): the tangent d with user_left(d) = -n, i.e. d = (n.y, -n.x).
     double agree = 0;
-    for (std::size_t i = 1; i < q.size(); ++i) agree += (q[i] - q[i - 1]).dot(Eigen::Vector2d(r.n2[i].y(), -r.n2[i].x()));
+    for (std::size_t i = 1; i < q.size(); ++i)
+      agree += (q[i] - q[i - 1]).dot(Eigen::Vector2d(r.n2[i].y(), -r.n2[i].x()));
     if (agree < 0) std::reverse(q.begin(), q.end());
     if (r.loop) q.push_back(q.front());
     strokes.push_back(q);
@@ -270,7 +273,8 @@ inline OracleDrawing visible_contours(const std::vector<SurfaceMesh>& meshes) {
     const auto& q = strokes[a];
     for (const bool at_front : {true, false}) {
       const Eigen::Vector2d end = at_front ? q.front() : q.back();
-      const Eigen::Vector2d inner = q[at_front ? std::min<std::size_t>(10, q.size() - 1) : q.size() - 1 - std::min<std::size_t>(10, q.size() - 1)];
+      const Eigen::Vector2d inner = q[at_front ? std::min<std::size_t>(10, q.size() - 1)
+                                               : q.size() - 1 - std::min<std::size_t>(10, q.size() - 1)];
       const auto [distance, tangent] = nearest_other(a, at_front, end);
       const bool tee = distance <= 3;
       (tee ? out.tees : out.cusps)++;
@@ -279,7 +283,8 @@ inline OracleDrawing visible_contours(const std::vector<SurfaceMesh>& meshes) {
       ends.push_back(end);
       if (!tee && distance < 15 && out.degenerate.empty()) out.degenerate = "a cusp within 15 px of another contour";
       const Eigen::Vector2d stem = (end - inner).normalized();
-      if (tee && std::abs(stem.x() * tangent.y() - stem.y() * tangent.x()) < std::sin(20 * M_PI / 180) && out.degenerate.empty())
+      if (tee && std::abs(stem.x() * tangent.y() - stem.y() * tangent.x()) < std::sin(20 * M_PI / 180) &&
+          out.degenerate.empty())
         out.degenerate = "a T-junction within 20 degrees of tangent";
     }
   }
@@ -291,28 +296,45 @@ inline OracleDrawing visible_contours(const std::vector<SurfaceMesh>& meshes) {
   return out;
 }
 
-inline Eigen::Matrix3d rotation_x(double deg) { return Eigen::AngleAxisd(deg * M_PI / 180, Eigen::Vector3d::UnitX()).toRotationMatrix(); }
-inline Eigen::Matrix3d rotation_y(double deg) { return Eigen::AngleAxisd(deg * M_PI / 180, Eigen::Vector3d::UnitY()).toRotationMatrix(); }
-inline Eigen::Matrix3d rotation_z(double deg) { return Eigen::AngleAxisd(deg * M_PI / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix(); }
+inline Eigen::Matrix3d rotation_x(double deg) {
+  return Eigen::AngleAxisd(deg * M_PI / 180, Eigen::Vector3d::UnitX()).toRotationMatrix();
+}
+inline Eigen::Matrix3d rotation_y(double deg) {
+  return Eigen::AngleAxisd(deg * M_PI / 180, Eigen::Vector3d::UnitY()).toRotationMatrix();
+}
+inline Eigen::Matrix3d rotation_z(double deg) {
+  return Eigen::AngleAxisd(deg * M_PI / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+}
 
 inline SurfaceMesh ellipsoid(double a, double b, double c, int nt = 160, int np = 80) {
-  return sphere_like([=](double t, double f) { return Eigen::Vector3d(a * std::cos(f) * std::cos(t), b * std::cos(f) * std::sin(t), c * std::sin(f)); }, nt, np);
+  return sphere_like(
+      [=](double t, double f) {
+        return Eigen::Vector3d(a * std::cos(f) * std::cos(t), b * std::cos(f) * std::sin(t), c * std::sin(f));
+      },
+      nt, np);
 }
 
 inline SurfaceMesh torus(double R, double r, int nu = 240, int nv = 120) {
-  return torus_like([=](double u, double v) {
-    return Eigen::Vector3d((R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u), r * std::sin(v));
-  }, nu, nv);
+  return torus_like(
+      [=](double u, double v) {
+        return Eigen::Vector3d((R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u),
+                               r * std::sin(v));
+      },
+      nu, nv);
 }
 
 /// A bean: an elongated ellipsoid bent around a circle (a kidney shape).
 inline SurfaceMesh bean(double length, double radius, double bend_radius, int nt = 160, int np = 120) {
-  return sphere_like([=](double t, double f) {
-    // Long axis along y; bend in the y-x plane around the point (bend_radius, 0).
-    const Eigen::Vector3d e(radius * std::cos(f) * std::cos(t), length * std::sin(f), radius * std::cos(f) * std::sin(t));
-    const double beta = e.y() / bend_radius;
-    return Eigen::Vector3d(bend_radius - (bend_radius - e.x()) * std::cos(beta), (bend_radius - e.x()) * std::sin(beta), e.z());
-  }, nt, np);
+  return sphere_like(
+      [=](double t, double f) {
+        // Long axis along y; bend in the y-x plane around the point (bend_radius, 0).
+        const Eigen::Vector3d e(radius * std::cos(f) * std::cos(t), length * std::sin(f),
+                                radius * std::cos(f) * std::sin(t));
+        const double beta = e.y() / bend_radius;
+        return Eigen::Vector3d(bend_radius - (bend_radius - e.x()) * std::cos(beta),
+                               (bend_radius - e.x()) * std::sin(beta), e.z());
+      },
+      nt, np);
 }
 
 }  // namespace inkshape::core::test_oracle

@@ -10,7 +10,8 @@ namespace {
 
 const WalkField& field() {
   static const WalkField f = [] {
-    WalkField w(core::RandomWalkModel{}, WalkFieldGrid{.x_min = -40, .x_max = 80, .y_max = 50, .theta_bins = 32, .side_steps = 6});
+    WalkField w(core::RandomWalkModel{},
+                WalkFieldGrid{.x_min = -40, .x_max = 80, .y_max = 50, .theta_bins = 32, .side_steps = 6});
     w.simulate(200000, 3, 2);
     w.prepare();
     return w;

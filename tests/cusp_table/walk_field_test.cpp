@@ -35,7 +35,8 @@ TEST(WalkField, AllWalksAreTheSidedOnesAndTheirMirrorImages) {
         const double all = density(f, x, y, t, WalkSet::all);
         if (all < 1.0) continue;
         const double mirrored = density(f, x, -y, (nt - t) % nt, WalkSet::all);
-        const double sided = density(f, x, y, t, WalkSet::positive_side) + density(f, x, -y, (nt - t) % nt, WalkSet::positive_side);
+        const double sided =
+            density(f, x, y, t, WalkSet::positive_side) + density(f, x, -y, (nt - t) % nt, WalkSet::positive_side);
         EXPECT_NEAR(all, mirrored, 1e-3 * all);
         EXPECT_NEAR(all, sided, 1e-3 * all) << x << " " << y << " " << t;
         ++checked;
@@ -49,7 +50,8 @@ TEST(WalkField, SidedWalksLeaveTowardPositiveY) {
   const WalkField f = simulated(20000, 2);
   for (int x = 7; x <= 12; x += 1) {
     const double plus = density(f, x, 2, 0, WalkSet::positive_side) + density(f, x, 2, 1, WalkSet::positive_side);
-    const double minus = density(f, x, -2, 0, WalkSet::positive_side) + density(f, x, -2, kSmallGrid.theta_bins - 1, WalkSet::positive_side);
+    const double minus = density(f, x, -2, 0, WalkSet::positive_side) +
+                         density(f, x, -2, kSmallGrid.theta_bins - 1, WalkSet::positive_side);
     EXPECT_GT(plus, 3 * minus) << "x = " << x;
   }
 }

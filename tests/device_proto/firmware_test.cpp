@@ -41,18 +41,18 @@ TEST(Firmware, SilentOutOfRangeThenDebouncedProximityAndTip) {
   down.height_mm = 0;
   down.pressure = 0.5f;
   o = sample(fw, down);
-  EXPECT_FALSE(o.r.tip);             // a single contact reading is a bounce
-  EXPECT_EQ(o.r.pressure, 4096);     // the sensor still reads force
+  EXPECT_FALSE(o.r.tip);          // a single contact reading is a bounce
+  EXPECT_EQ(o.r.pressure, 4096);  // the sensor still reads force
   o = sample(fw, down);
   EXPECT_TRUE(o.r.tip);
   o = sample(fw, hover);
-  EXPECT_TRUE(o.r.tip);              // release debounced too
+  EXPECT_TRUE(o.r.tip);  // release debounced too
   EXPECT_EQ(o.r.pressure, 0);
   o = sample(fw, hover);
   EXPECT_FALSE(o.r.tip);
   sample(fw, away);
   o = sample(fw, away);
-  ASSERT_EQ(o.n, kPenReportSize);    // one report saying the pen left
+  ASSERT_EQ(o.n, kPenReportSize);  // one report saying the pen left
   EXPECT_FALSE(o.r.in_range);
   EXPECT_EQ(sample(fw, away).n, 0u);
 }
@@ -120,7 +120,8 @@ TEST(ReportDescriptor, HostParserSeesTheDeclaredPen) {
   auto d = host::parse_report_descriptor(report_descriptor());
   ASSERT_TRUE(d) << d.error().message;
   EXPECT_EQ(d->find_report(host::ReportKind::input, kPenReportId)->wire_bytes(true), kPenReportSize);
-  EXPECT_EQ(d->find_report(host::ReportKind::feature, kCapabilitiesReportId)->wire_bytes(true), kCapabilitiesReportSize);
+  EXPECT_EQ(d->find_report(host::ReportKind::feature, kCapabilitiesReportId)->wire_bytes(true),
+            kCapabilitiesReportSize);
   auto pen = host::discover_pen(*d);
   ASSERT_TRUE(pen);
   const host::PenReportLayout& r = pen->reports.at(0);
@@ -131,7 +132,8 @@ TEST(ReportDescriptor, HostParserSeesTheDeclaredPen) {
   EXPECT_EQ(r.pressure->logical_max, kPressureMax);
   EXPECT_GE(r.pressure->bit_size, 12u);
   EXPECT_NEAR(*r.tilt_x->physical_min, -60.0, 1e-9);
-  for (auto* f : {&r.tip, &r.barrel, &r.secondary_barrel, &r.invert, &r.eraser, &r.in_range}) EXPECT_TRUE(f->has_value());
+  for (auto* f : {&r.tip, &r.barrel, &r.secondary_barrel, &r.invert, &r.eraser, &r.in_range})
+    EXPECT_TRUE(f->has_value());
 }
 
 }  // namespace

@@ -2,14 +2,14 @@
 // are not background and the filled strokes (even-odd), same canvas. Prints it and exits 0 when
 // it is at least the threshold.
 //   screenshot_iou SHOT.png SKETCH.json THRESHOLD
-#include <png.h>
-
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <vector>
+
+#include <png.h>
 
 #include "inkshape/core/io/sketch_json.h"
 
@@ -76,7 +76,8 @@ int main(int argc, char** argv) {
         bool inside = false;
         const auto& pts = s.points;
         for (std::size_t i = 0, j = pts.size() - 1; i < pts.size(); j = i++)
-          if ((pts[i].y > qy) != (pts[j].y > qy) && qx < (pts[j].x - pts[i].x) * (qy - pts[i].y) / (pts[j].y - pts[i].y) + pts[i].x)
+          if ((pts[i].y > qy) != (pts[j].y > qy) &&
+              qx < (pts[j].x - pts[i].x) * (qy - pts[i].y) / (pts[j].y - pts[i].y) + pts[i].x)
             inside = !inside;
         filled = filled || inside;
       }

@@ -5,10 +5,10 @@
 #include <cstdint>
 #include <string_view>
 
-#include "inkshape/core/sketch/errors.h"
 #include "inkshape/core/completion/figural_completion.h"
 #include "inkshape/core/completion/huffman_validator.h"
 #include "inkshape/core/io/sketch_json.h"
+#include "inkshape/core/sketch/errors.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
@@ -21,7 +21,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const inkshape::core::FiguralCompletion f = inkshape::core::complete_figure(sketch, o);
     if (f.configurations.empty()) __builtin_trap();  // success means at least one configuration
     (void)inkshape::core::huffman_violations(f.configurations.front().drawing);
-  } catch (const inkshape::core::InvalidInput&) {
-  }
+  } catch (const inkshape::core::InvalidInput&) {}
   return 0;
 }

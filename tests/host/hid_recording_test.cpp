@@ -1,9 +1,10 @@
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <regex>
 
+#include <gtest/gtest.h>
+
 #include "inkshape/host/recording.h"
+
 #include "test_data.h"
 
 namespace inkshape::host {
@@ -64,9 +65,9 @@ TEST(HidRecording, DescriptorOnly) {
 TEST(HidRecording, WriteThenReadIsIdentity) {
   // Also captures without a descriptor (a fragment, a usbhid-dump of reports): no R: line is
   // written for them, and the file still reads back (the fuzz target found "R: 0" did not).
-  for (const char* f : {"whd_wacom_penpartner.hid.txt", "kernel_huion_kamvas13gen3_firmware_examples.hid.txt",
-                        "lkml_wacom_aes_eraser_prox_fragment.hid.txt",
-                        "digimend_huion_h610_pen_pressure.usbhid-dump.txt"}) {
+  for (const char* f :
+       {"whd_wacom_penpartner.hid.txt", "kernel_huion_kamvas13gen3_firmware_examples.hid.txt",
+        "lkml_wacom_aes_eraser_prox_fragment.hid.txt", "digimend_huion_h610_pen_pressure.usbhid-dump.txt"}) {
     SCOPED_TRACE(f);
     auto a = parse_trace(test::read_file(std::string("hid/recordings/") + f));
     ASSERT_TRUE(a);
@@ -133,8 +134,10 @@ TEST(HidRecording, EveryTruncationIsAnErrorOrAValidPrefix) {
 }
 
 TEST(TraceFormat, Detection) {
-  EXPECT_EQ(detect_trace_format(test::read_file("hid/recordings/whd_wacom_penpartner.hid.txt")), TraceFormat::hid_recorder);
-  EXPECT_EQ(detect_trace_format(test::read_file("hid/recordings/digimend_kye_gpen_560_hid_tip.usbhid-dump.txt")), TraceFormat::usbhid_dump);
+  EXPECT_EQ(detect_trace_format(test::read_file("hid/recordings/whd_wacom_penpartner.hid.txt")),
+            TraceFormat::hid_recorder);
+  EXPECT_EQ(detect_trace_format(test::read_file("hid/recordings/digimend_kye_gpen_560_hid_tip.usbhid-dump.txt")),
+            TraceFormat::usbhid_dump);
   EXPECT_EQ(detect_trace_format("E: 0.078665 0001 0140 0001 # EV_KEY / BTN_TOOL_PEN 1\n"), TraceFormat::evemu);
   auto r = parse_trace("# EVEMU 1.3\nN: pen\n");
   ASSERT_FALSE(r);

@@ -1,16 +1,16 @@
 #include "inkshape/host/mesh_server.h"
 
-#include <gtest/gtest.h>
-#include <sys/socket.h>
-#include <sys/stat.h>
-#include <sys/un.h>
-#include <unistd.h>
-
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <sys/socket.h>
+#include <sys/stat.h>
+#include <sys/un.h>
 #include <thread>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
 
 namespace inkshape::host {
 namespace {
@@ -65,7 +65,8 @@ MeshFrame mesh(std::uint32_t part, float x, std::size_t vertices = 4000) {
 class MeshServerTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    path_ = (std::filesystem::temp_directory_path() / ("inkshape_test_" + std::to_string(::getpid()) + ".sock")).string();
+    path_ =
+        (std::filesystem::temp_directory_path() / ("inkshape_test_" + std::to_string(::getpid()) + ".sock")).string();
     auto s = MeshServer::start({path_}, [this](LogLevel, const std::string& m) {
       std::lock_guard lock(log_mutex_);
       log_.push_back(m);
@@ -86,7 +87,7 @@ class MeshServerTest : public ::testing::Test {
 };
 
 TEST_F(MeshServerTest, SocketIsPrivateAndRemovedOnShutdown) {
-  struct stat st{};
+  struct stat st {};
   ASSERT_EQ(::stat(path_.c_str(), &st), 0);
   EXPECT_EQ(st.st_mode & 0777, 0600u);
   server_.reset();
@@ -136,11 +137,13 @@ TEST_F(MeshServerTest, BadAndSlowClientsDoNotAffectOthers) {
   ASSERT_NE(last, nullptr);
   EXPECT_EQ(last->positions[0], 1999.0f);
   // The sleeper's outbox coalesced: when it finally reads, it gets the latest mesh, not 2000.
-  auto slow = read_until(sleeper, [](const Frame& f) { return std::holds_alternative<SceneEnd>(f) && std::get<SceneEnd>(f).parts == 1; });
+  auto slow = read_until(
+      sleeper, [](const Frame& f) { return std::holds_alternative<SceneEnd>(f) && std::get<SceneEnd>(f).parts == 1; });
   std::size_t meshes = 0;
   for (const auto& f : slow) meshes += std::holds_alternative<MeshFrame>(f);
   EXPECT_LT(meshes, 50u);
-  for (int i = 0; i < 100 && server_->client_count() > 2; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  for (int i = 0; i < 100 && server_->client_count() > 2; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
   EXPECT_TRUE(logged("refused")) << "garbage client not dropped";
   // The half-frame client: "disconnected mid-frame", or a reset when it left unread data behind.
   EXPECT_TRUE(logged("mid-frame") || logged("reset")) << "vanished client not logged";

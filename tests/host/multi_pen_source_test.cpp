@@ -1,9 +1,9 @@
 #include "inkshape/host/multi_pen_source.h"
 
-#include <gtest/gtest.h>
-
 #include <atomic>
 #include <thread>
+
+#include <gtest/gtest.h>
 
 namespace inkshape::host {
 namespace {

@@ -50,11 +50,11 @@ TEST(Normalizer, ContactHysteresis) {
   NormalizerConfig c;
   Normalizer n(layout_with(true, true), c);
   EXPECT_FALSE(n.normalize(at(1, 1, 0, false), 0).contact);
-  EXPECT_FALSE(n.normalize(at(1, 1, 30, true), 0.01).contact);   // 3 %: resting pen
-  EXPECT_TRUE(n.normalize(at(1, 1, 60, true), 0.02).contact);    // 6 %: down
-  EXPECT_TRUE(n.normalize(at(1, 1, 20, true), 0.03).contact);    // 2 %: a light stroke holds
-  EXPECT_FALSE(n.normalize(at(1, 1, 10, true), 0.04).contact);   // 1 %: up
-  EXPECT_FALSE(n.normalize(at(1, 1, 500, false), 0.05).contact); // tip switch off
+  EXPECT_FALSE(n.normalize(at(1, 1, 30, true), 0.01).contact);    // 3 %: resting pen
+  EXPECT_TRUE(n.normalize(at(1, 1, 60, true), 0.02).contact);     // 6 %: down
+  EXPECT_TRUE(n.normalize(at(1, 1, 20, true), 0.03).contact);     // 2 %: a light stroke holds
+  EXPECT_FALSE(n.normalize(at(1, 1, 10, true), 0.04).contact);    // 1 %: up
+  EXPECT_FALSE(n.normalize(at(1, 1, 500, false), 0.05).contact);  // tip switch off
 }
 
 TEST(Normalizer, PressureIsExactWithLinearCurve) {

@@ -1,8 +1,8 @@
 #include "inkshape/host/pen_gestures.h"
 
-#include "inkshape/host/stroke_builder.h"
-
 #include <gtest/gtest.h>
+
+#include "inkshape/host/stroke_builder.h"
 
 namespace inkshape::host {
 namespace {

@@ -1,9 +1,9 @@
 #include "inkshape/host/pen_layout.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <map>
+
+#include <gtest/gtest.h>
 
 #include "test_data.h"
 
@@ -54,10 +54,12 @@ const std::map<std::string, Expect> kExpect = {
 };
 
 // Vendor-only interfaces, a dial, and legacy Wacom protocols whose pen hides in vendor usages.
-const std::vector<std::string> kNoPen = {
-    "digimend_huion_hs610_if0_vendor.hex", "digimend_xppen_deco01v2revb_if3_vendor.hex",
-    "kernel_huion_kamvas13gen3_hidraw0_vendor.hex", "kernel_huion_kamvas13gen3_hidraw2_dial.hex",
-    "whd_wacom_graphire4_056a_0015.hex", "whd_wacom_penpartner_056a_0061.hex"};
+const std::vector<std::string> kNoPen = {"digimend_huion_hs610_if0_vendor.hex",
+                                         "digimend_xppen_deco01v2revb_if3_vendor.hex",
+                                         "kernel_huion_kamvas13gen3_hidraw0_vendor.hex",
+                                         "kernel_huion_kamvas13gen3_hidraw2_dial.hex",
+                                         "whd_wacom_graphire4_056a_0015.hex",
+                                         "whd_wacom_penpartner_056a_0061.hex"};
 
 TEST(PenLayout, FoundInEveryPenDescriptorWithDeclaredRanges) {
   for (const auto& [file, e] : kExpect) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "inkshape/host/pen_pipeline.h"
+
 #include "test_data.h"
 
 namespace inkshape::host {
@@ -32,7 +33,8 @@ UclogicInit=v2
 [Replacement]
 MatchVidPid=1234:5678
 ReplaceDescriptor=05 0d 09 02 a1 01 c0
-)", "test.quirks");
+)",
+                        "test.quirks");
   ASSERT_TRUE(q) << q.error().message;
   ASSERT_EQ(q->size(), 2u);
   const Quirk& a = (*q)[0];
@@ -94,7 +96,10 @@ TEST(Quirks, ReplacementLayoutMakesAnOpaqueInterfaceAPen) {
 }
 
 TEST(Quirks, ReplacementDescriptorIsParsedInstead) {
-  auto q = parse_quirks("[R]\nMatchVidPid=1234:5678\nReplaceDescriptor=05 0d 09 02 a1 01 09 42 09 32 15 00 25 01 75 01 95 02 81 02 95 06 81 03 05 01 09 30 09 31 26 ff 00 75 08 95 02 81 02 c0\n", "r.quirks");
+  auto q = parse_quirks(
+      "[R]\nMatchVidPid=1234:5678\nReplaceDescriptor=05 0d 09 02 a1 01 09 42 09 32 15 00 25 01 75 01 95 02 81 02 95 06 "
+      "81 03 05 01 09 30 09 31 26 ff 00 75 08 95 02 81 02 c0\n",
+      "r.quirks");
   ASSERT_TRUE(q) << q.error().message;
   DeviceInfo d;
   d.vendor_id = 0x1234;

@@ -1,8 +1,8 @@
 #include "inkshape/host/trace_pen_source.h"
 
-#include <gtest/gtest.h>
-
 #include <chrono>
+
+#include <gtest/gtest.h>
 
 namespace inkshape::host {
 namespace {

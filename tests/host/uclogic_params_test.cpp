@@ -1,11 +1,11 @@
 #include "inkshape/host/uclogic_params.h"
 
-#include "inkshape/host/pen_pipeline.h"
+#include <map>
+#include <sstream>
 
 #include <gtest/gtest.h>
 
-#include <map>
-#include <sstream>
+#include "inkshape/host/pen_pipeline.h"
 
 #include "test_data.h"
 
@@ -118,9 +118,10 @@ TEST(Uclogic, ParamsGoIntoTheLayout) {
 
 // A quirk with deliberately wrong ranges: the tablet's answer at open must replace them.
 std::vector<Quirk> native_mode_quirk(const char* protocol) {
-  auto q = parse_quirks(std::string("[Test native mode]\nMatchVidPid=256c:006d\nUclogicInit=") + protocol +
-                            "\nReportLayout=id=8 bytes=12 in_range=1.7 tip=1.0 x=2:16:0:1000 y=4:16:0:1000 pressure=6:16:0:255\n",
-                        "test.quirks");
+  auto q = parse_quirks(
+      std::string("[Test native mode]\nMatchVidPid=256c:006d\nUclogicInit=") + protocol +
+          "\nReportLayout=id=8 bytes=12 in_range=1.7 tip=1.0 x=2:16:0:1000 y=4:16:0:1000 pressure=6:16:0:255\n",
+      "test.quirks");
   if (!q) throw std::runtime_error(q.error().message);
   return *q;
 }
@@ -138,12 +139,13 @@ TEST(Uclogic, InitializationAtOpenFeedsTheRealRangesToTheLayout) {
   const auto quirks = native_mode_quirk("v2");
   DeviceInfo d = hs610_vendor_interface();
   int opened = 0;
-  const Expected<void> s = initialize_uclogic_device(d, quirks, [&](std::uint16_t vid, std::uint16_t pid) -> Expected<std::unique_ptr<UsbControl>> {
-    ++opened;
-    EXPECT_EQ(vid, 0x256c);
-    EXPECT_EQ(pid, 0x006d);
-    return std::unique_ptr<UsbControl>(new ProbeDump("digimend_huion_hs610_probe.txt"));
-  });
+  const Expected<void> s = initialize_uclogic_device(
+      d, quirks, [&](std::uint16_t vid, std::uint16_t pid) -> Expected<std::unique_ptr<UsbControl>> {
+        ++opened;
+        EXPECT_EQ(vid, 0x256c);
+        EXPECT_EQ(pid, 0x006d);
+        return std::unique_ptr<UsbControl>(new ProbeDump("digimend_huion_hs610_probe.txt"));
+      });
   ASSERT_TRUE(s) << s.error().message;
   EXPECT_EQ(opened, 1);
   ASSERT_EQ(d.vendor_params.size(), 0x13u);  // "S C8 13 03 ...": bLength 19
@@ -162,10 +164,11 @@ TEST(Uclogic, NoQuirkMeansNoInitialization) {
   DeviceInfo d = hs610_vendor_interface();
   d.vendor_id = 0x1234;
   bool opened = false;
-  const Expected<void> s = initialize_uclogic_device(d, native_mode_quirk("v2"), [&](std::uint16_t, std::uint16_t) -> Expected<std::unique_ptr<UsbControl>> {
-    opened = true;
-    return make_error("unexpected");
-  });
+  const Expected<void> s = initialize_uclogic_device(
+      d, native_mode_quirk("v2"), [&](std::uint16_t, std::uint16_t) -> Expected<std::unique_ptr<UsbControl>> {
+        opened = true;
+        return make_error("unexpected");
+      });
   EXPECT_TRUE(s);
   EXPECT_FALSE(opened);
   EXPECT_TRUE(d.vendor_params.empty());
@@ -174,9 +177,10 @@ TEST(Uclogic, NoQuirkMeansNoInitialization) {
 TEST(Uclogic, UnreachableDeviceKeepsTheQuirkRanges) {
   const auto quirks = native_mode_quirk("v2");
   DeviceInfo d = hs610_vendor_interface();
-  const Expected<void> s = initialize_uclogic_device(d, quirks, [](std::uint16_t, std::uint16_t) -> Expected<std::unique_ptr<UsbControl>> {
-    return make_error("LIBUSB_ERROR_ACCESS");
-  });
+  const Expected<void> s =
+      initialize_uclogic_device(d, quirks, [](std::uint16_t, std::uint16_t) -> Expected<std::unique_ptr<UsbControl>> {
+        return make_error("LIBUSB_ERROR_ACCESS");
+      });
   ASSERT_FALSE(s);
   EXPECT_NE(s.error().message.find("HUION HS610"), std::string::npos) << s.error().message;
   EXPECT_NE(s.error().message.find("LIBUSB_ERROR_ACCESS"), std::string::npos);
@@ -189,9 +193,10 @@ TEST(Uclogic, UnreachableDeviceKeepsTheQuirkRanges) {
 TEST(Uclogic, TextAnswerIsIgnoredAndSaid) {
   const auto quirks = native_mode_quirk("v2");
   DeviceInfo d = hs610_vendor_interface();
-  ASSERT_TRUE(initialize_uclogic_device(d, quirks, [](std::uint16_t, std::uint16_t) -> Expected<std::unique_ptr<UsbControl>> {
-    return std::unique_ptr<UsbControl>(new ProbeDump("digimend_xppen_deco_03_probe.txt"));
-  }));
+  ASSERT_TRUE(
+      initialize_uclogic_device(d, quirks, [](std::uint16_t, std::uint16_t) -> Expected<std::unique_ptr<UsbControl>> {
+        return std::unique_ptr<UsbControl>(new ProbeDump("digimend_xppen_deco_03_probe.txt"));
+      }));
   auto r = resolve_device(d, quirks, {});
   ASSERT_TRUE(r);
   EXPECT_EQ(r->layout.reports[0].x->logical_max, 1000);

@@ -1,13 +1,15 @@
 #include <gtest/gtest.h>
 
 #include "inkshape/host/recording.h"
+
 #include "test_data.h"
 
 namespace inkshape::host {
 namespace {
 
 TEST(UsbhidDump, NewAndOldHeaders) {
-  auto a = parse_usbhid_dump(test::read_file("hid/recordings/digimend_huion_hs610_firmware_pen_pressure.usbhid-dump.txt"));
+  auto a =
+      parse_usbhid_dump(test::read_file("hid/recordings/digimend_huion_hs610_firmware_pen_pressure.usbhid-dump.txt"));
   ASSERT_TRUE(a) << a.error().message;
   ASSERT_EQ(a->devices.size(), 1u);
   EXPECT_EQ(a->devices[0].interface, 1);
@@ -23,7 +25,9 @@ TEST(UsbhidDump, NewAndOldHeaders) {
 }
 
 TEST(UsbhidDump, DescriptorBlocks) {
-  auto r = parse_usbhid_dump("001:005:001:DESCRIPTOR  1579726581.187235\n 05 0D 09 02 A1 01\n C0\n\n001:005:001:STREAM  1579726582.000000\n 0A 00\n\n");
+  auto r = parse_usbhid_dump(
+      "001:005:001:DESCRIPTOR  1579726581.187235\n 05 0D 09 02 A1 01\n C0\n\n001:005:001:STREAM  1579726582.000000\n "
+      "0A 00\n\n");
   ASSERT_TRUE(r) << r.error().message;
   EXPECT_EQ(r->devices[0].descriptor, (std::vector<std::uint8_t>{0x05, 0x0D, 0x09, 0x02, 0xA1, 0x01, 0xC0}));
   EXPECT_EQ(r->events.size(), 1u);
@@ -45,8 +49,9 @@ TEST(UsbhidDump, BadInputNamesTheLine) {
 }
 
 TEST(UsbhidDump, EpochSecondsAndNanosecondFractions) {
-  auto r = parse_usbhid_dump("001:005:001:STREAM 1700000000.123456789\n 0A 01\n\n"
-                             "001:005:001:STREAM 1700000001.5\n 0A 02\n");
+  auto r = parse_usbhid_dump(
+      "001:005:001:STREAM 1700000000.123456789\n 0A 01\n\n"
+      "001:005:001:STREAM 1700000001.5\n 0A 02\n");
   ASSERT_TRUE(r) << r.error().message;
   ASSERT_EQ(r->events.size(), 2u);
   EXPECT_EQ(r->events[1].time_us - r->events[0].time_us, 1500000 - 123456);

@@ -1,9 +1,9 @@
 #include "inkshape/protocol/protocol.h"
 
-#include <gtest/gtest.h>
-
 #include <cstring>
 #include <random>
+
+#include <gtest/gtest.h>
 
 namespace inkshape::protocol {
 namespace {
@@ -18,9 +18,16 @@ std::vector<Frame> samples() {
   m.indices = {0, 1, 2};
   Overlay o;
   o.curves = {{1, {{1, 2}, {3, 4}}}, {2, {}}};
-  return {Hello{kVersion, "inkshaped test"}, Ink{3, Ink::State::drawing, {{1, 2, 0.5f}, {3, 4, 0.75f}}},
-          Ink{3, Ink::State::cancelled, {}}, m, Remove{9}, o, StatusMessage{"blobs", "7 parts"}, SceneEnd{7},
-          Command{Command::Kind::mode, "contour"}, Command{Command::Kind::undo, ""}};
+  return {Hello{kVersion, "inkshaped test"},
+          Ink{3, Ink::State::drawing, {{1, 2, 0.5f}, {3, 4, 0.75f}}},
+          Ink{3, Ink::State::cancelled, {}},
+          m,
+          Remove{9},
+          o,
+          StatusMessage{"blobs", "7 parts"},
+          SceneEnd{7},
+          Command{Command::Kind::mode, "contour"},
+          Command{Command::Kind::undo, ""}};
 }
 
 TEST(Protocol, EveryFrameRoundTrips) {

@@ -1,14 +1,14 @@
 #include "inkshape/replay/synth.h"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
 
+#include <gtest/gtest.h>
+
 #include "inkshape/core/io/sketch_json.h"
 #include "inkshape/core/sketch/errors.h"
-
 #include "inkshape/replay/trace_decode.h"
+
 #include "test_data.h"
 
 namespace inkshape::replay {
@@ -69,8 +69,12 @@ TEST(Synth, RoundTripOfEveryBundledSketch) {
         EXPECT_LT(n.distance, 0.5) << f << " stroke " << k;
         EXPECT_NEAR(p.pressure, n.pressure, 1.0 / 4096) << f << " stroke " << k;
       }
-      EXPECT_LT(std::hypot(got.points.front().x - drawn.points.front().x, got.points.front().y - drawn.points.front().y), 0.5) << f;
-      EXPECT_LT(std::hypot(got.points.back().x - drawn.points.back().x, got.points.back().y - drawn.points.back().y), 0.5) << f;
+      EXPECT_LT(
+          std::hypot(got.points.front().x - drawn.points.front().x, got.points.front().y - drawn.points.front().y), 0.5)
+          << f;
+      EXPECT_LT(std::hypot(got.points.back().x - drawn.points.back().x, got.points.back().y - drawn.points.back().y),
+                0.5)
+          << f;
       for (std::size_t i = 1; i < got.points.size(); ++i) EXPECT_GE(got.points[i].t, got.points[i - 1].t);
     }
   }

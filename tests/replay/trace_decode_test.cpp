@@ -11,7 +11,7 @@ struct Case {
   std::string file;
   std::string descriptor;  // for usbhid-dump captures: the interface's descriptor
   std::uint16_t vid, pid;
-  std::size_t strokes;     // MANIFEST.md
+  std::size_t strokes;  // MANIFEST.md
 };
 
 // Stroke counts from MANIFEST.md. One disagreement, on purpose: the Huion H610 capture starts
@@ -19,10 +19,13 @@ struct Case {
 // tip-switch edges (2), but a resting nib below the contact threshold must not draw (libinput
 // rule, the "a resting pen does not draw"), so one stroke is right.
 const std::vector<Case> kCases = {
-    {"digimend_huion_hs610_vendor_pen_pressure.usbhid-dump.txt", "digimend_huion_hs610_if0_vendor.hex", 0x256c, 0x006d, 1},
+    {"digimend_huion_hs610_vendor_pen_pressure.usbhid-dump.txt", "digimend_huion_hs610_if0_vendor.hex", 0x256c, 0x006d,
+     1},
     {"digimend_huion_hs610_vendor_pen_tilt.usbhid-dump.txt", "digimend_huion_hs610_if0_vendor.hex", 0x256c, 0x006d, 5},
-    {"digimend_huion_hs610_firmware_pen_pressure.usbhid-dump.txt", "digimend_huion_hs610_if1_pen.hex", 0x256c, 0x006d, 1},
-    {"digimend_xppen_deco01v2revb_pen_pressure.usbhid-dump.txt", "digimend_xppen_deco01v2revb_if2_pen.hex", 0x28bd, 0x0905, 1},
+    {"digimend_huion_hs610_firmware_pen_pressure.usbhid-dump.txt", "digimend_huion_hs610_if1_pen.hex", 0x256c, 0x006d,
+     1},
+    {"digimend_xppen_deco01v2revb_pen_pressure.usbhid-dump.txt", "digimend_xppen_deco01v2revb_if2_pen.hex", 0x28bd,
+     0x0905, 1},
     {"digimend_ugee_m708v2_pen_pressure.usbhid-dump.txt", "digimend_ugee_m708v2_if1_pen.hex", 0x28bd, 0x0907, 2},
     {"digimend_10moons_10x6_pen_pressure.usbhid-dump.txt", "digimend_10moons_10x6_if2.hex", 0x08f2, 0x6811, 1},
     {"digimend_kye_easypen_m406_pen_pressure.usbhid-dump.txt", "digimend_kye_easypen_m406.hex", 0x0458, 0x5005, 1},
@@ -99,7 +102,8 @@ TEST(TraceDecode, RecordingWithoutDescriptorSaysSo) {
 
 // Reports shorter than the layout are counted and named with their line; the rest decodes.
 TEST(TraceDecode, MalformedReportsAreCountedNotFatal) {
-  auto rec = host::parse_trace(test::read_file("hid/recordings/digimend_huion_hs610_firmware_pen_pressure.usbhid-dump.txt"));
+  auto rec =
+      host::parse_trace(test::read_file("hid/recordings/digimend_huion_hs610_firmware_pen_pressure.usbhid-dump.txt"));
   ASSERT_TRUE(rec);
   rec->events[100].bytes.resize(4);
   rec->events[200].bytes[0] = 0x42;  // unknown report ID

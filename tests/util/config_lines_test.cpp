@@ -12,7 +12,8 @@ TEST(ConfigLines, TrimRemovesBlanksOnly) {
 }
 
 TEST(ConfigLines, EntriesWithLineNumbersCommentsSkipped) {
-  auto lines = parse_config_lines("# kiosk\ncanvas = 800x600 # wide\n\n  export=out  \n", "k.conf", {.trailing_comments = true});
+  auto lines =
+      parse_config_lines("# kiosk\ncanvas = 800x600 # wide\n\n  export=out  \n", "k.conf", {.trailing_comments = true});
   ASSERT_TRUE(lines) << lines.error().message;
   ASSERT_EQ(lines->size(), 2u);
   EXPECT_EQ((*lines)[0].number, 2u);

@@ -1,10 +1,10 @@
 #include "inkshape/util/text_file.h"
 
-#include <gtest/gtest.h>
-
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include <gtest/gtest.h>
 
 namespace inkshape::util {
 namespace {

@@ -1,11 +1,11 @@
 #include "gl_program.h"
 
 #define GL_GLEXT_PROTOTYPES
-#include <GL/gl.h>
-#include <GL/glext.h>
-
 #include <stdexcept>
 #include <string>
+
+#include <GL/gl.h>
+#include <GL/glext.h>
 
 namespace inkshape::viewer {
 

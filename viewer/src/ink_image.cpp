@@ -1,10 +1,10 @@
 #include "inkshape/viewer/ink_image.h"
 
-#include <png.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+
+#include <png.h>
 
 namespace inkshape::viewer {
 namespace {
@@ -20,7 +20,8 @@ double segment_distance(double px, double py, double ax, double ay, double bx, d
 
 void blend(Image& img, int x, int y, const std::uint8_t* c, double a) {
   if (x < 0 || y < 0 || x >= img.width || y >= img.height || a <= 0) return;
-  std::uint8_t* p = &img.rgb[(static_cast<std::size_t>(y) * static_cast<std::size_t>(img.width) + static_cast<std::size_t>(x)) * 3];
+  std::uint8_t* p =
+      &img.rgb[(static_cast<std::size_t>(y) * static_cast<std::size_t>(img.width) + static_cast<std::size_t>(x)) * 3];
   a = std::min(a, 1.0);
   for (int k = 0; k < 3; ++k) {
     const double v = p[k] * (1 - a) + c[k] * a;

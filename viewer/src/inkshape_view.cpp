@@ -4,18 +4,19 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #define GL_GLEXT_PROTOTYPES
-#include <GL/gl.h>
-
-#include <CLI/CLI.hpp>
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <atomic>
 #include <deque>
 #include <mutex>
 #include <thread>
 
+#include <CLI/CLI.hpp>
+#include <GL/gl.h>
+
 #include "inkshape/viewer/ink_image.h"
+
 #include "renderer.h"
 #include "status_text.h"
 #include "viewer_client.h"
@@ -65,8 +66,10 @@ struct ViewerOptions {
 /// Registers the command line; the size is checked after parsing (parse_size).
 void add_options(CLI::App& app, ViewerOptions& o) {
   app.add_option("--socket", o.socket, "the daemon's Unix socket")->capture_default_str();
-  app.add_option("--screenshot", o.screenshot, "write the view as PNG once a scene has arrived (the final one of a replay, if it comes), then exit");
-  app.add_option("--timeout", o.timeout, "with --screenshot: give up after this many seconds without a scene")->capture_default_str();
+  app.add_option("--screenshot", o.screenshot,
+                 "write the view as PNG once a scene has arrived (the final one of a replay, if it comes), then exit");
+  app.add_option("--timeout", o.timeout, "with --screenshot: give up after this many seconds without a scene")
+      ->capture_default_str();
   app.add_option("--size", o.size, "window (and canvas) size WxH")->capture_default_str();
   app.add_flag("--no-grid", o.no_grid, "no ground grid, shadows or status line (for silhouette comparisons)");
   app.add_option("--orbit", o.orbit, "start orbited by YAW PITCH degrees (default: the sketching view)")->expected(2);
@@ -124,13 +127,16 @@ void on_key(GLFWwindow* w, int key, int, int action, int) {
     case GLFW_KEY_RIGHT: s.camera.yaw += 5; break;
     case GLFW_KEY_UP: s.camera.pitch = std::max(-89.0, s.camera.pitch - 5); break;
     case GLFW_KEY_DOWN: s.camera.pitch = std::min(89.0, s.camera.pitch + 5); break;
-    case GLFW_KEY_EQUAL: case GLFW_KEY_KP_ADD: s.camera.zoom *= 1.1; break;
-    case GLFW_KEY_MINUS: case GLFW_KEY_KP_SUBTRACT: s.camera.zoom /= 1.1; break;
+    case GLFW_KEY_EQUAL:
+    case GLFW_KEY_KP_ADD: s.camera.zoom *= 1.1; break;
+    case GLFW_KEY_MINUS:
+    case GLFW_KEY_KP_SUBTRACT: s.camera.zoom /= 1.1; break;
     case GLFW_KEY_R: s.camera = {}; break;
     case GLFW_KEY_U: s.client->send(protocol::Command{K::undo, ""}); break;
     case GLFW_KEY_Y: s.client->send(protocol::Command{K::redo, ""}); break;
     case GLFW_KEY_E: s.client->send(protocol::Command{K::export_scene, ""}); break;
-    case GLFW_KEY_ESCAPE: case GLFW_KEY_Q: glfwSetWindowShouldClose(w, GLFW_TRUE); break;
+    case GLFW_KEY_ESCAPE:
+    case GLFW_KEY_Q: glfwSetWindowShouldClose(w, GLFW_TRUE); break;
     default: break;
   }
 }
@@ -203,12 +209,18 @@ struct SceneProgress {
   bool have_scene = false, final_scene = false;
 
   void apply(const protocol::Frame& f, viewer::Renderer& renderer) {
-    if (auto* m = std::get_if<protocol::MeshFrame>(&f)) renderer.set_mesh(*m);
-    else if (auto* r = std::get_if<protocol::Remove>(&f)) renderer.remove(r->part);
-    else if (auto* i = std::get_if<protocol::Ink>(&f)) renderer.ink(*i);
-    else if (auto* ov = std::get_if<protocol::Overlay>(&f)) renderer.overlay(*ov);
-    else if (auto* st = std::get_if<protocol::StatusMessage>(&f)) status = st->mode + ": " + st->text;
-    else if (std::holds_alternative<protocol::Hello>(f)) status = "connected";
+    if (auto* m = std::get_if<protocol::MeshFrame>(&f))
+      renderer.set_mesh(*m);
+    else if (auto* r = std::get_if<protocol::Remove>(&f))
+      renderer.remove(r->part);
+    else if (auto* i = std::get_if<protocol::Ink>(&f))
+      renderer.ink(*i);
+    else if (auto* ov = std::get_if<protocol::Overlay>(&f))
+      renderer.overlay(*ov);
+    else if (auto* st = std::get_if<protocol::StatusMessage>(&f))
+      status = st->mode + ": " + st->text;
+    else if (std::holds_alternative<protocol::Hello>(f))
+      status = "connected";
     else if (auto* e = std::get_if<protocol::SceneEnd>(&f)) {
       have_scene = true;
       final_scene = final_scene || e->input_ended;
@@ -226,16 +238,20 @@ int render_loop(GLFWwindow* window, const ViewerOptions& o, State& state, viewer
   const bool shooting = !o.screenshot.empty();
   const auto start = std::chrono::steady_clock::now();
   while (!glfwWindowShouldClose(window)) {
-    if (shooting) glfwWaitEventsTimeout(0.25);  // also watch the timeout
-    else glfwWaitEvents();
+    if (shooting)
+      glfwWaitEventsTimeout(0.25);  // also watch the timeout
+    else
+      glfwWaitEvents();
     const std::deque<protocol::Frame> frames = inbox.take();
     if (!frames.empty()) state.dirty = true;
     for (const auto& f : frames) progress.apply(f, renderer);
     if (inbox.take_disconnected()) {
       state.dirty = true;
       if (!progress.final_scene) progress.status = "daemon gone (" + client.last_error() + "); reconnecting";
-      if (shooting && progress.have_scene) progress.final_scene = true;  // the last scene it sent
-      else renderer.clear();
+      if (shooting && progress.have_scene)
+        progress.final_scene = true;  // the last scene it sent
+      else
+        renderer.clear();
     }
     if (state.dirty || (shooting && progress.final_scene)) {
       state.dirty = false;

@@ -3,14 +3,13 @@
 #include "gl_program.h"
 
 #define GL_GLEXT_PROTOTYPES
-#include <GL/gl.h>
-#include <GL/glext.h>
-
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
 #include <Eigen/Geometry>
+#include <GL/gl.h>
+#include <GL/glext.h>
 
 namespace inkshape::viewer {
 
@@ -108,9 +107,11 @@ void Renderer::set_mesh(const protocol::MeshFrame& m) {
   }
   glBindVertexArray(p.vao);
   glBindBuffer(GL_ARRAY_BUFFER, p.vbo);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(interleaved.size() * sizeof(float)), interleaved.data(), GL_STATIC_DRAW);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(interleaved.size() * sizeof(float)), interleaved.data(),
+               GL_STATIC_DRAW);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, p.ebo);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.indices.size() * sizeof(std::uint32_t)), m.indices.data(), GL_STATIC_DRAW);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.indices.size() * sizeof(std::uint32_t)),
+               m.indices.data(), GL_STATIC_DRAW);
   glEnableVertexAttribArray(0);
   glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
   glEnableVertexAttribArray(1);
@@ -217,9 +218,10 @@ void Renderer::draw(const Camera& camera, int width, int height, int canvas_widt
   };
   glDisable(GL_DEPTH_TEST);
   for (const auto& c : overlay_.curves)
-    canvas_line(c.points.begin(), c.points.end(), c.label == 1 ? std::array<float, 3>{0.3f, 0.5f, 1.0f}
-                                                  : c.label == 2 ? std::array<float, 3>{1.0f, 0.3f, 0.3f}
-                                                                 : std::array<float, 3>{0.6f, 0.6f, 0.6f});
+    canvas_line(c.points.begin(), c.points.end(),
+                c.label == 1   ? std::array<float, 3>{0.3f, 0.5f, 1.0f}
+                : c.label == 2 ? std::array<float, 3>{1.0f, 0.3f, 0.3f}
+                               : std::array<float, 3>{0.6f, 0.6f, 0.6f});
   if (!ink_.empty()) canvas_line(ink_.begin(), ink_.end(), {0.95f, 0.95f, 0.98f});
   glEnable(GL_DEPTH_TEST);
 }

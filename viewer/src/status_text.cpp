@@ -3,20 +3,19 @@
 #include "gl_program.h"
 
 #define GL_GLEXT_PROTOTYPES
-#include <GL/gl.h>
-#include <GL/glext.h>
-#include <stb/stb_truetype.h>
-
 #include <cstdio>
 #include <fstream>
 #include <iterator>
+
+#include <GL/gl.h>
+#include <GL/glext.h>
+#include <stb/stb_truetype.h>
 
 namespace inkshape::viewer {
 
 namespace {
 
-const char* kFontPaths[] = {"/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
-                            "/usr/share/fonts/TTF/DejaVuSans.ttf"};
+const char* kFontPaths[] = {"/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf", "/usr/share/fonts/TTF/DejaVuSans.ttf"};
 
 const char* kVs = R"(#version 330 core
 layout(location = 0) in vec4 vertex;  // xy: pixels from the top-left, zw: texture coordinates
@@ -52,7 +51,8 @@ StatusText::StatusText() {
   std::vector<stbtt_bakedchar> baked(95);
   if (stbtt_BakeFontBitmap(ttf.data(), 0, 16.0f, atlas.data(), kAtlas, kAtlas, 32, 95, baked.data()) <= 0) return;
   for (const stbtt_bakedchar& c : baked)
-    glyphs_.push_back({static_cast<float>(c.x0), static_cast<float>(c.y0), static_cast<float>(c.x1), static_cast<float>(c.y1), c.xoff, c.yoff, c.xadvance});
+    glyphs_.push_back({static_cast<float>(c.x0), static_cast<float>(c.y0), static_cast<float>(c.x1),
+                       static_cast<float>(c.y1), c.xoff, c.yoff, c.xadvance});
   glGenTextures(1, &texture_);
   glBindTexture(GL_TEXTURE_2D, texture_);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
@@ -86,7 +86,8 @@ void StatusText::draw(const std::string& text, int width, int height) {
     const float x0 = x + g.xoff, y0 = baseline + g.yoff, x1 = x0 + (g.x1 - g.x0), y1 = y0 + (g.y1 - g.y0);
     const float s = 1.0f / kAtlas;
     const float u0 = g.x0 * s, v0 = g.y0 * s, u1 = g.x1 * s, v1 = g.y1 * s;
-    glyphs.insert(glyphs.end(), {x0, y0, u0, v0, x1, y0, u1, v0, x1, y1, u1, v1, x0, y0, u0, v0, x1, y1, u1, v1, x0, y1, u0, v1});
+    glyphs.insert(glyphs.end(),
+                  {x0, y0, u0, v0, x1, y0, u1, v0, x1, y1, u1, v1, x0, y0, u0, v0, x1, y1, u1, v1, x0, y1, u0, v1});
     x += g.advance;
     if (x > w - 8) break;
   }

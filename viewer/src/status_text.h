@@ -17,7 +17,7 @@ class StatusText {
 
  private:
   struct Glyph {
-    float x0, y0, x1, y1;    // texture box, pixels
+    float x0, y0, x1, y1;  // texture box, pixels
     float xoff, yoff, advance;
   };
   unsigned texture_ = 0, program_ = 0, vao_ = 0, vbo_ = 0;

@@ -9,6 +9,7 @@
 #include "inkshape/core/geometry/contour_generator.h"
 #include "inkshape/core/implicit/polygonizer.h"
 #include "inkshape/core/sketch/errors.h"
+
 #include "stroke_projection.h"
 
 namespace inkshape::core {
@@ -39,7 +40,8 @@ class Neck {
     return scale_ * ((x - (ca_ + t * axis_)).norm() - radius_at(t));
   }
   double max_radius() const {
-    return std::max_element(profile_.begin(), profile_.end(), [](auto& a, auto& b) { return a.second < b.second; })->second;
+    return std::max_element(profile_.begin(), profile_.end(), [](auto& a, auto& b) { return a.second < b.second; })
+        ->second;
   }
 
  private:
@@ -107,8 +109,8 @@ void add_profile_constraints(const detail::ProjectedStroke& path, double spacing
 }  // namespace
 
 // seed §4.3.3, "Merging with a guidance stroke (with local influence)".
-MergedBlob merge_blobs_guided(const GuidedMergeInput& in, const Stroke& guide, const View& view, const BlobOptions& blobs,
-                              const MergeOptions& o) {
+MergedBlob merge_blobs_guided(const GuidedMergeInput& in, const Stroke& guide, const View& view,
+                              const BlobOptions& blobs, const MergeOptions& o) {
   const VariationalImplicit& f = in.first.surface;
   const VariationalImplicit& g = in.second.surface;
   const double width = merged_width({in.first.width, in.second.width}, blobs, o);

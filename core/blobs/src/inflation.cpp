@@ -38,7 +38,8 @@ void trim_overshoot(std::vector<Eigen::Vector2d>& p) {
         const Eigen::Vector2d x = p[i] + *t * (p[i + 1] - p[i]);
         std::vector<Eigen::Vector2d> loop;
         loop.push_back(x);
-        loop.insert(loop.end(), p.begin() + static_cast<std::ptrdiff_t>(i + 1), p.begin() + static_cast<std::ptrdiff_t>(j + 1));
+        loop.insert(loop.end(), p.begin() + static_cast<std::ptrdiff_t>(i + 1),
+                    p.begin() + static_cast<std::ptrdiff_t>(j + 1));
         p = std::move(loop);
         return;
       }
@@ -83,8 +84,7 @@ InflationInput prepare_inflation(const Stroke& stroke, const View& view, const I
   // Small strokes keep at least ~16 points: 15 px would leave a 40 px circle a triangle.
   const double spacing = std::min(options.resample_px * s, stroke_length / 16.0);
   std::vector<Eigen::Vector2d> c = resample_polyline(raw, spacing);
-  if (c.size() < 3 || !(stroke_length > 0.0))
-    throw InvalidInput("stroke has fewer than 3 distinct points");
+  if (c.size() < 3 || !(stroke_length > 0.0)) throw InvalidInput("stroke has fewer than 3 distinct points");
   trim_overshoot(c);
   const double gap = (c.front() - c.back()).norm();
   if (gap > std::max(options.close_gap_px * s, options.close_gap_fraction * stroke_length))
@@ -94,8 +94,7 @@ InflationInput prepare_inflation(const Stroke& stroke, const View& view, const I
   if (c.size() < 3) throw InvalidInput("stroke has fewer than 3 distinct points");
   if (crosses_itself(c)) throw InvalidInput("stroke crosses itself (draw a simple closed outline)");
   const double area = signed_area(c);
-  if (std::abs(area) < 1e-4 * stroke_length * stroke_length)
-    throw InvalidInput("stroke encloses no area");
+  if (std::abs(area) < 1e-4 * stroke_length * stroke_length) throw InvalidInput("stroke encloses no area");
   if (area < 0) std::reverse(c.begin(), c.end());
 
   InflationInput in;
@@ -119,7 +118,9 @@ std::vector<Constraint> inflation_constraints(const InflationInput& in, const Vi
   const std::vector<Eigen::Vector2d>& c = in.contour;
   const std::size_t n = c.size();
   const Eigen::Matrix3d to_world = view.rotation.transpose();
-  auto world = [&](const Eigen::Vector2d& p, double depth) { return Eigen::Vector3d(to_world * Eigen::Vector3d(p.x(), p.y(), depth)); };
+  auto world = [&](const Eigen::Vector2d& p, double depth) {
+    return Eigen::Vector3d(to_world * Eigen::Vector3d(p.x(), p.y(), depth));
+  };
   std::vector<Eigen::Vector2d> outward(n);
   for (std::size_t i = 0; i < n; ++i) {
     const Eigen::Vector2d t = (c[(i + 1) % n] - c[(i + n - 1) % n]).normalized();
@@ -167,7 +168,8 @@ std::vector<Constraint> inflation_constraints(const InflationInput& in, const Vi
         // the same slope.
         const double radial = std::max(in.width - delta, 1e-6);
         for (const double side : {1.0, -1.0}) {
-          const Eigen::Vector3d nrm = (to_world * Eigen::Vector3d(outward[i].x() * radial, outward[i].y() * radial, side * h)).normalized();
+          const Eigen::Vector3d nrm =
+              (to_world * Eigen::Vector3d(outward[i].x() * radial, outward[i].y() * radial, side * h)).normalized();
           const Eigen::Vector3d zp = world(p, side * h);
           out.push_back({zp, 0.0});
           out.push_back({zp + o.plus_offset * nrm, 1.0});

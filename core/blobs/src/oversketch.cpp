@@ -4,6 +4,7 @@
 
 #include "inkshape/core/geometry/contour_generator.h"
 #include "inkshape/core/sketch/errors.h"
+
 #include "stroke_projection.h"
 
 namespace inkshape::core {
@@ -34,7 +35,8 @@ OversketchedBlob oversketch_blob(const Blob& blob, const Stroke& target, const V
   std::vector<int> pairs;
   std::vector<Constraint> all;
   std::vector<int> all_pairs;
-  sample_surface_constraints(mesh, spacing, o.plus_offset, [](const Eigen::Vector3d&) { return true; }, all, all_pairs);
+  sample_surface_constraints(
+      mesh, spacing, o.plus_offset, [](const Eigen::Vector3d&) { return true; }, all, all_pairs);
   sample_surface_constraints(mesh, spacing, o.plus_offset, outside_influence, candidates, pairs);
   OversketchedBlob report;
   report.removed_constraints = all.size() - candidates.size();

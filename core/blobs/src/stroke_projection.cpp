@@ -3,8 +3,8 @@
 #include <cmath>
 #include <string>
 
-#include "inkshape/core/sketch/errors.h"
 #include "inkshape/core/geometry/polyline.h"
+#include "inkshape/core/sketch/errors.h"
 
 namespace inkshape::core::detail {
 
@@ -37,7 +37,8 @@ std::pair<const SilhouettePoint*, double> nearest_in_image(const std::vector<Sil
   return {best, best_d};
 }
 
-ProjectedStroke project_between_silhouettes(const Stroke& stroke, const View& view, const std::vector<SilhouettePoint>& a,
+ProjectedStroke project_between_silhouettes(const Stroke& stroke, const View& view,
+                                            const std::vector<SilhouettePoint>& a,
                                             const std::vector<SilhouettePoint>& b, double snap_px, double resample_px) {
   if (stroke.points.size() < 2) throw InvalidInput("the stroke has fewer than 2 points");
   std::vector<Eigen::Vector2d> canvas;

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "inkshape/core/sketch/errors.h"
 #include "inkshape/core/geometry/plane.h"
+#include "inkshape/core/sketch/errors.h"
 
 namespace inkshape::core {
 
@@ -59,7 +59,8 @@ class OuterRegion {
 
   /// 1: outer, 0: enclosed, -1: on a contour (unknown).
   int classify(const Eigen::Vector2d& p) const {
-    const int x = static_cast<int>(std::floor((p.x() - origin_.x()) / cell_)), y = static_cast<int>(std::floor((p.y() - origin_.y()) / cell_));
+    const int x = static_cast<int>(std::floor((p.x() - origin_.x()) / cell_)),
+              y = static_cast<int>(std::floor((p.y() - origin_.y()) / cell_));
     if (x < 0 || y < 0 || x >= w_ || y >= h_) return 1;
     const char s = state_[static_cast<std::size_t>(y) * w_ + x];
     return s == kWall ? -1 : s == kOuter ? 1 : 0;
@@ -79,7 +80,8 @@ class OuterRegion {
     const int n = static_cast<int>(std::ceil((b - a).norm() / (0.5 * cell_))) + 1;
     for (int i = 0; i <= n; ++i) {
       const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(i) / n);
-      const int x = static_cast<int>(std::floor((p.x() - origin_.x()) / cell_)), y = static_cast<int>(std::floor((p.y() - origin_.y()) / cell_));
+      const int x = static_cast<int>(std::floor((p.x() - origin_.x()) / cell_)),
+                y = static_cast<int>(std::floor((p.y() - origin_.y()) / cell_));
       if (x >= 0 && y >= 0 && x < w_ && y < h_) state_[static_cast<std::size_t>(y) * w_ + x] = kWall;
     }
   }
@@ -129,13 +131,20 @@ void check_completable(const ContourJunctions& j, const CompletabilityOptions& o
       for (const auto& f : j.endpoints)
         if ((f.chain == e.chain && f.kind == EndpointKind::tee) || f.touched_chain == e.chain) meets = true;
       if (!meets)
-        throw UncompletableDrawing(Reason::open_segment, "open segment: " + strokes_of(ch) + " from " + plane::describe(ch.points.front()) + " to " +
-                                                             plane::describe(ch.points.back()) + " lies outside every outline and meets no other contour, so no surface can have it as its outline");
-      throw UncompletableDrawing(Reason::cusp_in_outer_region, "cusp in the outer region: " + strokes_of(ch) + " ends at " + plane::describe(e.position) +
-                                                                     " outside every outline (a cusp needs surface around it)");
+        throw UncompletableDrawing(
+            Reason::open_segment,
+            "open segment: " + strokes_of(ch) + " from " + plane::describe(ch.points.front()) + " to " +
+                plane::describe(ch.points.back()) +
+                " lies outside every outline and meets no other contour, so no surface can have it as its outline");
+      throw UncompletableDrawing(Reason::cusp_in_outer_region,
+                                 "cusp in the outer region: " + strokes_of(ch) + " ends at " +
+                                     plane::describe(e.position) +
+                                     " outside every outline (a cusp needs surface around it)");
     } else if (outer.classify_along(e.position, e.direction, o.probe_px) == 1) {
-      throw UncompletableDrawing(Reason::tee_in_outer_region, "T-junction in the outer region: " + strokes_of(ch) + " ends at " + plane::describe(e.position) +
-                                                                  " on a contour with nothing behind it (its hidden continuation would lie outside every outline)");
+      throw UncompletableDrawing(
+          Reason::tee_in_outer_region,
+          "T-junction in the outer region: " + strokes_of(ch) + " ends at " + plane::describe(e.position) +
+              " on a contour with nothing behind it (its hidden continuation would lie outside every outline)");
     }
   }
   for (const auto& ch : j.chains) {
@@ -146,8 +155,11 @@ void check_completable(const ContourJunctions& j, const CompletabilityOptions& o
       if ((b - a).norm() == 0) continue;
       if (outer.classify_along(0.5 * (a + b), plane::user_left(b - a), o.probe_px) == 1)
         throw UncompletableDrawing(Reason::clockwise_outline,
-                                   ch.closed ? "clockwise outermost contour: " + strokes_of(ch) + " runs clockwise (the surface lies to the left of a stroke, so an outline is drawn counter-clockwise)"
-                                             : "the outer region lies on the surface side of " + strokes_of(ch) + " near " + plane::describe(a) +
+                                   ch.closed ? "clockwise outermost contour: " + strokes_of(ch) +
+                                                   " runs clockwise (the surface lies to the left of a stroke, so an "
+                                                   "outline is drawn counter-clockwise)"
+                                             : "the outer region lies on the surface side of " + strokes_of(ch) +
+                                                   " near " + plane::describe(a) +
                                                    " (the surface lies to the left of a stroke: reverse it)");
     }
   }
@@ -161,8 +173,11 @@ void check_completable(const ContourJunctions& j, const CompletabilityOptions& o
     const Eigen::Vector2d inner = e.at_start ? stem[1] : stem[stem.size() - 2];
     const Eigen::Vector2d arriving = (e.position - inner).normalized();
     if (plane::user_left(along).dot(arriving) < -std::sin(kTangentTeeRadians))
-      throw UncompletableDrawing(Reason::tee_from_surface_side, "T-junction at " + plane::describe(e.position) + ": " + strokes_of(j.chains[static_cast<std::size_t>(e.chain)]) +
-                                                                    " arrives from the surface side of the contour it ends on, where it would be hidden");
+      throw UncompletableDrawing(
+          Reason::tee_from_surface_side,
+          "T-junction at " + plane::describe(e.position) + ": " +
+              strokes_of(j.chains[static_cast<std::size_t>(e.chain)]) +
+              " arrives from the surface side of the contour it ends on, where it would be hidden");
   }
 }
 

@@ -20,8 +20,7 @@ CurveMeasure measure_curve(const std::vector<Eigen::Vector2d>& c, const Completi
     length += (c[i] - c[i - 1]).norm() / unit;
     if (i + 1 < c.size()) {
       const Eigen::Vector2d e0 = c[i] - c[i - 1], e1 = c[i + 1] - c[i];
-      if (e0.squaredNorm() > 0 && e1.squaredNorm() > 0)
-        turning += plane::angle_between(e0, e1);
+      if (e0.squaredNorm() > 0 && e1.squaredNorm() > 0) turning += plane::angle_between(e0, e1);
     }
   }
   return {length, turning};

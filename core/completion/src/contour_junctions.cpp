@@ -4,9 +4,9 @@
 #include <limits>
 #include <string>
 
-#include "inkshape/core/sketch/errors.h"
-#include "inkshape/core/geometry/polyline.h"
 #include "inkshape/core/geometry/plane.h"
+#include "inkshape/core/geometry/polyline.h"
+#include "inkshape/core/sketch/errors.h"
 
 namespace inkshape::core {
 
@@ -39,7 +39,8 @@ std::vector<ContourChain> stroke_chains(const Sketch& sketch, const JunctionOpti
     for (const StrokePoint& p : sketch.strokes[s].points) raw.emplace_back(p.x, p.y);
     ContourChain c;
     c.points = resample_polyline(raw, o.resample_px);
-    if (!raw.empty() && c.points.size() >= 1 && (raw.back() - c.points.back()).norm() > 1e-9) c.points.push_back(raw.back());
+    if (!raw.empty() && c.points.size() >= 1 && (raw.back() - c.points.back()).norm() > 1e-9)
+      c.points.push_back(raw.back());
     if (c.points.size() < 2) throw InvalidInput("strokes[" + std::to_string(s) + "]: fewer than 2 distinct points");
     c.strokes = {static_cast<int>(s)};
     chains.push_back(std::move(c));
@@ -54,7 +55,8 @@ bool regular_join(const ContourChain& a, const ContourChain& b, const JunctionOp
   d = gap.norm();
   if (d > o.regular_px) return false;
   if (d <= o.same_point_px) return true;
-  const Eigen::Vector2d before = a.points.back() - a.points[a.points.size() - 2], after = b.points[1] - b.points.front();
+  const Eigen::Vector2d before = a.points.back() - a.points[a.points.size() - 2],
+                        after = b.points[1] - b.points.front();
   return plane::angle_between(gap, before) < o.regular_angle && plane::angle_between(gap, after) < o.regular_angle;
 }
 
@@ -107,7 +109,7 @@ ContourEndpoint classify_end(const ContourJunctions& out, const std::vector<std:
     const std::size_t segments = out.chains[k].closed ? q.size() : q.size() - 1;
     for (std::size_t i = 0; i < segments; ++i) {
       // Distances from the stroke's own end, not from a point it was snapped to so far.
-      const Eigen::Vector2d& a = q[i], & b = q[(i + 1) % q.size()];
+      const Eigen::Vector2d &a = q[i], &b = q[(i + 1) % q.size()];
       const double t = plane::segment_parameter(a, b, end);
       const Eigen::Vector2d x = a + t * (b - a);
       const double dist = (x - end).norm();
@@ -136,8 +138,7 @@ ContourEndpoint classify_end(const ContourJunctions& out, const std::vector<std:
 ContourJunctions find_junctions(const Sketch& sketch, const JunctionOptions& o) {
   ContourJunctions out;
   out.chains = stroke_chains(sketch, o);
-  while (glue_one(out.chains, o)) {
-  }
+  while (glue_one(out.chains, o)) {}
   std::vector<std::vector<double>> arc_at;
   for (const ContourChain& c : out.chains) arc_at.push_back(arc_lengths(c.points));
   // The remaining ends: tees where they touch a contour's interior, else cusps.

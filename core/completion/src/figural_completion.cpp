@@ -2,8 +2,8 @@
 
 #include <string>
 
-#include "inkshape/core/sketch/errors.h"
 #include "inkshape/core/completion/huffman_validator.h"
+#include "inkshape/core/sketch/errors.h"
 
 namespace inkshape::core {
 
@@ -25,7 +25,8 @@ FiguralCompletion complete_figure(const Sketch& sketch, const FiguralCompletionO
   for (std::size_t a = 0; a < j.endpoints.size(); ++a)
     for (std::size_t b = 0; b < j.endpoints.size(); ++b) {
       if (a == b || j.endpoints[a].at_start || !j.endpoints[b].at_start) {
-        if (a < b && j.endpoints[a].at_start == j.endpoints[b].at_start) ++out.rejected[static_cast<std::size_t>(PairRule::orientation)];
+        if (a < b && j.endpoints[a].at_start == j.endpoints[b].at_start)
+          ++out.rejected[static_cast<std::size_t>(PairRule::orientation)];
         continue;
       }
       PairCompletion c = complete_pair(j, static_cast<int>(a), static_cast<int>(b), table, ho);
@@ -68,12 +69,13 @@ FiguralCompletion complete_figure(const Sketch& sketch, const FiguralCompletionO
     if (j.endpoints.empty()) break;
   }
   if (out.configurations.empty()) {
-    std::string why = "no valid pairing: " + std::to_string(j.endpoints.size()) + " endpoints (" + std::to_string(j.tees()) + " tees, " +
-                      std::to_string(j.cusps()) + " cusps), " + std::to_string(out.candidate_pairs) + " pairs pass the rules";
+    std::string why = "no valid pairing: " + std::to_string(j.endpoints.size()) + " endpoints (" +
+                      std::to_string(j.tees()) + " tees, " + std::to_string(j.cusps()) + " cusps), " +
+                      std::to_string(out.candidate_pairs) + " pairs pass the rules";
     // What turned the others down (orientation is left out: half of all pairs fail it by design).
     std::string rejected;
-    for (PairRule r : {PairRule::rule1_tee_side, PairRule::rule2_cusp_side, PairRule::rule3_cusp_direction, PairRule::rule4_crosses_visible,
-                       PairRule::rule5_crosses_hidden})
+    for (PairRule r : {PairRule::rule1_tee_side, PairRule::rule2_cusp_side, PairRule::rule3_cusp_direction,
+                       PairRule::rule4_crosses_visible, PairRule::rule5_crosses_hidden})
       if (const std::size_t n = out.rejected[static_cast<std::size_t>(r)]; n > 0)
         rejected += (rejected.empty() ? "" : ", ") + std::to_string(n) + " by " + pair_rule_name(r);
     if (!rejected.empty()) why += " (rejected: " + rejected + ")";

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "inkshape/core/sketch/errors.h"
 #include "inkshape/core/geometry/plane.h"
+#include "inkshape/core/sketch/errors.h"
 
 namespace inkshape::core {
 
@@ -50,7 +50,8 @@ Eigen::Vector2d abreast(const ContourChain& chain, const ContourEndpoint& e, con
 }
 
 // Rules 1-3 at one endpoint of the contour; `from_start` when the contour leaves this endpoint.
-PairRule check_endpoint(const ContourJunctions& j, const ContourEndpoint& e, const CubicBezier& piece, bool from_start) {
+PairRule check_endpoint(const ContourJunctions& j, const ContourEndpoint& e, const CubicBezier& piece,
+                        bool from_start) {
   const Eigen::Vector2d probe = rule_probe(piece, from_start);
   if (e.kind == EndpointKind::tee) {
     // Rule 1: the hidden contour continues on the occluding contour's surface side (its left):
@@ -76,8 +77,10 @@ bool near_any(const Eigen::Vector2d& x, std::initializer_list<Eigen::Vector2d> p
 }  // namespace
 
 // seed §3.4.3: pairwise completion and its consistency checks.
-PairCompletion complete_pair(const ContourJunctions& j, int a, int b, const HiddenCuspTable& table, const HiddenContourOptions& o) {
-  if (a < 0 || b < 0 || a == b || static_cast<std::size_t>(a) >= j.endpoints.size() || static_cast<std::size_t>(b) >= j.endpoints.size())
+PairCompletion complete_pair(const ContourJunctions& j, int a, int b, const HiddenCuspTable& table,
+                             const HiddenContourOptions& o) {
+  if (a < 0 || b < 0 || a == b || static_cast<std::size_t>(a) >= j.endpoints.size() ||
+      static_cast<std::size_t>(b) >= j.endpoints.size())
     throw InvalidInput("complete_pair: bad endpoint indices");
   PairCompletion out;
   // Orient: the contour leaves the endpoint where a visible chain ends.
@@ -112,7 +115,8 @@ PairCompletion complete_pair(const ContourJunctions& j, int a, int b, const Hidd
     CurveMeasure m1 = measure_curve(h.pieces[0].sample(o.energy.samples), o.energy);
     CurveMeasure m2 = measure_curve(h.pieces[1].sample(o.energy.samples), o.energy);
     h.energy = std::exp(m1.length + m2.length) * (m1.turning + m2.turning) +
-               endpoint_energy(from.direction, -hc.direction, o.energy) + endpoint_energy(-hc.direction, to.direction, o.energy);
+               endpoint_energy(from.direction, -hc.direction, o.energy) +
+               endpoint_energy(-hc.direction, to.direction, o.energy);
   }
   if (PairRule r = check_endpoint(j, from, h.pieces.front(), true); r != PairRule::ok) {
     out.rule = r;
@@ -159,9 +163,11 @@ PairRule cusp_branch_rule(const Eigen::Vector2d& cusp, const Eigen::Vector2d& di
   return PairRule::ok;
 }
 
-bool hidden_contours_cross(const HiddenContour& a, const HiddenContour& b, const ContourJunctions& j, const HiddenContourOptions& o) {
+bool hidden_contours_cross(const HiddenContour& a, const HiddenContour& b, const ContourJunctions& j,
+                           const HiddenContourOptions& o) {
   const auto pos = [&](int e) { return j.endpoints[static_cast<std::size_t>(e)].position; };
-  for (const Eigen::Vector2d& x : plane::polyline_crossings(a.polyline(o.samples_per_piece), b.polyline(o.samples_per_piece))) {
+  for (const Eigen::Vector2d& x :
+       plane::polyline_crossings(a.polyline(o.samples_per_piece), b.polyline(o.samples_per_piece))) {
     // Away from endpoints the two share (the same point of the drawing).
     bool shared = false;
     for (int ea : {a.from, a.to})

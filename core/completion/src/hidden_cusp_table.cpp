@@ -73,8 +73,12 @@ double wrap(double a) {
 
 HiddenCuspTable::HiddenCuspTable(RandomWalkModel model, int alpha_bins, int phi_bins, std::vector<double> scales_steps,
                                  std::vector<HiddenCuspEntry> entries, unsigned long long walks)
-    : model_(model), alpha_bins_(alpha_bins), phi_bins_(phi_bins), scales_(std::move(scales_steps)),
-      entries_(std::move(entries)), walks_(walks) {
+    : model_(model),
+      alpha_bins_(alpha_bins),
+      phi_bins_(phi_bins),
+      scales_(std::move(scales_steps)),
+      entries_(std::move(entries)),
+      walks_(walks) {
   if (alpha_bins_ < 1 || phi_bins_ < 1 || scales_.empty() ||
       entries_.size() != scales_.size() * static_cast<std::size_t>(alpha_bins_) * phi_bins_)
     throw InvalidInput("hidden-cusp table: entries do not match its dimensions");
@@ -145,7 +149,8 @@ HiddenCuspEntry HiddenCuspTable::normalized(double alpha, double phi, double sca
   const std::size_t i1 = static_cast<std::size_t>(hi - scales_.begin()), i0 = i1 - 1;
   const double t = std::log(scale_steps / scales_[i0]) / std::log(scales_[i1] / scales_[i0]);
   const HiddenCuspEntry a = bilinear(i0, alpha, phi), b = bilinear(i1, alpha, phi);
-  const double c = (1 - t) * std::cos(a.theta) + t * std::cos(b.theta), s = (1 - t) * std::sin(a.theta) + t * std::sin(b.theta);
+  const double c = (1 - t) * std::cos(a.theta) + t * std::cos(b.theta),
+               s = (1 - t) * std::sin(a.theta) + t * std::sin(b.theta);
   return {static_cast<float>((1 - t) * a.x + t * b.x), static_cast<float>((1 - t) * a.y + t * b.y),
           static_cast<float>(std::atan2(s, c)), static_cast<float>((1 - t) * a.log_p + t * b.log_p)};
 }

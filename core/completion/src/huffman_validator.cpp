@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 
 #include "inkshape/core/geometry/plane.h"
@@ -49,7 +49,7 @@ Eigen::Vector2d end_direction(const DrawingEdge& e, bool at_start) {
 double distance_to(const DrawingEdge& e, const Eigen::Vector2d& p) {
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t i = 1; i < e.points.size(); ++i) {
-    const Eigen::Vector2d& a = e.points[i - 1], & b = e.points[i];
+    const Eigen::Vector2d &a = e.points[i - 1], &b = e.points[i];
     best = std::min(best, (a + plane::segment_parameter(a, b, p) * (b - a) - p).norm());
   }
   return best;
@@ -84,18 +84,21 @@ bool incidence(const LabeledDrawing& d, Incidence& inc, Violations& out) {
   inc.out.assign(nv, {});
   for (std::size_t k = 0; k < ne; ++k) {
     const DrawingEdge& e = d.edges[k];
-    if (e.from < 0 || e.to < 0 || static_cast<std::size_t>(e.from) >= nv || static_cast<std::size_t>(e.to) >= nv || e.points.size() < 2) {
+    if (e.from < 0 || e.to < 0 || static_cast<std::size_t>(e.from) >= nv || static_cast<std::size_t>(e.to) >= nv ||
+        e.points.size() < 2) {
       out.push_back("edge " + std::to_string(k) + " is malformed");
       return false;
     }
-    if (e.next < 0 || static_cast<std::size_t>(e.next) >= ne || d.edges[static_cast<std::size_t>(e.next)].from != e.to) {
+    if (e.next < 0 || static_cast<std::size_t>(e.next) >= ne ||
+        d.edges[static_cast<std::size_t>(e.next)].from != e.to) {
       out.push_back("edge " + std::to_string(k) + " does not continue into an edge at its end: the contour is open");
       return false;
     }
     inc.in[static_cast<std::size_t>(e.to)].push_back(static_cast<int>(k));
     inc.out[static_cast<std::size_t>(e.from)].push_back(static_cast<int>(k));
     if (e.hidden ? e.label < 1 : e.label != 0)
-      out.push_back("edge " + std::to_string(k) + (e.hidden ? " is hidden with label " : " is visible with label ") + std::to_string(e.label));
+      out.push_back("edge " + std::to_string(k) + (e.hidden ? " is hidden with label " : " is visible with label ") +
+                    std::to_string(e.label));
   }
   return true;
 }
@@ -108,9 +111,12 @@ void check_cusp(const LabeledDrawing& d, const DrawingVertex& x, int arriving_ed
   const DrawingEdge& a = d.edges[static_cast<std::size_t>(arriving_edge)];
   const DrawingEdge& b = d.edges[static_cast<std::size_t>(leaving_edge)];
   if (std::abs(a.label - b.label) != 1)
-    out.push_back("cusp at " + where + ": branch labels " + std::to_string(a.label) + " and " + std::to_string(b.label) + " differ by other than 1");
+    out.push_back("cusp at " + where + ": branch labels " + std::to_string(a.label) + " and " +
+                  std::to_string(b.label) + " differ by other than 1");
   if ((x.kind == VertexKind::visible_cusp) != (a.hidden != b.hidden))
-    out.push_back("cusp at " + where + (x.kind == VertexKind::visible_cusp ? ": a visible cusp needs one visible branch" : ": a hidden cusp has a visible branch"));
+    out.push_back("cusp at " + where +
+                  (x.kind == VertexKind::visible_cusp ? ": a visible cusp needs one visible branch"
+                                                      : ": a hidden cusp has a visible branch"));
   // The two compared at the same distance from the cusp, since both may curve the same way, and a
   // quarter of the shorter branch out: branches leave a cusp tangent, so nearer in they are
   // closer together than their sampling is fine.
@@ -130,7 +136,9 @@ void check_tee(const LabeledDrawing& d, const DrawingVertex& x, const std::vecto
     const DrawingEdge* out;
   };
   std::vector<Through> t;
-  for (int k : arriving) t.push_back({&d.edges[static_cast<std::size_t>(k)], &d.edges[static_cast<std::size_t>(d.edges[static_cast<std::size_t>(k)].next)]});
+  for (int k : arriving)
+    t.push_back({&d.edges[static_cast<std::size_t>(k)],
+                 &d.edges[static_cast<std::size_t>(d.edges[static_cast<std::size_t>(k)].next)]});
   const bool keeps0 = t[0].in->label == t[0].out->label, keeps1 = t[1].in->label == t[1].out->label;
   if (keeps0 == keeps1) {
     out.push_back("T-junction at " + where + ": exactly one contour must keep its label (the occluding one)");
@@ -149,11 +157,12 @@ void check_tee(const LabeledDrawing& d, const DrawingVertex& x, const std::vecto
   const DrawingEdge& on_left = in_left ? *back.in : *back.out;
   const DrawingEdge& on_right = in_left ? *back.out : *back.in;
   if (on_left.label != on_right.label + 2)
-    out.push_back("T-junction at " + where + ": the occluded contour has " + std::to_string(on_right.label) + " on the right and " +
-                  std::to_string(on_left.label) + " on the left (surface) side of the occluding one, not b and b + 2");
+    out.push_back("T-junction at " + where + ": the occluded contour has " + std::to_string(on_right.label) +
+                  " on the right and " + std::to_string(on_left.label) +
+                  " on the left (surface) side of the occluding one, not b and b + 2");
   if (a > on_right.label)
-    out.push_back("T-junction at " + where + ": the occluding contour (label " + std::to_string(a) + ") is behind the occluded one (" +
-                  std::to_string(on_right.label) + ")");
+    out.push_back("T-junction at " + where + ": the occluding contour (label " + std::to_string(a) +
+                  ") is behind the occluded one (" + std::to_string(on_right.label) + ")");
 }
 
 /// The junction rules at every vertex: as many contours arrive as leave, cusps and tees as above.
@@ -163,13 +172,18 @@ void check_vertices(const LabeledDrawing& d, const Incidence& inc, Violations& o
     const std::string where = plane::describe(x.position);
     const std::size_t n = inc.in[v].size();
     if (n != inc.out[v].size()) {
-      out.push_back("vertex at " + where + ": " + std::to_string(n) + " contours arrive, " + std::to_string(inc.out[v].size()) + " leave");
+      out.push_back("vertex at " + where + ": " + std::to_string(n) + " contours arrive, " +
+                    std::to_string(inc.out[v].size()) + " leave");
     } else if (x.kind == VertexKind::visible_cusp || x.kind == VertexKind::hidden_cusp) {
-      if (n != 1) out.push_back("cusp at " + where + " joins " + std::to_string(n) + " contours");
-      else check_cusp(d, x, inc.in[v][0], inc.out[v][0], out);
+      if (n != 1)
+        out.push_back("cusp at " + where + " joins " + std::to_string(n) + " contours");
+      else
+        check_cusp(d, x, inc.in[v][0], inc.out[v][0], out);
     } else if (x.kind == VertexKind::tee) {
-      if (n != 2) out.push_back("T-junction at " + where + " joins " + std::to_string(n) + " contours, not 2");
-      else check_tee(d, x, inc.in[v], out);
+      if (n != 2)
+        out.push_back("T-junction at " + where + " joins " + std::to_string(n) + " contours, not 2");
+      else
+        check_tee(d, x, inc.in[v], out);
     }
   }
 }
@@ -211,7 +225,8 @@ void check_sheet_counts(const LabeledDrawing& d, Violations& out) {
       out.push_back(near + ": " + std::to_string(left) + " sheets on its left, " + std::to_string(right) +
                     " on its right (the surface side has two more)");
     else if (d.edges[k].label > right)
-      out.push_back(near + ": label " + std::to_string(d.edges[k].label) + " but only " + std::to_string(right) + " sheets beside it");
+      out.push_back(near + ": label " + std::to_string(d.edges[k].label) + " but only " + std::to_string(right) +
+                    " sheets beside it");
   }
 }
 
@@ -226,7 +241,9 @@ void check_cusp_parity(const LabeledDrawing& d, Violations& out) {
       const VertexKind kind = d.vertices[static_cast<std::size_t>(d.edges[e].to)].kind;
       cusps += kind == VertexKind::visible_cusp || kind == VertexKind::hidden_cusp;
     }
-    if (cusps % 2 != 0) out.push_back("a closed contour through " + plane::describe(d.edges[k].points.front()) + " has " + std::to_string(cusps) + " cusps (odd)");
+    if (cusps % 2 != 0)
+      out.push_back("a closed contour through " + plane::describe(d.edges[k].points.front()) + " has " +
+                    std::to_string(cusps) + " cusps (odd)");
   }
 }
 

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <string>
 
-#include "inkshape/core/sketch/errors.h"
 #include "inkshape/core/geometry/plane.h"
+#include "inkshape/core/sketch/errors.h"
 
 namespace inkshape::core {
 
@@ -24,9 +24,11 @@ void check_hidden_pairing(const ContourJunctions& j, const std::vector<HiddenCon
   std::vector<int> leaving(n, -1), arriving(n, -1);
   for (std::size_t h = 0; h < hidden.size(); ++h) {
     const int f = hidden[h].from, t = hidden[h].to;
-    if (f < 0 || t < 0 || static_cast<std::size_t>(f) >= n || static_cast<std::size_t>(t) >= n || leaving[static_cast<std::size_t>(f)] >= 0 ||
-        arriving[static_cast<std::size_t>(t)] >= 0 || j.endpoints[static_cast<std::size_t>(f)].at_start || !j.endpoints[static_cast<std::size_t>(t)].at_start)
-      throw InvalidInput("label_drawing: hidden contour " + std::to_string(h) + " does not join a contour's end to a contour's start");
+    if (f < 0 || t < 0 || static_cast<std::size_t>(f) >= n || static_cast<std::size_t>(t) >= n ||
+        leaving[static_cast<std::size_t>(f)] >= 0 || arriving[static_cast<std::size_t>(t)] >= 0 ||
+        j.endpoints[static_cast<std::size_t>(f)].at_start || !j.endpoints[static_cast<std::size_t>(t)].at_start)
+      throw InvalidInput("label_drawing: hidden contour " + std::to_string(h) +
+                         " does not join a contour's end to a contour's start");
     leaving[static_cast<std::size_t>(f)] = static_cast<int>(h);
     arriving[static_cast<std::size_t>(t)] = static_cast<int>(h);
   }
@@ -42,10 +44,12 @@ std::vector<Cut> tee_cuts(const ContourJunctions& j, std::size_t c, const std::v
   for (std::size_t e = 0; e < j.endpoints.size(); ++e) {
     const ContourEndpoint& p = j.endpoints[e];
     if (p.kind != EndpointKind::tee || p.touched_chain != static_cast<int>(c)) continue;
-    cuts.push_back({p.touched_segment, plane::segment_parameter(q[p.touched_segment], q[(p.touched_segment + 1) % q.size()], p.position),
+    cuts.push_back({p.touched_segment,
+                    plane::segment_parameter(q[p.touched_segment], q[(p.touched_segment + 1) % q.size()], p.position),
                     endpoint_vertex[e]});
   }
-  std::sort(cuts.begin(), cuts.end(), [](const Cut& l, const Cut& r) { return l.segment != r.segment ? l.segment < r.segment : l.t < r.t; });
+  std::sort(cuts.begin(), cuts.end(),
+            [](const Cut& l, const Cut& r) { return l.segment != r.segment ? l.segment < r.segment : l.t < r.t; });
   return cuts;
 }
 
@@ -94,7 +98,8 @@ void open_chain_edges(LabeledDrawing& d, const ContourJunctions& j, std::size_t 
   const auto& q = j.chains[c].points;
   int start_vertex = -1, end_vertex = -1;
   for (std::size_t e = 0; e < j.endpoints.size(); ++e)
-    if (j.endpoints[e].chain == static_cast<int>(c)) (j.endpoints[e].at_start ? start_vertex : end_vertex) = endpoint_vertex[e];
+    if (j.endpoints[e].chain == static_cast<int>(c))
+      (j.endpoints[e].at_start ? start_vertex : end_vertex) = endpoint_vertex[e];
   std::vector<Cut> all;
   all.push_back({0, 0.0, start_vertex});
   all.insert(all.end(), cuts.begin(), cuts.end());
@@ -105,7 +110,8 @@ void open_chain_edges(LabeledDrawing& d, const ContourJunctions& j, std::size_t 
     DrawingEdge e;
     e.points.push_back(k == 0 ? d.vertices[static_cast<std::size_t>(start_vertex)].position : point_at(q, a));
     for (std::size_t i = a.segment + 1; i <= b.segment; ++i) e.points.push_back(q[i]);
-    e.points.push_back(k + 2 == all.size() ? d.vertices[static_cast<std::size_t>(end_vertex)].position : point_at(q, b));
+    e.points.push_back(k + 2 == all.size() ? d.vertices[static_cast<std::size_t>(end_vertex)].position
+                                           : point_at(q, b));
     e.from = a.vertex;
     e.to = b.vertex;
     d.edges.push_back(std::move(e));
@@ -115,7 +121,8 @@ void open_chain_edges(LabeledDrawing& d, const ContourJunctions& j, std::size_t 
 /// The hidden edges (with their hidden cusps), linked from the chain that ends at `from` to the
 /// chain that starts at `to`.
 void add_hidden_edges(LabeledDrawing& d, const ContourJunctions& j, const std::vector<HiddenContour>& hidden,
-                      const std::vector<int>& endpoint_vertex, const std::vector<int>& chain_first, const std::vector<int>& chain_last) {
+                      const std::vector<int>& endpoint_vertex, const std::vector<int>& chain_first,
+                      const std::vector<int>& chain_last) {
   for (const HiddenContour& h : hidden) {
     const std::size_t first = d.edges.size();
     int at = endpoint_vertex[static_cast<std::size_t>(h.from)];
@@ -132,10 +139,14 @@ void add_hidden_edges(LabeledDrawing& d, const ContourJunctions& j, const std::v
         at = endpoint_vertex[static_cast<std::size_t>(h.to)];
       }
       e.to = at;
-      e.next = k + 1 < h.pieces.size() ? static_cast<int>(d.edges.size() + 1) : chain_first[static_cast<std::size_t>(j.endpoints[static_cast<std::size_t>(h.to)].chain)];
+      e.next = k + 1 < h.pieces.size()
+                   ? static_cast<int>(d.edges.size() + 1)
+                   : chain_first[static_cast<std::size_t>(j.endpoints[static_cast<std::size_t>(h.to)].chain)];
       d.edges.push_back(std::move(e));
     }
-    d.edges[static_cast<std::size_t>(chain_last[static_cast<std::size_t>(j.endpoints[static_cast<std::size_t>(h.from)].chain)])].next = static_cast<int>(first);
+    d.edges[static_cast<std::size_t>(
+                chain_last[static_cast<std::size_t>(j.endpoints[static_cast<std::size_t>(h.from)].chain)])]
+        .next = static_cast<int>(first);
   }
 }
 
@@ -155,8 +166,10 @@ LabeledDrawing label_drawing(const ContourJunctions& j, const std::vector<Hidden
   for (std::size_t c = 0; c < j.chains.size(); ++c) {
     const std::vector<Cut> cuts = tee_cuts(j, c, endpoint_vertex);
     const std::size_t first_edge = d.edges.size();
-    if (j.chains[c].closed) closed_chain_edges(d, j.chains[c].points, cuts);
-    else open_chain_edges(d, j, c, cuts, endpoint_vertex);
+    if (j.chains[c].closed)
+      closed_chain_edges(d, j.chains[c].points, cuts);
+    else
+      open_chain_edges(d, j, c, cuts, endpoint_vertex);
     chain_first[c] = static_cast<int>(first_edge);
     chain_last[c] = static_cast<int>(d.edges.size()) - 1;
     for (std::size_t k = first_edge; k + 1 < d.edges.size(); ++k) d.edges[k].next = static_cast<int>(k + 1);

@@ -13,8 +13,8 @@ namespace {
 struct Search {
   const PairingProblem& p;
   int beam;
-  std::vector<char> used;        // endpoints paired on the current path
-  std::vector<int> chosen;       // candidates on the current path
+  std::vector<char> used;   // endpoints paired on the current path
+  std::vector<int> chosen;  // candidates on the current path
   std::set<std::vector<int>> seen;
   std::vector<Pairing> found;
 
@@ -76,7 +76,8 @@ std::vector<Pairing> search_pairings(const PairingProblem& p, const PairingSearc
     throw InvalidInput("search_pairings: pairs, energies and conflicts differ in size");
   if (o.beam_width < 1) throw InvalidInput("search_pairings: the beam width must be at least 1");
   for (const auto& [a, b] : p.pairs)
-    if (a < 0 || b < 0 || a == b || static_cast<std::size_t>(a) >= p.endpoints || static_cast<std::size_t>(b) >= p.endpoints)
+    if (a < 0 || b < 0 || a == b || static_cast<std::size_t>(a) >= p.endpoints ||
+        static_cast<std::size_t>(b) >= p.endpoints)
       throw InvalidInput("search_pairings: a pair names a bad endpoint");
   Search s{p, o.beam_width, std::vector<char>(p.endpoints, 0), {}, {}, {}};
   if (p.endpoints % 2 != 0) return {};
@@ -84,7 +85,8 @@ std::vector<Pairing> search_pairings(const PairingProblem& p, const PairingSearc
   std::iota(all.begin(), all.end(), 0);
   if (!s.completable(all)) return {};
   s.expand(all, 0.0);
-  std::stable_sort(s.found.begin(), s.found.end(), [](const Pairing& l, const Pairing& r) { return l.energy < r.energy; });
+  std::stable_sort(s.found.begin(), s.found.end(),
+                   [](const Pairing& l, const Pairing& r) { return l.energy < r.energy; });
   return s.found;
 }
 

@@ -23,8 +23,7 @@ std::pair<Eigen::Vector3d, Eigen::Vector3d> Mesh::bounds() const {
 
 double mesh_volume(const Mesh& mesh) {
   double v = 0.0;
-  for (const auto& t : mesh.triangles)
-    v += mesh.positions[t[0]].dot(mesh.positions[t[1]].cross(mesh.positions[t[2]]));
+  for (const auto& t : mesh.triangles) v += mesh.positions[t[0]].dot(mesh.positions[t[1]].cross(mesh.positions[t[2]]));
   return v / 6.0;
 }
 

@@ -71,7 +71,10 @@ MeshTopology mesh_topology(const Mesh& mesh) {
       std::size_t steps = 0;
       do {
         auto it = next.find(x);
-        if (it == next.end()) { ok = false; break; }
+        if (it == next.end()) {
+          ok = false;
+          break;
+        }
         x = it->second;
         ++steps;
       } while (x != l[0].first && steps <= l.size());

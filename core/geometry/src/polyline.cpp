@@ -67,15 +67,19 @@ double contour_width(const std::vector<Eigen::Vector2d>& c) {
     if (std::abs(den) < 1e-15) continue;
     const double u = cross2(a - mid, perp) / den;  // along the segment
     if (u < 0.0 || u > 1.0) continue;
-    const double t = cross2(a - mid, s) / den;      // along the perpendicular
+    const double t = cross2(a - mid, s) / den;           // along the perpendicular
     if (std::abs(t) < 1e-9 * std::sqrt(best)) continue;  // the midpoint itself lies on the contour
-    if (t > 0) above = std::min(above, t);
-    else below = std::min(below, -t);
+    if (t > 0)
+      above = std::min(above, t);
+    else
+      below = std::min(below, -t);
   }
   const double axis_length = std::sqrt(best);
   double width;
-  if (std::isfinite(above) && std::isfinite(below)) width = 0.5 * (above + below);
-  else if (std::isfinite(above) || std::isfinite(below)) width = 0.5 * std::min(above, below);
+  if (std::isfinite(above) && std::isfinite(below))
+    width = 0.5 * (above + below);
+  else if (std::isfinite(above) || std::isfinite(below))
+    width = 0.5 * std::min(above, below);
   else {  // no crossing (a degenerate contour): the nearest point instead
     width = std::numeric_limits<double>::infinity();
     for (const Eigen::Vector2d& p : c) width = std::min(width, (p - mid).norm());

@@ -12,7 +12,8 @@ std::size_t Silhouette::area() const {
   return n;
 }
 
-Silhouette rasterize_silhouette(const Mesh& mesh, const View& view, const PixelBox* clip, const Eigen::Isometry3d& to_world) {
+Silhouette rasterize_silhouette(const Mesh& mesh, const View& view, const PixelBox* clip,
+                                const Eigen::Isometry3d& to_world) {
   Silhouette s;
   s.width = view.canvas.width;
   s.height = view.canvas.height;
@@ -20,7 +21,8 @@ Silhouette rasterize_silhouette(const Mesh& mesh, const View& view, const PixelB
   s.x0 = s.width;
   s.y0 = s.height;
   const int cx0 = clip ? std::max(0, clip->x0) : 0, cy0 = clip ? std::max(0, clip->y0) : 0;
-  const int cx1 = clip ? std::min(s.width - 1, clip->x1) : s.width - 1, cy1 = clip ? std::min(s.height - 1, clip->y1) : s.height - 1;
+  const int cx1 = clip ? std::min(s.width - 1, clip->x1) : s.width - 1,
+            cy1 = clip ? std::min(s.height - 1, clip->y1) : s.height - 1;
   if (cx0 > cx1 || cy0 > cy1) return s;
   std::vector<Eigen::Vector2d> p(mesh.positions.size());
   for (std::size_t i = 0; i < p.size(); ++i) p[i] = view.world_to_canvas(to_world * mesh.positions[i]).head<2>();

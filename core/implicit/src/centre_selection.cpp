@@ -35,7 +35,8 @@ std::vector<std::size_t> farthest_point_order(const std::vector<Constraint>& c, 
 
 }  // namespace
 
-CentreSelection select_centres(const std::vector<Constraint>& c, const std::vector<int>& pairs, const CentreSelectionOptions& o) {
+CentreSelection select_centres(const std::vector<Constraint>& c, const std::vector<int>& pairs,
+                               const CentreSelectionOptions& o) {
   CentreSelection out;
   out.candidates = c.size();
   std::vector<char> chosen(c.size(), 0);
@@ -85,8 +86,8 @@ CentreSelection select_centres(const std::vector<Constraint>& c, const std::vect
 }
 
 void sample_surface_constraints(const Mesh& mesh, double spacing, double plus_offset,
-                                const std::function<bool(const Eigen::Vector3d&)>& keep,
-                                std::vector<Constraint>& out, std::vector<int>& pairs) {
+                                const std::function<bool(const Eigen::Vector3d&)>& keep, std::vector<Constraint>& out,
+                                std::vector<int>& pairs) {
   // Grid hashing with cells of spacing / sqrt(3): at most one pick per cell, and a pick is
   // refused when an earlier one in the 27 neighbouring cells is closer than the spacing.
   const double cell = spacing;
@@ -94,7 +95,8 @@ void sample_surface_constraints(const Mesh& mesh, double spacing, double plus_of
     const auto i = static_cast<std::int64_t>(std::floor(p.x() / cell)) & 0x1FFFFF;
     const auto j = static_cast<std::int64_t>(std::floor(p.y() / cell)) & 0x1FFFFF;
     const auto k = static_cast<std::int64_t>(std::floor(p.z() / cell)) & 0x1FFFFF;
-    return (static_cast<std::uint64_t>(i) << 42) | (static_cast<std::uint64_t>(j) << 21) | static_cast<std::uint64_t>(k);
+    return (static_cast<std::uint64_t>(i) << 42) | (static_cast<std::uint64_t>(j) << 21) |
+           static_cast<std::uint64_t>(k);
   };
   std::unordered_multimap<std::uint64_t, Eigen::Vector3d> picks;
   for (std::size_t v = 0; v < mesh.positions.size(); ++v) {

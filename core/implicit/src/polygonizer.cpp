@@ -58,7 +58,8 @@ class Polygonizer {
 
  private:
   Eigen::Vector3d corner_position(std::int64_t i, std::int64_t j, std::int64_t k) const {
-    return origin_ + o_.cell_size * Eigen::Vector3d(static_cast<double>(i), static_cast<double>(j), static_cast<double>(k));
+    return origin_ +
+           o_.cell_size * Eigen::Vector3d(static_cast<double>(i), static_cast<double>(j), static_cast<double>(k));
   }
 
   double eval(const Eigen::Vector3d& p) {
@@ -134,7 +135,8 @@ class Polygonizer {
 
   // The vertex on the lattice segment between two corners (shared by every cube and tetrahedron
   // that has this segment).
-  std::uint32_t edge_vertex(Key ka, const Eigen::Vector3d& pa, double va, Key kb, const Eigen::Vector3d& pb, double vb) {
+  std::uint32_t edge_vertex(Key ka, const Eigen::Vector3d& pa, double va, Key kb, const Eigen::Vector3d& pb,
+                            double vb) {
     if (kb < ka) {
       std::swap(ka, kb);
       std::swap(va, vb);
@@ -143,7 +145,8 @@ class Polygonizer {
     return edge_vertex_ordered(ka, pa, va, kb, pb, vb);
   }
 
-  std::uint32_t edge_vertex_ordered(Key ka, const Eigen::Vector3d& pa, double va, Key kb, const Eigen::Vector3d& pb, double vb) {
+  std::uint32_t edge_vertex_ordered(Key ka, const Eigen::Vector3d& pa, double va, Key kb, const Eigen::Vector3d& pb,
+                                    double vb) {
     const auto key = std::make_pair(ka, kb);
     auto it = edges_.find(key);
     if (it != edges_.end()) return it->second;
@@ -178,7 +181,8 @@ class Polygonizer {
     const double gn = g.norm();
     const auto index = static_cast<std::uint32_t>(out_.mesh.positions.size());
     out_.mesh.positions.push_back(p);
-    out_.mesh.normals.push_back(gn > 0 ? Eigen::Vector3d(g / gn) : Eigen::Vector3d((pb - pa).normalized() * (vb > va ? 1 : -1)));
+    out_.mesh.normals.push_back(gn > 0 ? Eigen::Vector3d(g / gn)
+                                       : Eigen::Vector3d((pb - pa).normalized() * (vb > va ? 1 : -1)));
     edges_.emplace(key, index);
     return index;
   }
@@ -196,10 +200,10 @@ class Polygonizer {
     for (const auto& tet : kTets) polygonize_tet(tet, v, k, p);
 
     // Continue into each neighbour across a face the surface crosses.
-    static constexpr std::array<std::array<int, 4>, 6> kFaces = {{
-        {0, 2, 4, 6}, {1, 3, 5, 7}, {0, 1, 4, 5}, {2, 3, 6, 7}, {0, 1, 2, 3}, {4, 5, 6, 7}}};
-    static constexpr std::array<std::array<int, 3>, 6> kStep = {{
-        {-1, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}, {0, 0, -1}, {0, 0, 1}}};
+    static constexpr std::array<std::array<int, 4>, 6> kFaces = {
+        {{0, 2, 4, 6}, {1, 3, 5, 7}, {0, 1, 4, 5}, {2, 3, 6, 7}, {0, 1, 2, 3}, {4, 5, 6, 7}}};
+    static constexpr std::array<std::array<int, 3>, 6> kStep = {
+        {{-1, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}, {0, 0, -1}, {0, 0, 1}}};
     for (int face = 0; face < 6; ++face) {
       bool neg = false, pos = false;
       for (int n : kFaces[face]) (v[n] < 0 ? neg : pos) = true;

@@ -29,7 +29,8 @@ void store_centres(const std::vector<Constraint>& c, std::vector<double>& x, std
 // seed §4.2; conditioning and the null-space solve: docs/implicit_surfaces.md §1.
 VariationalImplicit VariationalImplicit::fit(const std::vector<Constraint>& constraints) {
   const Eigen::Index n = static_cast<Eigen::Index>(constraints.size());
-  if (n < 5) throw NumericalFailure("a variational implicit surface needs at least 5 constraints, got " + std::to_string(n));
+  if (n < 5)
+    throw NumericalFailure("a variational implicit surface needs at least 5 constraints, got " + std::to_string(n));
 
   // Centre and scale to unit size: |x|^3 spans many orders of magnitude otherwise.
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
@@ -62,8 +63,9 @@ VariationalImplicit VariationalImplicit::fit(const std::vector<Constraint>& cons
   Eigen::ColPivHouseholderQR<Eigen::MatrixXd> rank_check(p);
   rank_check.setThreshold(1e-9);
   if (rank_check.rank() < 4)
-    throw NumericalFailure("the constraints lie in one plane (or on a line): the thin-plate system is singular; "
-                           "inflation needs points off the drawing plane");
+    throw NumericalFailure(
+        "the constraints lie in one plane (or on a line): the thin-plate system is singular; "
+        "inflation needs points off the drawing plane");
 
   // P = Q [R; 0]. With lambda = Q2 y (so P^T lambda = 0): (Q2^T A Q2) y = Q2^T f, and R c = Q1^T (f - A lambda).
   Eigen::HouseholderQR<Eigen::MatrixXd> qr(p);
@@ -78,7 +80,8 @@ VariationalImplicit VariationalImplicit::fit(const std::vector<Constraint>& cons
   auto block = qtaq.bottomRightCorner(m, m);
   Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(block);
   if (llt.info() != Eigen::Success)
-    throw NumericalFailure("the thin-plate system is not positive definite on the constraint space (coincident constraints?)");
+    throw NumericalFailure(
+        "the thin-plate system is not positive definite on the constraint space (coincident constraints?)");
   Eigen::VectorXd lambda = Eigen::VectorXd::Zero(n);
   lambda.tail(m) = llt.solve(qtf.tail(m));
   lambda.applyOnTheLeft(qr.householderQ());

@@ -6,7 +6,6 @@
 
 namespace inkshape::core::detail {
 
-
 using nlohmann::json;
 
 double finite_number(const json& v, const std::string& where) {
@@ -45,7 +44,6 @@ Stroke stroke_from_json(const json& s, const std::string& where) {
   return stroke;
 }
 
-
 Sketch sketch_fields_from_json(const json& doc) {
   Sketch sk;
   if (doc.contains("canvas")) {
@@ -64,10 +62,10 @@ Sketch sketch_fields_from_json(const json& doc) {
     if (!mode) throw InvalidInput("mode: expected contour, blobs or curves, got \"" + name + "\"");
     sk.mode = *mode;
   }
-  if (!doc.contains("strokes") || !doc["strokes"].is_array())
-    throw InvalidInput("sketch: missing \"strokes\" array");
+  if (!doc.contains("strokes") || !doc["strokes"].is_array()) throw InvalidInput("sketch: missing \"strokes\" array");
   const json& strokes = doc["strokes"];
-  for (std::size_t i = 0; i < strokes.size(); ++i) sk.strokes.push_back(detail::stroke_from_json(strokes[i], "strokes[" + std::to_string(i) + "]"));
+  for (std::size_t i = 0; i < strokes.size(); ++i)
+    sk.strokes.push_back(detail::stroke_from_json(strokes[i], "strokes[" + std::to_string(i) + "]"));
   return sk;
 }
 

@@ -4,8 +4,8 @@
 #include <stdexcept>
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
-#include <OpenMesh/Core/System/omstream.hh>
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+#include <OpenMesh/Core/System/omstream.hh>
 
 #include "inkshape/core/sketch/errors.h"
 
@@ -27,10 +27,12 @@ std::string write_with_openmesh(const std::vector<Mesh>& meshes, const std::stri
     handles.reserve(m.positions.size());
     for (std::size_t i = 0; i < m.positions.size(); ++i) {
       const Eigen::Vector3d& p = m.positions[i];
-      auto v = om.add_vertex(TriMesh::Point(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())));
+      auto v = om.add_vertex(
+          TriMesh::Point(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())));
       if (i < m.normals.size()) {
         const Eigen::Vector3d& n = m.normals[i];
-        om.set_normal(v, TriMesh::Normal(static_cast<float>(n.x()), static_cast<float>(n.y()), static_cast<float>(n.z())));
+        om.set_normal(v,
+                      TriMesh::Normal(static_cast<float>(n.x()), static_cast<float>(n.y()), static_cast<float>(n.z())));
       }
       handles.push_back(v);
     }

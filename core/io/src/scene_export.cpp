@@ -9,6 +9,7 @@
 #include <tiny_gltf.h>
 
 #include "inkshape/core/sketch/errors.h"
+
 #include "openmesh_export.h"
 
 namespace inkshape::core {
@@ -16,7 +17,8 @@ namespace inkshape::core {
 MeshFormat mesh_format_for(const std::string& path) {
   const auto dot = path.rfind('.');
   std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (ext == "obj") return MeshFormat::obj;
   if (ext == "ply") return MeshFormat::ply;
   if (ext == "stl") return MeshFormat::stl;
@@ -60,8 +62,8 @@ std::string write_obj(const Scene& scene) {
 
 // One glTF buffer view + accessor over float32 VEC3 data or uint32 indices.
 template <typename T>
-int add_accessor(tinygltf::Model& model, const std::vector<T>& data, int component, int type, int target, std::size_t count,
-                 const std::vector<double>& min = {}, const std::vector<double>& max = {}) {
+int add_accessor(tinygltf::Model& model, const std::vector<T>& data, int component, int type, int target,
+                 std::size_t count, const std::vector<double>& min = {}, const std::vector<double>& max = {}) {
   tinygltf::Buffer& buffer = model.buffers[0];
   while (buffer.data.size() % 4) buffer.data.push_back(0);
   const std::size_t offset = buffer.data.size();
@@ -103,8 +105,10 @@ std::string write_glb(const Scene& scene) {
     for (const Eigen::Vector3d& v : p.mesh().positions)
       for (int k = 0; k < 3; ++k) {
         pos.push_back(static_cast<float>(v[k]));
-        lo[static_cast<std::size_t>(k)] = std::min(lo[static_cast<std::size_t>(k)], static_cast<double>(static_cast<float>(v[k])));
-        hi[static_cast<std::size_t>(k)] = std::max(hi[static_cast<std::size_t>(k)], static_cast<double>(static_cast<float>(v[k])));
+        lo[static_cast<std::size_t>(k)] =
+            std::min(lo[static_cast<std::size_t>(k)], static_cast<double>(static_cast<float>(v[k])));
+        hi[static_cast<std::size_t>(k)] =
+            std::max(hi[static_cast<std::size_t>(k)], static_cast<double>(static_cast<float>(v[k])));
       }
     for (const Eigen::Vector3d& v : p.mesh().normals)
       for (int k = 0; k < 3; ++k) nrm.push_back(static_cast<float>(v[k]));
@@ -142,7 +146,8 @@ std::string write_glb(const Scene& scene) {
   model.defaultScene = 0;
   std::ostringstream out(std::ios::binary);
   tinygltf::TinyGLTF writer;
-  if (!writer.WriteGltfSceneToStream(&model, out, false, true)) throw ExportFailure("tinygltf could not write the scene");
+  if (!writer.WriteGltfSceneToStream(&model, out, false, true))
+    throw ExportFailure("tinygltf could not write the scene");
   return out.str();
 }
 

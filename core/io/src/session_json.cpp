@@ -1,14 +1,15 @@
 #include "inkshape/core/io/session_json.h"
 
 #include "inkshape/core/sketch/errors.h"
+
 #include "json_stroke.h"
 
 namespace inkshape::core {
 
 namespace {
 
-using nlohmann::json;
 using detail::finite_number;
+using nlohmann::json;
 
 PartId part_id(const json& o, const char* key, const std::string& where, bool required) {
   if (!o.contains(key)) {
@@ -26,7 +27,8 @@ Eigen::Vector3d vec3(const json& v, const std::string& where) {
 }
 
 Operation parse_operation(const json& o, const std::string& where) {
-  if (!o.is_object() || !o.contains("op") || !o["op"].is_string()) throw InvalidInput(where + ": expected {\"op\": NAME, ...}");
+  if (!o.is_object() || !o.contains("op") || !o["op"].is_string())
+    throw InvalidInput(where + ": expected {\"op\": NAME, ...}");
   const std::string name = o["op"].get<std::string>();
   if (name == "stroke") return op::StrokeOp{detail::stroke_from_json(o, where)};
   if (name == "view") {
@@ -34,14 +36,15 @@ Operation parse_operation(const json& o, const std::string& where) {
     if (o.contains("rotation")) {
       const json& r = o["rotation"];
       if (!r.is_array() || r.size() != 3) throw InvalidInput(where + ".rotation: expected 3 rows of 3 numbers");
-      for (int i = 0; i < 3; ++i) v.rotation.row(i) = vec3(r[static_cast<std::size_t>(i)], where + ".rotation").transpose();
+      for (int i = 0; i < 3; ++i)
+        v.rotation.row(i) = vec3(r[static_cast<std::size_t>(i)], where + ".rotation").transpose();
     } else {
       // Orbit angles: yaw about the world's y axis, then pitch about the view's x axis.
       const double yaw = o.contains("yaw") ? finite_number(o["yaw"], where + ".yaw") : 0.0;
       const double pitch = o.contains("pitch") ? finite_number(o["pitch"], where + ".pitch") : 0.0;
-      const Eigen::Matrix3d world_to_view =
-          (Eigen::AngleAxisd(pitch * M_PI / 180, Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(yaw * M_PI / 180, Eigen::Vector3d::UnitY()))
-              .toRotationMatrix();
+      const Eigen::Matrix3d world_to_view = (Eigen::AngleAxisd(pitch * M_PI / 180, Eigen::Vector3d::UnitX()) *
+                                             Eigen::AngleAxisd(yaw * M_PI / 180, Eigen::Vector3d::UnitY()))
+                                                .toRotationMatrix();
       v.rotation = world_to_view;
     }
     return v;
@@ -68,15 +71,19 @@ Operation parse_operation(const json& o, const std::string& where) {
     if (o.contains("axis")) r.axis = vec3(o["axis"], where + ".axis");
     r.angle_deg = o.contains("angle") ? finite_number(o["angle"], where + ".angle") : 0.0;
     const std::string pivot = o.value("pivot", std::string("centre_of_mass"));
-    if (pivot == "centre_of_mass") r.pivot = Pivot::centre_of_mass;
-    else if (pivot == "parent_intersection") r.pivot = Pivot::parent_intersection;
-    else throw InvalidInput(where + ".pivot: expected centre_of_mass or parent_intersection");
+    if (pivot == "centre_of_mass")
+      r.pivot = Pivot::centre_of_mass;
+    else if (pivot == "parent_intersection")
+      r.pivot = Pivot::parent_intersection;
+    else
+      throw InvalidInput(where + ".pivot: expected centre_of_mass or parent_intersection");
     return r;
   }
   if (name == "symmetrize") return op::Symmetrize{part_id(o, "part", where, false)};
   if (name == "merge") {
     op::Merge m;
-    if (!o.contains("parts") || !o["parts"].is_array()) throw InvalidInput(where + ": merge needs \"parts\": [id, id, ...]");
+    if (!o.contains("parts") || !o["parts"].is_array())
+      throw InvalidInput(where + ": merge needs \"parts\": [id, id, ...]");
     for (std::size_t i = 0; i < o["parts"].size(); ++i) {
       const json wrap = {{"part", o["parts"][i]}};
       m.parts.push_back(part_id(wrap, "part", where + ".parts[" + std::to_string(i) + "]", true));
@@ -158,7 +165,8 @@ SessionDocument parse_session_json(std::string_view text) {
   if (doc.contains("operations")) {
     const json& ops = doc["operations"];
     if (!ops.is_array()) throw InvalidInput("operations: expected an array");
-    for (std::size_t i = 0; i < ops.size(); ++i) out.operations.push_back(parse_operation(ops[i], "operations[" + std::to_string(i) + "]"));
+    for (std::size_t i = 0; i < ops.size(); ++i)
+      out.operations.push_back(parse_operation(ops[i], "operations[" + std::to_string(i) + "]"));
   }
   return out;
 }

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "inkshape/core/sketch/errors.h"
+
 #include "json_stroke.h"
 
 namespace inkshape::core {

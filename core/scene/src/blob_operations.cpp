@@ -12,9 +12,10 @@ void apply_operation(const op::StrokeOp& o, SessionState& s, const BlobModelling
   Blob blob = inflate_stroke(o.stroke, s.view, m.blobs);
   const auto t0 = std::chrono::steady_clock::now();
   r.parent = choose_parent(s.scene, blob.mesh, s.view, m.hierarchy);
-  r.stages = {{"fit_ms", blob.fit_ms},
-              {"polygonize_ms", blob.polygonize_ms},
-              {"hierarchy_ms", std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count()}};
+  r.stages = {
+      {"fit_ms", blob.fit_ms},
+      {"polygonize_ms", blob.polygonize_ms},
+      {"hierarchy_ms", std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count()}};
   const PartId id = add_blob(s.scene, std::move(blob), s.view, "blob" + std::to_string(s.scene.size() + 1));
   if (r.parent.parent != kNoPart) s.scene.reparent(id, r.parent.parent);
   r.created.push_back(id);

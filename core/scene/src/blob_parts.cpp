@@ -118,8 +118,8 @@ MergeReport merge_parts_guided(Scene& scene, PartId first, PartId second, const 
   return report_of(merged, install_merged_blob(scene, {first, second}, merged.blob, view, hierarchy, "merge_guided"));
 }
 
-OversketchReport oversketch_part(Scene& scene, PartId id, const Stroke& target, const View& view, const BlobOptions& blobs,
-                                 const OversketchOptions& o) {
+OversketchReport oversketch_part(Scene& scene, PartId id, const Stroke& target, const View& view,
+                                 const BlobOptions& blobs, const OversketchOptions& o) {
   const OversketchedBlob result = oversketch_blob(world_blob(scene, id), target, view, blobs, o);
   // Back into the part's frame: same id, transform and children.
   const Eigen::Isometry3d to_local = scene.world_transform(id).inverse();

@@ -7,7 +7,8 @@
 
 namespace inkshape::core {
 
-ParentChoice choose_parent(const Scene& scene, const Mesh& new_blob_world, const View& view, const HierarchyOptions& o) {
+ParentChoice choose_parent(const Scene& scene, const Mesh& new_blob_world, const View& view,
+                           const HierarchyOptions& o) {
   ParentChoice choice;
   if (scene.size() == 0) return choice;
   const Silhouette mine = rasterize_silhouette(new_blob_world, view);

@@ -58,9 +58,11 @@ Eigen::Vector3d pivot_point(const Scene& scene, PartId id, Pivot pivot) {
 }
 
 void rotate_part(Scene& scene, PartId id, const Eigen::Vector3d& axis, double angle, Pivot pivot) {
-  if (!(axis.norm() > 0.0) || !std::isfinite(angle)) throw InvalidOperation("rotation needs a non-zero axis and a finite angle");
+  if (!(axis.norm() > 0.0) || !std::isfinite(angle))
+    throw InvalidOperation("rotation needs a non-zero axis and a finite angle");
   const Eigen::Vector3d c = pivot_point(scene, id, pivot);
-  const Eigen::Isometry3d r = Eigen::Translation3d(c) * Eigen::AngleAxisd(angle, axis.normalized()) * Eigen::Translation3d(-c);
+  const Eigen::Isometry3d r =
+      Eigen::Translation3d(c) * Eigen::AngleAxisd(angle, axis.normalized()) * Eigen::Translation3d(-c);
   scene.set_world_transform(id, r * scene.world_transform(id));
 }
 

@@ -8,7 +8,8 @@ namespace inkshape::core {
 
 PartId Scene::add(Part part, const Eigen::Isometry3d& world, PartId parent) {
   if (!part.shape) throw InvalidOperation("a part needs a shape");
-  if (parent != kNoPart && !contains(parent)) throw InvalidOperation("no part " + std::to_string(parent) + " to attach to");
+  if (parent != kNoPart && !contains(parent))
+    throw InvalidOperation("no part " + std::to_string(parent) + " to attach to");
   part.id = next_id_++;
   part.parent = parent;
   part.children.clear();
@@ -63,7 +64,8 @@ void Scene::set_world_transform(PartId id, const Eigen::Isometry3d& world) {
 void Scene::reparent(PartId child, PartId parent) {
   if (parent != kNoPart) {
     for (PartId a = parent; a != kNoPart; a = part(a).parent)
-      if (a == child) throw InvalidOperation("part " + std::to_string(parent) + " is inside part " + std::to_string(child));
+      if (a == child)
+        throw InvalidOperation("part " + std::to_string(parent) + " is inside part " + std::to_string(child));
   }
   const Eigen::Isometry3d world = world_transform(child);
   Part& c = edit(child);

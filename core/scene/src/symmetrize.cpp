@@ -34,7 +34,8 @@ double on_plane_tolerance(const Part& part) {
 
 std::vector<PartId> symmetrize(Scene& scene, PartId parent_id) {
   const Part& parent = scene.part(parent_id);
-  if (parent.children.empty()) throw InvalidOperation("part " + std::to_string(parent_id) + " has no children to mirror");
+  if (parent.children.empty())
+    throw InvalidOperation("part " + std::to_string(parent_id) + " has no children to mirror");
   // (Children are checked below; none off the plane is an error too.)
   const Eigen::Vector3d n = parent.symmetry_normal.normalized();
   const Eigen::Matrix3d m = Eigen::Matrix3d::Identity() - 2.0 * n * n.transpose();
@@ -52,8 +53,9 @@ std::vector<PartId> symmetrize(Scene& scene, PartId parent_id) {
       Part copy = original;
       copy.name = original.name + " (mirror)";
       copy.origin = "symmetrize";
-      copy.shape = make_shape(mirrored(original.mesh(), m),
-                              std::visit([&](const auto& payload) { return mirrored(payload, m); }, original.shape->payload));
+      copy.shape =
+          make_shape(mirrored(original.mesh(), m),
+                     std::visit([&](const auto& payload) { return mirrored(payload, m); }, original.shape->payload));
       copy.symmetry_normal = m * original.symmetry_normal;
       // Conjugating every transform of the subtree by M mirrors it about the parent's plane.
       Eigen::Isometry3d local = Eigen::Isometry3d::Identity();

@@ -1,11 +1,12 @@
-#include "inkshape/core/geometry/mesh_topology.h"
 #include "inkshape/core/blobs/blob.h"
 
 #include <gtest/gtest.h>
 
-#include "inkshape/core/sketch/errors.h"
+#include "inkshape/core/geometry/mesh_topology.h"
 #include "inkshape/core/geometry/silhouette.h"
 #include "inkshape/core/io/sketch_json.h"
+#include "inkshape/core/sketch/errors.h"
+
 #include "test_data.h"
 
 namespace inkshape::core {
@@ -27,7 +28,8 @@ Silhouette fill_stroke(const Stroke& s, const Canvas& canvas) {
       const double qx = x + 0.5, qy = y + 0.5;
       bool in = false;
       for (std::size_t i = 0, j = p.size() - 1; i < p.size(); j = i++)
-        if ((p[i].y > qy) != (p[j].y > qy) && qx < (p[j].x - p[i].x) * (qy - p[i].y) / (p[j].y - p[i].y) + p[i].x) in = !in;
+        if ((p[i].y > qy) != (p[j].y > qy) && qx < (p[j].x - p[i].x) * (qy - p[i].y) / (p[j].y - p[i].y) + p[i].x)
+          in = !in;
       m.covered[static_cast<std::size_t>(y) * m.width + x] = in;
     }
   return m;
@@ -70,7 +72,8 @@ TEST(Blob, CigarIsAboutAsThickAsItIsWide) {
 TEST(Blob, EveryDepthMethodGivesAClosedSurface) {
   const Sketch sk = sketch("circle");
   const View view{sk.canvas};
-  for (const DepthMethod m : {DepthMethod::centroid, DepthMethod::width, DepthMethod::contour_copies, DepthMethod::curvature_copies}) {
+  for (const DepthMethod m :
+       {DepthMethod::centroid, DepthMethod::width, DepthMethod::contour_copies, DepthMethod::curvature_copies}) {
     BlobOptions o;
     o.inflation.depth = m;
     const Blob b = inflate_stroke(sk.strokes[0], view, o);
@@ -86,7 +89,8 @@ TEST(Blob, CurvatureCopiesAreTheRoundestOnACircle) {
   const Sketch sk = sketch("circle");
   const View view{sk.canvas};
   std::vector<double> roundness;
-  for (const DepthMethod m : {DepthMethod::centroid, DepthMethod::width, DepthMethod::contour_copies, DepthMethod::curvature_copies}) {
+  for (const DepthMethod m :
+       {DepthMethod::centroid, DepthMethod::width, DepthMethod::contour_copies, DepthMethod::curvature_copies}) {
     BlobOptions o;
     o.inflation.depth = m;
     const auto [lo, hi] = inflate_stroke(sk.strokes[0], view, o).mesh.bounds();
@@ -99,7 +103,8 @@ TEST(Blob, CurvatureCopiesAreTheRoundestOnACircle) {
 TEST(Blob, ADrawingInARotatedViewLiesOnThePlaneNormalToThatView) {
   const Sketch sk = sketch("circle");
   View view{sk.canvas};
-  view.rotation = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();  // looking along -x... rotated
+  view.rotation =
+      Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();  // looking along -x... rotated
   const Blob b = inflate_stroke(sk.strokes[0], view, {});
   EXPECT_TRUE(mesh_topology(b.mesh).closed);
   // Seen from that view, the silhouette is the drawing.
@@ -133,16 +138,18 @@ TEST(Blob, BadStrokesAreRejectedWithTheirReason) {
   };
   EXPECT_NE(reason(polyline({{10, 10}, {10, 10}, {10, 10}})).find("fewer than 3"), std::string::npos);
   EXPECT_NE(reason(polyline({{100, 100}, {300, 100}, {500, 100}})).find("open"), std::string::npos);
-  EXPECT_NE(reason(polyline({{100, 100}, {400, 100}, {400, 400}, {100, 100.5}, {100.2, 100}})).find("accepted"), std::string::npos);
+  EXPECT_NE(reason(polyline({{100, 100}, {400, 100}, {400, 400}, {100, 100.5}, {100.2, 100}})).find("accepted"),
+            std::string::npos);
   // A figure eight.
-  EXPECT_NE(reason(polyline({{100, 100}, {300, 300}, {300, 100}, {100, 300}, {100, 100}})).find("crosses itself"), std::string::npos);
+  EXPECT_NE(reason(polyline({{100, 100}, {300, 300}, {300, 100}, {100, 300}, {100, 100}})).find("crosses itself"),
+            std::string::npos);
   // A zig-zag that goes back over itself encloses nothing.
   EXPECT_NE(reason(polyline({{100, 100}, {300, 100}, {100.5, 100}})).find("area"), std::string::npos);
 }
 
 TEST(Blob, SmallGapsCloseAndOvershootsAreTrimmed) {
   const View view{};
-  Stroke gap = circle_stroke(500, 400, 150, 64, 0.97);   // ~28 px gap
+  Stroke gap = circle_stroke(500, 400, 150, 64, 0.97);  // ~28 px gap
   EXPECT_TRUE(mesh_topology(inflate_stroke(gap, view, {}).mesh).closed);
   Stroke overshoot = circle_stroke(500, 400, 150, 64, 1.12);  // passes its start
   const Blob b = inflate_stroke(overshoot, view, {});

@@ -1,9 +1,10 @@
 #include <gtest/gtest.h>
 
-#include "blob_fixtures.h"
 #include "inkshape/core/geometry/mesh_topology.h"
-#include "inkshape/core/sketch/errors.h"
 #include "inkshape/core/scene/blob_parts.h"
+#include "inkshape/core/sketch/errors.h"
+
+#include "blob_fixtures.h"
 
 namespace inkshape::core {
 namespace {
@@ -18,7 +19,8 @@ TEST(GuidedMerge, JoinsSeparatedBlobsIntoOneComponent) {
   const PartId b = add_blob(scene, inflate_stroke(circle_stroke(640, 400, 80), view, {}), view, "head");
   ASSERT_EQ(mesh_topology(scene.world_mesh(a)).components, 1);
   // From the top of one silhouette to the top of the other, sagging a little.
-  const Stroke guide = line_stroke({{360 + 100 * 0.7071, 400 - 100 * 0.7071}, {500, 360}, {640 - 80 * 0.7071, 400 - 80 * 0.7071}});
+  const Stroke guide =
+      line_stroke({{360 + 100 * 0.7071, 400 - 100 * 0.7071}, {500, 360}, {640 - 80 * 0.7071, 400 - 80 * 0.7071}});
   const MergeReport r = merge_parts_guided(scene, a, b, guide, view, {}, {}, {});
   ASSERT_EQ(scene.size(), 1u);
   const Mesh m = scene.world_mesh(r.merged);
@@ -38,8 +40,10 @@ TEST(GuidedMerge, AStrokeFarFromTheSilhouettesIsRefused) {
   const PartId a = add_blob(scene, inflate_stroke(circle_stroke(360, 400, 100), view, {}), view, "a");
   const PartId b = add_blob(scene, inflate_stroke(circle_stroke(640, 400, 80), view, {}), view, "b");
   const Scene before = scene;
-  EXPECT_THROW(merge_parts_guided(scene, a, b, line_stroke({{500, 100}, {520, 80}}), view, {}, {}, {}), InvalidOperation);
-  EXPECT_THROW(merge_parts_guided(scene, a, a, line_stroke({{460, 400}, {460, 300}}), view, {}, {}, {}), InvalidOperation);
+  EXPECT_THROW(merge_parts_guided(scene, a, b, line_stroke({{500, 100}, {520, 80}}), view, {}, {}, {}),
+               InvalidOperation);
+  EXPECT_THROW(merge_parts_guided(scene, a, a, line_stroke({{460, 400}, {460, 300}}), view, {}, {}, {}),
+               InvalidOperation);
   EXPECT_EQ(scene, before);
 }
 

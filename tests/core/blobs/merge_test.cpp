@@ -1,10 +1,10 @@
-#include "inkshape/core/geometry/mesh_topology.h"
-#include "inkshape/core/scene/blob_parts.h"
-
 #include <gtest/gtest.h>
 
-#include "blob_fixtures.h"
+#include "inkshape/core/geometry/mesh_topology.h"
+#include "inkshape/core/scene/blob_parts.h"
 #include "inkshape/core/sketch/errors.h"
+
+#include "blob_fixtures.h"
 
 namespace inkshape::core {
 namespace {
@@ -24,7 +24,7 @@ TEST(Merge, TwoOverlappingBlobsBecomeOneClosedManifold) {
   EXPECT_EQ(t.components, 1);
   EXPECT_EQ(t.genus, 0);
   EXPECT_LE(r.max_error, MergeOptions{}.selection.tolerance * 1.0001 + 1e-3);  // converged or capped
-  EXPECT_LT(r.centres, r.candidates);  // centre selection reduced the fit
+  EXPECT_LT(r.centres, r.candidates);                                          // centre selection reduced the fit
   // It spans both blobs.
   const auto [lo, hi] = m.bounds();
   EXPECT_NEAR(lo.x(), (310 - 512) * 6.0 / 1024, 0.05);

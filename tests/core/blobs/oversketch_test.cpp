@@ -1,10 +1,10 @@
-#include "inkshape/core/geometry/mesh_topology.h"
-#include "inkshape/core/scene/blob_parts.h"
-
 #include <gtest/gtest.h>
 
-#include "blob_fixtures.h"
+#include "inkshape/core/geometry/mesh_topology.h"
+#include "inkshape/core/scene/blob_parts.h"
 #include "inkshape/core/sketch/errors.h"
+
+#include "blob_fixtures.h"
 
 namespace inkshape::core {
 namespace {
@@ -86,7 +86,8 @@ TEST(Oversketch, FarFromAnySilhouetteIsRefused) {
   Scene scene;
   const PartId id = add_blob(scene, inflate_stroke(circle_stroke(512, 400, 100), view, {}), view, "c");
   const Scene before = scene;
-  EXPECT_THROW(oversketch_part(scene, id, line_stroke({{100, 100}, {150, 80}, {200, 100}}), view, {}, {}), InvalidOperation);
+  EXPECT_THROW(oversketch_part(scene, id, line_stroke({{100, 100}, {150, 80}, {200, 100}}), view, {}, {}),
+               InvalidOperation);
   EXPECT_EQ(scene, before);
 }
 

@@ -4,8 +4,9 @@
 
 #include <gtest/gtest.h>
 
-#include "blob_fixtures.h"
 #include "inkshape/core/sketch/errors.h"
+
+#include "blob_fixtures.h"
 
 namespace inkshape::core {
 namespace {
@@ -16,7 +17,8 @@ using Reason = UncompletableDrawing::Reason;
 // A circle about (512, 384), counter-clockwise as the user sees it (surface inside).
 Stroke outline(double r = 150) {
   Stroke s;
-  for (int i = 0; i <= 96; ++i) s.points.push_back({512 + r * std::cos(2 * M_PI * i / 96), 384 - r * std::sin(2 * M_PI * i / 96)});
+  for (int i = 0; i <= 96; ++i)
+    s.points.push_back({512 + r * std::cos(2 * M_PI * i / 96), 384 - r * std::sin(2 * M_PI * i / 96)});
   return s;
 }
 

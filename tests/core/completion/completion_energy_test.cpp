@@ -1,8 +1,8 @@
 #include "inkshape/core/completion/completion_energy.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+
+#include <gtest/gtest.h>
 
 namespace inkshape::core {
 namespace {
@@ -25,7 +25,7 @@ TEST(CompletionEnergy, StraightContinuationIsFree) {
 }
 
 TEST(CompletionEnergy, BendingAndLengthCost) {
-  const double bend = completion_energy({0, 0}, {1, 0}, {200, 200}, {0, -1});        // a quarter turn
+  const double bend = completion_energy({0, 0}, {1, 0}, {200, 200}, {0, -1});  // a quarter turn
   const double straight = completion_energy({0, 0}, {1, 0}, {200, 0}, {-1, 0});
   EXPECT_GT(bend, straight);
   // The same shape twice as large: the turning is the same, the length term grows (e^l).

@@ -1,11 +1,12 @@
 #include "inkshape/core/completion/contour_junctions.h"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 
-#include "blob_fixtures.h"
+#include <gtest/gtest.h>
+
 #include "inkshape/core/sketch/errors.h"
+
+#include "blob_fixtures.h"
 
 namespace inkshape::core {
 namespace {
@@ -18,8 +19,8 @@ TEST(ContourJunctions, CorpusTeesAndCusps) {
     const char* name;
     std::size_t tees, cusps, closed_chains;
   };
-  for (const Case& c : {Case{"circle", 0, 0, 1}, Case{"cigar", 0, 0, 1}, Case{"torus", 0, 0, 2}, Case{"two_blobs", 0, 0, 2},
-                        Case{"bean", 1, 1, 0}, Case{"open_segment", 0, 2, 0}}) {
+  for (const Case& c : {Case{"circle", 0, 0, 1}, Case{"cigar", 0, 0, 1}, Case{"torus", 0, 0, 2},
+                        Case{"two_blobs", 0, 0, 2}, Case{"bean", 1, 1, 0}, Case{"open_segment", 0, 2, 0}}) {
     SCOPED_TRACE(c.name);
     const ContourJunctions j = find_junctions(sketch(c.name));
     EXPECT_EQ(j.tees(), c.tees);
@@ -95,7 +96,8 @@ TEST(ContourJunctions, ATeeOnAnotherStroke) {
 // point of the contours, measured from the stem's own end whichever stroke is looked at first.
 TEST(ContourJunctions, TeeSnapsToTheNearestContour) {
   Sketch sk;
-  sk.strokes = {line_stroke({{320, 200}, {305, 295}}), line_stroke({{100, 301}, {500, 301}}), line_stroke({{300, 100}, {300, 300}})};
+  sk.strokes = {line_stroke({{320, 200}, {305, 295}}), line_stroke({{100, 301}, {500, 301}}),
+                line_stroke({{300, 100}, {300, 300}})};
   const ContourJunctions j = find_junctions(sk);
   int stems = 0;
   for (const auto& e : j.endpoints)

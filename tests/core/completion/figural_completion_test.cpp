@@ -3,9 +3,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "blob_fixtures.h"
-#include "inkshape/core/sketch/errors.h"
 #include "inkshape/core/completion/huffman_validator.h"
+#include "inkshape/core/sketch/errors.h"
+
+#include "blob_fixtures.h"
 #include "visible_contours.h"
 
 namespace inkshape::core {
@@ -76,7 +77,8 @@ TEST(FiguralCompletion, ImpossibleDrawingsAreRejectedWithTheirReason) {
   // A bean drawn with its cusp 10 px from the body reads as two tees, and no hidden contour between
   // them passes behind its occluder: the error says how many endpoints there were and which rule
   // turned their pairings down.
-  const OracleDrawing near_event = visible_contours({transformed(bean(1.5, 0.5, 1.2), rotation_x(60) * rotation_y(45), {0, 0, 0})});
+  const OracleDrawing near_event =
+      visible_contours({transformed(bean(1.5, 0.5, 1.2), rotation_x(60) * rotation_y(45), {0, 0, 0})});
   try {
     (void)complete_figure(near_event.sketch);
     ADD_FAILURE() << "completed";
@@ -103,10 +105,12 @@ std::vector<OracleCase> oracle_cases() {
   // A bent ellipsoid seen so that one end passes behind the body: one tee and one cusp (Figure 3.3).
   c.push_back({"bean", {transformed(bean(1.5, 0.5, 0.9), rotation_x(60) * rotation_y(-60), {0, 0, 0})}});
   c.push_back({"bean_bigger", {transformed(bean(1.95, 0.65, 1.56), rotation_x(70) * rotation_y(-60), {0, 0, 0})}});
-  c.push_back({"two_ellipsoids", {transformed(ellipsoid(1.2, 0.8, 0.8), Eigen::Matrix3d::Identity(), {-0.6, 0, 1.0}),
-                                  transformed(ellipsoid(1.3, 0.9, 0.7), Eigen::Matrix3d::Identity(), {0.9, 0.3, -1.0})}});
-  c.push_back({"body_with_leg", {transformed(ellipsoid(1.8, 0.8, 0.8), Eigen::Matrix3d::Identity(), {0, 0.4, 0}),
-                                 transformed(ellipsoid(0.3, 0.9, 0.3), rotation_z(10), {0.9, -0.6, -0.3})}});
+  c.push_back({"two_ellipsoids",
+               {transformed(ellipsoid(1.2, 0.8, 0.8), Eigen::Matrix3d::Identity(), {-0.6, 0, 1.0}),
+                transformed(ellipsoid(1.3, 0.9, 0.7), Eigen::Matrix3d::Identity(), {0.9, 0.3, -1.0})}});
+  c.push_back({"body_with_leg",
+               {transformed(ellipsoid(1.8, 0.8, 0.8), Eigen::Matrix3d::Identity(), {0, 0.4, 0}),
+                transformed(ellipsoid(0.3, 0.9, 0.3), rotation_z(10), {0.9, -0.6, -0.3})}});
   return c;
 }
 
@@ -156,10 +160,12 @@ TEST(FiguralCompletion, OracleSweepsOfViews) {
   for (double bend : {0.9, 1.2})
     for (double rx : {50.0, 60.0, 70.0})
       for (double ry : {-75.0, -60.0, -45.0, 45.0, 60.0, 75.0})
-        views.push_back({"bean bend " + std::to_string(bend) + " rx " + std::to_string(rx) + " ry " + std::to_string(ry),
-                         {transformed(bean(1.5, 0.5, bend), rotation_x(rx) * rotation_y(ry), {0, 0, 0})}});
+        views.push_back(
+            {"bean bend " + std::to_string(bend) + " rx " + std::to_string(rx) + " ry " + std::to_string(ry),
+             {transformed(bean(1.5, 0.5, bend), rotation_x(rx) * rotation_y(ry), {0, 0, 0})}});
   for (double tilt = 50; tilt <= 86; tilt += 4)
-    views.push_back({"torus tilt " + std::to_string(tilt), {transformed(torus(1.5, 0.55), rotation_x(tilt), {0, 0, 0})}});
+    views.push_back(
+        {"torus tilt " + std::to_string(tilt), {transformed(torus(1.5, 0.55), rotation_x(tilt), {0, 0, 0})}});
   // Two bodies (one in front of the other: two tees each) and a body with a leg, turned about.
   for (double rx : {0.0, 20.0, 40.0})
     for (double ry : {-40.0, 0.0, 40.0}) {
@@ -167,9 +173,10 @@ TEST(FiguralCompletion, OracleSweepsOfViews) {
       views.push_back({"two ellipsoids rx " + std::to_string(rx) + " ry " + std::to_string(ry),
                        {transformed(ellipsoid(1.2, 0.8, 0.8), r, r * Eigen::Vector3d(-0.6, 0, 1.0)),
                         transformed(ellipsoid(1.3, 0.9, 0.7), r, r * Eigen::Vector3d(0.9, 0.3, -1.0))}});
-      views.push_back({"body with leg rx " + std::to_string(rx) + " ry " + std::to_string(ry),
-                       {transformed(ellipsoid(1.8, 0.8, 0.8), r, r * Eigen::Vector3d(0, 0.4, 0)),
-                        transformed(ellipsoid(0.3, 0.9, 0.3), r * rotation_z(10), r * Eigen::Vector3d(0.9, -0.6, -0.3))}});
+      views.push_back(
+          {"body with leg rx " + std::to_string(rx) + " ry " + std::to_string(ry),
+           {transformed(ellipsoid(1.8, 0.8, 0.8), r, r * Eigen::Vector3d(0, 0.4, 0)),
+            transformed(ellipsoid(0.3, 0.9, 0.3), r * rotation_z(10), r * Eigen::Vector3d(0.9, -0.6, -0.3))}});
     }
   int generic = 0, with_junctions = 0;
   for (const View& v : views) {
@@ -197,7 +204,8 @@ TEST(FiguralCompletion, HiddenCuspsLieNearTheSurfacesOwn) {
   for (double bend : {0.9, 1.2})
     for (double rx : {50.0, 60.0, 70.0})
       for (double ry : {-60.0, -45.0, 45.0, 60.0}) {
-        const OracleDrawing d = visible_contours({transformed(bean(1.5, 0.5, bend), rotation_x(rx) * rotation_y(ry), {0, 0, 0})});
+        const OracleDrawing d =
+            visible_contours({transformed(bean(1.5, 0.5, bend), rotation_x(rx) * rotation_y(ry), {0, 0, 0})});
         if (!d.degenerate.empty() || d.tees != 1 || d.cusps != 1) continue;
         Eigen::Vector2d truth = Eigen::Vector2d::Zero();
         double sharpest = -1;
@@ -213,7 +221,8 @@ TEST(FiguralCompletion, HiddenCuspsLieNearTheSurfacesOwn) {
         for (const HiddenContour& hc : f.configurations.at(0).hidden) {
           ASSERT_TRUE(hc.hidden_cusp.has_value());
           const double pair = (f.junctions.endpoints[static_cast<std::size_t>(hc.from)].position -
-                               f.junctions.endpoints[static_cast<std::size_t>(hc.to)].position).norm();
+                               f.junctions.endpoints[static_cast<std::size_t>(hc.to)].position)
+                                  .norm();
           const double error = (hc.hidden_cusp->position - truth).norm() / pair;
           total += error;
           worst = std::max(worst, error);

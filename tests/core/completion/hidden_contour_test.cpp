@@ -106,11 +106,13 @@ TEST(HiddenContour, Rules2And3AtACusp) {
 TEST(HiddenContour, Rule2FollowsACurvedBranch) {
   const V cusp(500, 400), direction(-1, 0), branch_abreast(400, 390);
   EXPECT_EQ(cusp_branch_rule(cusp, direction, BranchSide::right, V(400, 395), cusp), PairRule::ok);
-  EXPECT_EQ(cusp_branch_rule(cusp, direction, BranchSide::right, V(400, 395), branch_abreast), PairRule::rule2_cusp_side);
+  EXPECT_EQ(cusp_branch_rule(cusp, direction, BranchSide::right, V(400, 395), branch_abreast),
+            PairRule::rule2_cusp_side);
   EXPECT_EQ(cusp_branch_rule(cusp, direction, BranchSide::right, V(400, 385), branch_abreast), PairRule::ok);
   EXPECT_EQ(cusp_branch_rule(cusp, direction, BranchSide::left, V(400, 395), branch_abreast), PairRule::ok);
   // A margin asks for that much clearance.
-  EXPECT_EQ(cusp_branch_rule(cusp, direction, BranchSide::right, V(400, 385), branch_abreast, 6.0), PairRule::rule2_cusp_side);
+  EXPECT_EQ(cusp_branch_rule(cusp, direction, BranchSide::right, V(400, 385), branch_abreast, 6.0),
+            PairRule::rule2_cusp_side);
 }
 
 }  // namespace

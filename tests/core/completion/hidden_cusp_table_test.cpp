@@ -1,10 +1,9 @@
 #include "inkshape/core/completion/hidden_cusp_table.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 
 #include <Eigen/Geometry>
+#include <gtest/gtest.h>
 
 #include "inkshape/core/sketch/errors.h"
 
@@ -24,7 +23,8 @@ TEST(HiddenCuspTable, BundledTableLoadsWithItsModel) {
 }
 
 TEST(HiddenCuspTable, TextRoundTripAndErrors) {
-  const HiddenCuspTable t(RandomWalkModel{}, 2, 3, {10, 20}, std::vector<HiddenCuspEntry>(12, {0.5f, -0.25f, 1.0f, -3.0f}), 42);
+  const HiddenCuspTable t(RandomWalkModel{}, 2, 3, {10, 20},
+                          std::vector<HiddenCuspEntry>(12, {0.5f, -0.25f, 1.0f, -3.0f}), 42);
   const HiddenCuspTable u = HiddenCuspTable::parse(t.to_text());
   EXPECT_EQ(u.alpha_bins(), 2);
   EXPECT_EQ(u.phi_bins(), 3);
@@ -32,7 +32,8 @@ TEST(HiddenCuspTable, TextRoundTripAndErrors) {
   EXPECT_EQ(u.walks(), 42u);
   EXPECT_FLOAT_EQ(u.entries()[5].y, -0.25f);
   EXPECT_THROW(HiddenCuspTable::parse("1, 2, 3"), InvalidInput);
-  EXPECT_THROW(HiddenCuspTable::parse("1, 1, 1, 1, 3, 0.15, 60, 1, 10, 0, 0, 0, 0"), InvalidInput);  // an older format (no sides)
+  EXPECT_THROW(HiddenCuspTable::parse("1, 1, 1, 1, 3, 0.15, 60, 1, 10, 0, 0, 0, 0"),
+               InvalidInput);  // an older format (no sides)
   EXPECT_THROW(HiddenCuspTable::parse("2, 1, 1, 1, 3, 0.15, 60, 1, 10, 0, 0, x, 0"), InvalidInput);
   EXPECT_THROW(HiddenCuspTable(RandomWalkModel{}, 2, 3, {10}, std::vector<HiddenCuspEntry>(5), 1), InvalidInput);
 }
@@ -41,7 +42,8 @@ TEST(HiddenCuspTable, TextRoundTripAndErrors) {
 TEST(HiddenCuspTable, InterpolatesBetweenNodes) {
   std::vector<HiddenCuspEntry> e(4 * 4);
   for (int a = 0; a < 4; ++a)
-    for (int p = 0; p < 4; ++p) e[static_cast<std::size_t>(a * 4 + p)] = {static_cast<float>(a), static_cast<float>(p), 0.0f, 0.0f};
+    for (int p = 0; p < 4; ++p)
+      e[static_cast<std::size_t>(a * 4 + p)] = {static_cast<float>(a), static_cast<float>(p), 0.0f, 0.0f};
   const HiddenCuspTable t(RandomWalkModel{}, 4, 4, {10}, e, 1);
   const HiddenCuspEntry n = t.normalized(2 * (2 * M_PI / 4), 1 * (2 * M_PI / 4), 10);
   EXPECT_NEAR(n.x, 2.0, 1e-6);
@@ -86,7 +88,8 @@ TEST(HiddenCuspTable, ScalesDiffer) {
   const HiddenCuspTable t = HiddenCuspTable::bundled();
   const V tee(0, 0), td(1, 0), cd(-0.3, -1);
   const V small_cusp(20, 40), big_cusp(100, 200);
-  const HiddenCusp s = t.locate(tee, td, small_cusp, cd, BranchSide::left), b = t.locate(tee, td, big_cusp, cd, BranchSide::left);
+  const HiddenCusp s = t.locate(tee, td, small_cusp, cd, BranchSide::left),
+                   b = t.locate(tee, td, big_cusp, cd, BranchSide::left);
   const V scaled = s.position * 5.0;
   EXPECT_GT((b.position - scaled).norm(), 1.0) << "the table ignores scale";
 }

@@ -21,7 +21,8 @@ std::vector<V> circle(const V& c, double r, int n = 96) {
 // tangent to the horizontal. `sharpness` 1.5 is a semicubical cusp; larger hugs longer.
 LabeledDrawing lips(double depth, double sharpness, bool hidden_above = true) {
   LabeledDrawing d;
-  d.vertices = {{VertexKind::loop, V(512, 84)}, {VertexKind::visible_cusp, V(400, 400)}, {VertexKind::visible_cusp, V(600, 400)}};
+  d.vertices = {
+      {VertexKind::loop, V(512, 84)}, {VertexKind::visible_cusp, V(400, 400)}, {VertexKind::visible_cusp, V(600, 400)}};
   std::vector<V> lower, upper;
   const double k = depth / std::pow(0.25, sharpness);
   for (int i = 0; i <= 200; ++i) {

@@ -2,10 +2,11 @@
 
 #include <gtest/gtest.h>
 
-#include "blob_fixtures.h"
-#include "inkshape/core/sketch/errors.h"
 #include "inkshape/core/completion/hidden_contour.h"
 #include "inkshape/core/completion/huffman_validator.h"
+#include "inkshape/core/sketch/errors.h"
+
+#include "blob_fixtures.h"
 
 namespace inkshape::core {
 namespace {
@@ -60,8 +61,10 @@ TEST(LabeledDrawing, BeanIsSplitAtItsTeeAndClosedByItsHiddenContour) {
   std::vector<int> hidden_labels;
   for (const auto& e : d.edges) {
     EXPECT_EQ(d.edges[static_cast<std::size_t>(e.next)].from, e.to);
-    if (e.hidden) hidden_labels.push_back(e.label);
-    else EXPECT_EQ(e.label, 0);
+    if (e.hidden)
+      hidden_labels.push_back(e.label);
+    else
+      EXPECT_EQ(e.label, 0);
   }
   std::sort(hidden_labels.begin(), hidden_labels.end());
   EXPECT_EQ(hidden_labels, (std::vector<int>{1, 2}));

@@ -1,9 +1,9 @@
 #include "inkshape/core/completion/pairing_search.h"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <functional>
+
+#include <gtest/gtest.h>
 
 #include "inkshape/core/sketch/errors.h"
 
@@ -62,7 +62,8 @@ TEST(PairingSearch, ConflictsAndDeadEnds) {
     return static_cast<std::size_t>(std::find(p.pairs.begin(), p.pairs.end(), std::pair{a, b}) - p.pairs.begin());
   };
   p.conflicts[index(0, 1)][index(2, 3)] = p.conflicts[index(2, 3)][index(0, 1)] = 1;
-  for (const Pairing& c : search_pairings(p, {4})) EXPECT_NE(pairs_of(p, c), (std::vector<std::pair<int, int>>{{0, 1}, {2, 3}}));
+  for (const Pairing& c : search_pairings(p, {4}))
+    EXPECT_NE(pairs_of(p, c), (std::vector<std::pair<int, int>>{{0, 1}, {2, 3}}));
   EXPECT_EQ(search_pairings(p, {4}).size(), 2u);
   PairingProblem lonely = all_pairs(4, [](int, int) { return 1.0; });
   lonely.pairs = {{0, 1}, {0, 2}};

@@ -1,8 +1,8 @@
 #include "inkshape/core/geometry/polyline.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+
+#include <gtest/gtest.h>
 
 namespace inkshape::core {
 namespace {

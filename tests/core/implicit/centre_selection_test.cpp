@@ -15,7 +15,8 @@ TEST(CentreSelection, FewerCentresWithinTolerance) {
   const Blob b = inflate_stroke(circle_stroke(512, 384, 150), View{}, {});
   std::vector<Constraint> c;
   std::vector<int> pairs;
-  sample_surface_constraints(b.mesh, 0.05, 0.05, [](const Eigen::Vector3d&) { return true; }, c, pairs);
+  sample_surface_constraints(
+      b.mesh, 0.05, 0.05, [](const Eigen::Vector3d&) { return true; }, c, pairs);
   ASSERT_GT(c.size(), 400u);
   const CentreSelection s = select_centres(c, pairs, {});
   EXPECT_LT(s.surface.centre_count(), c.size());
@@ -31,7 +32,8 @@ TEST(CentreSelection, SamplesAreSpacedAndPaired) {
   const Blob b = inflate_stroke(circle_stroke(512, 384, 150), View{}, {});
   std::vector<Constraint> c;
   std::vector<int> pairs;
-  sample_surface_constraints(b.mesh, 0.1, 0.05, [](const Eigen::Vector3d& p) { return p.x() > 0; }, c, pairs);
+  sample_surface_constraints(
+      b.mesh, 0.1, 0.05, [](const Eigen::Vector3d& p) { return p.x() > 0; }, c, pairs);
   for (std::size_t i = 0; i < c.size(); i += 2) {
     EXPECT_EQ(pairs[i], static_cast<int>(i + 1));
     EXPECT_EQ(c[i].value, 0.0);

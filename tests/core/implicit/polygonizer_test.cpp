@@ -1,9 +1,10 @@
-#include "inkshape/core/geometry/mesh_topology.h"
 #include "inkshape/core/implicit/polygonizer.h"
+
+#include <cmath>
 
 #include <gtest/gtest.h>
 
-#include <cmath>
+#include "inkshape/core/geometry/mesh_topology.h"
 
 namespace inkshape::core {
 namespace {
@@ -87,7 +88,10 @@ TEST(Polygonizer, AComponentThinnerThanACellIsReportedNotLostSilently) {
 TEST(Polygonizer, BoundsStopARunawaySurface) {
   // A plane never closes: continuation stops at the box and says so.
   ScalarField plane{[](const Eigen::Vector3d& x) { return x.z(); },
-                    [](const Eigen::Vector3d& x, Eigen::Vector3d& g) { g = {0, 0, 1}; return x.z(); }};
+                    [](const Eigen::Vector3d& x, Eigen::Vector3d& g) {
+                      g = {0, 0, 1};
+                      return x.z();
+                    }};
   const Eigen::Vector3d seed(0, 0, 0);
   PolygonizeOptions o;
   o.cell_size = 0.1;

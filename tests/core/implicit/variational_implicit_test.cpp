@@ -1,9 +1,9 @@
 #include "inkshape/core/implicit/variational_implicit.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <random>
+
+#include <gtest/gtest.h>
 
 #include "inkshape/core/sketch/errors.h"
 
@@ -27,8 +27,8 @@ std::vector<Constraint> sphere(int n, double radius = 1.0, Eigen::Vector3d centr
 TEST(VariationalImplicit, InterpolatesItsConstraints) {
   const auto f = VariationalImplicit::fit(sphere(100));
   EXPECT_LT(f.max_constraint_residual(), 1e-8);
-  EXPECT_LT(f.value(Eigen::Vector3d::Zero()), 0.0);           // inside
-  EXPECT_GT(f.value(Eigen::Vector3d(2.0, 0.0, 0.0)), 0.0);    // outside
+  EXPECT_LT(f.value(Eigen::Vector3d::Zero()), 0.0);                 // inside
+  EXPECT_GT(f.value(Eigen::Vector3d(2.0, 0.0, 0.0)), 0.0);          // outside
   EXPECT_NEAR(f.value(Eigen::Vector3d(0.0, 0.0, 1.0)), 0.0, 0.02);  // between samples, still on the sphere
 }
 
@@ -52,7 +52,8 @@ TEST(VariationalImplicit, GradientMatchesFiniteDifferences) {
 // seed §4.2: moving the centres moves the surface, with no refit.
 TEST(VariationalImplicit, TranslationAndRotationNeedNoRefit) {
   const auto f = VariationalImplicit::fit(sphere(60, 0.7, {0.3, -0.2, 0.1}));
-  const Eigen::Isometry3d t = Eigen::Translation3d(1.0, 2.0, -0.5) * Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized());
+  const Eigen::Isometry3d t =
+      Eigen::Translation3d(1.0, 2.0, -0.5) * Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized());
   const auto g = f.transformed(t);
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-2, 2);

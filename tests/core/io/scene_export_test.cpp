@@ -1,13 +1,14 @@
 #include "inkshape/core/io/scene_export.h"
 
-#include <gtest/gtest.h>
-#include <tiny_gltf.h>
-
 #include <cstring>
 #include <sstream>
 
-#include "blob_fixtures.h"
+#include <gtest/gtest.h>
+#include <tiny_gltf.h>
+
 #include "inkshape/core/sketch/errors.h"
+
+#include "blob_fixtures.h"
 
 namespace inkshape::core {
 namespace {
@@ -34,13 +35,18 @@ TEST_F(SceneExport, ObjHasAGroupPerPartAndValidIndices) {
   std::string line;
   std::size_t groups = 0, v = 0, vn = 0, f = 0, bad = 0;
   while (std::getline(in, line)) {
-    if (line.rfind("g ", 0) == 0) ++groups;
-    else if (line.rfind("v ", 0) == 0) ++v;
-    else if (line.rfind("vn ", 0) == 0) ++vn;
+    if (line.rfind("g ", 0) == 0)
+      ++groups;
+    else if (line.rfind("v ", 0) == 0)
+      ++v;
+    else if (line.rfind("vn ", 0) == 0)
+      ++vn;
     else if (line.rfind("f ", 0) == 0) {
       ++f;
       std::size_t a, b, c, a2, b2, c2;
-      if (std::sscanf(line.c_str(), "f %zu//%zu %zu//%zu %zu//%zu", &a, &a2, &b, &b2, &c, &c2) != 6 || a > v || b > v || c > v || a == 0) ++bad;
+      if (std::sscanf(line.c_str(), "f %zu//%zu %zu//%zu %zu//%zu", &a, &a2, &b, &b2, &c, &c2) != 6 || a > v || b > v ||
+          c > v || a == 0)
+        ++bad;
     }
   }
   EXPECT_EQ(groups, 7u);
@@ -86,7 +92,8 @@ TEST_F(SceneExport, GlbNodesCarryTheHierarchyInWorldUnits) {
   Eigen::Matrix4d m;
   for (int c = 0; c < 4; ++c)
     for (int r = 0; r < 4; ++r) m(r, c) = body.matrix[static_cast<std::size_t>(c * 4 + r)];
-  const tinygltf::Accessor& acc = model.accessors[static_cast<std::size_t>(model.meshes[static_cast<std::size_t>(body.mesh)].primitives[0].attributes.at("POSITION"))];
+  const tinygltf::Accessor& acc = model.accessors[static_cast<std::size_t>(
+      model.meshes[static_cast<std::size_t>(body.mesh)].primitives[0].attributes.at("POSITION"))];
   const tinygltf::BufferView& bv = model.bufferViews[static_cast<std::size_t>(acc.bufferView)];
   const float* p = reinterpret_cast<const float*>(model.buffers[0].data.data() + bv.byteOffset + acc.byteOffset);
   double lo = 1e9, hi = -1e9;

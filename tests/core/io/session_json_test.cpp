@@ -2,8 +2,9 @@
 
 #include <gtest/gtest.h>
 
-#include "blob_fixtures.h"
 #include "inkshape/core/sketch/errors.h"
+
+#include "blob_fixtures.h"
 
 namespace inkshape::core {
 namespace {
@@ -43,10 +44,18 @@ TEST(SessionJson, BadDocumentsNameTheOperation) {
     }
     return std::string("accepted");
   };
-  EXPECT_NE(error("{\"inkshape\":\"session/1\",\"operations\":[{\"op\":\"fly\"}]}").find("operations[0]: unknown operation"), std::string::npos);
-  EXPECT_NE(error("{\"inkshape\":\"session/1\",\"operations\":[{\"op\":\"undo\"}]}").find("nothing to undo"), std::string::npos);
-  EXPECT_NE(error("{\"inkshape\":\"session/1\",\"operations\":[{\"op\":\"merge\",\"parts\":[1,2]}]}").find("operations[0] (merge)"), std::string::npos);
-  EXPECT_NE(error("{\"inkshape\":\"session/1\",\"operations\":[{\"op\":\"view\",\"rotation\":[[2,0,0],[0,1,0],[0,0,1]]}]}").find("not a rotation"), std::string::npos);
+  EXPECT_NE(
+      error("{\"inkshape\":\"session/1\",\"operations\":[{\"op\":\"fly\"}]}").find("operations[0]: unknown operation"),
+      std::string::npos);
+  EXPECT_NE(error("{\"inkshape\":\"session/1\",\"operations\":[{\"op\":\"undo\"}]}").find("nothing to undo"),
+            std::string::npos);
+  EXPECT_NE(error("{\"inkshape\":\"session/1\",\"operations\":[{\"op\":\"merge\",\"parts\":[1,2]}]}")
+                .find("operations[0] (merge)"),
+            std::string::npos);
+  EXPECT_NE(
+      error("{\"inkshape\":\"session/1\",\"operations\":[{\"op\":\"view\",\"rotation\":[[2,0,0],[0,1,0],[0,0,1]]}]}")
+          .find("not a rotation"),
+      std::string::npos);
   EXPECT_NE(error("[1,2]").find("JSON object"), std::string::npos);
   EXPECT_NE(error("{\"inkshape\":\"other\"}").find("session/1"), std::string::npos);
 }

@@ -1,7 +1,9 @@
+#include "inkshape/core/io/sketch_json.h"
+
 #include <gtest/gtest.h>
 
 #include "inkshape/core/sketch/errors.h"
-#include "inkshape/core/io/sketch_json.h"
+
 #include "test_data.h"
 
 namespace inkshape::core {

@@ -2,8 +2,9 @@
 
 #include <gtest/gtest.h>
 
-#include "blob_fixtures.h"
 #include "inkshape/core/sketch/errors.h"
+
+#include "blob_fixtures.h"
 
 namespace inkshape::core {
 namespace {

@@ -1,9 +1,9 @@
-#include "inkshape/core/scene/blob_parts.h"
-
 #include <gtest/gtest.h>
 
-#include "blob_fixtures.h"
+#include "inkshape/core/scene/blob_parts.h"
 #include "inkshape/core/sketch/errors.h"
+
+#include "blob_fixtures.h"
 
 namespace inkshape::core {
 namespace {
@@ -14,7 +14,8 @@ TEST(Scene, ReparentAndRemoveKeepWorldPlacement) {
   Session s = session_of("animal_blobs");
   Scene scene = s.scene();
   const Eigen::Matrix4d leg = scene.world_transform(2).matrix();
-  scene.set_world_transform(1, Eigen::Translation3d(0.3, 0.1, 0) * Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ()) * scene.world_transform(1));
+  scene.set_world_transform(1, Eigen::Translation3d(0.3, 0.1, 0) * Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ()) *
+                                   scene.world_transform(1));
   const Eigen::Matrix4d leg_moved = scene.world_transform(2).matrix();
   EXPECT_GT((leg_moved - leg).norm(), 0.1);  // followed its parent
   scene.reparent(2, kNoPart);

@@ -1,10 +1,11 @@
-#include "inkshape/core/geometry/mesh_topology.h"
 #include "inkshape/core/scene/symmetrize.h"
 
 #include <gtest/gtest.h>
 
-#include "blob_fixtures.h"
+#include "inkshape/core/geometry/mesh_topology.h"
 #include "inkshape/core/sketch/errors.h"
+
+#include "blob_fixtures.h"
 
 namespace inkshape::core {
 namespace {
@@ -21,7 +22,8 @@ TEST(Symmetrize, DoublesTheLegsMirroredAboutTheParentsPlane) {
   Scene scene = s.scene();
   for (PartId c : children) scene.set_world_transform(c, Eigen::Translation3d(0, 0, 0.4) * scene.world_transform(c));
   // And turn one of them, so rotations are mirrored too.
-  scene.set_world_transform(children[0], scene.world_transform(children[0]) * Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 1, 0).normalized()));
+  scene.set_world_transform(
+      children[0], scene.world_transform(children[0]) * Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 1, 0).normalized()));
   const std::vector<PartId> copies = symmetrize(scene, body);
   ASSERT_EQ(copies.size(), children.size());
   EXPECT_EQ(scene.part(body).children.size(), 6 + children.size());  // head and tail not copied

@@ -1,9 +1,9 @@
 #include "inkshape/core/sketch/errors.h"
 
-#include <gtest/gtest.h>
-
 #include <set>
 #include <string>
+
+#include <gtest/gtest.h>
 
 namespace inkshape::core {
 namespace {

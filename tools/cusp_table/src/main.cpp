@@ -1,5 +1,4 @@
 // inkshape-cusp-table: computes the hidden-cusp table of seed §3.4.3 from random walks, offline.
-#include <CLI/CLI.hpp>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -7,12 +6,14 @@
 #include <filesystem>
 #include <fstream>
 #include <mutex>
-#include <nlohmann/json.hpp>
 #include <numbers>
 #include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include "inkshape/core/completion/hidden_cusp_table.h"
 #include "inkshape/cusp_table/meeting_search.h"
@@ -66,15 +67,25 @@ std::vector<core::HiddenCuspEntry> entries_of(const json& a) {
 }
 
 json config_json(const Config& c) {
-  return {{"step_px", c.model.step_px}, {"sigma", c.model.sigma}, {"mean_steps", c.model.mean_steps},
+  return {{"step_px", c.model.step_px},
+          {"sigma", c.model.sigma},
+          {"mean_steps", c.model.mean_steps},
           {"grid", {c.grid.x_min, c.grid.x_max, c.grid.y_max, c.grid.theta_bins, c.grid.side_steps}},
-          {"alpha_bins", c.alpha_bins}, {"phi_bins", c.phi_bins}, {"scales", c.scales}, {"probe", c.probe},
-          {"min_distance", c.search.min_distance}, {"branch_margin", c.search.branch_margin}};
+          {"alpha_bins", c.alpha_bins},
+          {"phi_bins", c.phi_bins},
+          {"scales", c.scales},
+          {"probe", c.probe},
+          {"min_distance", c.search.min_distance},
+          {"branch_margin", c.search.branch_margin}};
 }
 
 bool save_checkpoint(const Config& c, const ct::WalkField& field, const Progress& p) {
-  const json meta = {{"config", config_json(c)}, {"previous_probe", entries_json(p.previous_probe)}, {"history", p.history},
-                     {"converged", p.converged}, {"table", entries_json(std::vector(p.table.begin(), p.table.begin() + static_cast<std::ptrdiff_t>(p.table_done)))}};
+  const json meta = {{"config", config_json(c)},
+                     {"previous_probe", entries_json(p.previous_probe)},
+                     {"history", p.history},
+                     {"converged", p.converged},
+                     {"table", entries_json(std::vector(p.table.begin(),
+                                                        p.table.begin() + static_cast<std::ptrdiff_t>(p.table_done)))}};
   const std::string m = meta.dump();
   std::string bytes = kCheckpointMagic + std::to_string(m.size()) + "\n" + m + field.serialize();
   if (auto s = inkshape::util::write_file_atomic(c.checkpoint, bytes); !s) {
@@ -103,7 +114,8 @@ std::string load_checkpoint(const Config& c, ct::WalkField& field, Progress& p, 
   } catch (const std::exception& e) {
     return c.checkpoint + ": " + e.what();
   }
-  if (meta["config"] != config_json(c)) return c.checkpoint + ": made with other parameters (delete it or run without --resume)";
+  if (meta["config"] != config_json(c))
+    return c.checkpoint + ": made with other parameters (delete it or run without --resume)";
   if (!field.restore(bytes.substr(nl + 1 + len))) return c.checkpoint + ": walk counts do not fit the grid";
   p.previous_probe = entries_of(meta["previous_probe"]);
   p.history = meta["history"];
@@ -141,8 +153,10 @@ std::size_t table_size(const Config& c) {
 core::HiddenCuspEntry compute_cell(const ct::WalkField& f, std::size_t i, int alpha_bins, int phi_bins,
                                    const std::vector<double>& scales, const ct::MeetingSearchOptions& search) {
   const std::size_t per_scale = static_cast<std::size_t>(alpha_bins) * static_cast<std::size_t>(phi_bins);
-  const std::size_t s = i / per_scale, a = (i % per_scale) / static_cast<std::size_t>(phi_bins), q = i % static_cast<std::size_t>(phi_bins);
-  return ct::find_hidden_cusp(f, kTwoPi * static_cast<double>(a) / alpha_bins, kTwoPi * static_cast<double>(q) / phi_bins, scales[s], search);
+  const std::size_t s = i / per_scale, a = (i % per_scale) / static_cast<std::size_t>(phi_bins),
+                    q = i % static_cast<std::size_t>(phi_bins);
+  return ct::find_hidden_cusp(f, kTwoPi * static_cast<double>(a) / alpha_bins,
+                              kTwoPi * static_cast<double>(q) / phi_bins, scales[s], search);
 }
 
 // Mean and 95th percentile of the hidden cusp's move (normalized units) and of its turn (radians).
@@ -161,8 +175,11 @@ json compare(const std::vector<core::HiddenCuspEntry>& a, const std::vector<core
     std::sort(v.begin(), v.end());
     return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))];
   };
-  return {{"median_move", quantile(moved, 0.5)}, {"mean_move", mean(moved)}, {"p95_move", quantile(moved, 0.95)},
-          {"median_turn", quantile(turned, 0.5)}, {"p95_turn", quantile(turned, 0.95)}};
+  return {{"median_move", quantile(moved, 0.5)},
+          {"mean_move", mean(moved)},
+          {"p95_move", quantile(moved, 0.95)},
+          {"median_turn", quantile(turned, 0.5)},
+          {"p95_turn", quantile(turned, 0.95)}};
 }
 
 int run(const Config& c) {
@@ -184,14 +201,19 @@ int run(const Config& c) {
   const int probe = c.probe;
   const std::size_t probe_cells = c.scales.size() * static_cast<std::size_t>(probe) * static_cast<std::size_t>(probe);
   while (!p.converged && field.walks() < c.max_walks) {
-    const unsigned long long batch = field.walks() == 0 ? c.min_walks : std::min<unsigned long long>(field.walks(), c.max_walks - field.walks());
+    const unsigned long long batch =
+        field.walks() == 0 ? c.min_walks : std::min<unsigned long long>(field.walks(), c.max_walks - field.walks());
     const auto t0 = Clock::now();
-    std::fprintf(stderr, "simulating %llu walks (%llu so far) on %d threads...\n", batch, static_cast<unsigned long long>(field.walks()), c.threads);
-    field.simulate(batch, field.walks() + 1, c.threads);  // the batch's seed is where it starts: resumable, reproducible
+    std::fprintf(stderr, "simulating %llu walks (%llu so far) on %d threads...\n", batch,
+                 static_cast<unsigned long long>(field.walks()), c.threads);
+    field.simulate(batch, field.walks() + 1,
+                   c.threads);  // the batch's seed is where it starts: resumable, reproducible
     field.prepare();
     std::vector<core::HiddenCuspEntry> probe_now(probe_cells);
-    parallel_cells(c.threads, 0, probe_cells, [&](std::size_t i) { probe_now[i] = compute_cell(field, i, probe, probe, c.scales, c.search); },
-                   [](std::size_t) {});
+    parallel_cells(
+        c.threads, 0, probe_cells,
+        [&](std::size_t i) { probe_now[i] = compute_cell(field, i, probe, probe, c.scales, c.search); },
+        [](std::size_t) {});
     json entry = {{"walks", field.walks()}, {"seconds", seconds_since(t0)}};
     if (!p.previous_probe.empty()) {
       entry["change"] = compare(probe_now, p.previous_probe);
@@ -205,7 +227,8 @@ int run(const Config& c) {
     save_checkpoint(c, field, p);
   }
   if (!p.converged)
-    std::fprintf(stderr, "warning: not converged to %.3g within %llu walks; the table uses them all\n", c.tolerance, c.max_walks);
+    std::fprintf(stderr, "warning: not converged to %.3g within %llu walks; the table uses them all\n", c.tolerance,
+                 c.max_walks);
   if (field.walks() > 0) field.prepare();
   // The table, checkpointed at most once a minute (a checkpoint carries the whole walk field).
   const std::size_t n = p.table.size();
@@ -216,13 +239,15 @@ int run(const Config& c) {
   const std::size_t chunk = std::max<std::size_t>(1, n / 20);
   for (std::size_t begin = p.table_done; begin < n; begin += chunk) {
     const std::size_t end = std::min(n, begin + chunk);
-    parallel_cells(c.threads, begin, end, [&](std::size_t i) { p.table[i] = compute_cell(field, i, c.alpha_bins, c.phi_bins, c.scales, c.search); },
-                   [](std::size_t) {});
+    parallel_cells(
+        c.threads, begin, end,
+        [&](std::size_t i) { p.table[i] = compute_cell(field, i, c.alpha_bins, c.phi_bins, c.scales, c.search); },
+        [](std::size_t) {});
     p.table_done = end;
     const double el = seconds_since(t_table);
     const double rate = static_cast<double>(end - resumed_at) / std::max(el, 1e-9);
-    std::fprintf(stderr, "table: %zu/%zu cells (%.0f%%), %.0f s, about %.0f s left\n", end, n, 100.0 * static_cast<double>(end) / static_cast<double>(n), el,
-                 static_cast<double>(n - end) / rate);
+    std::fprintf(stderr, "table: %zu/%zu cells (%.0f%%), %.0f s, about %.0f s left\n", end, n,
+                 100.0 * static_cast<double>(end) / static_cast<double>(n), el, static_cast<double>(n - end) / rate);
     if (end < n && seconds_since(last_saved) > 60) {
       save_checkpoint(c, field, p);
       last_saved = Clock::now();
@@ -233,7 +258,8 @@ int run(const Config& c) {
   for (const auto& h : p.history) text += "//   " + h.dump() + "\n";
   text += table.to_text();
   if (auto s = inkshape::util::write_file_atomic(c.output, text); !s) {
-    std::fprintf(stderr, "inkshape-cusp-table: %s (the checkpoint %s is kept)\n", s.error().message.c_str(), c.checkpoint.c_str());
+    std::fprintf(stderr, "inkshape-cusp-table: %s (the checkpoint %s is kept)\n", s.error().message.c_str(),
+                 c.checkpoint.c_str());
     return 1;
   }
   std::error_code ec;
@@ -247,30 +273,57 @@ int run(const Config& c) {
 
 int main(int argc, char** argv) {
   Config c;
-  CLI::App app{"inkshape-cusp-table: computes the hidden-cusp table for tee/cusp completions (seed §3.4.3) from directional random walks; "
-               "shows progress, checkpoints, and resumes with --resume"};
-  app.add_option("-o,--output", c.output, "table to write (the repository's is core/completion/data/hidden_cusp_table.inc)")->required();
+  CLI::App app{
+      "inkshape-cusp-table: computes the hidden-cusp table for tee/cusp completions (seed §3.4.3) from directional "
+      "random walks; "
+      "shows progress, checkpoints, and resumes with --resume"};
+  app.add_option("-o,--output", c.output,
+                 "table to write (the repository's is core/completion/data/hidden_cusp_table.inc)")
+      ->required();
   app.add_option("--checkpoint", c.checkpoint, "checkpoint file (default: OUTPUT.checkpoint)");
   app.add_flag("--resume", c.resume, "continue from the checkpoint if there is one");
-  app.add_option("--step-px", c.model.step_px, "canvas pixels per walk step")->capture_default_str()->check(CLI::PositiveNumber);
-  app.add_option("--sigma", c.model.sigma, "deviation of the heading change per step, radians")->capture_default_str()->check(CLI::PositiveNumber);
-  app.add_option("--mean-steps", c.model.mean_steps, "mean walk length in steps")->capture_default_str()->check(CLI::PositiveNumber);
-  app.add_option("--alpha-bins", c.alpha_bins, "cusp positions on the unit circle")->capture_default_str()->check(CLI::Range(1, 4096));
+  app.add_option("--step-px", c.model.step_px, "canvas pixels per walk step")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--sigma", c.model.sigma, "deviation of the heading change per step, radians")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--mean-steps", c.model.mean_steps, "mean walk length in steps")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--alpha-bins", c.alpha_bins, "cusp positions on the unit circle")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 4096));
   app.add_option("--phi-bins", c.phi_bins, "cusp headings")->capture_default_str()->check(CLI::Range(1, 4096));
-  app.add_option("--scales", c.scales, "pair distances in walk steps, ascending")->capture_default_str()->delimiter(',');
-  app.add_option("--min-walks", c.min_walks, "walks of the first batch (and the least the table uses)")->capture_default_str();
+  app.add_option("--scales", c.scales, "pair distances in walk steps, ascending")
+      ->capture_default_str()
+      ->delimiter(',');
+  app.add_option("--min-walks", c.min_walks, "walks of the first batch (and the least the table uses)")
+      ->capture_default_str();
   app.add_option("--max-walks", c.max_walks, "walk budget")->capture_default_str();
-  app.add_option("--tolerance", c.tolerance, "converged when the 95th percentile of the move of the probe cells' hidden cusps between doublings is below this (normalized units)")->capture_default_str();
-  app.add_option("--probe", c.probe, "probe cells per axis for the convergence check")->capture_default_str()->check(CLI::Range(1, 256));
+  app.add_option("--tolerance", c.tolerance,
+                 "converged when the 95th percentile of the move of the probe cells' hidden cusps between doublings is "
+                 "below this (normalized units)")
+      ->capture_default_str();
+  app.add_option("--probe", c.probe, "probe cells per axis for the convergence check")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 256));
   app.add_option("--threads", c.threads, "threads")->capture_default_str()->check(CLI::Range(1, 256));
-  app.add_option("--min-distance", c.search.min_distance, "the hidden cusp keeps this far (normalized) from the tee and the cusp")
-      ->capture_default_str()->check(CLI::Range(0.0, 1.0));
-  app.add_option("--branch-margin", c.search.branch_margin, "clearance (normalized) of the hidden piece on the cusp's branch side (Rule 2)")
-      ->capture_default_str()->check(CLI::Range(0.0, 0.5));
+  app.add_option("--min-distance", c.search.min_distance,
+                 "the hidden cusp keeps this far (normalized) from the tee and the cusp")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--branch-margin", c.search.branch_margin,
+                 "clearance (normalized) of the hidden piece on the cusp's branch side (Rule 2)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 0.5));
   std::vector<int> grid;
   app.add_option("--grid", grid, "walk field box: X_MIN X_MAX Y_MAX THETA_BINS (steps)")->expected(4);
-  app.add_option("--side-steps", c.grid.side_steps, "a walk's side (the side of a cusp its hidden branch lies on) is its lateral offset this many steps out")
-      ->capture_default_str()->check(CLI::Range(1, 1000));
+  app.add_option(
+         "--side-steps", c.grid.side_steps,
+         "a walk's side (the side of a cusp its hidden branch lies on) is its lateral offset this many steps out")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
   CLI11_PARSE(app, argc, argv);
   if (!grid.empty()) {
     c.grid.x_min = grid[0];

@@ -27,12 +27,15 @@ core::HiddenCuspEntry find_hidden_cusp(const WalkField& field, double alpha, dou
   // walk field moved to the cusp and turned by phi, of the walks that leave it toward +y (its hidden
   // branch's side); the tee's walks may go either way.
   auto value = [&](double x, double y, double theta) {
-    if (std::hypot(x, y) < o.min_distance || std::hypot(x - cx, y - cy) < o.min_distance) return -std::numeric_limits<double>::infinity();
+    if (std::hypot(x, y) < o.min_distance || std::hypot(x - cx, y - cy) < o.min_distance)
+      return -std::numeric_limits<double>::infinity();
     // The hidden piece the core will draw from the cusp to here must pass Rules 2 and 3 (by a margin,
     // so that interpolating between cells keeps it passing).
     const Eigen::Vector2d cusp(cx, cy), heading(cp, sp);
-    const core::CubicBezier piece = core::completion_curve(cusp, heading, {x, y}, -Eigen::Vector2d(std::cos(theta), std::sin(theta)));
-    if (core::cusp_branch_rule(cusp, heading, core::BranchSide::right, core::rule_probe(piece, true), cusp, o.branch_margin) != core::PairRule::ok)
+    const core::CubicBezier piece =
+        core::completion_curve(cusp, heading, {x, y}, -Eigen::Vector2d(std::cos(theta), std::sin(theta)));
+    if (core::cusp_branch_rule(cusp, heading, core::BranchSide::right, core::rule_probe(piece, true), cusp,
+                               o.branch_margin) != core::PairRule::ok)
       return -std::numeric_limits<double>::infinity();
     const double hx = x * scale_steps, hy = y * scale_steps;
     const double a = field.log_density(hx, hy, theta);
@@ -61,7 +64,8 @@ core::HiddenCuspEntry find_hidden_cusp(const WalkField& field, double alpha, dou
     double step = o.coarse_step / 2, turn = two_pi / o.coarse_theta / 2;
     while (step >= o.finest_step) {
       bool moved = false;
-      for (const auto& [dx, dy, dt] : {std::array<double, 3>{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}}) {
+      for (const auto& [dx, dy, dt] :
+           {std::array<double, 3>{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}}) {
         const Candidate n{c.x + dx * step, c.y + dy * step, c.theta + dt * turn, 0};
         const double v = value(n.x, n.y, n.theta);
         if (v > c.value) {

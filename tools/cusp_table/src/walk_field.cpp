@@ -25,11 +25,16 @@ double wrap(double a) {
 }  // namespace
 
 WalkField::WalkField(core::RandomWalkModel model, WalkFieldGrid grid)
-    : model_(model), grid_(grid), nx_(grid.x_max - grid.x_min + 1), ny_(2 * grid.y_max + 1),
-      counts_(static_cast<std::size_t>(nx_) * ny_ * grid.theta_bins, 0u), sided_counts_(counts_.size(), 0u) {}
+    : model_(model),
+      grid_(grid),
+      nx_(grid.x_max - grid.x_min + 1),
+      ny_(2 * grid.y_max + 1),
+      counts_(static_cast<std::size_t>(nx_) * ny_ * grid.theta_bins, 0u),
+      sided_counts_(counts_.size(), 0u) {}
 
 std::size_t WalkField::index(int ix, int iy, int it) const {
-  return (static_cast<std::size_t>(ix) * ny_ + static_cast<std::size_t>(iy)) * grid_.theta_bins + static_cast<std::size_t>(it);
+  return (static_cast<std::size_t>(ix) * ny_ + static_cast<std::size_t>(iy)) * grid_.theta_bins +
+         static_cast<std::size_t>(it);
 }
 
 // seed §3.4.3: C¹ walks, the heading turning by a Gaussian each step, lengths exponential.
@@ -134,8 +139,10 @@ std::vector<float> WalkField::smoothed_log(const std::vector<std::uint32_t>& cou
           for (int d = -3; d <= 3; ++d) {
             int at[3] = {ix, iy, it};
             at[axis] += d;
-            if (axis == 2) at[2] = (at[2] + nt) % nt;
-            else if (at[axis] < 0 || at[axis] >= size[axis]) continue;
+            if (axis == 2)
+              at[2] = (at[2] + nt) % nt;
+            else if (at[axis] < 0 || at[axis] >= size[axis])
+              continue;
             s += k[d + 3] * from[index(at[0], at[1], at[2])];
           }
           to[index(ix, iy, it)] = s;
@@ -165,7 +172,8 @@ double WalkField::log_density(double x, double y, double theta, WalkSet set) con
   for (int dx = 0; dx < 2; ++dx)
     for (int dy = 0; dy < 2; ++dy)
       for (int dt = 0; dt < 2; ++dt)
-        v += (dx ? tx : 1 - tx) * (dy ? ty : 1 - ty) * (dt ? tt : 1 - tt) * smooth[index(ix + dx, iy + dy, (it + dt) % nt)];
+        v += (dx ? tx : 1 - tx) * (dy ? ty : 1 - ty) * (dt ? tt : 1 - tt) *
+             smooth[index(ix + dx, iy + dy, (it + dt) % nt)];
   return v;
 }
 
@@ -181,7 +189,8 @@ std::string WalkField::serialize() const {
 }
 
 bool WalkField::restore(const std::string& bytes) {
-  const std::size_t need = sizeof kMagic + sizeof model_ + sizeof grid_ + sizeof walks_ + 2 * counts_.size() * sizeof(std::uint32_t);
+  const std::size_t need =
+      sizeof kMagic + sizeof model_ + sizeof grid_ + sizeof walks_ + 2 * counts_.size() * sizeof(std::uint32_t);
   if (bytes.size() != need || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0) return false;
   const char* p = bytes.data() + sizeof kMagic;
   core::RandomWalkModel m;

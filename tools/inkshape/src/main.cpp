@@ -1,12 +1,13 @@
 // inkshape: the modelling commands of the core on files (sketches and sessions in, meshes out).
-#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include "inkshape/core/completion/figural_completion.h"
 #include "inkshape/core/geometry/mesh_topology.h"
@@ -47,9 +48,17 @@ json part_report(const core::Scene& scene, core::PartId id) {
   const core::Part& p = scene.part(id);
   const core::MeshTopology t = core::mesh_topology(p.mesh());
   json parent = p.parent == core::kNoPart ? json(nullptr) : json(p.parent);
-  json r = {{"id", id},           {"name", p.name},         {"origin", p.origin},       {"parent", parent},
-            {"children", p.children}, {"vertices", p.mesh().positions.size()}, {"faces", p.mesh().triangles.size()},
-            {"closed", t.closed}, {"manifold", t.manifold}, {"oriented", t.oriented}, {"components", t.components},
+  json r = {{"id", id},
+            {"name", p.name},
+            {"origin", p.origin},
+            {"parent", parent},
+            {"children", p.children},
+            {"vertices", p.mesh().positions.size()},
+            {"faces", p.mesh().triangles.size()},
+            {"closed", t.closed},
+            {"manifold", t.manifold},
+            {"oriented", t.oriented},
+            {"components", t.components},
             {"genus", t.genus}};
   if (const core::BlobPayload* blob = p.blob()) r["centres"] = blob->surface.centre_count();
   return r;
@@ -78,7 +87,8 @@ int finish(const core::Session& session, const Outputs& out, json report, double
   report["parts"] = parts;
   report["stages"] = {{"model_ms", model_ms}, {"export_ms", elapsed_ms(t0)}};
   if (!out.report.empty()) {
-    if (auto s = inkshape::util::write_file_atomic(out.report, report.dump(2) + "\n"); !s) return fail(s.error().message);
+    if (auto s = inkshape::util::write_file_atomic(out.report, report.dump(2) + "\n"); !s)
+      return fail(s.error().message);
   }
   return 0;
 }
@@ -119,13 +129,15 @@ int cmd_inflate(const std::string& path, const std::string& mode, const Outputs&
   const core::Sketch& sketch = *loaded;
   const std::string m = mode.empty() ? std::string(core::mode_name(sketch.mode)) : mode;
   if (core::parse_mode(m) != core::Mode::blobs)
-    return fail("mode \"" + m + "\" is not available yet (contour and curves modes are their own issues); use --mode blobs");
+    return fail("mode \"" + m +
+                "\" is not available yet (contour and curves modes are their own issues); use --mode blobs");
   if (sketch.strokes.empty()) return fail(path + ": the sketch has no strokes");
   core::SessionOptions options;
   options.canvas = sketch.canvas;
   core::Session session(options);
   std::vector<std::pair<std::string, core::Operation>> ops;
-  for (std::size_t i = 0; i < sketch.strokes.size(); ++i) ops.emplace_back("strokes[" + std::to_string(i) + "]", core::op::StrokeOp{sketch.strokes[i]});
+  for (std::size_t i = 0; i < sketch.strokes.size(); ++i)
+    ops.emplace_back("strokes[" + std::to_string(i) + "]", core::op::StrokeOp{sketch.strokes[i]});
   json log = json::array();
   const auto t0 = std::chrono::steady_clock::now();
   const bool ok = apply_all(session, ops, log);
@@ -142,22 +154,24 @@ int cmd_run(const std::string& path, const Outputs& out, const std::string& save
   options.canvas = doc.sketch.canvas;
   core::Session session(options);
   std::vector<std::pair<std::string, core::Operation>> ops;
-  for (std::size_t i = 0; i < doc.sketch.strokes.size(); ++i) ops.emplace_back("strokes[" + std::to_string(i) + "]", core::op::StrokeOp{doc.sketch.strokes[i]});
-  for (std::size_t i = 0; i < doc.operations.size(); ++i) ops.emplace_back("operations[" + std::to_string(i) + "]", doc.operations[i]);
+  for (std::size_t i = 0; i < doc.sketch.strokes.size(); ++i)
+    ops.emplace_back("strokes[" + std::to_string(i) + "]", core::op::StrokeOp{doc.sketch.strokes[i]});
+  for (std::size_t i = 0; i < doc.operations.size(); ++i)
+    ops.emplace_back("operations[" + std::to_string(i) + "]", doc.operations[i]);
   json log = json::array();
   const auto t0 = std::chrono::steady_clock::now();
   const bool ok = apply_all(session, ops, log);
   const double ms = elapsed_ms(t0);
   if (!ok) return 1;
   if (!save.empty()) {
-    if (auto s = inkshape::util::write_file_atomic(save, core::to_session_json(session.options().canvas, session.log()) + "\n"); !s)
+    if (auto s = inkshape::util::write_file_atomic(
+            save, core::to_session_json(session.options().canvas, session.log()) + "\n");
+        !s)
       return fail(s.error().message);
   }
   if (session.scene().size() == 0) return fail(path + ": the session leaves an empty scene: nothing to write");
   return finish(session, out, {{"input", path}, {"mode", "blobs"}, {"operations", log}}, ms);
 }
-
-
 
 json point_json(const Eigen::Vector2d& p) { return {p.x(), p.y()}; }
 
@@ -166,8 +180,11 @@ json completion_json(const core::FiguralCompletion& f, const std::string& input,
   json tees = json::array(), cusps = json::array();
   for (std::size_t e = 0; e < j.endpoints.size(); ++e) {
     const auto& p = j.endpoints[e];
-    json o = {{"endpoint", e}, {"position", point_json(p.position)}, {"direction", point_json(p.direction)},
-              {"strokes", j.chains[static_cast<std::size_t>(p.chain)].strokes}, {"at_start", p.at_start}};
+    json o = {{"endpoint", e},
+              {"position", point_json(p.position)},
+              {"direction", point_json(p.direction)},
+              {"strokes", j.chains[static_cast<std::size_t>(p.chain)].strokes},
+              {"at_start", p.at_start}};
     if (p.kind == core::EndpointKind::tee) {
       o["on_strokes"] = j.chains[static_cast<std::size_t>(p.touched_chain)].strokes;
       tees.push_back(o);
@@ -187,7 +204,8 @@ json completion_json(const core::FiguralCompletion& f, const std::string& input,
       }
       json o = {{"from", h.from}, {"to", h.to}, {"energy", h.energy}, {"pieces", pieces}};
       if (h.hidden_cusp) {
-        o["hidden_cusp"] = {{"position", point_json(h.hidden_cusp->position)}, {"direction", point_json(h.hidden_cusp->direction)}};
+        o["hidden_cusp"] = {{"position", point_json(h.hidden_cusp->position)},
+                            {"direction", point_json(h.hidden_cusp->direction)}};
         hidden_cusps.push_back(o["hidden_cusp"]);
       }
       hidden.push_back(o);
@@ -195,39 +213,61 @@ json completion_json(const core::FiguralCompletion& f, const std::string& input,
     for (const auto& e : c.drawing.edges) {
       json pts = json::array();
       for (const auto& p : e.points) pts.push_back(point_json(p));
-      edges.push_back({{"from", e.from}, {"to", e.to}, {"label", e.label}, {"hidden", e.hidden}, {"next", e.next}, {"points", pts}});
+      edges.push_back({{"from", e.from},
+                       {"to", e.to},
+                       {"label", e.label},
+                       {"hidden", e.hidden},
+                       {"next", e.next},
+                       {"points", pts}});
     }
-    configs.push_back({{"energy", c.energy}, {"hidden_contours", hidden}, {"hidden_cusps", hidden_cusps}, {"edges", edges}});
+    configs.push_back(
+        {{"energy", c.energy}, {"hidden_contours", hidden}, {"hidden_cusps", hidden_cusps}, {"edges", edges}});
   }
   json rejected = json::object();
-  for (std::size_t r = 1; r < f.rejected.size(); ++r) rejected[core::pair_rule_name(static_cast<core::PairRule>(r))] = f.rejected[r];
-  return {{"input", input}, {"tees", tees}, {"cusps", cusps}, {"candidate_pairs", f.candidate_pairs}, {"rejected_pairs", rejected},
-          {"configurations_searched", f.searched}, {"beam_width", f.beam_width}, {"ms", ms}, {"configurations", configs}};
+  for (std::size_t r = 1; r < f.rejected.size(); ++r)
+    rejected[core::pair_rule_name(static_cast<core::PairRule>(r))] = f.rejected[r];
+  return {{"input", input},
+          {"tees", tees},
+          {"cusps", cusps},
+          {"candidate_pairs", f.candidate_pairs},
+          {"rejected_pairs", rejected},
+          {"configurations_searched", f.searched},
+          {"beam_width", f.beam_width},
+          {"ms", ms},
+          {"configurations", configs}};
 }
 
 // Figure 3.18: visible contours black, hidden label 1 blue, label 2 red; one panel per configuration.
 std::string completion_svg(const core::FiguralCompletion& f, const core::Canvas& canvas) {
   const std::size_t n = std::max<std::size_t>(1, f.configurations.size());
   std::ostringstream s;
-  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << canvas.width * n << "\" height=\"" << canvas.height + 30 << "\">\n";
+  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << canvas.width * n << "\" height=\"" << canvas.height + 30
+    << "\">\n";
   s << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   for (std::size_t i = 0; i < f.configurations.size(); ++i) {
     const auto& c = f.configurations[i];
     s << "<g transform=\"translate(" << canvas.width * i << ",0)\">\n";
-    s << "<rect x=\"0.5\" y=\"0.5\" width=\"" << canvas.width - 1 << "\" height=\"" << canvas.height - 1 << "\" fill=\"none\" stroke=\"#ccc\"/>\n";
+    s << "<rect x=\"0.5\" y=\"0.5\" width=\"" << canvas.width - 1 << "\" height=\"" << canvas.height - 1
+      << "\" fill=\"none\" stroke=\"#ccc\"/>\n";
     for (const auto& e : c.drawing.edges) {
       const char* colour = !e.hidden ? "black" : e.label == 1 ? "blue" : e.label == 2 ? "red" : "purple";
-      s << "<polyline fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"2\"" << (e.hidden ? " stroke-dasharray=\"6 4\"" : "") << " points=\"";
+      s << "<polyline fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"2\""
+        << (e.hidden ? " stroke-dasharray=\"6 4\"" : "") << " points=\"";
       for (const auto& p : e.points) s << p.x() << ',' << p.y() << ' ';
       s << "\"><title>label " << e.label << "</title></polyline>\n";
     }
     for (const auto& v : c.drawing.vertices) {
-      const char* colour = v.kind == core::VertexKind::tee ? "green" : v.kind == core::VertexKind::visible_cusp ? "orange" : v.kind == core::VertexKind::hidden_cusp ? "magenta" : "none";
-      s << "<circle cx=\"" << v.position.x() << "\" cy=\"" << v.position.y() << "\" r=\"4\" fill=\"" << colour << "\"/>\n";
+      const char* colour = v.kind == core::VertexKind::tee            ? "green"
+                           : v.kind == core::VertexKind::visible_cusp ? "orange"
+                           : v.kind == core::VertexKind::hidden_cusp  ? "magenta"
+                                                                      : "none";
+      s << "<circle cx=\"" << v.position.x() << "\" cy=\"" << v.position.y() << "\" r=\"4\" fill=\"" << colour
+        << "\"/>\n";
     }
     char label[96];
     std::snprintf(label, sizeof label, "%s %zu: energy %.3g", i == 0 ? "best" : "alternative", i + 1, c.energy);
-    s << "<text x=\"8\" y=\"" << canvas.height + 20 << "\" font-family=\"sans-serif\" font-size=\"14\">" << label << "</text>\n</g>\n";
+    s << "<text x=\"8\" y=\"" << canvas.height + 20 << "\" font-family=\"sans-serif\" font-size=\"14\">" << label
+      << "</text>\n</g>\n";
   }
   s << "</svg>\n";
   return s.str();
@@ -245,7 +285,12 @@ int cmd_complete(const std::string& path, bool as_json, const std::string& svg, 
   try {
     f = core::complete_figure(sketch, o);
   } catch (const core::UncompletableDrawing& e) {
-    if (as_json) std::printf("%s\n", json{{"input", path}, {"error", {{"reason", std::string(core::reason_name(e.reason()))}, {"message", e.what()}}}}.dump(2).c_str());
+    if (as_json)
+      std::printf("%s\n",
+                  json{{"input", path},
+                       {"error", {{"reason", std::string(core::reason_name(e.reason()))}, {"message", e.what()}}}}
+                      .dump(2)
+                      .c_str());
     return fail(path + ": " + e.what());
   } catch (const core::InvalidInput& e) {
     return fail(path + ": " + e.what());
@@ -254,8 +299,8 @@ int cmd_complete(const std::string& path, bool as_json, const std::string& svg, 
   if (as_json) {
     std::printf("%s\n", completion_json(f, path, ms).dump(2).c_str());
   } else {
-    std::printf("%s: %zu tees, %zu cusps; %zu candidate pairs; %zu configurations (%.1f ms)\n", path.c_str(), f.junctions.tees(), f.junctions.cusps(),
-                f.candidate_pairs, f.configurations.size(), ms);
+    std::printf("%s: %zu tees, %zu cusps; %zu candidate pairs; %zu configurations (%.1f ms)\n", path.c_str(),
+                f.junctions.tees(), f.junctions.cusps(), f.candidate_pairs, f.configurations.size(), ms);
     for (std::size_t i = 0; i < f.configurations.size(); ++i) {
       const auto& c = f.configurations[i];
       std::size_t hc = 0;
@@ -264,7 +309,8 @@ int cmd_complete(const std::string& path, bool as_json, const std::string& svg, 
     }
   }
   if (!svg.empty()) {
-    if (auto s = inkshape::util::write_file_atomic(svg, completion_svg(f, sketch.canvas)); !s) return fail(s.error().message);
+    if (auto s = inkshape::util::write_file_atomic(svg, completion_svg(f, sketch.canvas)); !s)
+      return fail(s.error().message);
     std::fprintf(stderr, "wrote %s\n", svg.c_str());
   }
   return 0;
@@ -278,16 +324,21 @@ int main(int argc, char** argv) {
 
   std::string sketch_path, mode;
   Outputs inflate_out;
-  auto* inflate = app.add_subcommand("inflate", "inflate every closed stroke of a sketch into a blob, with automatic hierarchy (seed ch. 4)");
+  auto* inflate = app.add_subcommand(
+      "inflate", "inflate every closed stroke of a sketch into a blob, with automatic hierarchy (seed ch. 4)");
   inflate->add_option("SKETCH", sketch_path, "sketch/1 JSON document")->required()->check(CLI::ExistingFile);
-  inflate->add_option("--mode", mode, "modelling mode (blobs; default: the sketch's own mode)")->check(CLI::IsMember({"blobs", "contour", "curves"}));
+  inflate->add_option("--mode", mode, "modelling mode (blobs; default: the sketch's own mode)")
+      ->check(CLI::IsMember({"blobs", "contour", "curves"}));
   inflate->add_option("-o,--output", inflate_out.meshes, "mesh file(s) to write: .obj, .ply, .stl or .glb")->required();
-  inflate->add_option("--report", inflate_out.report, "JSON report: per part vertex/face counts, closed, manifold, genus, parent; timings");
+  inflate->add_option("--report", inflate_out.report,
+                      "JSON report: per part vertex/face counts, closed, manifold, genus, parent; timings");
 
   std::string session_path, save;
   Outputs run_out;
   auto* run = app.add_subcommand("run", "replay a session/1 document (strokes and operations) and write the model");
-  run->add_option("SESSION", session_path, "session/1 (or sketch/1) JSON document")->required()->check(CLI::ExistingFile);
+  run->add_option("SESSION", session_path, "session/1 (or sketch/1) JSON document")
+      ->required()
+      ->check(CLI::ExistingFile);
   run->add_option("-o,--output", run_out.meshes, "mesh file(s) to write: .obj, .ply, .stl or .glb")->required();
   run->add_option("--report", run_out.report, "JSON report (as for inflate)");
   run->add_option("--save", save, "write the session as replayed (session/1) to this file");
@@ -295,11 +346,19 @@ int main(int argc, char** argv) {
   std::string complete_path, svg;
   bool as_json = false;
   int alternatives = 3, beam = 3;
-  auto* complete = app.add_subcommand("complete", "figural completion of a contour drawing (seed §3.4): tees, cusps, hidden contours, Huffman labels");
-  complete->add_option("SKETCH", complete_path, "sketch/1 JSON document of visible contours")->required()->check(CLI::ExistingFile);
-  complete->add_flag("--json", as_json, "print tees, cusps, hidden contours (Bezier control points and labels), labeled edges and energies as JSON");
-  complete->add_option("--svg", svg, "draw the configurations (visible black, hidden label 1 blue, label 2 red), one panel each");
-  complete->add_option("--alternatives", alternatives, "configurations to return, best first")->capture_default_str()->check(CLI::Range(1, 16));
+  auto* complete = app.add_subcommand(
+      "complete", "figural completion of a contour drawing (seed §3.4): tees, cusps, hidden contours, Huffman labels");
+  complete->add_option("SKETCH", complete_path, "sketch/1 JSON document of visible contours")
+      ->required()
+      ->check(CLI::ExistingFile);
+  complete->add_flag(
+      "--json", as_json,
+      "print tees, cusps, hidden contours (Bezier control points and labels), labeled edges and energies as JSON");
+  complete->add_option("--svg", svg,
+                       "draw the configurations (visible black, hidden label 1 blue, label 2 red), one panel each");
+  complete->add_option("--alternatives", alternatives, "configurations to return, best first")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 16));
   complete->add_option("--beam", beam, "beam width of the search")->capture_default_str()->check(CLI::Range(1, 64));
 
   CLI11_PARSE(app, argc, argv);

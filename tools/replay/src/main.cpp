@@ -1,18 +1,18 @@
-#include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
-
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 
-#include "inkshape/core/sketch/errors.h"
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
 #include "inkshape/core/io/sketch_json.h"
-#include "inkshape/util/text_file.h"
+#include "inkshape/core/sketch/errors.h"
 #include "inkshape/host/hid_pen_source.h"
 #include "inkshape/host/recording.h"
 #include "inkshape/replay/synth.h"
 #include "inkshape/replay/trace_decode.h"
+#include "inkshape/util/text_file.h"
 #include "inkshape/viewer/ink_image.h"
 
 namespace {
@@ -71,13 +71,17 @@ Expected<replay::DecodeOptions> make_decode_options(const CommonOptions& o) {
       auto rec = host::parse_usbhid_dump(*text);
       if (!rec) return make_error(o.descriptor_file + ": " + rec.error().message);
       for (const auto& dev : rec->devices)
-        if (!dev.descriptor.empty()) { d.overrides.descriptor = dev.descriptor; break; }
+        if (!dev.descriptor.empty()) {
+          d.overrides.descriptor = dev.descriptor;
+          break;
+        }
     } else {
       auto bytes = host::parse_hex_bytes(*text);
       if (!bytes) return make_error(o.descriptor_file + ": " + bytes.error().message);
       d.overrides.descriptor = std::move(*bytes);
     }
-    if (!d.overrides.descriptor || d.overrides.descriptor->empty()) return make_error(o.descriptor_file + ": no descriptor bytes");
+    if (!d.overrides.descriptor || d.overrides.descriptor->empty())
+      return make_error(o.descriptor_file + ": no descriptor bytes");
   }
   if (!o.vid_pid.empty()) {
     unsigned v = 0, p = 0;
@@ -99,7 +103,9 @@ Expected<host::Recording> load_recording(const std::string& path) {
 
 json field_json(const std::optional<host::FieldLocation>& f) {
   if (!f) return nullptr;
-  json j = {{"bit_offset", f->bit_offset}, {"bits", f->bit_size}, {"signed", f->is_signed},
+  json j = {{"bit_offset", f->bit_offset},
+            {"bits", f->bit_size},
+            {"signed", f->is_signed},
             {"logical", {f->logical_min, f->logical_max}}};
   if (f->physical_min && f->physical_max) j["physical"] = {*f->physical_min, *f->physical_max};
   return j;
@@ -113,8 +119,12 @@ json info_json(const host::Recording& rec, const replay::TraceDecode& td) {
     for (const auto& e : rec.events) reports += e.device == i ? 1 : 0;
     char vp[16];
     std::snprintf(vp, sizeof vp, "%04x:%04x", dd.info.vendor_id, dd.info.product_id);
-    json d = {{"index", i}, {"name", dd.info.name}, {"vid_pid", vp}, {"bus", dd.info.bus},
-              {"descriptor_bytes", dd.info.report_descriptor.size()}, {"reports", reports}};
+    json d = {{"index", i},
+              {"name", dd.info.name},
+              {"vid_pid", vp},
+              {"bus", dd.info.bus},
+              {"descriptor_bytes", dd.info.report_descriptor.size()},
+              {"reports", reports}};
     if (dd.info.interface >= 0) d["interface"] = dd.info.interface;
     if (!dd.error.empty()) d["pen"] = nullptr, d["why_no_pen"] = dd.error;
     if (dd.resolved) {
@@ -126,10 +136,12 @@ json info_json(const host::Recording& rec, const replay::TraceDecode& td) {
       for (const host::PenReportLayout& r : dd.resolved->layout.reports) {
         json rj = {{"report_id", r.report_id}, {"bytes", r.report_bytes}, {"source", r.source}};
         const std::pair<const char*, const std::optional<host::FieldLocation>*> fields[] = {
-            {"x", &r.x}, {"y", &r.y}, {"pressure", &r.pressure}, {"tilt_x", &r.tilt_x}, {"tilt_y", &r.tilt_y},
-            {"in_range", &r.in_range}, {"tip", &r.tip}, {"barrel", &r.barrel},
-            {"secondary_barrel", &r.secondary_barrel}, {"invert", &r.invert}, {"eraser", &r.eraser}};
-        for (const auto& [name, f] : fields) if (*f) rj[name] = field_json(*f);
+            {"x", &r.x},           {"y", &r.y},           {"pressure", &r.pressure},
+            {"tilt_x", &r.tilt_x}, {"tilt_y", &r.tilt_y}, {"in_range", &r.in_range},
+            {"tip", &r.tip},       {"barrel", &r.barrel}, {"secondary_barrel", &r.secondary_barrel},
+            {"invert", &r.invert}, {"eraser", &r.eraser}};
+        for (const auto& [name, f] : fields)
+          if (*f) rj[name] = field_json(*f);
         reps.push_back(rj);
       }
       pen["reports"] = reps;
@@ -182,8 +194,10 @@ int cmd_info(const CommonOptions& o) {
   if (!opts) return fail(opts.error().message);
   const replay::TraceDecode td = replay::decode_trace(*rec, *opts);
   const json j = info_json(*rec, td);
-  if (o.json) std::cout << j.dump(2) << "\n";
-  else print_info(j);
+  if (o.json)
+    std::cout << j.dump(2) << "\n";
+  else
+    print_info(j);
   return 0;
 }
 
@@ -201,9 +215,14 @@ int cmd_strokes(const CommonOptions& o, const std::string& out, const std::strin
   json summary = json::array();
   for (const auto& d : td.devices) {
     if (!d.error.empty()) continue;
-    json s = {{"name", d.info.name}, {"reports", d.stats.reports}, {"pen_reports", d.stats.pen_reports},
-              {"other_reports", d.stats.other_reports}, {"bad_reports", d.stats.bad_reports},
-              {"strokes", d.strokes}, {"cancelled", d.cancelled}, {"report_errors", d.report_errors}};
+    json s = {{"name", d.info.name},
+              {"reports", d.stats.reports},
+              {"pen_reports", d.stats.pen_reports},
+              {"other_reports", d.stats.other_reports},
+              {"bad_reports", d.stats.bad_reports},
+              {"strokes", d.strokes},
+              {"cancelled", d.cancelled},
+              {"report_errors", d.report_errors}};
     summary.push_back(s);
     if (!o.json) {
       std::fprintf(stderr, "%s: %zu reports (%zu pen, %zu other, %zu malformed), %zu strokes, %zu cancelled\n",
@@ -220,8 +239,10 @@ int cmd_strokes(const CommonOptions& o, const std::string& out, const std::strin
     if (auto r = inkshape::viewer::write_png(inkshape::viewer::draw_sketch(td.sketch), png); !r)
       return fail(r.error().message);
   }
-  if (o.json) std::cout << json{{"devices", summary}, {"sketch", json::parse(doc)}}.dump() << "\n";
-  else if (out.empty()) std::cout << doc << "\n";
+  if (o.json)
+    std::cout << json{{"devices", summary}, {"sketch", json::parse(doc)}}.dump() << "\n";
+  else if (out.empty())
+    std::cout << doc << "\n";
   return 0;
 }
 
@@ -251,7 +272,10 @@ int cmd_devices(bool as_json) {
     for (const auto& d : *devices) {
       char vp[16];
       std::snprintf(vp, sizeof vp, "%04x:%04x", d.vendor_id, d.product_id);
-      arr.push_back({{"path", d.path}, {"name", d.name}, {"vid_pid", vp}, {"interface", d.interface},
+      arr.push_back({{"path", d.path},
+                     {"name", d.name},
+                     {"vid_pid", vp},
+                     {"interface", d.interface},
                      {"usage_page", d.usage_page}});
     }
     std::cout << arr.dump(2) << "\n";
@@ -316,19 +340,22 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   CommonOptions info_opts;
-  auto* info = app.add_subcommand("info", "devices, VID:PID, every pen field with logical and physical ranges, report count, duration");
+  auto* info = app.add_subcommand(
+      "info", "devices, VID:PID, every pen field with logical and physical ranges, report count, duration");
   add_common(info, info_opts);
 
   CommonOptions strokes_opts;
   std::string strokes_out, strokes_png;
-  auto* strokes = app.add_subcommand("strokes", "run the whole host pipeline (decode, quirks, normalize, strokes) and write sketch/1 JSON");
+  auto* strokes = app.add_subcommand(
+      "strokes", "run the whole host pipeline (decode, quirks, normalize, strokes) and write sketch/1 JSON");
   add_common(strokes, strokes_opts);
   strokes->add_option("-o,--output", strokes_out, "sketch/1 JSON to write (default: standard output)");
   strokes->add_option("--png", strokes_png, "also draw the strokes into this PNG");
 
   std::string synth_in, synth_out;
   unsigned synth_rate = 200;
-  auto* synth = app.add_subcommand("synth", "drive the reference firmware model along a sketch's strokes and write a hid-recorder trace");
+  auto* synth = app.add_subcommand(
+      "synth", "drive the reference firmware model along a sketch's strokes and write a hid-recorder trace");
   synth->add_option("SKETCH", synth_in, "sketch/1 JSON")->required();
   synth->add_option("-o,--output", synth_out, "trace to write")->required();
   synth->add_option("--rate", synth_rate, "report rate in Hz")->capture_default_str();

@@ -45,7 +45,8 @@ TraceDecode decode_trace(const host::Recording& rec, const DecodeOptions& option
     if (e.device >= pipes.size() || !pipes[e.device]) continue;
     DeviceDecode& dd = out.devices[e.device];
     auto s = pipes[e.device]->feed(e.bytes, static_cast<double>(e.time_us) / 1e6, events);
-    if (!s && dd.report_errors.size() < 5) dd.report_errors.push_back("line " + std::to_string(e.line) + ": " + s.error().message);
+    if (!s && dd.report_errors.size() < 5)
+      dd.report_errors.push_back("line " + std::to_string(e.line) + ": " + s.error().message);
     collect(dd);
   }
   for (std::size_t i = 0; i < pipes.size(); ++i) {

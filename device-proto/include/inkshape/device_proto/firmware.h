@@ -12,20 +12,20 @@ namespace inkshape::device_proto {
 
 /// The physical pen as the sensor sees it at one instant.
 struct PenState {
-  float x_mm = 0;            // from the active area's top-left corner
+  float x_mm = 0;  // from the active area's top-left corner
   float y_mm = 0;
-  float pressure = 0;        // force on the nib, 0..1 of full scale
+  float pressure = 0;  // force on the nib, 0..1 of full scale
   float tilt_x_deg = 0;
   float tilt_y_deg = 0;
-  float height_mm = 100;     // nib above the surface; <= 0 is touching
+  float height_mm = 100;  // nib above the surface; <= 0 is touching
   bool barrel = false;
   bool secondary_barrel = false;
-  bool eraser_end = false;   // the pen is turned over
+  bool eraser_end = false;  // the pen is turned over
 };
 
 struct FirmwareConfig {
   std::uint16_t report_rate_hz = 200;
-  float proximity_height_mm = 10;  // the coil reaches this far above the surface
+  float proximity_height_mm = 10;     // the coil reaches this far above the surface
   std::uint8_t debounce_samples = 2;  // a switch must read the same this many samples in a row
   std::uint16_t firmware_version = 0x0100;
 };

@@ -5,22 +5,22 @@
 #include <string>
 
 #include "inkshape/host/canvas_mapping.h"
-#include "inkshape/util/expected.h"
-#include "inkshape/host/pressure_curve.h"
 #include "inkshape/host/mesh_server.h"
 #include "inkshape/host/pen_source.h"
+#include "inkshape/host/pressure_curve.h"
+#include "inkshape/util/expected.h"
 
 namespace inkshape::host {
 
 struct DaemonOptions {
-  std::string socket;            // Unix socket viewers connect to
-  std::string export_dir;        // empty: no export
+  std::string socket;      // Unix socket viewers connect to
+  std::string export_dir;  // empty: no export
   std::string canvas = "1024x768";
-  std::string quirks_dir;        // empty: the bundled quirks
+  std::string quirks_dir;                                  // empty: the bundled quirks
   std::string barrel = "drag", secondary_barrel = "undo";  // pen gestures (README)
-  bool once = false;             // finish when the input ends
-  std::optional<TabletArea> active_area;  // part of the tablet used (its units, mm when known)
-  PressureCurve pressure_curve;           // Bezier control points (linear by default)
+  bool once = false;                                       // finish when the input ends
+  std::optional<TabletArea> active_area;                   // part of the tablet used (its units, mm when known)
+  PressureCurve pressure_curve;                            // Bezier control points (linear by default)
 };
 
 /// The live-sketching engine of inkshaped, without its command line and signals: a pen source in,

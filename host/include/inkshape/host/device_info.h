@@ -9,8 +9,8 @@ namespace inkshape::host {
 /// What a PenSource knows of its device.
 struct DeviceInfo {
   std::string name;
-  std::string path;                  // hidraw path, or "trace:FILE#N"
-  std::uint16_t bus = 3;             // linux/input.h BUS_*: 3 USB, 5 Bluetooth, 0x18 I2C
+  std::string path;       // hidraw path, or "trace:FILE#N"
+  std::uint16_t bus = 3;  // linux/input.h BUS_*: 3 USB, 5 Bluetooth, 0x18 I2C
   std::uint16_t vendor_id = 0;
   std::uint16_t product_id = 0;
   int interface = -1;

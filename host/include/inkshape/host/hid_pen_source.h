@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "inkshape/util/expected.h"
 #include "inkshape/host/pen_source.h"
 #include "inkshape/host/quirks.h"
+#include "inkshape/util/expected.h"
 
 struct hid_device_;  // hidapi's handle; hidapi.h stays inside hid_pen_source.cpp
 
@@ -29,10 +29,10 @@ struct HidDeviceEntry {
 Expected<std::vector<HidDeviceEntry>> enumerate_pen_devices();
 
 struct HidOpenOptions {
-  std::optional<std::string> path;           // /dev/hidrawN
-  std::optional<std::uint16_t> vendor_id;    // with product_id: the first pen node of that device
+  std::optional<std::string> path;         // /dev/hidrawN
+  std::optional<std::uint16_t> vendor_id;  // with product_id: the first pen node of that device
   std::optional<std::uint16_t> product_id;
-  int reopen_poll_ms = 500;                  // how often to look for the device after it is lost
+  int reopen_poll_ms = 500;  // how often to look for the device after it is lost
   /// Quirks consulted at open and reopen for vendor initialization (UclogicInit).
   std::vector<Quirk> quirks;
 };

@@ -10,8 +10,8 @@
 #include <thread>
 #include <vector>
 
-#include "inkshape/util/expected.h"
 #include "inkshape/protocol/protocol.h"
+#include "inkshape/util/expected.h"
 
 namespace inkshape::host {
 
@@ -19,9 +19,9 @@ enum class LogLevel { error = 0, warning = 1, info = 2, debug = 3 };
 using LogSink = std::function<void(LogLevel, const std::string&)>;
 
 struct MeshServerOptions {
-  std::string socket_path;                      // created with mode 0600; an old socket file is replaced
-  std::uint32_t max_frame_in = 1u << 16;        // viewers send small commands only
-  std::size_t max_queued_frames = 4096;         // per client; beyond it the oldest ink frames go
+  std::string socket_path;                // created with mode 0600; an old socket file is replaced
+  std::uint32_t max_frame_in = 1u << 16;  // viewers send small commands only
+  std::size_t max_queued_frames = 4096;   // per client; beyond it the oldest ink frames go
   /// Called on the server's thread when a viewer's command arrives (take it with take_commands).
   std::function<void()> on_command;
 };

@@ -11,8 +11,8 @@
 #include <thread>
 #include <vector>
 
-#include "inkshape/util/expected.h"
 #include "inkshape/host/pen_source.h"
+#include "inkshape/util/expected.h"
 
 namespace inkshape::host {
 

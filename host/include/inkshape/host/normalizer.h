@@ -13,9 +13,9 @@ namespace inkshape::host {
 
 /// A pen sample in canvas terms: what the StrokeBuilder consumes.
 struct PenSample {
-  double t = 0;             // seconds, monotonic
-  double x = 0, y = 0;      // canvas pixels, clamped to the canvas
-  double pressure = 0;      // 0..1 after offset and curve; 0 when not in contact
+  double t = 0;                   // seconds, monotonic
+  double x = 0, y = 0;            // canvas pixels, clamped to the canvas
+  double pressure = 0;            // 0..1 after offset and curve; 0 when not in contact
   double tilt_x = 0, tilt_y = 0;  // degrees
   bool in_range = false;
   bool contact = false;

@@ -12,20 +12,27 @@ namespace inkshape::host {
 
 /// What a pen action means to the modeller (README "Pen gestures").
 namespace gesture {
-struct Draw { core::Stroke stroke; };                 // the tip drew a stroke
-struct Erase { double x = 0, y = 0; };                // the eraser end touched here
-struct Drag { double x0 = 0, y0 = 0, x1 = 0, y1 = 0; };  // tip stroke with the drag button held
+struct Draw {
+  core::Stroke stroke;
+};  // the tip drew a stroke
+struct Erase {
+  double x = 0, y = 0;
+};  // the eraser end touched here
+struct Drag {
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};  // tip stroke with the drag button held
 struct Undo {};
 struct Redo {};
 struct NextMode {};
 }  // namespace gesture
-using Gesture = std::variant<gesture::Draw, gesture::Erase, gesture::Drag, gesture::Undo, gesture::Redo, gesture::NextMode>;
+using Gesture =
+    std::variant<gesture::Draw, gesture::Erase, gesture::Drag, gesture::Undo, gesture::Redo, gesture::NextMode>;
 
 enum class ButtonAction { none, drag, undo, redo, next_mode };
 
 /// Which button does what (configurable in the kiosk config file).
 struct GestureConfig {
-  ButtonAction barrel = ButtonAction::drag;         // held while drawing: drag the part under the pen
+  ButtonAction barrel = ButtonAction::drag;            // held while drawing: drag the part under the pen
   ButtonAction secondary_barrel = ButtonAction::undo;  // clicked while hovering
   /// A tip stroke shorter than this (canvas px, whole path) is a tap, not a drawing: ignored.
   double min_stroke_px = 6.0;
@@ -43,7 +50,9 @@ class GestureMapper {
   void feed(const StrokeEvent& e, std::vector<Gesture>& out);
 
  private:
-  ButtonAction action_of(PenButton b) const { return b == PenButton::barrel ? config_.barrel : config_.secondary_barrel; }
+  ButtonAction action_of(PenButton b) const {
+    return b == PenButton::barrel ? config_.barrel : config_.secondary_barrel;
+  }
   GestureConfig config_;
   bool barrel_down_ = false, secondary_down_ = false;
 };

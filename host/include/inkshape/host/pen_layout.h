@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "inkshape/util/expected.h"
 #include "inkshape/host/report_descriptor.h"
+#include "inkshape/util/expected.h"
 
 namespace inkshape::host {
 
@@ -44,8 +44,8 @@ struct PenReportLayout {
   std::optional<FieldLocation> in_range, tip, barrel, secondary_barrel, invert, eraser;
   bool in_range_inverted = false;  // UC-Logic v1 reports send 1 for "out of range"
   std::vector<ReportFilter> skip_if;
-  std::string source;              // where the layout came from: "Digitizers Pen collection", a quirk name
-  int rank = 100;                  // how pen-like its collection is; higher wins when several arrive
+  std::string source;  // where the layout came from: "Digitizers Pen collection", a quirk name
+  int rank = 100;      // how pen-like its collection is; higher wins when several arrive
 };
 
 /// The pen of one device: the reports that may carry it, best ranked first (often one; several on

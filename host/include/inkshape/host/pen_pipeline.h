@@ -6,11 +6,11 @@
 #include <vector>
 
 #include "inkshape/host/device_info.h"
-#include "inkshape/util/expected.h"
 #include "inkshape/host/normalizer.h"
 #include "inkshape/host/quirks.h"
 #include "inkshape/host/report_decoder.h"
 #include "inkshape/host/stroke_builder.h"
+#include "inkshape/util/expected.h"
 
 namespace inkshape::host {
 

@@ -19,7 +19,7 @@ struct RawReport {
 struct ReadResult {
   enum class Kind { report, timeout, device_lost, device_added, end_of_stream };
   Kind status = Kind::timeout;
-  RawReport report;     // for Kind::report
+  RawReport report;        // for Kind::report
   std::size_t device = 0;  // for device_lost / device_added
   std::string message;
 };

@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "inkshape/host/device_info.h"
-#include "inkshape/util/expected.h"
 #include "inkshape/host/normalizer.h"
 #include "inkshape/host/pen_layout.h"
+#include "inkshape/util/expected.h"
 
 namespace inkshape::host {
 
@@ -19,20 +19,20 @@ enum class UclogicInit { none, v1, v2 };
 /// One device quirk, as read from a `.quirks` data file (libinput's quirks in spirit: sections,
 /// Match* keys that select devices, and Attr*/Model* keys that say what to change).
 struct Quirk {
-  std::string name;       // section title
-  std::string origin;     // file:line of the section
+  std::string name;    // section title
+  std::string origin;  // file:line of the section
   // Matching: every key present must match.
   std::optional<std::uint16_t> vendor_id, product_id;
   std::optional<std::uint16_t> usage_page;  // page of the descriptor's first application collection
   std::optional<std::string> name_contains;
   // What changes.
-  std::optional<std::vector<std::uint8_t>> descriptor;   // ReplaceDescriptor: parse these bytes instead
-  std::optional<PenReportLayout> layout;                 // ReportLayout: a vendor layout, no descriptor needed
-  std::optional<double> width_mm, height_mm;             // PhysicalSize
-  std::optional<std::int64_t> pressure_offset;           // PressureOffset (logical units)
-  std::optional<double> contact_down, contact_up;        // PressureThresholds (fractions of the range)
-  std::optional<double> tilt_min, tilt_max;              // TiltRange: what the hardware really sends (degrees)
-  std::optional<std::int64_t> pressure_max;              // PressureMax: the real top of a misdeclared range
+  std::optional<std::vector<std::uint8_t>> descriptor;  // ReplaceDescriptor: parse these bytes instead
+  std::optional<PenReportLayout> layout;                // ReportLayout: a vendor layout, no descriptor needed
+  std::optional<double> width_mm, height_mm;            // PhysicalSize
+  std::optional<std::int64_t> pressure_offset;          // PressureOffset (logical units)
+  std::optional<double> contact_down, contact_up;       // PressureThresholds (fractions of the range)
+  std::optional<double> tilt_min, tilt_max;             // TiltRange: what the hardware really sends (degrees)
+  std::optional<std::int64_t> pressure_max;             // PressureMax: the real top of a misdeclared range
   bool swap_axes = false, invert_x = false, invert_y = false;
   UclogicInit uclogic = UclogicInit::none;
 };

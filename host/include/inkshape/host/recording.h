@@ -67,6 +67,7 @@ struct RecordedDeviceOverrides {
 };
 
 /// The DeviceInfo of device `index` of a recording (path "trace#N"), with the overrides applied.
-DeviceInfo recorded_device_info(const Recording& recording, std::size_t index, const RecordedDeviceOverrides& overrides = {});
+DeviceInfo recorded_device_info(const Recording& recording, std::size_t index,
+                                const RecordedDeviceOverrides& overrides = {});
 
 }  // namespace inkshape::host

@@ -4,8 +4,8 @@
 #include <optional>
 #include <span>
 
-#include "inkshape/util/expected.h"
 #include "inkshape/host/pen_layout.h"
+#include "inkshape/util/expected.h"
 
 namespace inkshape::host {
 
@@ -37,7 +37,7 @@ class ReportDecoder {
 
  private:
   PenLayout layout_;
-  std::int16_t by_id_[256];  // layout index per report ID, -1 for none
+  std::int16_t by_id_[256];      // layout index per report ID, -1 for none
   std::uint32_t min_bits_[256];  // bits each layout needs to be decodable
   int best_rank_seen_ = -1;
 };

@@ -11,15 +11,15 @@ enum class PenButton { barrel, secondary_barrel };
 
 struct StrokeEvent {
   enum class Type {
-    proximity_in,     // tool is set
+    proximity_in,  // tool is set
     proximity_out,
-    began,            // point is the first point
-    moved,            // point is the new point
-    ended,            // stroke is the finished stroke
-    cancelled,        // stroke holds what was drawn before proximity or the device was lost
-    button_pressed,   // button is set
+    began,           // point is the first point
+    moved,           // point is the new point
+    ended,           // stroke is the finished stroke
+    cancelled,       // stroke holds what was drawn before proximity or the device was lost
+    button_pressed,  // button is set
     button_released,
-    tool_changed,     // tool is the new tool
+    tool_changed,  // tool is the new tool
   };
   Type type = Type::moved;
   core::StrokePoint point;

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "inkshape/util/expected.h"
 #include "inkshape/host/pen_layout.h"
 #include "inkshape/host/quirks.h"
 #include "inkshape/host/usb_control.h"
+#include "inkshape/util/expected.h"
 
 namespace inkshape::host {
 
@@ -44,7 +44,7 @@ using UsbControlOpener = std::function<Expected<std::unique_ptr<UsbControl>>(std
 /// answer in `device.vendor_params`. Ok when no quirk asks for it; an error (the caller logs it
 /// and goes on with the quirk's ranges) when the device cannot be reached.
 Expected<void> initialize_uclogic_device(DeviceInfo& device, const std::vector<Quirk>& quirks,
-                                 const UsbControlOpener& open_control);
+                                         const UsbControlOpener& open_control);
 
 /// Puts the ranges the tablet reported into a native-mode layout (X, Y, pressure, physical size).
 void apply_uclogic_params(const UclogicParams& params, PenLayout& layout);

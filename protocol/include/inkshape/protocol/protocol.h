@@ -1,8 +1,8 @@
 #pragma once
 
 #include <array>
-#include <optional>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <variant>
@@ -50,8 +50,8 @@ struct MeshFrame {
   std::uint32_t part = 0;
   std::uint32_t parent = 0;  // 0 = none
   std::array<float, 16> transform{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
-  std::vector<float> positions;  // xyz per vertex
-  std::vector<float> normals;    // xyz per vertex
+  std::vector<float> positions;        // xyz per vertex
+  std::vector<float> normals;          // xyz per vertex
   std::vector<std::uint32_t> indices;  // three per triangle
   friend bool operator==(const MeshFrame&, const MeshFrame&) = default;
 };

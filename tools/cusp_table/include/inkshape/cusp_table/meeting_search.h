@@ -32,7 +32,8 @@ struct MeetingSearchOptions {
 /// of a cusp are tangent and end there from the same side), maximizing the product of the two
 /// densities. The cusp's walks are those that leave it toward +y of phi (WalkSet::positive_side):
 /// the table is for hidden branches on that side, the other side is its mirror image. Only meetings
-/// whose hidden piece at the cusp passes Rules 2 and 3 count (MeetingSearchOptions::branch_margin). A coarse grid over the window, then a pattern search from the best coarse points.
+/// whose hidden piece at the cusp passes Rules 2 and 3 count (MeetingSearchOptions::branch_margin). A coarse grid over
+/// the window, then a pattern search from the best coarse points.
 core::HiddenCuspEntry find_hidden_cusp(const WalkField& field, double alpha, double phi, double scale_steps,
                                        const MeetingSearchOptions& options = {});
 

@@ -7,10 +7,10 @@ namespace inkshape::replay {
 
 struct SynthOptions {
   std::uint16_t rate_hz = 200;
-  double speed_px_per_s = 600;   // pen speed along strokes without timestamps
-  double approach_s = 0.08;      // hover descent before contact
-  double lift_s = 0.08;          // rise after lift-off
-  double away_s = 0.25;          // out of range between strokes
+  double speed_px_per_s = 600;  // pen speed along strokes without timestamps
+  double approach_s = 0.08;     // hover descent before contact
+  double lift_s = 0.08;         // rise after lift-off
+  double away_s = 0.25;         // out of range between strokes
 };
 
 /// A natural pressure profile for strokes drawn without pressure: a quick rise, a plateau and a

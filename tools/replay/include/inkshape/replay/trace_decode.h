@@ -36,7 +36,6 @@ struct TraceDecode {
   std::size_t pen_devices() const;
 };
 
-
 /// Runs the whole host pipeline over a recording: every device with a pen gets its own
 /// PenPipeline; finished strokes of all of them are collected in time order as a sketch.
 TraceDecode decode_trace(const host::Recording& rec, const DecodeOptions& options);

@@ -3,8 +3,8 @@
 #include "inkshape/core/blobs/inflation.h"
 #include "inkshape/core/geometry/mesh.h"
 #include "inkshape/core/implicit/polygonizer.h"
-#include "inkshape/core/sketch/stroke.h"
 #include "inkshape/core/implicit/variational_implicit.h"
+#include "inkshape/core/sketch/stroke.h"
 #include "inkshape/core/sketch/view.h"
 
 namespace inkshape::core {
@@ -17,8 +17,8 @@ struct BlobOptions {
   /// because at 2 the silhouette of a disc is off by several pixels (measured: IoU 0.93 on the
   /// circle sketch), which the smooth shading of 2005 hid but a silhouette test does not.
   double cells_per_width = 8.0;
-  double min_cell = 0.004;   // world units (about 0.7 px): bounds the cost of tiny blobs
-  double max_cell = 0.25;    // world units: bounds the error of huge ones
+  double min_cell = 0.004;  // world units (about 0.7 px): bounds the cost of tiny blobs
+  double max_cell = 0.25;   // world units: bounds the error of huge ones
 };
 
 /// An implicit surface with its polygonization.
@@ -27,7 +27,7 @@ struct Blob {
   double width = 0.0;  // world units; sets the polygonizer cell
   Mesh mesh;
   Polygonization stats;  // mesh is moved out; counts remain
-  double fit_ms = 0.0;          // constraints and thin-plate solve
+  double fit_ms = 0.0;   // constraints and thin-plate solve
   double polygonize_ms = 0.0;
 };
 
@@ -36,8 +36,8 @@ double blob_cell_size(double width, const BlobOptions& options);
 
 /// Polygonizes a surface at the cell its width asks for, seeded at every zero constraint so that
 /// every component is found; where a part of the surface is thinner than a cell (a seed finds no
-/// sign change) the cell is halved and the surface polygonized again, down to min_cell. Throws NumericalFailure when the surface is unbounded (escapes far
-/// beyond its constraints).
+/// sign change) the cell is halved and the surface polygonized again, down to min_cell. Throws NumericalFailure when
+/// the surface is unbounded (escapes far beyond its constraints).
 Blob polygonize_blob(VariationalImplicit surface, double width, const BlobOptions& options);
 
 /// Inflation of one closed stroke (seed §4.3.1): prepare, place constraints, fit, polygonize.

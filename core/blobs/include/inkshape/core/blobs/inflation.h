@@ -4,8 +4,8 @@
 
 #include <Eigen/Core>
 
-#include "inkshape/core/sketch/stroke.h"
 #include "inkshape/core/implicit/variational_implicit.h"
+#include "inkshape/core/sketch/stroke.h"
 #include "inkshape/core/sketch/view.h"
 
 namespace inkshape::core {
@@ -20,11 +20,11 @@ enum class DepthMethod {
 };
 
 struct InflationOptions {
-  double resample_px = 15.0;      // Igarashi's resampling distance (seed §4.3.1)
-  double plus_offset = 0.05;      // plus points this far outward along the 2D normals (world units)
+  double resample_px = 15.0;  // Igarashi's resampling distance (seed §4.3.1)
+  double plus_offset = 0.05;  // plus points this far outward along the 2D normals (world units)
   DepthMethod depth = DepthMethod::width;
-  double depth_constant = 1.5;    // methods (1) and (2)
-  double copies_factor = 0.8;     // methods (3) and curvature_copies
+  double depth_constant = 1.5;  // methods (1) and (2)
+  double copies_factor = 0.8;   // methods (3) and curvature_copies
   /// An open stroke is closed when its ends are at most this far apart (canvas px) or within this
   /// fraction of its length; farther apart it is an error.
   double close_gap_px = 60.0;
@@ -33,8 +33,8 @@ struct InflationOptions {
 
 /// A closed stroke made ready for inflation.
 struct InflationInput {
-  std::vector<Eigen::Vector2d> contour;  // view-plane coordinates (world units, y up), counter-clockwise
-  double width = 0.0;                     // the seed's width measure, world units
+  std::vector<Eigen::Vector2d> contour;                // view-plane coordinates (world units, y up), counter-clockwise
+  double width = 0.0;                                  // the seed's width measure, world units
   Eigen::Vector2d centroid = Eigen::Vector2d::Zero();  // area centroid, view plane
 };
 

@@ -8,12 +8,12 @@
 namespace inkshape::core {
 
 struct MergeOptions {
-  double plus_offset = 0.05;       // plus points along the sampled normals (seed §4.3.1's 0.05)
-  double sample_spacing = 2.0;     // surface samples this many polygonizer cells apart
+  double plus_offset = 0.05;    // plus points along the sampled normals (seed §4.3.1's 0.05)
+  double sample_spacing = 2.0;  // surface samples this many polygonizer cells apart
   CentreSelectionOptions selection;
-  double sigma = 0.8;              // guided merge: region of influence (seed §4.3.3)
-  double delta = 0.0;              // guided merge: the seed's delta_1, delta_2
-  double snap_px = 40.0;           // guidance stroke ends must start this close to a silhouette
+  double sigma = 0.8;     // guided merge: region of influence (seed §4.3.3)
+  double delta = 0.0;     // guided merge: the seed's delta_1, delta_2
+  double snap_px = 40.0;  // guidance stroke ends must start this close to a silhouette
   /// The merged blob is polygonized at the largest part's cell, but fine enough that the smallest
   /// keeps this many cells across its width (the seed's "details of the small one may disappear",
   /// §4.5, without paying the small part's cell over the whole merged surface).

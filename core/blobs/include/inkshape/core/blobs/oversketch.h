@@ -8,10 +8,10 @@
 namespace inkshape::core {
 
 struct OversketchOptions {
-  double tau = 0.8;            // region of influence, world units (seed §4.3.4)
-  double snap_px = 40.0;       // the target's ends must lie this close to the silhouette
+  double tau = 0.8;       // region of influence, world units (seed §4.3.4)
+  double snap_px = 40.0;  // the target's ends must lie this close to the silhouette
   double plus_offset = 0.05;
-  double sample_spacing = 1.0; // surface samples this many polygonizer cells apart
+  double sample_spacing = 1.0;  // surface samples this many polygonizer cells apart
   CentreSelectionOptions selection;
 };
 

@@ -38,7 +38,8 @@ double curve_energy(const std::vector<Eigen::Vector2d>& polyline, const Completi
 
 /// E_endpoints from the angle between the tangents at the two ends of the completion (seed §3.4.3):
 /// the curve's tangent is `da` at a and -`db` at b.
-double endpoint_energy(const Eigen::Vector2d& da, const Eigen::Vector2d& db, const CompletionEnergyOptions& options = {});
+double endpoint_energy(const Eigen::Vector2d& da, const Eigen::Vector2d& db,
+                       const CompletionEnergyOptions& options = {});
 
 /// E = E_curve + E_endpoints of the Bezier completion of a pair of endpoints: inversely related to
 /// how likely a hidden contour joins them.

@@ -31,13 +31,13 @@ enum class EndpointKind { tee, cusp };
 struct ContourEndpoint {
   EndpointKind kind = EndpointKind::cusp;
   int chain = 0;
-  bool at_start = false;                   // the chain's first point (else its last)
+  bool at_start = false;                               // the chain's first point (else its last)
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  // snapped onto the touched contour for tees
   /// The direction a hidden completion leaves in (Figure 3.11): along the contour's tangent for a
   /// tee, opposite to it for a cusp; unit length.
   Eigen::Vector2d direction = Eigen::Vector2d::UnitX();
-  int touched_chain = -1;                  // tees: the contour it ends on
-  std::size_t touched_segment = 0;         // ... and the segment there
+  int touched_chain = -1;           // tees: the contour it ends on
+  std::size_t touched_segment = 0;  // ... and the segment there
 };
 
 struct ContourJunctions {

@@ -18,8 +18,8 @@ struct FiguralCompletionOptions {
   CompletabilityOptions completability;
   HiddenContourOptions hidden;  // its energy.canvas_width_px is taken from the sketch
   PairingSearchOptions search;
-  int alternatives = 3;      // configurations returned: the best and up to alternatives - 1 more (seed §3.8)
-  int widen_attempts = 2;    // ours: when the beam finds no valid configuration, retry with it doubled
+  int alternatives = 3;    // configurations returned: the best and up to alternatives - 1 more (seed §3.8)
+  int widen_attempts = 2;  // ours: when the beam finds no valid configuration, retry with it doubled
   const HiddenCuspTable* table = nullptr;  // nullptr: the bundled table
 };
 

@@ -13,7 +13,15 @@ namespace inkshape::core {
 /// Why a pair of endpoints cannot be joined (seed §3.4.3, "Checking the consistency of the
 /// pairing", Figure 3.16); `orientation` is ours: a hidden contour must run from an endpoint where a
 /// visible contour ends to one where another starts, or the surface would change sides.
-enum class PairRule { ok, orientation, rule1_tee_side, rule2_cusp_side, rule3_cusp_direction, rule4_crosses_visible, rule5_crosses_hidden };
+enum class PairRule {
+  ok,
+  orientation,
+  rule1_tee_side,
+  rule2_cusp_side,
+  rule3_cusp_direction,
+  rule4_crosses_visible,
+  rule5_crosses_hidden
+};
 
 /// A short name for reports and errors ("rule 2 (cusp side)").
 std::string pair_rule_name(PairRule rule);

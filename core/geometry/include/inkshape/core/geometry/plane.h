@@ -17,7 +17,9 @@ namespace inkshape::core::plane {
 inline double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 /// The angle between directions a and b, in [0, pi].
-inline double angle_between(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return std::atan2(std::abs(cross(a, b)), a.dot(b)); }
+inline double angle_between(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return std::atan2(std::abs(cross(a, b)), a.dot(b));
+}
 
 /// The unit normal on the left of direction d as the user sees the canvas (the surface side of a
 /// contour drawn along d; docs/coordinates.md).
@@ -49,7 +51,8 @@ inline std::optional<Eigen::Vector2d> segment_crossing(const Eigen::Vector2d& a0
 }
 
 /// Every crossing of two polylines (open; pass a closed one with its first point repeated last).
-inline std::vector<Eigen::Vector2d> polyline_crossings(const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen::Vector2d>& b) {
+inline std::vector<Eigen::Vector2d> polyline_crossings(const std::vector<Eigen::Vector2d>& a,
+                                                       const std::vector<Eigen::Vector2d>& b) {
   std::vector<Eigen::Vector2d> out;
   if (a.size() < 2 || b.size() < 2) return out;
   Eigen::Vector2d blo = b[0], bhi = b[0];

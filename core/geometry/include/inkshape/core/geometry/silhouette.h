@@ -11,11 +11,13 @@ namespace inkshape::core {
 /// A coverage mask over the canvas: which pixels a shape covers in a view.
 struct Silhouette {
   int width = 0, height = 0;
-  std::vector<std::uint8_t> covered;  // row-major, 1 = covered
+  std::vector<std::uint8_t> covered;     // row-major, 1 = covered
   int x0 = 0, y0 = 0, x1 = -1, y1 = -1;  // bounding box of the covered pixels (inclusive)
 
   std::size_t area() const;
-  bool at(int x, int y) const { return x >= 0 && y >= 0 && x < width && y < height && covered[static_cast<std::size_t>(y) * width + x]; }
+  bool at(int x, int y) const {
+    return x >= 0 && y >= 0 && x < width && y < height && covered[static_cast<std::size_t>(y) * width + x];
+  }
 };
 
 /// Software rasterizer of a world-space mesh's projection (seed §4.3.2 renders blobs off-screen

@@ -38,7 +38,7 @@ CentreSelection select_centres(const std::vector<Constraint>& candidates, const 
 /// Poisson-disk pick), the plus point `plus_offset` out along the vertex normal (seed §4.2, after
 /// Turk and O'Brien). `keep` filters vertices (true = keep). Appends to `out` and `pairs`.
 void sample_surface_constraints(const Mesh& mesh, double spacing, double plus_offset,
-                                const std::function<bool(const Eigen::Vector3d&)>& keep,
-                                std::vector<Constraint>& out, std::vector<int>& pairs);
+                                const std::function<bool(const Eigen::Vector3d&)>& keep, std::vector<Constraint>& out,
+                                std::vector<int>& pairs);
 
 }  // namespace inkshape::core

@@ -17,10 +17,10 @@ struct ScalarField {
 };
 
 struct PolygonizeOptions {
-  double cell_size = 0.1;            // lattice spacing, world units
-  int refine_steps = 12;             // at most this many root refinements along a lattice edge
-  double tolerance = 1e-3;           // ... stopping within this fraction of a cell of the surface
-  std::size_t max_cells = 4'000'000; // guard against runaway surfaces
+  double cell_size = 0.1;             // lattice spacing, world units
+  int refine_steps = 12;              // at most this many root refinements along a lattice edge
+  double tolerance = 1e-3;            // ... stopping within this fraction of a cell of the surface
+  std::size_t max_cells = 4'000'000;  // guard against runaway surfaces
   /// Cells are not visited outside this box (world units); empty box = no limit but max_cells.
   Eigen::Vector3d bounds_min = Eigen::Vector3d::Constant(-1e9);
   Eigen::Vector3d bounds_max = Eigen::Vector3d::Constant(1e9);

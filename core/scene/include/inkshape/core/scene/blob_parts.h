@@ -42,7 +42,8 @@ MergeReport merge_parts(Scene& scene, const std::vector<PartId>& parts, const Bl
 /// Merge of two blob parts along a guidance stroke (seed §4.3.3, merge_blobs_guided), installed
 /// as merge_parts installs its result. Throws as merge_parts and merge_blobs_guided do.
 MergeReport merge_parts_guided(Scene& scene, PartId first, PartId second, const Stroke& guide, const View& view,
-                               const BlobOptions& blobs, const MergeOptions& options, const HierarchyOptions& hierarchy);
+                               const BlobOptions& blobs, const MergeOptions& options,
+                               const HierarchyOptions& hierarchy);
 
 /// What an over-sketch of a part did.
 struct OversketchReport {

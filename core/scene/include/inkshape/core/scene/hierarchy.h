@@ -26,7 +26,7 @@ struct ParentChoice {
   PartId parent = kNoPart;
   double ratio = 0.0;
   std::vector<std::pair<PartId, double>> candidates;  // every part with a non-zero overlap
-  bool by_proximity = false;  // chosen by touch_px, not by overlap
+  bool by_proximity = false;                          // chosen by touch_px, not by overlap
 };
 
 /// Seed §4.3.2: rasterizes the new blob's and every existing part's projection in `view`, and

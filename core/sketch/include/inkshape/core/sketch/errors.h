@@ -34,7 +34,14 @@ class NumericalFailure : public std::runtime_error {
 /// says which, the message says where.
 class UncompletableDrawing : public InvalidInput {
  public:
-  enum class Reason { open_segment, cusp_in_outer_region, tee_in_outer_region, clockwise_outline, tee_from_surface_side, no_valid_pairing };
+  enum class Reason {
+    open_segment,
+    cusp_in_outer_region,
+    tee_in_outer_region,
+    clockwise_outline,
+    tee_from_surface_side,
+    no_valid_pairing
+  };
   UncompletableDrawing(Reason reason, const std::string& message) : InvalidInput(message), reason_(reason) {}
   Reason reason() const { return reason_; }
 
