@@ -11,6 +11,7 @@
 
 #include "inkshape/host/uclogic_params.h"
 #include "inkshape/host/usb_control.h"
+#include "inkshape/util/text_file.h"
 
 namespace inkshape::host {
 namespace {
@@ -47,11 +48,10 @@ DeviceInfo info_from(const hid_device_info& d) {
 Expected<std::vector<std::uint8_t>> read_sysfs_report_descriptor(const std::string& hidraw_path) {
   const std::string node = std::filesystem::path(hidraw_path).filename().string();
   const std::string sys = "/sys/class/hidraw/" + node + "/device/report_descriptor";
-  std::ifstream in(sys, std::ios::binary);
-  if (!in) return make_error("cannot read " + sys);
-  std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (bytes.empty()) return make_error(sys + " is empty");
-  return bytes;
+  auto text = util::read_text_file(sys);
+  if (!text) return text.error();
+  if (text->empty()) return make_error(sys + " is empty");
+  return std::vector<std::uint8_t>(text->begin(), text->end());
 }
 
 Expected<std::vector<HidDeviceEntry>> enumerate_pen_devices() {

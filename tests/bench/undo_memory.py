@@ -7,7 +7,8 @@ sharing). Not part of ctest: it measures, it does not judge.
 Makes three documents in OUT_DIR and runs each through the inkshape command:
   * animal:      tests/data/sessions/animal_session.json as it is (7 strokes, 9 operations);
   * translates:  the same plus 193 translate operations (200 operations after the strokes);
-  * many_blobs:  a sketch/1 drawing of 300 small closed strokes, 16-80 px across.
+  * many_blobs:  sketch/1 drawings of the first 100, 200 and 300 of 300 small closed strokes,
+                 16-80 px across.
 and prints, for each, the peak resident set size (MB) and the wall time (s).
 """
 import json, math, os, random, sys, time
@@ -50,12 +51,15 @@ def main():
         gx, gy = i % 20, i // 20
         r = rng.uniform(8, 40)
         strokes.append(circle(30 + gx * 50 + rng.uniform(-5, 5), 30 + gy * 50 + rng.uniform(-5, 5), r))
-    many = os.path.join(out, "many_blobs.json")
-    json.dump({"inkshape": "sketch/1", "canvas": {"width": 1024, "height": 768}, "mode": "blobs",
-               "strokes": strokes}, open(many, "w"))
+    many = {}
+    for n in (100, 200, 300):  # memory must grow linearly with the parts
+        many[n] = os.path.join(out, f"many_blobs_{n}.json")
+        json.dump({"inkshape": "sketch/1", "canvas": {"width": 1024, "height": 768}, "mode": "blobs",
+                   "strokes": strokes[:n]}, open(many[n], "w"))
     rows = [("animal (7 strokes, 9 ops)", [inkshape, "run", animal_path, "-o", os.path.join(out, "a.glb")]),
             ("animal + 193 translates", [inkshape, "run", translates, "-o", os.path.join(out, "t.glb")]),
-            ("300 small blobs", [inkshape, "inflate", many, "--mode", "blobs", "-o", os.path.join(out, "m.glb")])]
+           ] + [(f"{n} small blobs", [inkshape, "inflate", many[n], "--mode", "blobs", "-o", os.path.join(out, f"m{n}.glb")])
+                for n in (100, 200, 300)]
     print(f"{'document':32} {'peak RSS MB':>12} {'time s':>8}")
     for name, cmd in rows:
         mb, dt = run(cmd, os.path.join(out, "log.txt"))

@@ -1,5 +1,7 @@
 #include "status_text.h"
 
+#include "inkshape/util/text_file.h"
+
 #include "gl_program.h"
 
 #define GL_GLEXT_PROTOTYPES
@@ -37,9 +39,8 @@ void main() { frag = vec4(colour.rgb, colour.a * (uv.x < 0.0 ? 1.0 : texture(atl
 StatusText::StatusText() {
   std::vector<unsigned char> ttf;
   for (const char* path : kFontPaths) {
-    std::ifstream in(path, std::ios::binary);
-    if (in) {
-      ttf.assign(std::istreambuf_iterator<char>(in), {});
+    if (auto bytes = util::read_text_file(path)) {
+      ttf.assign(bytes->begin(), bytes->end());
       break;
     }
   }

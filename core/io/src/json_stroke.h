@@ -11,7 +11,7 @@ namespace inkshape::core::detail {
 
 using nlohmann::json;
 
-/// A finite number at `where`, or InvalidInput naming the place.
+/// A finite number at `where`. Throws InvalidInput naming the place.
 double finite_number(const json& v, const std::string& where);
 
 /// A stroke object of `sketch/1` ({"points": [[x, y], ...], "pressure": [...], "t": [...]}).

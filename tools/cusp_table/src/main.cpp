@@ -95,36 +95,36 @@ bool save_checkpoint(const Config& c, const ct::WalkField& field, const Progress
   return true;
 }
 
-// Loads a checkpoint of the same configuration; an error string when it exists but does not fit.
-std::string load_checkpoint(const Config& c, ct::WalkField& field, Progress& p, bool& loaded) {
-  loaded = false;
-  std::ifstream in(c.checkpoint, std::ios::binary);
-  if (!in) return {};
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string bytes = ss.str();
+// Loads a checkpoint of the same configuration: false when there is none, an error when it exists
+// but does not fit.
+inkshape::Expected<bool> load_checkpoint(const Config& c, ct::WalkField& field, Progress& p) {
+  if (!std::filesystem::exists(c.checkpoint)) return false;
+  auto read = inkshape::util::read_text_file(c.checkpoint);
+  if (!read) return read.error();
+  const std::string& bytes = *read;
   const std::string magic = kCheckpointMagic;
-  if (bytes.compare(0, magic.size(), magic) != 0) return c.checkpoint + ": not a checkpoint of this tool";
+  if (bytes.compare(0, magic.size(), magic) != 0)
+    return inkshape::make_error(c.checkpoint + ": not a checkpoint of this tool");
   const std::size_t nl = bytes.find('\n', magic.size());
-  if (nl == std::string::npos) return c.checkpoint + ": truncated";
+  if (nl == std::string::npos) return inkshape::make_error(c.checkpoint + ": truncated");
   const std::size_t len = std::stoul(bytes.substr(magic.size(), nl - magic.size()));
   json meta;
   try {
     meta = json::parse(bytes.substr(nl + 1, len));
   } catch (const std::exception& e) {
-    return c.checkpoint + ": " + e.what();
+    return inkshape::make_error(c.checkpoint + ": " + e.what());
   }
   if (meta["config"] != config_json(c))
-    return c.checkpoint + ": made with other parameters (delete it or run without --resume)";
-  if (!field.restore(bytes.substr(nl + 1 + len))) return c.checkpoint + ": walk counts do not fit the grid";
+    return inkshape::make_error(c.checkpoint + ": made with other parameters (delete it or run without --resume)");
+  if (!field.restore(bytes.substr(nl + 1 + len)))
+    return inkshape::make_error(c.checkpoint + ": walk counts do not fit the grid");
   p.previous_probe = entries_of(meta["previous_probe"]);
   p.history = meta["history"];
   p.converged = meta["converged"].get<bool>();
   const auto done = entries_of(meta["table"]);
   std::copy(done.begin(), done.end(), p.table.begin());
   p.table_done = done.size();
-  loaded = true;
-  return {};
+  return true;
 }
 
 // Runs `cell(i)` for i in [0, n) on the configured threads; `tick` reports progress now and then.
@@ -187,12 +187,12 @@ int run(const Config& c) {
   Progress p;
   p.table.resize(table_size(c));
   if (c.resume) {
-    bool loaded = false;
-    if (const std::string e = load_checkpoint(c, field, p, loaded); !e.empty()) {
-      std::fprintf(stderr, "inkshape-cusp-table: %s\n", e.c_str());
+    const auto loaded = load_checkpoint(c, field, p);
+    if (!loaded) {
+      std::fprintf(stderr, "inkshape-cusp-table: %s\n", loaded.error().message.c_str());
       return 1;
     }
-    if (loaded)
+    if (*loaded)
       std::fprintf(stderr, "resuming from %s: %llu walks, %zu/%zu table cells\n", c.checkpoint.c_str(),
                    static_cast<unsigned long long>(field.walks()), p.table_done, p.table.size());
   }

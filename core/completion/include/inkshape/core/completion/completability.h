@@ -8,8 +8,8 @@ struct CompletabilityOptions {
   double probe_px = 3.0;  // how far beside a contour its sides are probed
 };
 
-/// Rejects drawings that no good surface can produce (seed §3.4.6, Figure 3.2) before any search,
-/// with an UncompletableDrawing naming the reason and the place: an open segment (a stroke in the
+/// Rejects drawings that no good surface can produce (seed §3.4.6, Figure 3.2) before any search:
+/// throws UncompletableDrawing naming the reason and the place for an open segment (a stroke in the
 /// outer region that meets no other contour; inside an outline it is fine: a torus seen nearly
 /// edge-on shows one as its inner contour, Figure 3.22's cusp-cusp case); a cusp or a tee whose hidden continuation
 /// would lie in the outer region (which has no sheets, so no hidden contour fits there); a contour

@@ -60,13 +60,15 @@ class HiddenCuspTable {
   std::string to_text() const;
 
   /// Bilinear (periodic) interpolation in (alpha, phi) and linear in log(scale) between the two
-  /// nearest scales, clamped at the ends; in the normalized frame.
+  /// nearest scales, clamped at the ends; in the normalized frame. Throws InvalidOperation for an
+  /// empty table.
   HiddenCuspEntry normalized(double alpha, double phi, double scale_steps) const;
 
   /// The hidden cusp of a tee at `tee` whose completion leaves along `tee_direction` and a visible
   /// cusp at `cusp` whose completion leaves along `cusp_direction` (Figure 3.11) with its hidden
   /// branch on `side` of it, in canvas pixels: the pair is rotated, translated and scaled into the
-  /// table's frame (mirrored for a left branch) and the result mapped back.
+  /// table's frame (mirrored for a left branch) and the result mapped back. Throws InvalidInput
+  /// when the tee and the cusp coincide, InvalidOperation for an empty table.
   HiddenCusp locate(const Eigen::Vector2d& tee, const Eigen::Vector2d& tee_direction, const Eigen::Vector2d& cusp,
                     const Eigen::Vector2d& cusp_direction, BranchSide side) const;
 

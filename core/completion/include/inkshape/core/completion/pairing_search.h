@@ -33,7 +33,9 @@ struct Pairing {
 /// seed's product of likelihoods is their sum (its "product of energies" would make every
 /// configuration with one straight, zero-energy completion cost nothing). Ours: a child after which
 /// some endpoint has no partner left is not expanded (it cannot complete). Returns every distinct
-/// complete configuration found, least energy first; none when the beam finds none.
+/// complete configuration found, least energy first; none when the beam finds none. Throws
+/// InvalidInput for a malformed problem (sizes that differ, a pair naming a bad endpoint) or a
+/// beam narrower than 1.
 std::vector<Pairing> search_pairings(const PairingProblem& problem, const PairingSearchOptions& options = {});
 
 }  // namespace inkshape::core

@@ -8,7 +8,8 @@
 namespace inkshape::core {
 
 /// Moves a part and its children by a world displacement (seed §4.1: translate in the view plane
-/// or along the ground; children follow because their transforms are relative).
+/// or along the ground; children follow because their transforms are relative). Throws
+/// InvalidOperation for an unknown part or a displacement that is not finite.
 void translate_part(Scene& scene, PartId id, const Eigen::Vector3d& world_delta);
 
 /// The world displacement of a drag in the view plane by (dx, dy) canvas pixels.
@@ -26,6 +27,7 @@ enum class Pivot {
 };
 
 /// Rotates a part (and its children) by `angle` radians about a world axis through the pivot.
+/// Throws InvalidOperation for an unknown part, a zero axis or an angle that is not finite.
 void rotate_part(Scene& scene, PartId id, const Eigen::Vector3d& world_axis, double angle, Pivot pivot);
 
 /// The pivot point in world coordinates. For parent_intersection: the mean of the part's mesh

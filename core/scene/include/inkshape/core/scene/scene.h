@@ -18,13 +18,17 @@ namespace inkshape::core {
 class Scene {
  public:
   /// Adds a part placed at `world` (its frame in world coordinates) under `parent` (kNoPart for
-  /// a root); the stored local transform keeps that world placement. Returns its new id.
+  /// a root); the stored local transform keeps that world placement. Returns its new id. Throws
+  /// InvalidOperation for a part without a shape or an unknown parent.
   PartId add(Part part, const Eigen::Isometry3d& world, PartId parent = kNoPart);
-  /// Removes a part; its children move to its parent, keeping their world placement.
+  /// Removes a part; its children move to its parent, keeping their world placement. Throws
+  /// InvalidOperation for an unknown id (as every accessor below that takes an id).
   void remove(PartId id);
   bool contains(PartId id) const { return parts_.count(id) != 0; }
   /// Throws InvalidOperation for an unknown id.
   const Part& part(PartId id) const;
+  /// The part to change in place (its header; a new shape replaces the shared one). Throws
+  /// InvalidOperation for an unknown id.
   Part& edit(PartId id);
   /// Ids in creation order.
   std::vector<PartId> ids() const;
