@@ -16,6 +16,8 @@ endfunction()
 inkshape_test(core_tests
   core/sketch/errors_test.cpp
   core/sketch/sketch_test.cpp
+  core/geometry/bezier_test.cpp
+  core/geometry/contour_generator_test.cpp
   core/geometry/mesh_test.cpp
   core/geometry/mesh_topology_test.cpp
   core/geometry/polyline_test.cpp
@@ -36,10 +38,14 @@ inkshape_test(core_tests
   core/completion/huffman_validator_test.cpp
   core/completion/labeled_drawing_test.cpp
   core/completion/pairing_search_test.cpp
+  core/scene/blob_operations_test.cpp
+  core/scene/blob_parts_test.cpp
   core/scene/hierarchy_test.cpp
   core/scene/part_motion_test.cpp
   core/scene/picking_test.cpp
+  core/scene/scene_operations_test.cpp
   core/scene/scene_test.cpp
+  core/scene/session_state_test.cpp
   core/scene/session_test.cpp
   core/scene/symmetrize_test.cpp
   core/io/scene_export_test.cpp
@@ -85,6 +91,7 @@ inkshape_test(host_tests
   host/normalizer_test.cpp
   host/stroke_builder_test.cpp
   host/quirks_test.cpp
+  host/quirk_values_test.cpp
   host/uclogic_params_test.cpp
   host/hid_pen_source_test.cpp
   host/mesh_server_test.cpp
@@ -110,7 +117,8 @@ inkshape_test(cusp_table_tests
 target_link_libraries(cusp_table_tests PRIVATE inkshape::cusp_table)
 target_include_directories(core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/core)
 target_include_directories(device_proto_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_include_directories(host_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# quirk_values_test.cpp tests a private header of host/src.
+target_include_directories(host_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/host/src)
 target_include_directories(replay_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(util_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(protocol_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

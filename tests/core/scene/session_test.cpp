@@ -1,5 +1,7 @@
 #include "inkshape/core/scene/session.h"
 
+#include <map>
+
 #include <gtest/gtest.h>
 
 #include "inkshape/core/sketch/errors.h"
@@ -67,6 +69,28 @@ TEST(Session, ANewOperationDropsTheRedoHistory) {
   EXPECT_TRUE(s.can_redo());
   s.apply(op::Select{2});
   EXPECT_FALSE(s.can_redo());
+}
+
+// Undo states share the parts an operation did not change (docs/architecture.md, "Undo"): a
+// translate keeps every shape, a merge makes one new shape and keeps the others, and undo brings
+// back the very shapes of before.
+TEST(Session, UndoStatesShareTheShapesOfUnchangedParts) {
+  Session s = session_of("animal_blobs");
+  std::map<PartId, const PartShape*> before;
+  for (PartId id : s.scene().ids()) before[id] = s.scene().part(id).shape.get();
+  const PartId body = s.scene().ids()[0], leg = s.scene().ids()[1];
+  for (int i = 0; i < 50; ++i) s.apply(op::Translate{leg, 1.0, 0.5, false, {0, 0}});
+  for (PartId id : s.scene().ids()) EXPECT_EQ(s.scene().part(id).shape.get(), before[id]) << "part " << id;
+  const OperationResult merged = s.apply(op::Merge{{body, leg}});
+  ASSERT_EQ(merged.created.size(), 1u);
+  for (PartId id : s.scene().ids()) {
+    if (id != merged.created[0]) {
+      EXPECT_EQ(s.scene().part(id).shape.get(), before[id]) << "part " << id;
+    }
+  }
+  s.apply(op::Undo{});
+  EXPECT_EQ(s.scene().part(body).shape.get(), before[body]);
+  EXPECT_EQ(s.scene().part(leg).shape.get(), before[leg]);
 }
 
 }  // namespace

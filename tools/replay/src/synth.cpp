@@ -43,10 +43,8 @@ std::vector<TimedPoint> timed_points(const core::Stroke& s, double speed) {
   return out;
 }
 
-}  // namespace
-
-host::Recording synthesize_trace(const core::Sketch& sketch, const SynthOptions& options) {
-  host::Recording rec;
+/// The reference tablet's device entry of a recording (device-proto's identity and descriptor).
+host::RecordedDevice reference_device() {
   host::RecordedDevice dev;
   dev.name = dp::kProductName;
   dev.vendor_id = dp::kVendorId;
@@ -54,60 +52,71 @@ host::Recording synthesize_trace(const core::Sketch& sketch, const SynthOptions&
   dev.has_ids = true;
   const auto desc = dp::report_descriptor();
   dev.descriptor.assign(desc.begin(), desc.end());
-  rec.devices.push_back(dev);
+  return dev;
+}
 
-  dp::FirmwareConfig fc;
-  fc.report_rate_hz = options.rate_hz;
-  dp::Firmware fw(fc);
-  const double period = fw.sample_period_us() / 1e6;
-  const double w_mm = static_cast<double>(dp::kLogicalMaxX) / dp::kUnitsPerMm;
-  const double h_mm = static_cast<double>(dp::kLogicalMaxY) / dp::kUnitsPerMm;
-  const host::CanvasMapping mapping({0, 0, w_mm, h_mm}, sketch.canvas);
+/// Drives the firmware model sample by sample and records what it sends.
+class TraceSynth {
+ public:
+  TraceSynth(const core::Canvas& canvas, const SynthOptions& options)
+      : options_(options),
+        fc_(firmware_config(options)),
+        fw_(fc_),
+        period_(fw_.sample_period_us() / 1e6),
+        mapping_({0, 0, static_cast<double>(dp::kLogicalMaxX) / dp::kUnitsPerMm,
+                  static_cast<double>(dp::kLogicalMaxY) / dp::kUnitsPerMm},
+                 canvas),
+        settle_(fc_.debounce_samples + 1) {
+    rec_.devices.push_back(reference_device());
+  }
 
-  std::int64_t sample = 0;
-  std::uint8_t buf[dp::kPenReportSize];
-  auto emit = [&](const dp::PenState& pen) {
-    std::size_t n = 0;
-    if (fw.sample(pen, buf, &n) == dp::Status::ok && n > 0)
-      rec.events.push_back({0, static_cast<std::int64_t>(std::llround(static_cast<double>(sample) * period * 1e6)),
-                            std::vector<std::uint8_t>(buf, buf + n), 0});
-    ++sample;
-  };
-  auto state_at = [&](double px, double py) {
+  /// Hover approach, contact held until the debounced tip is down, the path, lift-off, away.
+  void stroke(const std::vector<TimedPoint>& pts, bool eraser) {
+    const int approach = std::max(settle_ + 1, static_cast<int>(options_.approach_s / period_));
+    for (int i = 0; i < approach; ++i)  // descend from 15 mm to the surface above the first point
+      emit(pen_at(pts.front(), static_cast<float>(15.0 * (1.0 - static_cast<double>(i + 1) / approach) + 0.5), eraser,
+                  false));
+    for (int i = 0; i < settle_; ++i) emit(pen_at(pts.front(), 0, eraser, true));
+    path(pts, eraser);
+    for (int i = 0; i < settle_; ++i) emit(pen_at(pts.back(), 0, eraser, true));
+    const int lift = std::max(settle_ + 1, static_cast<int>(options_.lift_s / period_));
+    for (int i = 0; i < lift; ++i)  // lift off and rise out of range
+      emit(pen_at(pts.back(), static_cast<float>(0.5 + 15.0 * static_cast<double>(i + 1) / lift), eraser, false));
+    const int away = std::max(settle_ + 1, static_cast<int>(options_.away_s / period_));
+    for (int i = 0; i < away; ++i) emit(dp::PenState{});
+  }
+
+  host::Recording take() { return std::move(rec_); }
+
+ private:
+  static dp::FirmwareConfig firmware_config(const SynthOptions& options) {
+    dp::FirmwareConfig fc;
+    fc.report_rate_hz = options.rate_hz;
+    return fc;
+  }
+
+  dp::PenState state_at(double px, double py) const {
     dp::PenState pen;
     double tx, ty;
-    mapping.to_tablet(px, py, tx, ty);
+    mapping_.to_tablet(px, py, tx, ty);
     pen.x_mm = static_cast<float>(tx);
     pen.y_mm = static_cast<float>(ty);
     return pen;
-  };
-  const int settle = fc.debounce_samples + 1;  // samples a switch needs to be seen
+  }
 
-  for (std::size_t si = 0; si < sketch.strokes.size(); ++si) {
-    const core::Stroke& stroke = sketch.strokes[si];
-    if (stroke.points.empty()) throw core::InvalidInput("strokes[" + std::to_string(si) + "] has no points");
-    const std::vector<TimedPoint> pts = timed_points(stroke, options.speed_px_per_s);
-    const bool eraser = stroke.tool == core::Tool::eraser;
-    // Hover: descend from 15 mm to the surface above the first point.
-    const int approach = std::max(settle + 1, static_cast<int>(options.approach_s / period));
-    for (int i = 0; i < approach; ++i) {
-      dp::PenState pen = state_at(pts.front().x, pts.front().y);
-      pen.height_mm = static_cast<float>(15.0 * (1.0 - static_cast<double>(i + 1) / approach) + 0.5);
-      pen.eraser_end = eraser;
-      emit(pen);
-    }
-    // Contact, held until the debounced tip switch is down.
-    for (int i = 0; i < settle; ++i) {
-      dp::PenState pen = state_at(pts.front().x, pts.front().y);
-      pen.height_mm = 0;
-      pen.pressure = static_cast<float>(pts.front().pressure);
-      pen.eraser_end = eraser;
-      emit(pen);
-    }
-    // Along the path, sampled at the firmware's rate.
+  dp::PenState pen_at(const TimedPoint& p, float height_mm, bool eraser, bool pressing) const {
+    dp::PenState pen = state_at(p.x, p.y);
+    pen.height_mm = height_mm;
+    if (pressing) pen.pressure = static_cast<float>(p.pressure);
+    pen.eraser_end = eraser;
+    return pen;
+  }
+
+  /// Along the path in contact, sampled at the firmware's rate.
+  void path(const std::vector<TimedPoint>& pts, bool eraser) {
     const double duration = pts.back().t;
     std::size_t seg = 0;
-    for (double t = period; t < duration; t += period) {
+    for (double t = period_; t < duration; t += period_) {
       while (seg + 1 < pts.size() && pts[seg + 1].t < t) ++seg;
       const TimedPoint& a = pts[seg];
       const TimedPoint& b = pts[std::min(seg + 1, pts.size() - 1)];
@@ -118,25 +127,37 @@ host::Recording synthesize_trace(const core::Sketch& sketch, const SynthOptions&
       pen.eraser_end = eraser;
       emit(pen);
     }
-    for (int i = 0; i < settle; ++i) {
-      dp::PenState pen = state_at(pts.back().x, pts.back().y);
-      pen.height_mm = 0;
-      pen.pressure = static_cast<float>(pts.back().pressure);
-      pen.eraser_end = eraser;
-      emit(pen);
-    }
-    // Lift off and rise out of range.
-    const int lift = std::max(settle + 1, static_cast<int>(options.lift_s / period));
-    for (int i = 0; i < lift; ++i) {
-      dp::PenState pen = state_at(pts.back().x, pts.back().y);
-      pen.height_mm = static_cast<float>(0.5 + 15.0 * static_cast<double>(i + 1) / lift);
-      pen.eraser_end = eraser;
-      emit(pen);
-    }
-    const int away = std::max(settle + 1, static_cast<int>(options.away_s / period));
-    for (int i = 0; i < away; ++i) emit(dp::PenState{});
   }
-  return rec;
+
+  void emit(const dp::PenState& pen) {
+    std::uint8_t buf[dp::kPenReportSize];
+    std::size_t n = 0;
+    if (fw_.sample(pen, buf, &n) == dp::Status::ok && n > 0)
+      rec_.events.push_back({0, static_cast<std::int64_t>(std::llround(static_cast<double>(sample_) * period_ * 1e6)),
+                             std::vector<std::uint8_t>(buf, buf + n), 0});
+    ++sample_;
+  }
+
+  SynthOptions options_;
+  dp::FirmwareConfig fc_;
+  dp::Firmware fw_;
+  double period_;
+  host::CanvasMapping mapping_;
+  int settle_;  // samples a switch needs to be seen
+  host::Recording rec_;
+  std::int64_t sample_ = 0;
+};
+
+}  // namespace
+
+host::Recording synthesize_trace(const core::Sketch& sketch, const SynthOptions& options) {
+  TraceSynth synth(sketch.canvas, options);
+  for (std::size_t si = 0; si < sketch.strokes.size(); ++si) {
+    const core::Stroke& stroke = sketch.strokes[si];
+    if (stroke.points.empty()) throw core::InvalidInput("strokes[" + std::to_string(si) + "] has no points");
+    synth.stroke(timed_points(stroke, options.speed_px_per_s), stroke.tool == core::Tool::eraser);
+  }
+  return synth.take();
 }
 
 }  // namespace inkshape::replay
