@@ -10,6 +10,7 @@ add_library(inkshape_host
   src/stroke_builder.cpp
   src/quirks.cpp
   src/quirk_values.cpp
+  src/proximity_tracker.cpp
   src/pen_pipeline.cpp
   src/uclogic_params.cpp
   src/pen_gestures.cpp

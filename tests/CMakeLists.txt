@@ -92,6 +92,7 @@ inkshape_test(host_tests
   host/stroke_builder_test.cpp
   host/quirks_test.cpp
   host/quirk_values_test.cpp
+  host/proximity_tracker_test.cpp
   host/uclogic_params_test.cpp
   host/hid_pen_source_test.cpp
   host/mesh_server_test.cpp

@@ -15,6 +15,7 @@ Expected<ResolvedDevice> resolve_device(const DeviceInfo& device, const std::vec
     if (q->layout) layout_quirk = q;
     if (q->descriptor) descriptor_quirk = q;
     if (q->uclogic != UclogicInit::none) r.uclogic = q->uclogic;
+    if (q->in_range_mode) r.in_range_mode = q->in_range_mode;
   }
   if (layout_quirk) {
     r.layout.application = layout_quirk->layout->source;
@@ -59,11 +60,15 @@ Expected<PenPipeline> PenPipeline::create(const DeviceInfo& device, const std::v
 }
 
 PenPipeline PenPipeline::from_resolved(ResolvedDevice r) {
-  return PenPipeline(std::move(r.layout), r.config, std::move(r.quirks_applied));
+  return PenPipeline(std::move(r.layout), r.config, std::move(r.quirks_applied), r.in_range_mode);
 }
 
-PenPipeline::PenPipeline(PenLayout layout, const NormalizerConfig& config, std::vector<std::string> applied)
-    : decoder_(std::move(layout)), normalizer_(decoder_.layout(), config), quirks_applied_(std::move(applied)) {}
+PenPipeline::PenPipeline(PenLayout layout, const NormalizerConfig& config, std::vector<std::string> applied,
+                         std::optional<InRangeMode> in_range_mode)
+    : decoder_(std::move(layout)),
+      proximity_(in_range_mode),
+      normalizer_(decoder_.layout(), config),
+      quirks_applied_(std::move(applied)) {}
 
 Expected<void> PenPipeline::feed(std::span<const std::uint8_t> report, double t, std::vector<StrokeEvent>& out) {
   ++stats_.reports;
@@ -77,7 +82,9 @@ Expected<void> PenPipeline::feed(std::span<const std::uint8_t> report, double t,
     return Ok{};
   }
   ++stats_.pen_reports;
-  builder_.feed(normalizer_.normalize(**decoded, t), out);
+  DecodedPenReport& pen = **decoded;
+  proximity_.apply(pen);
+  builder_.feed(normalizer_.normalize(pen, t), out);
   return Ok{};
 }
 

@@ -116,6 +116,16 @@ Expected<void> boolean(std::string_view key, std::string_view value, Quirk& q) {
   return Ok{};
 }
 
+/// InRangeInverted=1 / InRangeNone=1: the kernel's uclogic pen in-range types for a model whose
+/// In Range bit is known to be inverted or meaningless (the generic detection of
+/// proximity_tracker.h covers the models no quirk names).
+template <InRangeMode mode>
+Expected<void> in_range(std::string_view key, std::string_view value, Quirk& q) {
+  if (value != "0" && value != "1") return make_error(std::string(key) + " needs 0 or 1");
+  if (value == "1") q.in_range_mode = mode;
+  return Ok{};
+}
+
 Expected<void> uclogic_init(std::string_view, std::string_view value, Quirk& q) {
   if (value == "v1")
     q.uclogic = UclogicInit::v1;
@@ -129,7 +139,7 @@ Expected<void> uclogic_init(std::string_view, std::string_view value, Quirk& q) 
 }
 
 /// Every key a quirks file may use (README, "Device quirks").
-constexpr std::array<std::pair<std::string_view, KeyParser>, 14> kKeys = {{
+constexpr std::array<std::pair<std::string_view, KeyParser>, 16> kKeys = {{
     {"MatchVidPid", match_vid_pid},
     {"MatchUsagePage", match_usage_page},
     {"MatchName", match_name},
@@ -144,6 +154,8 @@ constexpr std::array<std::pair<std::string_view, KeyParser>, 14> kKeys = {{
     {"InvertX", boolean<&Quirk::invert_x>},
     {"InvertY", boolean<&Quirk::invert_y>},
     {"UclogicInit", uclogic_init},
+    {"InRangeInverted", in_range<InRangeMode::inverted>},
+    {"InRangeNone", in_range<InRangeMode::none>},
 }};
 
 }  // namespace

@@ -60,7 +60,10 @@ Expected<std::optional<DecodedPenReport>> ReportDecoder::decode(std::span<const 
   r.layout_index = static_cast<std::size_t>(index);
   auto flag = [&](const std::optional<FieldLocation>& f) { return f && extract_field(report, *f) != 0; };
   auto value = [&](const std::optional<FieldLocation>& f) -> std::int64_t { return f ? extract_field(report, *f) : 0; };
-  if (l.in_range) r.in_range = flag(l.in_range) != l.in_range_inverted;
+  if (l.in_range) {
+    r.in_range = flag(l.in_range) != l.in_range_inverted;
+    r.has_in_range = true;
+  }
   r.tip = flag(l.tip);
   r.barrel = flag(l.barrel);
   r.secondary_barrel = flag(l.secondary_barrel);

@@ -24,6 +24,10 @@ struct Expect {
 const std::map<std::string, Expect> kExpect = {
     {"digimend_10moons_10x6_if2.hex", {5, 0, 0, 0, 203.2}},
     {"digimend_huion_h610_if0.hex", {7, 0, 0, 0, 254.0}},
+    // X: Physical Maximum 8000 at exponent -3 in inches (0x13) = 203.2 mm; logical 32000, 20000.
+    {"digimend_huion_h58l_if0.hex", {7, 32000, 20000, 2047, 203.2}},
+    // X: 17121 x 10^-3 inch = 434.87 mm (a 20-inch display); logical 34242 by 18794.
+    {"digimend_yiynova_mvp20u_rh_if0.hex", {7, 34242, 18794, 2047, 434.87}},
     {"digimend_huion_hs610_if1_pen.hex", {10, 32767, 32767, 8191, 0}},
     {"digimend_kye_easypen_m406.hex", {16, 15360, 10240, 1023, 0}},
     {"digimend_kye_gpen_560.hex", {2, 12000, 9000, 0, 0}},

@@ -30,9 +30,11 @@ TiltRange=-60:60
 SwapAxes=1
 InvertY=1
 UclogicInit=v2
+InRangeInverted=1
 [Replacement]
 MatchVidPid=1234:5678
 ReplaceDescriptor=05 0d 09 02 a1 01 c0
+InRangeNone=1
 )",
                         "test.quirks");
   ASSERT_TRUE(q) << q.error().message;
@@ -51,7 +53,9 @@ ReplaceDescriptor=05 0d 09 02 a1 01 c0
   EXPECT_TRUE(a.swap_axes);
   EXPECT_TRUE(a.invert_y);
   EXPECT_EQ(a.uclogic, UclogicInit::v2);
+  EXPECT_EQ(a.in_range_mode, InRangeMode::inverted);
   EXPECT_EQ((*q)[1].descriptor->size(), 7u);
+  EXPECT_EQ((*q)[1].in_range_mode, InRangeMode::none);
 }
 
 TEST(Quirks, ErrorsNameFileAndLine) {
@@ -62,6 +66,7 @@ TEST(Quirks, ErrorsNameFileAndLine) {
       {"[A]\nMatchVidPid=256c:006d\nReportLayout=id=8 x=2:16\n", "needs x and y"},
       {"[A]\nMatchVidPid=256c:006d\nReportLayout=id=8 x=2:40 y=4:16\n", "bit size"},
       {"[A]\nPhysicalSize=10x10\n", "no Match key"},
+      {"[A]\nMatchVidPid=256c:006d\nInRangeNone=yes\n", "InRangeNone needs 0 or 1"},
   };
   for (const auto& [text, msg] : bad) {
     auto q = parse_quirks(text, "x.quirks");

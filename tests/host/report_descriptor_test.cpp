@@ -11,7 +11,7 @@ namespace {
 
 TEST(ReportDescriptor, EveryRealDescriptorParses) {
   const auto files = test::files_in("hid/rdesc", ".hex");
-  ASSERT_EQ(files.size(), 35u);
+  ASSERT_EQ(files.size(), 37u);
   for (const std::string& f : files) {
     const auto bytes = test::descriptor(f);
     auto d = parse_report_descriptor(bytes);

@@ -1,5 +1,7 @@
 #include "inkshape/replay/trace_decode.h"
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include "test_data.h"
@@ -33,6 +35,9 @@ const std::vector<Case> kCases = {
     {"digimend_waltop_media_14_1_tip.usbhid-dump.txt", "digimend_waltop_media_14_1.hex", 0x172f, 0x0500, 4},
     {"digimend_kye_gpen_560_hid_hover.usbhid-dump.txt", "digimend_kye_gpen_560.hex", 0x0458, 0x5003, 0},
     {"digimend_kye_gpen_560_hid_tip.usbhid-dump.txt", "digimend_kye_gpen_560.hex", 0x0458, 0x5003, 4},
+    // In Range inverted (set only as the pen leaves): found from the reports, no quirk names them.
+    {"digimend_huion_h58l_pen_coords.usbhid-dump.txt", "digimend_huion_h58l_if0.hex", 0x256c, 0x006e, 4},
+    {"digimend_yiynova_mvp20u_rh_pen_tilt.usbhid-dump.txt", "digimend_yiynova_mvp20u_rh_if0.hex", 0x5543, 0x004d, 4},
     {"whd_wacom_penpartner.hid.txt", "", 0, 0, 3},
     {"kernel_huion_kamvas13gen3_firmware_examples.hid.txt", "", 0, 0, 1},
 };
@@ -69,6 +74,29 @@ TEST(TraceDecode, EveryRealRecordingGivesTheStrokesItHolds) {
       }
     }
     for (const DeviceDecode& d : td.devices) EXPECT_EQ(d.stats.bad_reports, 0u) << c.file;
+  }
+}
+
+// The two UC-Logic captures whose In Range bit is set only as the pen leaves draw their four
+// strokes with the quirks (InRangeInverted) and without them (detected from the reports), and
+// the pipeline says which mode it read.
+TEST(TraceDecode, InvertedInRangeIsFoundWithoutAQuirk) {
+  for (const char* file :
+       {"digimend_huion_h58l_pen_coords.usbhid-dump.txt", "digimend_yiynova_mvp20u_rh_pen_tilt.usbhid-dump.txt"}) {
+    const auto it = std::find_if(kCases.begin(), kCases.end(), [&](const Case& c) { return c.file == file; });
+    ASSERT_NE(it, kCases.end());
+    auto rec = host::parse_trace(test::read_file(std::string("hid/recordings/") + file));
+    ASSERT_TRUE(rec);
+    DecodeOptions bare;  // no quirks at all
+    bare.overrides.descriptor = test::descriptor(it->descriptor);
+    const TraceDecode td = decode_trace(*rec, bare);
+    EXPECT_EQ(td.sketch.strokes.size(), 4u) << file;
+    ASSERT_EQ(td.devices.size(), 1u);
+    EXPECT_EQ(td.devices[0].in_range_mode, "inverted (detected)") << file;
+    DecodeOptions quirked;
+    const TraceDecode tq = decode(*it, quirked);
+    EXPECT_EQ(tq.devices[0].in_range_mode, "inverted (quirk)") << file;
+    EXPECT_EQ(tq.sketch.strokes.size(), 4u) << file;
   }
 }
 

@@ -222,12 +222,16 @@ int cmd_strokes(const CommonOptions& o, const std::string& out, const std::strin
               {"bad_reports", d.stats.bad_reports},
               {"strokes", d.strokes},
               {"cancelled", d.cancelled},
+              {"in_range", d.in_range_mode},
               {"report_errors", d.report_errors}};
     summary.push_back(s);
     if (!o.json) {
-      std::fprintf(stderr, "%s: %zu reports (%zu pen, %zu other, %zu malformed), %zu strokes, %zu cancelled\n",
+      std::fprintf(stderr, "%s: %zu reports (%zu pen, %zu other, %zu malformed), %zu strokes, %zu cancelled%s\n",
                    d.info.name.c_str(), d.stats.reports, d.stats.pen_reports, d.stats.other_reports,
-                   d.stats.bad_reports, d.strokes, d.cancelled);
+                   d.stats.bad_reports, d.strokes, d.cancelled,
+                   d.in_range_mode.rfind("normal", 0) == 0 || d.in_range_mode.empty()
+                       ? ""
+                       : ("; In Range bit read " + d.in_range_mode).c_str());
       for (const auto& e : d.report_errors) std::fprintf(stderr, "  malformed report: %s\n", e.c_str());
     }
   }

@@ -54,6 +54,12 @@ TraceDecode decode_trace(const host::Recording& rec, const DecodeOptions& option
     pipes[i]->device_lost(events);  // the trace ended: a stroke still down is cancelled
     collect(out.devices[i]);
     out.devices[i].stats = pipes[i]->stats();
+    const host::ProximityTracker& proximity = pipes[i]->proximity();
+    const bool quirk = out.devices[i].resolved && out.devices[i].resolved->in_range_mode;
+    out.devices[i].in_range_mode =
+        std::string(host::in_range_mode_name(proximity.mode())) + (quirk                  ? " (quirk)"
+                                                                   : proximity.detected() ? " (detected)"
+                                                                                          : "");
   }
   return out;
 }

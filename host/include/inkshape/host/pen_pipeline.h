@@ -7,6 +7,7 @@
 
 #include "inkshape/host/device_info.h"
 #include "inkshape/host/normalizer.h"
+#include "inkshape/host/proximity_tracker.h"
 #include "inkshape/host/quirks.h"
 #include "inkshape/host/report_decoder.h"
 #include "inkshape/host/stroke_builder.h"
@@ -28,12 +29,14 @@ struct ResolvedDevice {
   NormalizerConfig config;
   std::vector<std::string> quirks_applied;
   UclogicInit uclogic = UclogicInit::none;
+  std::optional<InRangeMode> in_range_mode;  // from a quirk; else detected (proximity_tracker.h)
 };
 Expected<ResolvedDevice> resolve_device(const DeviceInfo& device, const std::vector<Quirk>& quirks,
                                         const NormalizerConfig& config);
 
 /// The whole host path for one device: descriptor (or a quirk's replacement) -> pen discovery ->
-/// quirks -> ReportDecoder -> Normalizer -> StrokeBuilder. Raw reports in, stroke events out.
+/// quirks -> ReportDecoder -> ProximityTracker -> Normalizer -> StrokeBuilder. Raw reports in,
+/// stroke events out.
 class PenPipeline {
  public:
   /// Builds the pipeline for a device. Errors when the device has no descriptor and no quirk
@@ -53,14 +56,17 @@ class PenPipeline {
 
   const PenLayout& layout() const { return decoder_.layout(); }
   const Normalizer& normalizer() const { return normalizer_; }
+  const ProximityTracker& proximity() const { return proximity_; }
   const PipelineStats& stats() const { return stats_; }
   /// Names of the quirks applied, for `info` and logs.
   const std::vector<std::string>& quirks_applied() const { return quirks_applied_; }
 
  private:
-  PenPipeline(PenLayout layout, const NormalizerConfig& config, std::vector<std::string> applied);
+  PenPipeline(PenLayout layout, const NormalizerConfig& config, std::vector<std::string> applied,
+              std::optional<InRangeMode> in_range_mode);
 
   ReportDecoder decoder_;
+  ProximityTracker proximity_;
   Normalizer normalizer_;
   StrokeBuilder builder_;
   PipelineStats stats_;

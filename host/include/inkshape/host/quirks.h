@@ -9,6 +9,7 @@
 #include "inkshape/host/device_info.h"
 #include "inkshape/host/normalizer.h"
 #include "inkshape/host/pen_layout.h"
+#include "inkshape/host/proximity_tracker.h"
 #include "inkshape/util/expected.h"
 
 namespace inkshape::host {
@@ -34,6 +35,7 @@ struct Quirk {
   std::optional<double> tilt_min, tilt_max;             // TiltRange: what the hardware really sends (degrees)
   std::optional<std::int64_t> pressure_max;             // PressureMax: the real top of a misdeclared range
   bool swap_axes = false, invert_x = false, invert_y = false;
+  std::optional<InRangeMode> in_range_mode;  // InRangeInverted=1 or InRangeNone=1
   UclogicInit uclogic = UclogicInit::none;
 };
 

@@ -13,6 +13,7 @@ namespace inkshape::host {
 struct DecodedPenReport {
   std::size_t layout_index = 0;  // which PenReportLayout of the PenLayout decoded it
   bool in_range = true;          // devices without In Range are in range whenever they report
+  bool has_in_range = false;     // the layout has an In Range field (proximity_tracker.h corrects it)
   bool tip = false, barrel = false, secondary_barrel = false, invert = false, eraser = false;
   std::int64_t x = 0, y = 0, pressure = 0, tilt_x = 0, tilt_y = 0;
 };

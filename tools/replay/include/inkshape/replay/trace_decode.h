@@ -27,6 +27,8 @@ struct DeviceDecode {
   host::PipelineStats stats;
   std::size_t strokes = 0;
   std::size_t cancelled = 0;
+  /// How the In Range bit was read: "normal", "inverted (detected)", "inverted (quirk)", ...
+  std::string in_range_mode;
   std::vector<std::string> report_errors;  // the first few malformed reports, with their lines
 };
 
