@@ -17,7 +17,8 @@ add_library(inkshape_host
   src/multi_pen_source.cpp
   src/hid_recording.cpp
   src/usbhid_dump.cpp
-  src/trace_pen_source.cpp)
+  src/trace_pen_source.cpp
+  src/device_access.cpp)
 add_library(inkshape::host ALIAS inkshape_host)
 target_include_directories(inkshape_host PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(inkshape_host PUBLIC inkshape::core_sketch inkshape::util PRIVATE inkshape_warnings)
@@ -42,3 +43,21 @@ target_link_libraries(inkshape_daemon PUBLIC inkshape::host inkshape::protocol i
 add_executable(inkshaped src/inkshaped.cpp)
 target_link_libraries(inkshaped PRIVATE inkshape::daemon inkshape::host_hid CLI11::CLI11 inkshape_warnings)
 install(TARGETS inkshaped RUNTIME DESTINATION bin)
+
+# Running without root: the udev rule that opens pen tablets to the logged-in user, and the
+# daemon as a systemd user service (README, "Using a real tablet").
+include(GNUInstallDirs)
+set(INKSHAPE_UDEV_RULES ${INKSHAPE_SOURCE_DATA_DIR}/udev/70-inkshape-tablets.rules)
+install(FILES ${INKSHAPE_UDEV_RULES} DESTINATION lib/udev/rules.d)
+# The unit names the installed daemon: made at install time, so `cmake --install --prefix P` (and
+# DESTDIR) point it at P/bin/inkshaped.
+install(CODE "
+  set(INKSHAPE_BINDIR \"\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}\")
+  set(INKSHAPE_DOCDIR \"\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DOCDIR}\")
+  configure_file(\"${INKSHAPE_SOURCE_DATA_DIR}/systemd/inkshaped.service.in\"
+                 \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/lib/systemd/user/inkshaped.service\" @ONLY)
+  message(STATUS \"Installing: \$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/lib/systemd/user/inkshaped.service\")")
+install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+target_compile_definitions(inkshape_host PRIVATE
+  INKSHAPE_UDEV_RULES_SOURCE="${INKSHAPE_UDEV_RULES}"
+  INKSHAPE_UDEV_RULES_INSTALLED="${CMAKE_INSTALL_PREFIX}/lib/udev/rules.d/70-inkshape-tablets.rules")

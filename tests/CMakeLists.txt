@@ -93,6 +93,7 @@ inkshape_test(host_tests
   host/quirks_test.cpp
   host/quirk_values_test.cpp
   host/proximity_tracker_test.cpp
+  host/device_access_test.cpp
   host/uclogic_params_test.cpp
   host/hid_pen_source_test.cpp
   host/mesh_server_test.cpp
@@ -192,6 +193,8 @@ set_tests_properties(cli.daemon_bad_config_names_the_line PROPERTIES PASS_REGULA
 add_test(NAME cli.daemon_kiosk_config
   COMMAND inkshaped --config ${PROJECT_SOURCE_DIR}/data/kiosk.conf --export ${CLI_OUT}/kiosk --socket ${CLI_OUT}/kiosk.sock
           --replay ${PROJECT_SOURCE_DIR}/data/traces/animal_blobs.hid.txt --speed 0 --once)
+add_test(NAME e2e.unreadable_tablet_names_the_fix
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/unreadable_tablet.sh $<TARGET_FILE:inkshaped> ${CMAKE_CURRENT_BINARY_DIR}/e2e_unreadable)
 add_test(NAME cli.daemon_missing_trace
   COMMAND inkshaped --replay ${CLI_OUT}/no-such-trace.hid.txt --socket ${CLI_OUT}/missing.sock)
 set_tests_properties(cli.daemon_missing_trace PROPERTIES PASS_REGULAR_EXPRESSION "no-such-trace")

@@ -9,6 +9,7 @@
 
 #include <hidapi.h>
 
+#include "inkshape/host/device_access.h"
 #include "inkshape/host/uclogic_params.h"
 #include "inkshape/host/usb_control.h"
 #include "inkshape/util/text_file.h"
@@ -95,7 +96,11 @@ Expected<std::unique_ptr<HidPenSource>> HidPenSource::open(const HidOpenOptions&
                                     : std::string("no pen tablet ") + vp + " found");
   }
   hid_device* h = hid_open_path(path.c_str());
-  if (!h) return make_error("cannot open " + path + ": " + narrow(hid_error(nullptr)) + " (check permissions)");
+  if (!h) {
+    if (const DeviceAccess access = device_access(path); !access.ok)
+      return make_error(access.problem + "\n  fix: " + access.fix);
+    return make_error("cannot open " + path + ": " + narrow(hid_error(nullptr)));
+  }
   info.path = path;
   if (auto bytes = read_sysfs_report_descriptor(path)) {
     info.report_descriptor = std::move(*bytes);

@@ -8,6 +8,7 @@
 
 #include "inkshape/core/io/sketch_json.h"
 #include "inkshape/core/sketch/errors.h"
+#include "inkshape/host/device_access.h"
 #include "inkshape/host/hid_pen_source.h"
 #include "inkshape/host/recording.h"
 #include "inkshape/replay/synth.h"
@@ -276,11 +277,15 @@ int cmd_devices(bool as_json) {
     for (const auto& d : *devices) {
       char vp[16];
       std::snprintf(vp, sizeof vp, "%04x:%04x", d.vendor_id, d.product_id);
-      arr.push_back({{"path", d.path},
-                     {"name", d.name},
-                     {"vid_pid", vp},
-                     {"interface", d.interface},
-                     {"usage_page", d.usage_page}});
+      const host::DeviceAccess access = host::device_access(d.path);
+      json entry = {{"path", d.path},
+                    {"name", d.name},
+                    {"vid_pid", vp},
+                    {"interface", d.interface},
+                    {"usage_page", d.usage_page},
+                    {"access", access.ok ? "ok" : "denied"}};
+      if (!access.ok) entry["fix"] = access.fix;
+      arr.push_back(entry);
     }
     std::cout << arr.dump(2) << "\n";
     return 0;
@@ -289,9 +294,12 @@ int cmd_devices(bool as_json) {
     std::printf("no pen tablet found (no HID device with a Digitizers-page collection is connected or readable)\n");
     return 0;
   }
-  for (const auto& d : *devices)
-    std::printf("%s  %04x:%04x  interface %d  usage page 0x%04x  %s\n", d.path.c_str(), d.vendor_id, d.product_id,
-                d.interface, d.usage_page, d.name.c_str());
+  for (const auto& d : *devices) {
+    const host::DeviceAccess access = host::device_access(d.path);
+    std::printf("%s  %04x:%04x  interface %d  usage page 0x%04x  %s  [%s]\n", d.path.c_str(), d.vendor_id, d.product_id,
+                d.interface, d.usage_page, d.name.c_str(), access.ok ? "access ok" : "no access");
+    if (!access.ok) std::printf("  %s\n  fix: %s\n", access.problem.c_str(), access.fix.c_str());
+  }
   return 0;
 }
 
