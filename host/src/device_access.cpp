@@ -42,7 +42,8 @@ DeviceAccess device_access(const std::string& node) {
   DeviceAccess a;
   struct stat st {};
   if (::stat(node.c_str(), &st) != 0) {
-    a.problem = node + " does not exist (" + std::strerror(errno) + "): the tablet is unplugged or the path is wrong";
+    a.problem = "cannot open " + node + ": it does not exist (" + std::string(std::strerror(errno)) +
+                "): the tablet is unplugged or the path is wrong";
     a.fix = "plug the tablet in, or list the tablets with `inkshape-replay devices`";
     return a;
   }
