@@ -35,7 +35,8 @@ target_link_libraries(inkshape_host_hid PUBLIC inkshape::host PRIVATE inkshape_w
 add_library(inkshape_daemon
   src/daemon.cpp
   src/mesh_server.cpp
-  src/scene_frames.cpp)
+  src/scene_frames.cpp
+  src/scene_writer.cpp)
 add_library(inkshape::daemon ALIAS inkshape_daemon)
 target_link_libraries(inkshape_daemon PUBLIC inkshape::host inkshape::protocol inkshape::core_scene
   PRIVATE inkshape::core inkshape_warnings)

@@ -94,6 +94,8 @@ inkshape_test(host_tests
   host/quirk_values_test.cpp
   host/proximity_tracker_test.cpp
   host/device_access_test.cpp
+  host/scene_writer_test.cpp
+  host/daemon_test.cpp
   host/uclogic_params_test.cpp
   host/hid_pen_source_test.cpp
   host/mesh_server_test.cpp
@@ -102,7 +104,7 @@ inkshape_test(host_tests
   host/hid_recording_test.cpp
   host/usbhid_dump_test.cpp
   host/trace_pen_source_test.cpp)
-target_link_libraries(host_tests PRIVATE inkshape::host inkshape::host_hid inkshape::daemon inkshape::replay inkshape::device_proto)
+target_link_libraries(host_tests PRIVATE inkshape::host inkshape::host_hid inkshape::daemon inkshape::replay inkshape::core inkshape::device_proto)
 
 inkshape_test(util_tests util/text_file_test.cpp util/config_lines_test.cpp)
 target_link_libraries(util_tests PRIVATE inkshape::util)

@@ -17,6 +17,13 @@ inline std::string read_file(const std::string& rel) {
   return *t;
 }
 
+/// A file by its full path (files a test wrote).
+inline std::string read_file_abs(const std::string& path) {
+  auto t = util::read_text_file(path);
+  if (!t) throw std::runtime_error(t.error().message);
+  return *t;
+}
+
 inline std::vector<std::uint8_t> descriptor(const std::string& name) {
   auto b = host::parse_hex_bytes(read_file("hid/rdesc/" + name));
   if (!b) throw std::runtime_error(b.error().message);

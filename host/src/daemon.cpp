@@ -1,11 +1,14 @@
 #include "inkshape/host/daemon.h"
 
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
+#include <ctime>
 #include <deque>
 #include <filesystem>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "inkshape/core/io/scene_export.h"
@@ -18,6 +21,7 @@
 #include "inkshape/host/pen_pipeline.h"
 #include "inkshape/host/quirks.h"
 #include "inkshape/host/scene_frames.h"
+#include "inkshape/host/scene_writer.h"
 #include "inkshape/util/text_file.h"
 
 namespace inkshape::host {
@@ -40,11 +44,13 @@ class WorkQueue {
     cv_.notify_one();
   }
   void poke() { push({Work::Kind::command, {}}); }
-  // Blocks until there is work or stop (no polling: an idle daemon sleeps).
-  bool pop(Work& w, const std::atomic<bool>& stop) {
+  // Blocks until there is work, stop, or `timeout` passed (no polling: an idle daemon sleeps).
+  // Returns false on stop; `w` is left empty on a timeout.
+  bool pop(std::optional<Work>& w, const std::atomic<bool>& stop, std::chrono::milliseconds timeout) {
     std::unique_lock lock(m_);
-    cv_.wait(lock, [&] { return !q_.empty() || stop; });
-    if (q_.empty()) return false;
+    cv_.wait_for(lock, timeout, [&] { return !q_.empty() || stop; });
+    w.reset();
+    if (q_.empty()) return !stop;
     w = std::move(q_.front());
     q_.pop_front();
     return true;
@@ -59,16 +65,20 @@ class WorkQueue {
 
 }  // namespace
 
+using Clock = std::chrono::steady_clock;
+
 struct Daemon::Impl {
-  Impl(DaemonOptions o, LogSink log) : o_(std::move(o)), log_(std::move(log)) {}
+  Impl(DaemonOptions o, LogSink log)
+      : o_(std::move(o)),
+        log_(std::move(log)),
+        writer_({{}, [this](const std::string& m) { log_(LogLevel::error, m); }}) {}
 
   Expected<void> start(std::unique_ptr<PenSource> source) {
     int w = 0, h = 0;
     if (std::sscanf(o_.canvas.c_str(), "%dx%d", &w, &h) != 2 || w < 16 || h < 16)
       return make_error("--canvas needs WxH");
-    core::SessionOptions so;
-    so.canvas = {w, h};
-    session_ = std::make_unique<core::Session>(so);
+    session_options_.canvas = {w, h};
+    session_ = std::make_unique<core::Session>(session_options_);
     GestureConfig gc;
     auto b = parse_button_action(o_.barrel), sb = parse_button_action(o_.secondary_barrel);
     if (!b || !sb) return make_error("button actions are none, drag, undo, redo or next_mode");
@@ -109,6 +119,7 @@ struct Daemon::Impl {
     if (input_.joinable()) input_.join();
     if (model_.joinable()) model_.join();
     export_scene();  // the last scene is written
+    writer_.flush();
     server_->flush(std::chrono::milliseconds(2000));
     server_.reset();  // closes clients, removes the socket
     log_(LogLevel::info, "stopped");
@@ -163,6 +174,7 @@ struct Daemon::Impl {
           log_(LogLevel::info, "device back: " + r.message);
         }
       } else if (r.status == ReadResult::Kind::report) {
+        last_pen_ = Clock::now().time_since_epoch().count();
         if (r.report.device >= pipelines_.size() || !pipelines_[r.report.device]) continue;
         if (auto s = pipelines_[r.report.device]->feed(r.report.bytes, r.report.t, events); !s)
           log_(LogLevel::debug, "report ignored: " + s.error().message);
@@ -246,35 +258,86 @@ struct Daemon::Impl {
     status(std::to_string(session_->scene().size()) + " parts" + (input_ended ? "; input ended" : ""));
   }
 
-  void export_scene(const std::string& dir_override = {}) {
+  /// The scene and session as they are now, to `dir` (the export folder by default), written by
+  /// the coalescing writer: the modeller never waits for the disk.
+  void export_scene(const std::string& dir_override = {}, std::string session_name = "session.json",
+                    std::vector<std::string> mesh_names = {"scene.glb", "scene.obj"}, bool archive = false) {
     const std::string dir = dir_override.empty() ? o_.export_dir : dir_override;
     if (dir.empty()) return;
-    std::lock_guard lock(export_mutex_);
-    const std::string session_doc = core::to_session_json(session_->options().canvas, session_->log());
-    if (auto s = util::write_file_atomic(dir + "/session.json", session_doc + "\n"); !s)
-      log_(LogLevel::error, s.error().message);
-    if (session_->scene().size() == 0) return;
-    for (const char* name : {"scene.glb", "scene.obj"}) {
-      try {
-        const std::string path = dir + "/" + name;
-        if (auto s = util::write_file_atomic(path, core::export_scene(session_->scene(), core::mesh_format_for(path)));
-            !s)
-          log_(LogLevel::error, s.error().message);
-      } catch (const std::exception& e) {
-        log_(LogLevel::error, std::string("export failed: ") + e.what());
-      }
+    writer_.submit({dir, session_->scene(), session_->options().canvas, session_->log(), std::move(session_name),
+                    std::move(mesh_names), !archive});
+  }
+
+  /// Kiosks (idle-reset): after idle_reset_s without the pen, the session is archived under a
+  /// timestamped name, archives past archive_keep are deleted, and the scene is cleared.
+  void reset_if_idle() {
+    if (o_.idle_reset_s <= 0 || session_->log().empty()) return;
+    const auto idle = Clock::now() - Clock::time_point(Clock::duration(last_pen_.load()));
+    if (idle < std::chrono::duration<double>(o_.idle_reset_s)) return;
+    std::string archived;
+    if (!o_.export_dir.empty()) {
+      const std::string stamp = timestamp();
+      prune_archives(o_.archive_keep > 0 ? o_.archive_keep - 1 : 0);
+      archived = "session-" + stamp + ".json";
+      if (o_.archive_keep > 0) export_scene({}, archived, {"scene-" + stamp + ".glb"}, true);
+    }
+    session_ = std::make_unique<core::Session>(session_options_);
+    publish_changes(false);
+    char idle_s[32];
+    std::snprintf(idle_s, sizeof idle_s, "%g", o_.idle_reset_s);
+    log_(LogLevel::info, std::string("idle for ") + idle_s + " s: scene cleared" +
+                             (archived.empty() ? std::string() : ", session archived as " + archived));
+    status(archived.empty() ? "idle: scene cleared" : "idle: session archived as " + archived);
+    export_scene();
+  }
+
+  /// Local time to the millisecond, sortable: 20261216-181230.123.
+  static std::string timestamp() {
+    const auto now = std::chrono::system_clock::now();
+    const std::time_t t = std::chrono::system_clock::to_time_t(now);
+    std::tm tm{};
+    localtime_r(&t, &tm);
+    char b[32];
+    std::strftime(b, sizeof b, "%Y%m%d-%H%M%S", &tm);
+    const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()).count() % 1000;
+    char out[48];
+    std::snprintf(out, sizeof out, "%s.%03d", b, static_cast<int>(ms));
+    return out;
+  }
+
+  /// Deletes the oldest archived sessions (and their scenes) until `keep` are left.
+  void prune_archives(std::size_t keep) {
+    namespace fs = std::filesystem;
+    std::vector<std::string> stamps;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(o_.export_dir, ec)) {
+      const std::string n = e.path().filename().string();
+      if (n.rfind("session-", 0) == 0 && n.size() > 13 && n.ends_with(".json"))
+        stamps.push_back(n.substr(8, n.size() - 13));
+    }
+    std::sort(stamps.begin(), stamps.end());
+    for (std::size_t k = 0; k + keep < stamps.size(); ++k) {
+      fs::remove(fs::path(o_.export_dir) / ("session-" + stamps[k] + ".json"), ec);
+      fs::remove(fs::path(o_.export_dir) / ("scene-" + stamps[k] + ".glb"), ec);
     }
   }
 
   void model_loop() {
-    Work w;
-    while (queue_.pop(w, stop_)) {
+    std::optional<Work> w;
+    const auto tick = std::chrono::milliseconds(
+        o_.idle_reset_s > 0 ? std::clamp(static_cast<long>(o_.idle_reset_s * 250), 50L, 1000L) : 60'000L);
+    while (queue_.pop(w, stop_, tick)) {
+      if (!w) {
+        reset_if_idle();
+        continue;
+      }
       handle_commands();
-      if (w.kind == Work::Kind::gesture) handle(w.gesture);
-      const bool ended = w.kind == Work::Kind::input_ended;
+      if (w->kind == Work::Kind::gesture) handle(w->gesture);
+      const bool ended = w->kind == Work::Kind::input_ended;
       publish_changes(ended);
       export_scene();
       if (ended && o_.once) {
+        writer_.flush();  // a --once run is finished when its files are
         finished_ = true;
         return;
       }
@@ -292,7 +355,9 @@ struct Daemon::Impl {
   std::unique_ptr<MeshServer> server_;
   std::map<core::PartId, std::uint64_t> published_;
   WorkQueue queue_;
-  std::mutex export_mutex_;
+  core::SessionOptions session_options_;
+  SceneWriter writer_;
+  std::atomic<Clock::rep> last_pen_{Clock::now().time_since_epoch().count()};
   std::atomic<bool> stop_{false}, finished_{false};
   std::thread model_, input_;
 };

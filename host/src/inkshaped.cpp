@@ -56,6 +56,21 @@ Expected<void> apply_four_numbers(const std::string& k, const std::string& v, Op
   return Ok{};
 }
 
+/// idle-reset (seconds, >= 0) and archive-keep (a count).
+Expected<void> apply_kiosk_number(const std::string& k, const std::string& v, Options& o) {
+  char* end = nullptr;
+  const double x = std::strtod(v.c_str(), &end);
+  if (v.empty() || end != v.c_str() + v.size() || !(x >= 0) || x > 1e9)
+    return make_error(k + " needs a number >= 0, got \"" + v + "\"");
+  if (k == "idle-reset")
+    o.idle_reset_s = x;
+  else if (x != static_cast<double>(static_cast<std::size_t>(x)))
+    return make_error("archive-keep needs a whole number");
+  else
+    o.archive_keep = static_cast<std::size_t>(x);
+  return Ok{};
+}
+
 /// Kiosk config: "key = value" lines, # comments; keys are the long option names. Errors name
 /// the file and line.
 Expected<void> apply_config(const std::string& path, Options& o) {
@@ -74,6 +89,8 @@ Expected<void> apply_config(const std::string& path, Options& o) {
         std::find_if(std::begin(strings), std::end(strings), [&](const auto& e) { return line.key == e.first; });
     if (text_key != std::end(strings)) {
       o.*(text_key->second) = line.value;
+    } else if (line.key == "idle-reset" || line.key == "archive-keep") {
+      if (auto r = apply_kiosk_number(line.key, line.value, o); !r) return make_error(where + r.error().message);
     } else if (line.key == "active-area" || line.key == "pressure-curve") {
       if (auto r = apply_four_numbers(line.key, line.value, o); !r) return make_error(where + r.error().message);
     } else {
@@ -156,13 +173,21 @@ int main(int argc, char** argv) {
                  "folder where scene.glb, scene.obj and session.json are written after each change");
   app.add_option("--config", o.config,
                  "kiosk config file (key = value: canvas, active-area, pressure-curve, export, socket, log-level, "
-                 "quirks, device, barrel, secondary-barrel)");
+                 "quirks, device, barrel, secondary-barrel, idle-reset, archive-keep)");
   app.add_option("--log-level", o.log_level, "error, warning, info or debug")->capture_default_str();
   app.add_option("--canvas", o.canvas, "canvas size WxH in pixels")->capture_default_str();
   app.add_option("--quirks", o.quirks_dir, "folder of .quirks files (default: the bundled ones)");
   app.add_option("--barrel", o.barrel, "what the barrel button does: drag, undo, redo, next_mode, none")
       ->capture_default_str();
   app.add_option("--secondary-barrel", o.secondary_barrel, "what the second button does")->capture_default_str();
+  app.add_option("--idle-reset", o.idle_reset_s,
+                 "kiosks: after this many seconds without the pen, archive the session in the export folder and clear "
+                 "the scene (0: never)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--archive-keep", o.archive_keep,
+                 "archived sessions kept in the export folder; older ones are deleted")
+      ->capture_default_str();
   // The config file is read first, so that command-line options override it.
   for (int i = 1; i + 1 < argc; ++i)
     if (std::string(argv[i]) == "--config") {

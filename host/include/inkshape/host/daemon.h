@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <memory>
 #include <optional>
 #include <string>
@@ -21,6 +22,10 @@ struct DaemonOptions {
   bool once = false;                                       // finish when the input ends
   std::optional<TabletArea> active_area;                   // part of the tablet used (its units, mm when known)
   PressureCurve pressure_curve;                            // Bezier control points (linear by default)
+  /// Kiosks: after this many seconds without the pen the session is archived (a timestamped
+  /// session and scene in the export folder) and the scene cleared; 0 never.
+  double idle_reset_s = 0;
+  std::size_t archive_keep = 20;  // archived sessions kept; older ones are deleted
 };
 
 /// The live-sketching engine of inkshaped, without its command line and signals: a pen source in,
