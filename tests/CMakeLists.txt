@@ -180,6 +180,10 @@ if(XVFB_RUN)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/live_blobs.sh ${PROJECT_BINARY_DIR} ${SKETCHES}/animal_blobs.json
             ${CMAKE_CURRENT_BINARY_DIR}/e2e_live_blobs $<TARGET_FILE:screenshot_iou>)
   set_tests_properties(e2e.live_blobs PROPERTIES TIMEOUT 180)
+  add_test(NAME e2e.kiosk_fullscreen
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/fullscreen.sh ${PROJECT_BINARY_DIR} ${SKETCHES}/two_blobs.json
+            ${CMAKE_CURRENT_BINARY_DIR}/e2e_fullscreen)
+  set_tests_properties(e2e.kiosk_fullscreen PROPERTIES TIMEOUT 180)
 endif()
 add_test(NAME e2e.device_lost_mid_stroke
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/device_lost.sh ${PROJECT_BINARY_DIR} ${SKETCHES}/two_blobs.json

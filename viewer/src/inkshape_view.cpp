@@ -15,6 +15,8 @@
 #include <CLI/CLI.hpp>
 #include <GL/gl.h>
 
+#include "inkshape/util/config_lines.h"
+#include "inkshape/util/text_file.h"
 #include "inkshape/viewer/ink_image.h"
 
 #include "renderer.h"
@@ -59,6 +61,8 @@ struct ViewerOptions {
   std::string size = "1024x768";
   double timeout = 60;
   bool no_grid = false;
+  bool fullscreen = false;  // kiosks: the primary monitor, whole
+  std::string config;       // the kiosk config (it reads `fullscreen` and `socket`)
   std::vector<double> orbit;
   int width = 0, height = 0;  // from size
 };
@@ -73,6 +77,26 @@ void add_options(CLI::App& app, ViewerOptions& o) {
   app.add_option("--size", o.size, "window (and canvas) size WxH")->capture_default_str();
   app.add_flag("--no-grid", o.no_grid, "no ground grid, shadows or status line (for silhouette comparisons)");
   app.add_option("--orbit", o.orbit, "start orbited by YAW PITCH degrees (default: the sketching view)")->expected(2);
+  app.add_flag("--fullscreen", o.fullscreen, "fill the primary monitor (kiosks)");
+  app.add_option("--config", o.config,
+                 "kiosk config file (the daemon's; the viewer reads its `fullscreen` and `socket` keys)");
+}
+
+/// The viewer's keys of a kiosk config: `fullscreen = true|false` and `socket`. The other keys
+/// are the daemon's, which checks them; the command line wins over the file.
+Expected<void> apply_config(const std::string& path, ViewerOptions& o, bool socket_given, bool fullscreen_given) {
+  auto text = util::read_text_file(path);
+  if (!text) return text.error();
+  auto lines = util::parse_config_lines(*text, path, {.trailing_comments = true});
+  if (!lines) return lines.error();
+  for (const util::ConfigLine& line : *lines) {
+    if (line.key == "socket" && !socket_given) o.socket = line.value;
+    if (line.key != "fullscreen" || fullscreen_given) continue;
+    if (line.value != "true" && line.value != "false" && line.value != "1" && line.value != "0")
+      return make_error(path + ":" + std::to_string(line.number) + ": fullscreen needs true or false");
+    o.fullscreen = line.value == "true" || line.value == "1";
+  }
+  return Ok{};
 }
 
 Expected<void> parse_size(ViewerOptions& o) {
@@ -88,7 +112,14 @@ Expected<GLFWwindow*> open_window(const ViewerOptions& o) {
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
   glfwWindowHint(GLFW_RESIZABLE, o.screenshot.empty() ? GLFW_TRUE : GLFW_FALSE);
-  GLFWwindow* window = glfwCreateWindow(o.width, o.height, "inkshape", nullptr, nullptr);
+  GLFWmonitor* monitor = o.fullscreen ? glfwGetPrimaryMonitor() : nullptr;
+  const GLFWvidmode* mode = monitor ? glfwGetVideoMode(monitor) : nullptr;
+  if (o.fullscreen && !mode) {
+    glfwTerminate();
+    return make_error("--fullscreen: no monitor to fill");
+  }
+  GLFWwindow* window = mode ? glfwCreateWindow(mode->width, mode->height, "inkshape", monitor, nullptr)
+                            : glfwCreateWindow(o.width, o.height, "inkshape", nullptr, nullptr);
   if (!window) {
     glfwTerminate();
     return make_error("cannot open an OpenGL 3.3 core window");
@@ -279,6 +310,12 @@ int main(int argc, char** argv) {
   ViewerOptions o;
   add_options(app, o);
   CLI11_PARSE(app, argc, argv);
+  if (!o.config.empty()) {
+    if (auto r = apply_config(o.config, o, app.count("--socket") > 0, app.count("--fullscreen") > 0); !r) {
+      std::fprintf(stderr, "inkshape-view: %s\n", r.error().message.c_str());
+      return 2;
+    }
+  }
   if (auto r = parse_size(o); !r) {
     std::fprintf(stderr, "inkshape-view: %s\n", r.error().message.c_str());
     return 2;
