@@ -139,6 +139,10 @@ if(INKSHAPE_BUILD_BENCHMARKS)
   add_executable(daemon_bench bench/daemon_bench.cpp)
   target_link_libraries(daemon_bench PRIVATE benchmark::benchmark inkshape::daemon inkshape::replay inkshape::core_io inkshape_warnings)
   set_target_properties(daemon_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bench)
+  # Not a Google Benchmark: an hour of kiosk visitors through the daemon, memory and export folder.
+  add_executable(kiosk_soak bench/kiosk_soak.cpp)
+  target_link_libraries(kiosk_soak PRIVATE inkshape::daemon inkshape::replay inkshape_warnings)
+  set_target_properties(kiosk_soak PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bench)
 endif()
 
 # The inkshape command on files, as a user runs it.
