@@ -69,9 +69,8 @@ std::optional<double> field_angle_deg(const ReportField& f, std::int64_t value) 
   return std::nullopt;
 }
 
+/// The pen roles found in each report of one application collection.
 struct Candidate {
-  int score = 0;
-  std::map<std::uint8_t, PenReportLayout> reports;
   std::map<std::uint8_t, std::map<Role, FieldLocation>> roles;
 };
 
