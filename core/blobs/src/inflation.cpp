@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "inkshape/core/geometry/plane.h"
 #include "inkshape/core/geometry/polyline.h"
 #include "inkshape/core/sketch/errors.h"
 
@@ -12,16 +13,14 @@ namespace inkshape::core {
 
 namespace {
 
-double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
-
 // Proper intersection of segments ab and cd: the parameter along ab, or nothing.
 std::optional<double> segment_intersection(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
                                            const Eigen::Vector2d& d) {
   const Eigen::Vector2d r = b - a, s = d - c;
-  const double den = cross2(r, s);
+  const double den = plane::cross(r, s);
   if (std::abs(den) < 1e-15) return std::nullopt;
-  const double t = cross2(c - a, s) / den;
-  const double u = cross2(c - a, r) / den;
+  const double t = plane::cross(c - a, s) / den;
+  const double u = plane::cross(c - a, r) / den;
   if (t < 0.0 || t > 1.0 || u < 0.0 || u > 1.0) return std::nullopt;
   return t;
 }
@@ -65,7 +64,7 @@ std::vector<double> curvatures(const std::vector<Eigen::Vector2d>& c) {
   for (std::size_t i = 0; i < n; ++i) {
     const Eigen::Vector2d a = c[(i + n - 1) % n], b = c[i], d = c[(i + 1) % n];
     const Eigen::Vector2d e0 = b - a, e1 = d - b;
-    const double turn = std::atan2(cross2(e0, e1), e0.dot(e1));
+    const double turn = std::atan2(plane::cross(e0, e1), e0.dot(e1));
     k[i] = turn / (0.5 * (e0.norm() + e1.norm()));
   }
   return k;
@@ -105,7 +104,7 @@ InflationInput prepare_inflation(const Stroke& stroke, const View& view, const I
   for (std::size_t i = 0; i < in.contour.size(); ++i) {
     const Eigen::Vector2d& p = in.contour[i];
     const Eigen::Vector2d& q = in.contour[(i + 1) % in.contour.size()];
-    const double w = cross2(p, q);
+    const double w = plane::cross(p, q);
     a2 += w;
     centroid += w * (p + q);
   }

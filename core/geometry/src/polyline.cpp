@@ -4,15 +4,13 @@
 #include <cmath>
 #include <limits>
 
-namespace inkshape::core {
+#include "inkshape/core/geometry/plane.h"
 
-namespace {
-double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
-}  // namespace
+namespace inkshape::core {
 
 double signed_area(const std::vector<Eigen::Vector2d>& c) {
   double a = 0.0;
-  for (std::size_t i = 0; i < c.size(); ++i) a += cross2(c[i], c[(i + 1) % c.size()]);
+  for (std::size_t i = 0; i < c.size(); ++i) a += plane::cross(c[i], c[(i + 1) % c.size()]);
   return a / 2.0;
 }
 
@@ -63,11 +61,11 @@ double contour_width(const std::vector<Eigen::Vector2d>& c) {
   for (std::size_t i = 0; i < n; ++i) {
     const Eigen::Vector2d a = c[i], b = c[(i + 1) % n];
     const Eigen::Vector2d s = b - a;
-    const double den = cross2(perp, s);
+    const double den = plane::cross(perp, s);
     if (std::abs(den) < 1e-15) continue;
-    const double u = cross2(a - mid, perp) / den;  // along the segment
+    const double u = plane::cross(a - mid, perp) / den;  // along the segment
     if (u < 0.0 || u > 1.0) continue;
-    const double t = cross2(a - mid, s) / den;           // along the perpendicular
+    const double t = plane::cross(a - mid, s) / den;           // along the perpendicular
     if (std::abs(t) < 1e-9 * std::sqrt(best)) continue;  // the midpoint itself lies on the contour
     if (t > 0)
       above = std::min(above, t);
