@@ -91,8 +91,7 @@ Expected<void> apply_config(const std::string& path, Options& o) {
       o.*(text_key->second) = line.value;
     } else if (line.key == "fullscreen") {
       // The viewer's key (inkshape-view --config reads it); checked here so a typo is an error.
-      if (line.value != "true" && line.value != "false" && line.value != "1" && line.value != "0")
-        return make_error(where + "fullscreen needs true or false");
+      if (!util::parse_config_bool(line.value)) return make_error(where + "fullscreen needs true or false");
     } else if (line.key == "idle-reset" || line.key == "archive-keep") {
       if (auto r = apply_kiosk_number(line.key, line.value, o); !r) return make_error(where + r.error().message);
     } else if (line.key == "active-area" || line.key == "pressure-curve") {

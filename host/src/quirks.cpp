@@ -109,10 +109,17 @@ Expected<void> tilt_range(std::string_view, std::string_view value, Quirk& q) {
   return Ok{};
 }
 
+/// A quirk flag's value: 0 or 1.
+Expected<bool> flag_value(std::string_view key, std::string_view value) {
+  if (value != "0" && value != "1") return make_error(std::string(key) + " needs 0 or 1");
+  return value == "1";
+}
+
 template <bool Quirk::*flag>
 Expected<void> boolean(std::string_view key, std::string_view value, Quirk& q) {
-  if (value != "0" && value != "1") return make_error(std::string(key) + " needs 0 or 1");
-  q.*flag = value == "1";
+  auto on = flag_value(key, value);
+  if (!on) return on.error();
+  q.*flag = *on;
   return Ok{};
 }
 
@@ -121,8 +128,9 @@ Expected<void> boolean(std::string_view key, std::string_view value, Quirk& q) {
 /// proximity_tracker.h covers the models no quirk names).
 template <InRangeMode mode>
 Expected<void> in_range(std::string_view key, std::string_view value, Quirk& q) {
-  if (value != "0" && value != "1") return make_error(std::string(key) + " needs 0 or 1");
-  if (value == "1") q.in_range_mode = mode;
+  auto on = flag_value(key, value);
+  if (!on) return on.error();
+  if (*on) q.in_range_mode = mode;
   return Ok{};
 }
 

@@ -46,5 +46,15 @@ TEST(ConfigLines, ErrorsNameTheFileAndLine) {
   EXPECT_FALSE(parse_config_lines("[x]\n", "k"));
 }
 
+TEST(ConfigLines, YesNoValues) {
+  EXPECT_EQ(parse_config_bool("true"), true);
+  EXPECT_EQ(parse_config_bool("1"), true);
+  EXPECT_EQ(parse_config_bool("false"), false);
+  EXPECT_EQ(parse_config_bool("0"), false);
+  EXPECT_FALSE(parse_config_bool("yes"));
+  EXPECT_FALSE(parse_config_bool("True"));
+  EXPECT_FALSE(parse_config_bool(""));
+}
+
 }  // namespace
 }  // namespace inkshape::util

@@ -8,6 +8,12 @@ std::string_view trim(std::string_view s) {
   return s.substr(a, s.find_last_not_of(kBlanks) - a + 1);
 }
 
+std::optional<bool> parse_config_bool(std::string_view value) {
+  if (value == "true" || value == "1") return true;
+  if (value == "false" || value == "0") return false;
+  return std::nullopt;
+}
+
 Expected<std::vector<ConfigLine>> parse_config_lines(std::string_view text, std::string_view origin,
                                                      const ConfigSyntax& syntax) {
   std::vector<ConfigLine> out;

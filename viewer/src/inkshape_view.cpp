@@ -92,9 +92,9 @@ Expected<void> apply_config(const std::string& path, ViewerOptions& o, bool sock
   for (const util::ConfigLine& line : *lines) {
     if (line.key == "socket" && !socket_given) o.socket = line.value;
     if (line.key != "fullscreen" || fullscreen_given) continue;
-    if (line.value != "true" && line.value != "false" && line.value != "1" && line.value != "0")
-      return make_error(path + ":" + std::to_string(line.number) + ": fullscreen needs true or false");
-    o.fullscreen = line.value == "true" || line.value == "1";
+    const std::optional<bool> on = util::parse_config_bool(line.value);
+    if (!on) return make_error(path + ":" + std::to_string(line.number) + ": fullscreen needs true or false");
+    o.fullscreen = *on;
   }
   return Ok{};
 }

@@ -227,12 +227,13 @@ int cmd_strokes(const CommonOptions& o, const std::string& out, const std::strin
               {"report_errors", d.report_errors}};
     summary.push_back(s);
     if (!o.json) {
+      // Only a bit read otherwise than the descriptor declares is worth a word.
+      const std::string in_range = d.in_range_mode.empty() || d.in_range_mode == "normal"
+                                       ? std::string()
+                                       : "; In Range bit read " + d.in_range_mode;
       std::fprintf(stderr, "%s: %zu reports (%zu pen, %zu other, %zu malformed), %zu strokes, %zu cancelled%s\n",
                    d.info.name.c_str(), d.stats.reports, d.stats.pen_reports, d.stats.other_reports,
-                   d.stats.bad_reports, d.strokes, d.cancelled,
-                   d.in_range_mode.rfind("normal", 0) == 0 || d.in_range_mode.empty()
-                       ? ""
-                       : ("; In Range bit read " + d.in_range_mode).c_str());
+                   d.stats.bad_reports, d.strokes, d.cancelled, in_range.c_str());
       for (const auto& e : d.report_errors) std::fprintf(stderr, "  malformed report: %s\n", e.c_str());
     }
   }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -26,6 +27,9 @@ struct ConfigSyntax {
   bool sections = false;           // [section] headers (libinput's quirks files)
   bool trailing_comments = false;  // `#` starts a comment anywhere, not only at a line's start
 };
+
+/// A kiosk config's yes/no value: `true` or `1`, `false` or `0`; nothing for anything else.
+std::optional<bool> parse_config_bool(std::string_view value);
 
 /// Splits `key = value` text (kiosk configs, quirks files) into its headers and entries; blank
 /// lines and `#` comments are skipped. An error names `origin:line` and what is wrong there.
