@@ -182,22 +182,9 @@ json compare(const std::vector<core::HiddenCuspEntry>& a, const std::vector<core
           {"p95_turn", quantile(turned, 0.95)}};
 }
 
-int run(const Config& c) {
-  ct::WalkField field(c.model, c.grid);
-  Progress p;
-  p.table.resize(table_size(c));
-  if (c.resume) {
-    const auto loaded = load_checkpoint(c, field, p);
-    if (!loaded) {
-      std::fprintf(stderr, "inkshape-cusp-table: %s\n", loaded.error().message.c_str());
-      return 1;
-    }
-    if (*loaded)
-      std::fprintf(stderr, "resuming from %s: %llu walks, %zu/%zu table cells\n", c.checkpoint.c_str(),
-                   static_cast<unsigned long long>(field.walks()), p.table_done, p.table.size());
-  }
-  const auto start = Clock::now();
-  // Walks: double the count until the probe cells' hidden cusps stop moving (or the budget ends).
+/// Walks: doubles the count until the probe cells' hidden cusps stop moving (or the budget ends),
+/// checkpointing after each batch.
+void converge_walks(const Config& c, ct::WalkField& field, Progress& p) {
   const int probe = c.probe;
   const std::size_t probe_cells = c.scales.size() * static_cast<std::size_t>(probe) * static_cast<std::size_t>(probe);
   while (!p.converged && field.walks() < c.max_walks) {
@@ -229,8 +216,11 @@ int run(const Config& c) {
   if (!p.converged)
     std::fprintf(stderr, "warning: not converged to %.3g within %llu walks; the table uses them all\n", c.tolerance,
                  c.max_walks);
-  if (field.walks() > 0) field.prepare();
-  // The table, checkpointed at most once a minute (a checkpoint carries the whole walk field).
+}
+
+/// The table's cells, with progress, checkpointed at most once a minute (a checkpoint carries the
+/// whole walk field).
+void compute_table(const Config& c, const ct::WalkField& field, Progress& p) {
   const std::size_t n = p.table.size();
   const auto t_table = Clock::now();
   const std::size_t resumed_at = p.table_done;
@@ -253,18 +243,43 @@ int run(const Config& c) {
       last_saved = Clock::now();
     }
   }
+}
+
+/// The table file, with the convergence history as comments.
+inkshape::Expected<void> write_table(const Config& c, const ct::WalkField& field, const Progress& p) {
   const core::HiddenCuspTable table(c.model, c.alpha_bins, c.phi_bins, c.scales, p.table, field.walks());
   std::string text = "// convergence (hidden cusp move between successive doublings of the walks, normalized units):\n";
   for (const auto& h : p.history) text += "//   " + h.dump() + "\n";
   text += table.to_text();
-  if (auto s = inkshape::util::write_file_atomic(c.output, text); !s) {
+  return inkshape::util::write_file_atomic(c.output, text);
+}
+
+int run(const Config& c) {
+  ct::WalkField field(c.model, c.grid);
+  Progress p;
+  p.table.resize(table_size(c));
+  if (c.resume) {
+    const auto loaded = load_checkpoint(c, field, p);
+    if (!loaded) {
+      std::fprintf(stderr, "inkshape-cusp-table: %s\n", loaded.error().message.c_str());
+      return 1;
+    }
+    if (*loaded)
+      std::fprintf(stderr, "resuming from %s: %llu walks, %zu/%zu table cells\n", c.checkpoint.c_str(),
+                   static_cast<unsigned long long>(field.walks()), p.table_done, p.table.size());
+  }
+  const auto start = Clock::now();
+  converge_walks(c, field, p);
+  if (field.walks() > 0) field.prepare();
+  compute_table(c, field, p);
+  if (auto s = write_table(c, field, p); !s) {
     std::fprintf(stderr, "inkshape-cusp-table: %s (the checkpoint %s is kept)\n", s.error().message.c_str(),
                  c.checkpoint.c_str());
     return 1;
   }
   std::error_code ec;
   std::filesystem::remove(c.checkpoint, ec);
-  std::fprintf(stderr, "wrote %s: %zu cells from %llu walks in %.0f s\n", c.output.c_str(), n,
+  std::fprintf(stderr, "wrote %s: %zu cells from %llu walks in %.0f s\n", c.output.c_str(), p.table.size(),
                static_cast<unsigned long long>(field.walks()), seconds_since(start));
   return 0;
 }

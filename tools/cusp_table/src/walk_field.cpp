@@ -37,6 +37,25 @@ std::size_t WalkField::index(int ix, int iy, int it) const {
          static_cast<std::size_t>(it);
 }
 
+namespace {
+
+/// Runs `run(t, n)` on `threads` threads, the `walks` shared out as evenly as they go.
+template <class Run>
+void split_over_threads(int threads, std::uint64_t walks, Run run) {
+  std::vector<std::thread> pool;
+  for (int t = 0; t < threads; ++t) {
+    const std::uint64_t n = walks / threads + (static_cast<std::uint64_t>(t) < walks % threads ? 1 : 0);
+    pool.emplace_back(run, t, n);
+  }
+  for (auto& th : pool) th.join();
+}
+
+void add_counts(std::vector<std::uint32_t>& total, const std::vector<std::uint32_t>& part) {
+  for (std::size_t i = 0; i < total.size(); ++i) total[i] += part[i];
+}
+
+}  // namespace
+
 // seed §3.4.3: C¹ walks, the heading turning by a Gaussian each step, lengths exponential.
 void WalkField::simulate(std::uint64_t walks, std::uint64_t seed, int threads) {
   threads = std::max(1, threads);
@@ -104,17 +123,11 @@ void WalkField::simulate(std::uint64_t walks, std::uint64_t seed, int threads) {
       if (side == 0) settle_side(y);  // shorter than side_steps: its end decides
     }
   };
-  std::vector<std::thread> pool;
-  for (int t = 0; t < threads; ++t) {
-    const std::uint64_t n = walks / threads + (static_cast<std::uint64_t>(t) < walks % threads ? 1 : 0);
-    pool.emplace_back(run, t, n);
+  split_over_threads(threads, walks, run);
+  for (const auto& c : partial) {
+    add_counts(counts_, c.all);
+    add_counts(sided_counts_, c.sided);
   }
-  for (auto& th : pool) th.join();
-  for (const auto& c : partial)
-    for (std::size_t i = 0; i < counts_.size(); ++i) {
-      counts_[i] += c.all[i];
-      sided_counts_[i] += c.sided[i];
-    }
   walks_ += walks;
   smooth_.clear();
   sided_smooth_.clear();
