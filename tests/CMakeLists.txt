@@ -142,6 +142,7 @@ if(INKSHAPE_BUILD_BENCHMARKS)
   # Not a Google Benchmark: an hour of kiosk visitors through the daemon, memory and export folder.
   add_executable(kiosk_soak bench/kiosk_soak.cpp)
   target_link_libraries(kiosk_soak PRIVATE inkshape::daemon inkshape::replay inkshape_warnings)
+  target_include_directories(kiosk_soak PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   set_target_properties(kiosk_soak PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bench)
 endif()
 

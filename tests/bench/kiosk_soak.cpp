@@ -17,6 +17,8 @@
 #include "inkshape/host/recording.h"
 #include "inkshape/replay/synth.h"
 
+#include "visitors_source.h"
+
 namespace {
 
 using namespace inkshape;
@@ -46,50 +48,6 @@ core::Sketch visitor(std::mt19937& rng) {
   return s;
 }
 
-/// Visitors one after another, each played as fast as the daemon takes it, then `gap` of silence.
-class VisitorsSource final : public host::PenSource {
- public:
-  VisitorsSource(std::vector<host::Recording> visitors, std::chrono::milliseconds gap)
-      : visitors_(std::move(visitors)), gap_(gap) {
-    devices_.push_back(host::recorded_device_info(visitors_.front(), 0));
-  }
-  const std::vector<host::DeviceInfo>& devices() const override { return devices_; }
-  host::ReadResult read(int timeout_ms) override {
-    host::ReadResult r;
-    if (v_ >= visitors_.size()) {
-      if (!ended_) ended_ = true, end_ = Clock::now();
-      std::this_thread::sleep_for(std::chrono::milliseconds(timeout_ms));
-      return r;
-    }
-    if (Clock::now() < quiet_until_) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(std::min<int>(timeout_ms, 20)));
-      return r;
-    }
-    const auto& events = visitors_[v_].events;
-    const host::RecordedEvent& e = events[i_++];
-    r.status = host::ReadResult::Kind::report;
-    r.report.bytes = e.bytes;
-    r.report.t = t_base_ + static_cast<double>(e.time_us) / 1e6;
-    if (i_ == events.size()) {
-      t_base_ += static_cast<double>(events.back().time_us) / 1e6 + 10;
-      i_ = 0;
-      ++v_;
-      quiet_until_ = Clock::now() + gap_;
-    }
-    return r;
-  }
-  bool done() const { return v_ >= visitors_.size(); }
-
- private:
-  std::vector<host::Recording> visitors_;
-  std::vector<host::DeviceInfo> devices_;
-  std::chrono::milliseconds gap_;
-  std::size_t v_ = 0, i_ = 0;
-  double t_base_ = 0;
-  Clock::time_point quiet_until_{}, end_{};
-  bool ended_ = false;
-};
-
 long rss_kib() {
   std::ifstream in("/proc/self/status");
   for (std::string line; std::getline(in, line);)
@@ -116,8 +74,8 @@ int main(int argc, char** argv) {
   o.export_dir = (dir / "export").string();
   o.idle_reset_s = 0.2;
   o.archive_keep = keep;
-  auto source = std::make_unique<VisitorsSource>(std::move(traces), std::chrono::milliseconds(400));
-  VisitorsSource* src = source.get();
+  auto source = std::make_unique<test::VisitorsSource>(std::move(traces), std::chrono::milliseconds(400));
+  test::VisitorsSource* src = source.get();
   host::Daemon daemon(o, [](host::LogLevel l, const std::string& m) {
     if (l <= host::LogLevel::warning) std::fprintf(stderr, "inkshaped: %s\n", m.c_str());
   });

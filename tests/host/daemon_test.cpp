@@ -13,52 +13,12 @@
 #include "inkshape/replay/synth.h"
 
 #include "test_data.h"
+#include "visitors_source.h"
 
 namespace inkshape::host {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-/// Plays a recording `rounds` times as fast as it can, with `gap` of silence (timeouts) after
-/// each round: a kiosk visitor drawing, then walking away.
-class RoundsSource final : public PenSource {
- public:
-  RoundsSource(Recording rec, int rounds, std::chrono::milliseconds gap)
-      : rec_(std::move(rec)), rounds_(rounds), gap_(gap) {
-    devices_.push_back(recorded_device_info(rec_, 0));
-  }
-  const std::vector<DeviceInfo>& devices() const override { return devices_; }
-  ReadResult read(int timeout_ms) override {
-    ReadResult r;
-    if (Clock::now() < quiet_until_) {
-      std::this_thread::sleep_for(std::min(std::chrono::milliseconds(timeout_ms), gap_));
-      return r;  // timeout
-    }
-    if (next_ == rec_.events.size()) {
-      next_ = 0;
-      done_ = ++round_ >= rounds_;
-    }
-    if (done_) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(timeout_ms));
-      return r;  // done: silence, not the end of the stream (a kiosk never ends)
-    }
-    const RecordedEvent& e = rec_.events[next_++];
-    if (next_ == rec_.events.size()) quiet_until_ = Clock::now() + gap_;
-    r.status = ReadResult::Kind::report;
-    r.report.bytes = e.bytes;
-    r.report.t = static_cast<double>(round_) * 100.0 + static_cast<double>(e.time_us) / 1e6;
-    return r;
-  }
-
- private:
-  Recording rec_;
-  std::vector<DeviceInfo> devices_;
-  int rounds_, round_ = 0;
-  bool done_ = false;
-  std::size_t next_ = 0;
-  std::chrono::milliseconds gap_;
-  Clock::time_point quiet_until_{};
-};
 
 std::vector<std::string> files(const std::filesystem::path& dir, const std::string& prefix) {
   std::vector<std::string> out;
@@ -73,7 +33,9 @@ TEST(Daemon, IdleResetArchivesTheSessionAndKeepsTheNewestArchives) {
   const auto dir = std::filesystem::temp_directory_path() / ("inkshape_idle_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   const core::Sketch sketch = core::parse_sketch_json(test::read_file("sketches/two_blobs.json"));
-  auto source = std::make_unique<RoundsSource>(replay::synthesize_trace(sketch), 3, std::chrono::milliseconds(1500));
+  const host::Recording visitor = replay::synthesize_trace(sketch);
+  auto source = std::make_unique<test::VisitorsSource>(std::vector<host::Recording>{visitor, visitor, visitor},
+                                                       std::chrono::milliseconds(1500));
   DaemonOptions o;
   o.socket = (dir / "s.sock").string();
   o.export_dir = (dir / "export").string();
