@@ -7,9 +7,8 @@ namespace inkshape::host {
 
 TracePenSource::TracePenSource(Recording recording, const PlaybackOptions& options)
     : recording_(std::move(recording)), options_(options) {
-  const RecordedDeviceOverrides overrides{options.descriptor, std::nullopt, std::nullopt};
   for (std::size_t i = 0; i < recording_.devices.size(); ++i)
-    devices_.push_back(recorded_device_info(recording_, i, overrides));
+    devices_.push_back(recorded_device_info(recording_, i, options.overrides));
   double t = 0;
   for (std::size_t i = 0; i < recording_.events.size(); ++i) {
     if (i > 0) {

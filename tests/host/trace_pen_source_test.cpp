@@ -44,9 +44,9 @@ TEST(TracePenSource, RealTimeWaitsAndTimesOut) {
 
 TEST(TracePenSource, DescriptorOverride) {
   PlaybackOptions o;
-  o.descriptor = std::vector<std::uint8_t>{0x05, 0x0D};
+  o.overrides.descriptor = std::vector<std::uint8_t>{0x05, 0x0D};
   TracePenSource src(three_events(), o);
-  EXPECT_EQ(src.devices()[0].report_descriptor, *o.descriptor);
+  EXPECT_EQ(src.devices()[0].report_descriptor, *o.overrides.descriptor);
 }
 
 }  // namespace

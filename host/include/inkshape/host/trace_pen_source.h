@@ -14,8 +14,8 @@ struct PlaybackOptions {
   double speed = 1.0;
   /// Longer pauses are cut to this (hid-replay's rule), and time going backwards waits not at all.
   double max_gap_s = 2.0;
-  /// Overrides every device's descriptor.
-  std::optional<std::vector<std::uint8_t>> descriptor;
+  /// The devices' identity as the trace should be read (descriptor, VID:PID).
+  RecordedDeviceOverrides overrides;
 };
 
 /// A PenSource that plays a recording instead of a tablet: real time, scaled, or as fast as
