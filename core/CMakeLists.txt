@@ -28,12 +28,13 @@ add_subdirectory(geometry)
 add_subdirectory(implicit)
 add_subdirectory(blobs)
 add_subdirectory(completion)
+add_subdirectory(contour)
 add_subdirectory(scene)
 add_subdirectory(io)
 
 add_library(inkshape_core INTERFACE)
 add_library(inkshape::core ALIAS inkshape_core)
-target_link_libraries(inkshape_core INTERFACE inkshape::core_io inkshape::core_scene)
+target_link_libraries(inkshape_core INTERFACE inkshape::core_io inkshape::core_scene inkshape::core_contour)
 set_target_properties(inkshape_core PROPERTIES EXPORT_NAME core)
 
 # Embedding (kiosks): `cmake --install` ships the core with its headers, a CMake package

@@ -38,6 +38,7 @@ inkshape_test(core_tests
   core/completion/huffman_validator_test.cpp
   core/completion/labeled_drawing_test.cpp
   core/completion/pairing_search_test.cpp
+  core/contour/contour_surface_test.cpp
   core/scene/blob_operations_test.cpp
   core/scene/blob_parts_test.cpp
   core/scene/hierarchy_test.cpp

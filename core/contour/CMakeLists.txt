@@ -1,0 +1,9 @@
+# Contour inflation (seed §3.5-3.7): panels, triangulation, Williams' paneling, embedding, inflation.
+# CGAL stays in two files: planar_triangulation.cpp (2D meshing) and self_intersections.cpp.
+find_package(CGAL REQUIRED)
+inkshape_core_folder(contour
+  SOURCES src/planar_triangulation.cpp src/panels.cpp src/paneling.cpp src/embedding.cpp src/stack_order.cpp
+          src/energy_inflation.cpp src/mass_spring_inflation.cpp src/self_intersections.cpp
+          src/contour_surface.cpp
+  PUBLIC inkshape::core_completion
+  PRIVATE CGAL::CGAL)

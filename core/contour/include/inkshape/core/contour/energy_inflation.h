@@ -1,0 +1,34 @@
+#pragma once
+
+#include <vector>
+
+#include "inkshape/core/contour/paneling.h"
+#include "inkshape/core/contour/planar_triangulation.h"
+
+namespace inkshape::core {
+
+struct EnergyInflationOptions {
+  double inflation = 1.0;    // 1: a disc becomes a sphere (Monster Mash's c = 4)
+  double layer_step = 0.35;  // the embedding's unit step, as a fraction of the thickest point's height
+  double min_gap = 0.02;     // the least distance between sheets of a stack, same fraction
+};
+
+/// Poisson inflation of the embedded paneling (ours, after Monster Mash, docs/contour_labels.md
+/// §3; the seed's §3.7.2 minimizes curvature with Surface Evolver instead). The surface cut along
+/// its folds falls into patches; on each, f solves -Lap f = 4 c with f = 0 on the folds (cotangent
+/// weights of the drawing's metric, clamped at 0 so that f >= 0), and sqrt(f) rises vertically from
+/// every fold as a contour generator must. Its sign s is harmonic with s = +1 at folds the patch
+/// is the front sheet of and -1 at those it is the back sheet of, so a sheet between a fold it
+/// fronts and one it backs (the bean's hidden lobe) turns smoothly. Depth = layer_step * height *
+/// embedding + s sqrt(f), then enforce_stack_order keeps every stack apart. Returns canvas pixels.
+std::vector<double> inflate_energy(const PlanarTriangulation& triangulation, const Paneling& paneling,
+                                   const std::vector<double>& embedding, const EnergyInflationOptions& options = {});
+
+/// -Lap f = 4 c on the paneling with f = 0 at fold vertices (the squared heights of
+/// inflate_energy), and the fold-side sign field s; exposed for tests.
+struct InflationFields {
+  std::vector<double> f, s;
+};
+InflationFields inflation_fields(const PlanarTriangulation& triangulation, const Paneling& paneling, double inflation);
+
+}  // namespace inkshape::core

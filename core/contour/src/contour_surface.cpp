@@ -1,0 +1,95 @@
+#include "inkshape/core/contour/contour_surface.h"
+
+#include <chrono>
+#include <string>
+
+#include "inkshape/core/contour/paneling.h"
+#include "inkshape/core/contour/panels.h"
+#include "inkshape/core/contour/stack_order.h"
+#include "inkshape/core/sketch/errors.h"
+
+namespace inkshape::core {
+
+namespace {
+
+class StageClock {
+ public:
+  double lap() {
+    const auto now = std::chrono::steady_clock::now();
+    const double ms = std::chrono::duration<double, std::milli>(now - last_).count();
+    last_ = now;
+    return ms;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+/// The world mesh (docs/coordinates.md) of the inflated paneling, with area-weighted normals.
+Mesh world_mesh(const PlanarTriangulation& t, const Paneling& p, const std::vector<double>& z, const Canvas& canvas) {
+  const double w = canvas.width, h = canvas.height, s = 6.0 / w;
+  Mesh m;
+  for (std::size_t v = 0; v < p.vertex_count(); ++v) {
+    const Eigen::Vector2d& q = t.points[static_cast<std::size_t>(p.point[v])];
+    m.positions.emplace_back((q.x() - w / 2) * s, (q.y() + h / 2) * s, z[v] * s);
+  }
+  m.normals.assign(m.positions.size(), Eigen::Vector3d::Zero());
+  for (const auto& tri : p.triangles) {
+    m.triangles.push_back(
+        {static_cast<std::uint32_t>(tri[0]), static_cast<std::uint32_t>(tri[1]), static_cast<std::uint32_t>(tri[2])});
+    const Eigen::Vector3d& a = m.positions[static_cast<std::size_t>(tri[0])];
+    const Eigen::Vector3d n =
+        (m.positions[static_cast<std::size_t>(tri[1])] - a).cross(m.positions[static_cast<std::size_t>(tri[2])] - a);
+    for (int v : tri) m.normals[static_cast<std::size_t>(v)] += n;
+  }
+  for (auto& n : m.normals) n = n.norm() > 0 ? n.normalized() : Eigen::Vector3d::UnitZ();
+  return m;
+}
+
+}  // namespace
+
+ContourSurface surface_from_labeled_drawing(const LabeledDrawing& drawing, const Canvas& canvas,
+                                            const ContourSurfaceOptions& o) {
+  ContourSurface out;
+  StageClock clock;
+  const PlanarTriangulation t = triangulate_drawing(drawing, o.triangulation);
+  out.times.triangulation = clock.lap();
+  const Panels panels = find_panels(drawing, t);
+  out.times.panels = clock.lap();
+  const Paneling p = build_paneling(drawing, t, panels);
+  out.times.paneling = clock.lap();
+  const std::vector<double> embedding = embed_paneling(drawing, t, p, o.embedding);
+  out.times.embedding = clock.lap();
+  const std::vector<double> z = o.inflation == ContourInflation::energy
+                                    ? inflate_energy(t, p, embedding, o.energy)
+                                    : inflate_mass_spring(t, p, embedding, o.mass_spring);
+  out.times.inflation = clock.lap();
+  out.order_violations = stack_order_violations(p, z);
+  out.mesh = world_mesh(t, p, z, canvas);
+  out.times.mesh = clock.lap();
+  out.panels = panels.panels.size();
+  for (const auto& c : p.vertex_clusters) out.clusters += c.size();
+  out.surface_vertices = p.vertex_count();
+  return out;
+}
+
+// seed §3.4-3.7.
+ContourSurface build_contour_surface(const Sketch& sketch, const ContourSurfaceOptions& o) {
+  StageClock clock;
+  FiguralCompletion completion = complete_figure(sketch, o.completion);
+  const double completion_ms = clock.lap();
+  if (completion.configurations.empty())
+    throw UncompletableDrawing(UncompletableDrawing::Reason::no_valid_pairing,
+                               "build_contour_surface: no configuration");
+  if (o.alternative < 0 || static_cast<std::size_t>(o.alternative) >= completion.configurations.size())
+    throw InvalidInput("build_contour_surface: alternative " + std::to_string(o.alternative + 1) + " of " +
+                       std::to_string(completion.configurations.size()) + " does not exist");
+  ContourSurface out = surface_from_labeled_drawing(
+      completion.configurations[static_cast<std::size_t>(o.alternative)].drawing, sketch.canvas, o);
+  out.times.completion = completion_ms;
+  out.alternative = o.alternative;
+  out.completion = std::move(completion);
+  return out;
+}
+
+}  // namespace inkshape::core

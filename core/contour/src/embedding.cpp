@@ -1,0 +1,159 @@
+#include "inkshape/core/contour/embedding.h"
+
+#include <cmath>
+#include <map>
+#include <set>
+
+#include <Eigen/Dense>
+#include <Eigen/Sparse>
+#include <Eigen/SparseLU>
+
+#include "inkshape/core/sketch/errors.h"
+
+namespace inkshape::core {
+
+namespace {
+
+struct SpringSystem {
+  std::vector<int> nodes;                          // surface vertices
+  std::map<int, int> index;                        // surface vertex -> node
+  std::vector<std::pair<int, int>> order;          // (front, back) nodes
+  std::vector<std::tuple<int, int, double>> pull;  // zero-rest-length springs (node, node, constant)
+  int node(int v) {
+    const auto [it, added] = index.emplace(v, static_cast<int>(nodes.size()));
+    if (added) nodes.push_back(v);
+    return it->second;
+  }
+};
+
+/// The cluster vertices and their springs (seed §3.6, §3.6.1): over every drawing vertex and the
+/// middle point of every edge chain.
+SpringSystem spring_system(const LabeledDrawing& d, const Paneling& p, const EmbeddingOptions& o) {
+  SpringSystem s;
+  for (const auto& clusters : p.vertex_clusters)
+    for (int v : clusters) s.node(v);
+  for (const auto& copies : p.edge_copies)
+    for (const auto& chain : copies) {
+      const std::size_t mid = chain.size() / 2;
+      const int a = s.node(chain.front()), m = s.node(chain[mid]), b = s.node(chain.back());
+      s.pull.emplace_back(a, m, o.inter_stack);
+      s.pull.emplace_back(m, b, o.inter_stack);
+    }
+  for (const auto& [front, back] : p.order)
+    if (s.index.count(front) && s.index.count(back)) s.order.emplace_back(s.index.at(front), s.index.at(back));
+  std::vector<int> junction_nodes;
+  for (std::size_t v = 0; v < d.vertices.size(); ++v)
+    if (d.vertices[v].kind != VertexKind::loop)
+      for (int c : p.vertex_clusters[v]) junction_nodes.push_back(s.index.at(c));
+  for (std::size_t v = 0; v < d.vertices.size(); ++v)
+    if (d.vertices[v].kind == VertexKind::loop)
+      for (int c : p.vertex_clusters[v])
+        for (int j : junction_nodes)
+          s.pull.emplace_back(s.index.at(c), j, o.loop_spring / static_cast<double>(junction_nodes.size()));
+  return s;
+}
+
+/// Minimizes sum k/2 (z_a - z_b)^2 + sum C e^(1 - d) [d < 1], d = z_front - z_back (the potential
+/// of the seed's forces), plus a tiny pull to 0 that fixes the free translation.
+Eigen::VectorXd relax(const SpringSystem& s, const EmbeddingOptions& o) {
+  const int n = static_cast<int>(s.nodes.size());
+  Eigen::VectorXd z = Eigen::VectorXd::Zero(n);
+  for (int step = 0; step < o.max_newton_steps; ++step) {
+    Eigen::VectorXd g = 1e-6 * z;
+    Eigen::MatrixXd h = 1e-6 * Eigen::MatrixXd::Identity(n, n);
+    for (const auto& [a, b, k] : s.pull) {
+      const double f = k * (z[a] - z[b]);
+      g[a] += f, g[b] -= f;
+      h(a, a) += k, h(b, b) += k, h(a, b) -= k, h(b, a) -= k;
+    }
+    for (const auto& [a, b] : s.order) {
+      const double d = z[a] - z[b];
+      if (d >= 1) continue;
+      const double f = o.order_force * std::exp(1 - d);
+      g[a] -= f, g[b] += f;
+      h(a, a) += f, h(b, b) += f, h(a, b) -= f, h(b, a) -= f;
+    }
+    const Eigen::VectorXd dz = h.ldlt().solve(-g);
+    // Backtracking is not needed for this convex energy from a start below the minimum's
+    // ordering, but a step is capped so the exponential cannot overflow.
+    const double scale = std::min(1.0, 0.5 / std::max(1e-12, dz.cwiseAbs().maxCoeff()));
+    z += scale * dz;
+    if (dz.cwiseAbs().maxCoeff() < 1e-9) break;
+  }
+  return z;
+}
+
+/// Depth along every edge copy, linear by arc length between its clusters.
+void interpolate_edges(const PlanarTriangulation& t, const Paneling& p, const SpringSystem& s, const Eigen::VectorXd& z,
+                       std::vector<double>& depth) {
+  for (const auto& copies : p.edge_copies)
+    for (const auto& chain : copies) {
+      const std::size_t mid = chain.size() / 2;
+      auto pos = [&](std::size_t j) {
+        return t.points[static_cast<std::size_t>(p.point[static_cast<std::size_t>(chain[j])])];
+      };
+      for (const auto& [lo, hi] : {std::pair{std::size_t{0}, mid}, std::pair{mid, chain.size() - 1}}) {
+        std::vector<double> len{0.0};
+        for (std::size_t j = lo + 1; j <= hi; ++j) len.push_back(len.back() + (pos(j) - pos(j - 1)).norm());
+        const double za = z[s.index.at(chain[lo])], zb = z[s.index.at(chain[hi])];
+        for (std::size_t j = lo; j <= hi; ++j) {
+          const double u = len.back() > 0 ? len[j - lo] / len.back() : 0.0;
+          depth[static_cast<std::size_t>(chain[j])] = za + u * (zb - za);
+        }
+      }
+    }
+}
+
+/// Harmonic extension over panel interiors with Floater's mean-value weights.
+void harmonic_interiors(const PlanarTriangulation& t, const Paneling& p, std::vector<double>& depth) {
+  const std::size_t n = p.vertex_count();
+  std::vector<int> unknown(n, -1);
+  int m = 0;
+  for (std::size_t v = 0; v < n; ++v)
+    if (!p.on_contour[v]) unknown[v] = m++;
+  if (m == 0) return;
+  std::vector<Eigen::Triplet<double>> a;
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(m);
+  for (const auto& tri : p.triangles)
+    for (int c = 0; c < 3; ++c) {
+      const int i = tri[static_cast<std::size_t>(c)];
+      const int r = unknown[static_cast<std::size_t>(i)];
+      if (r < 0) continue;
+      const Eigen::Vector2d& x = t.points[static_cast<std::size_t>(p.point[static_cast<std::size_t>(i)])];
+      const int j = tri[static_cast<std::size_t>((c + 1) % 3)], k = tri[static_cast<std::size_t>((c + 2) % 3)];
+      const Eigen::Vector2d xj = t.points[static_cast<std::size_t>(p.point[static_cast<std::size_t>(j)])] - x;
+      const Eigen::Vector2d xk = t.points[static_cast<std::size_t>(p.point[static_cast<std::size_t>(k)])] - x;
+      const double half_tan = std::tan(0.5 * std::acos(std::clamp(xj.normalized().dot(xk.normalized()), -1.0, 1.0)));
+      for (const auto& [nb, len] : {std::pair{j, xj.norm()}, std::pair{k, xk.norm()}}) {
+        const double w = half_tan / len;
+        a.emplace_back(r, r, w);
+        const int cn = unknown[static_cast<std::size_t>(nb)];
+        if (cn >= 0)
+          a.emplace_back(r, cn, -w);
+        else
+          rhs[r] += w * depth[static_cast<std::size_t>(nb)];
+      }
+    }
+  Eigen::SparseMatrix<double> mat(m, m);
+  mat.setFromTriplets(a.begin(), a.end());
+  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu(mat);
+  if (lu.info() != Eigen::Success) throw NumericalFailure("embed_paneling: the harmonic extension is singular");
+  const Eigen::VectorXd z = lu.solve(rhs);
+  for (std::size_t v = 0; v < n; ++v)
+    if (unknown[v] >= 0) depth[v] = z[unknown[v]];
+}
+
+}  // namespace
+
+// seed §3.6.
+std::vector<double> embed_paneling(const LabeledDrawing& d, const PlanarTriangulation& t, const Paneling& p,
+                                   const EmbeddingOptions& o) {
+  const SpringSystem s = spring_system(d, p, o);
+  const Eigen::VectorXd z = relax(s, o);
+  std::vector<double> depth(p.vertex_count(), 0.0);
+  interpolate_edges(t, p, s, z, depth);
+  harmonic_interiors(t, p, depth);
+  return depth;
+}
+
+}  // namespace inkshape::core

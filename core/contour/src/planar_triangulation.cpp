@@ -1,0 +1,165 @@
+#include "inkshape/core/contour/planar_triangulation.h"
+
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Constrained_triangulation_plus_2.h>
+#include <CGAL/Delaunay_mesh_face_base_2.h>
+#include <CGAL/Delaunay_mesh_size_criteria_2.h>
+#include <CGAL/Delaunay_mesh_vertex_base_2.h>
+#include <CGAL/Delaunay_mesher_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <string>
+
+#include "inkshape/core/geometry/plane.h"
+#include "inkshape/core/sketch/errors.h"
+
+namespace inkshape::core {
+
+namespace {
+
+// The only file that sees CGAL's 2D triangulations (docs/architecture.md, "Dependencies").
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Vb = CGAL::Delaunay_mesh_vertex_base_2<K>;
+using Fb = CGAL::Delaunay_mesh_face_base_2<K>;
+using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+using Cdt = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_predicates_tag>;
+using CdtPlus = CGAL::Constrained_triangulation_plus_2<Cdt>;
+using Criteria = CGAL::Delaunay_mesh_size_criteria_2<CdtPlus>;
+using Point = K::Point_2;
+
+double drawing_diagonal(const LabeledDrawing& d) {
+  Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
+  for (const DrawingEdge& e : d.edges)
+    for (const Eigen::Vector2d& p : e.points) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+  return lo.x() <= hi.x() ? (hi - lo).norm() : 0.0;
+}
+
+/// The edge's polyline in plane coordinates, its ends exactly on its vertices, resampled to equal
+/// arc-length steps close to `spacing` (at least 2 segments, 3 for a loop).
+std::vector<Point> resampled_edge(const LabeledDrawing& d, const DrawingEdge& e, double spacing) {
+  std::vector<Eigen::Vector2d> q;
+  for (const Eigen::Vector2d& p : e.points) q.push_back(to_plane(p));
+  q.front() = to_plane(d.vertices[static_cast<std::size_t>(e.from)].position);
+  q.back() = to_plane(d.vertices[static_cast<std::size_t>(e.to)].position);
+  std::vector<double> s{0.0};
+  for (std::size_t i = 1; i < q.size(); ++i) s.push_back(s.back() + (q[i] - q[i - 1]).norm());
+  const int min_segments = e.from == e.to ? 3 : 2;
+  const int n = std::max(min_segments, static_cast<int>(std::lround(s.back() / spacing)));
+  std::vector<Point> out{Point(q.front().x(), q.front().y())};
+  std::size_t j = 1;
+  for (int k = 1; k < n; ++k) {
+    const double target = s.back() * k / n;
+    while (j + 1 < q.size() && s[j] < target) ++j;
+    const double len = s[j] - s[j - 1];
+    const double t = len > 0 ? (target - s[j - 1]) / len : 0.0;
+    const Eigen::Vector2d p = q[j - 1] + t * (q[j] - q[j - 1]);
+    out.emplace_back(p.x(), p.y());
+  }
+  out.emplace_back(q.back().x(), q.back().y());
+  return out;
+}
+
+/// Splits every chord of the meshed domain (both ends on contours, not itself a contour) at its
+/// midpoint. Delaunay insertion only makes edges at the new point, so one pass leaves no chord.
+void split_chords(CdtPlus& cdt) {
+  std::vector<Point> midpoints;
+  auto on_contour = [&](CdtPlus::Vertex_handle v) {
+    auto e = cdt.incident_edges(v), done = e;
+    if (e == nullptr) return false;
+    do
+      if (!cdt.is_infinite(*e) && cdt.is_constrained(*e)) return true;
+    while (++e != done);
+    return false;
+  };
+  for (auto e : cdt.finite_edges()) {
+    const auto f = e.first;
+    const auto g = f->neighbor(e.second);
+    if (cdt.is_constrained(e) || !(f->is_in_domain() || (!cdt.is_infinite(g) && g->is_in_domain()))) continue;
+    const auto a = f->vertex(CdtPlus::cw(e.second)), b = f->vertex(CdtPlus::ccw(e.second));
+    if (on_contour(a) && on_contour(b)) midpoints.push_back(CGAL::midpoint(a->point(), b->point()));
+  }
+  for (const Point& p : midpoints) cdt.insert(p);
+}
+
+PlanarTriangulation collect(const CdtPlus& cdt, const std::vector<CdtPlus::Constraint_id>& constraints,
+                            const std::vector<CdtPlus::Vertex_handle>& vertex_handles) {
+  PlanarTriangulation out;
+  std::map<CdtPlus::Vertex_handle, int> index;
+  for (auto v : cdt.finite_vertex_handles()) {
+    index.emplace(v, static_cast<int>(out.points.size()));
+    out.points.emplace_back(v->point().x(), v->point().y());
+  }
+  for (auto f : cdt.finite_face_handles())
+    out.triangles.push_back({index.at(f->vertex(0)), index.at(f->vertex(1)), index.at(f->vertex(2))});
+  for (const auto& cid : constraints) {
+    std::vector<int> chain;
+    for (auto v = cdt.vertices_in_constraint_begin(cid); v != cdt.vertices_in_constraint_end(cid); ++v)
+      chain.push_back(index.at(*v));
+    out.edge_chains.push_back(std::move(chain));
+  }
+  for (auto v : vertex_handles) out.vertex_points.push_back(index.at(v));
+  return out;
+}
+
+/// Each contour's chain runs between its own vertices, and no point of one contour's interior is
+/// on another contour (samples of two contours closer than rounding merge into one point).
+void check_chains_are_disjoint(const LabeledDrawing& d, const PlanarTriangulation& t) {
+  std::vector<int> owner(t.points.size(), -1);
+  for (int v : t.vertex_points) owner[static_cast<std::size_t>(v)] = -2;
+  for (std::size_t i = 0; i < t.edge_chains.size(); ++i) {
+    const std::vector<int>& c = t.edge_chains[i];
+    bool ok = c.front() == t.vertex_points[static_cast<std::size_t>(d.edges[i].from)] &&
+              c.back() == t.vertex_points[static_cast<std::size_t>(d.edges[i].to)];
+    for (std::size_t k = 1; ok && k + 1 < c.size(); ++k) {
+      int& o = owner[static_cast<std::size_t>(c[k])];
+      ok = o == -1;
+      o = static_cast<int>(i);
+    }
+    if (!ok)
+      throw InvalidInput("triangulate_drawing: contour " + std::to_string(i) + " from " +
+                         plane::describe(d.vertices[static_cast<std::size_t>(d.edges[i].from)].position) +
+                         " touches another contour");
+  }
+}
+
+}  // namespace
+
+Eigen::Vector2d to_plane(const Eigen::Vector2d& canvas_px) { return {canvas_px.x(), -canvas_px.y()}; }
+
+// seed §3.5.2.
+PlanarTriangulation triangulate_drawing(const LabeledDrawing& d, const PlanarTriangulationOptions& options) {
+  if (d.edges.empty()) throw InvalidInput("triangulate_drawing: the drawing has no contours");
+  const double spacing =
+      options.spacing_px > 0 ? options.spacing_px : std::clamp(drawing_diagonal(d) / 60.0, 3.0, 12.0);
+  CdtPlus cdt;
+  std::vector<CdtPlus::Vertex_handle> vertex_handles;
+  for (const DrawingVertex& v : d.vertices) {
+    const Eigen::Vector2d p = to_plane(v.position);
+    vertex_handles.push_back(cdt.insert(Point(p.x(), p.y())));
+  }
+  std::vector<CdtPlus::Constraint_id> constraints;
+  for (std::size_t i = 0; i < d.edges.size(); ++i) {
+    const std::vector<Point> q = resampled_edge(d, d.edges[i], spacing);
+    try {
+      constraints.push_back(cdt.insert_constraint(q.begin(), q.end()));
+    } catch (const std::exception&) {
+      throw InvalidInput("triangulate_drawing: contour " + std::to_string(i) + " from " +
+                         plane::describe(d.vertices[static_cast<std::size_t>(d.edges[i].from)].position) +
+                         " crosses another contour");
+    }
+  }
+  const double s = std::sin(options.min_angle_deg * M_PI / 180.0);
+  CGAL::refine_Delaunay_mesh_2(cdt, Criteria(s * s, 1.25 * spacing));
+  split_chords(cdt);
+  PlanarTriangulation out = collect(cdt, constraints, vertex_handles);
+  out.spacing_px = spacing;
+  check_chains_are_disjoint(d, out);
+  return out;
+}
+
+}  // namespace inkshape::core

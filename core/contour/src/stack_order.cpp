@@ -1,0 +1,73 @@
+#include "inkshape/core/contour/stack_order.h"
+
+#include <set>
+
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+
+#include "inkshape/core/sketch/errors.h"
+
+namespace inkshape::core {
+
+namespace {
+
+std::vector<std::pair<int, int>> surface_edges(const Paneling& p) {
+  std::set<std::pair<int, int>> e;
+  for (const auto& t : p.triangles)
+    for (int c = 0; c < 3; ++c) {
+      const int a = t[static_cast<std::size_t>(c)], b = t[static_cast<std::size_t>((c + 1) % 3)];
+      e.insert({std::min(a, b), std::max(a, b)});
+    }
+  return {e.begin(), e.end()};
+}
+
+}  // namespace
+
+std::vector<double> enforce_stack_order(const Paneling& p, const std::vector<double>& target,
+                                        const StackOrderOptions& o) {
+  const int n = static_cast<int>(p.vertex_count());
+  const Eigen::Map<const Eigen::VectorXd> t(target.data(), n);
+  const auto edges = surface_edges(p);
+  std::vector<Eigen::Triplet<double>> base;
+  for (int v = 0; v < n; ++v) base.emplace_back(v, v, o.anchor);
+  for (const auto& [a, b] : edges) {
+    base.emplace_back(a, a, 1.0), base.emplace_back(b, b, 1.0);
+    base.emplace_back(a, b, -1.0), base.emplace_back(b, a, -1.0);
+  }
+  Eigen::SparseMatrix<double> lap(n, n);
+  lap.setFromTriplets(base.begin(), base.end());
+  const Eigen::VectorXd rhs0 = lap * t;  // the change's smoothness and anchor, around the target
+  std::vector<char> active(p.order.size(), 0);
+  Eigen::VectorXd z = t;
+  for (int round = 0; round < o.max_rounds; ++round) {
+    bool added = false;
+    for (std::size_t i = 0; i < p.order.size(); ++i)
+      if (!active[i] && z[p.order[i].first] - z[p.order[i].second] < o.min_gap * (1 - 1e-6))
+        active[i] = 1, added = true;
+    if (!added) return {z.data(), z.data() + n};
+    std::vector<Eigen::Triplet<double>> a = base;
+    Eigen::VectorXd rhs = rhs0;
+    for (std::size_t i = 0; i < p.order.size(); ++i) {
+      if (!active[i]) continue;
+      const auto [f, b] = p.order[i];
+      a.emplace_back(f, f, o.stiffness), a.emplace_back(b, b, o.stiffness);
+      a.emplace_back(f, b, -o.stiffness), a.emplace_back(b, f, -o.stiffness);
+      rhs[f] += o.stiffness * o.min_gap, rhs[b] -= o.stiffness * o.min_gap;
+    }
+    Eigen::SparseMatrix<double> m(n, n);
+    m.setFromTriplets(a.begin(), a.end());
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(m);
+    if (solver.info() != Eigen::Success) throw NumericalFailure("enforce_stack_order: the system is singular");
+    z = solver.solve(rhs);
+  }
+  return {z.data(), z.data() + n};
+}
+
+std::size_t stack_order_violations(const Paneling& p, const std::vector<double>& z) {
+  std::size_t n = 0;
+  for (const auto& [front, back] : p.order)
+    n += !(z[static_cast<std::size_t>(front)] > z[static_cast<std::size_t>(back)]);
+  return n;
+}
+
+}  // namespace inkshape::core

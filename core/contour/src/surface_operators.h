@@ -1,0 +1,53 @@
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "inkshape/core/contour/paneling.h"
+#include "inkshape/core/contour/planar_triangulation.h"
+
+// Discrete operators on the paneling in the drawing's metric (each surface triangle has the shape
+// of its triangle in the plane), shared by the inflations.
+namespace inkshape::core::surface_operators {
+
+inline const Eigen::Vector2d& position(const PlanarTriangulation& t, const Paneling& p, int v) {
+  return t.points[static_cast<std::size_t>(p.point[static_cast<std::size_t>(v)])];
+}
+
+/// fn(face, i, j, corner_of_j, w) for both ends of every triangle's edges: w is half the
+/// cotangent of the opposite angle, clamped at 0 so that the Laplacian is an M-matrix (a maximum
+/// principle: Poisson heights stay >= 0).
+template <class Fn>
+void for_each_cotangent(const PlanarTriangulation& t, const Paneling& p, Fn fn) {
+  for (std::size_t f = 0; f < p.triangles.size(); ++f) {
+    const auto& tri = p.triangles[f];
+    for (int c = 0; c < 3; ++c) {
+      const int ci = (c + 1) % 3, cj = (c + 2) % 3;
+      const int i = tri[static_cast<std::size_t>(ci)], j = tri[static_cast<std::size_t>(cj)];
+      const Eigen::Vector2d& pc = position(t, p, tri[static_cast<std::size_t>(c)]);
+      const Eigen::Vector2d u = position(t, p, i) - pc, w = position(t, p, j) - pc;
+      const double area2 = std::abs(u.x() * w.y() - u.y() * w.x());
+      if (area2 <= 0) continue;
+      const double cot = std::max(0.0, 0.5 * u.dot(w) / area2);
+      fn(f, i, j, cj, cot);
+      fn(f, j, i, ci, cot);
+    }
+  }
+}
+
+/// A third of the area of every triangle around each vertex (the lumped mass).
+inline std::vector<double> vertex_areas(const PlanarTriangulation& t, const Paneling& p) {
+  std::vector<double> area(p.vertex_count(), 0.0);
+  for (const auto& tri : p.triangles) {
+    const Eigen::Vector2d& a = position(t, p, tri[0]);
+    const Eigen::Vector2d u = position(t, p, tri[1]) - a, w = position(t, p, tri[2]) - a;
+    const double third = std::abs(u.x() * w.y() - u.y() * w.x()) / 6.0;
+    for (int v : tri) area[static_cast<std::size_t>(v)] += third;
+  }
+  return area;
+}
+
+}  // namespace inkshape::core::surface_operators
