@@ -69,6 +69,8 @@ inkshape_layering_case(completion_includes_blobs completion fail inkshape/core/b
 inkshape_layering_case(blobs_includes_completion blobs fail inkshape/core/completion/figural_completion.h)
 inkshape_layering_case(geometry_includes_implicit geometry fail inkshape/core/implicit/variational_implicit.h)
 inkshape_layering_case(scene_includes_io scene fail inkshape/core/io/scene_export.h)
+inkshape_layering_case(contour_includes_blobs contour fail inkshape/core/blobs/blob.h)
+inkshape_layering_case(completion_includes_contour completion fail inkshape/core/contour/contour_surface.h)
 inkshape_layering_case(completion_includes_geometry completion pass none)
 
 inkshape_test(device_proto_tests device_proto/firmware_test.cpp)

@@ -41,7 +41,7 @@ double drawing_diagonal(const LabeledDrawing& d) {
 
 /// The edge's polyline in plane coordinates, its ends exactly on its vertices, resampled to equal
 /// arc-length steps close to `spacing` (at least 2 segments, 3 for a loop).
-std::vector<Point> resampled_edge(const LabeledDrawing& d, const DrawingEdge& e, double spacing) {
+std::vector<Eigen::Vector2d> resampled_edge(const LabeledDrawing& d, const DrawingEdge& e, double spacing) {
   std::vector<Eigen::Vector2d> q;
   for (const Eigen::Vector2d& p : e.points) q.push_back(to_plane(p));
   q.front() = to_plane(d.vertices[static_cast<std::size_t>(e.from)].position);
@@ -50,18 +50,66 @@ std::vector<Point> resampled_edge(const LabeledDrawing& d, const DrawingEdge& e,
   for (std::size_t i = 1; i < q.size(); ++i) s.push_back(s.back() + (q[i] - q[i - 1]).norm());
   const int min_segments = e.from == e.to ? 3 : 2;
   const int n = std::max(min_segments, static_cast<int>(std::lround(s.back() / spacing)));
-  std::vector<Point> out{Point(q.front().x(), q.front().y())};
+  std::vector<Eigen::Vector2d> out{q.front()};
   std::size_t j = 1;
   for (int k = 1; k < n; ++k) {
     const double target = s.back() * k / n;
     while (j + 1 < q.size() && s[j] < target) ++j;
     const double len = s[j] - s[j - 1];
     const double t = len > 0 ? (target - s[j - 1]) / len : 0.0;
-    const Eigen::Vector2d p = q[j - 1] + t * (q[j] - q[j - 1]);
-    out.emplace_back(p.x(), p.y());
+    out.push_back(q[j - 1] + t * (q[j] - q[j - 1]));
   }
-  out.emplace_back(q.back().x(), q.back().y());
+  out.push_back(q.back());
   return out;
+}
+
+/// The signed distance from p to a polyline (positive on its left) and the nearest point on it.
+std::pair<double, Eigen::Vector2d> side_of(const std::vector<Eigen::Vector2d>& f, const Eigen::Vector2d& p) {
+  double best = 1e300, side = 1;
+  Eigen::Vector2d at = f.front();
+  for (std::size_t i = 1; i < f.size(); ++i) {
+    const Eigen::Vector2d a = f[i - 1], ab = f[i] - f[i - 1];
+    const double t = plane::segment_parameter(a, f[i], p);
+    const Eigen::Vector2d q = a + t * ab;
+    if ((p - q).norm() < best) {
+      best = (p - q).norm();
+      at = q;
+      side = plane::cross(ab, p - q) >= 0 ? 1 : -1;
+    }
+  }
+  return {side * best, at};
+}
+
+/// At a cusp the two branches leave tangent to each other, each on the other's left (seed
+/// Figure 3.6; docs/contour_labels.md §2, rule 2), and the completion lets the hidden one hug the
+/// visible one within a pixel there (Rule 4's allowance). Sampled, they can cross; this moves the
+/// hidden (at a hidden cusp: the leaving) branch's samples near the cusp onto the right side, at
+/// least min(spacing / 2, 15 % of their distance from the cusp) away.
+void separate_cusp_branches(const LabeledDrawing& d, std::vector<std::vector<Eigen::Vector2d>>& lines, double spacing) {
+  for (std::size_t v = 0; v < d.vertices.size(); ++v) {
+    const VertexKind kind = d.vertices[v].kind;
+    if (kind != VertexKind::visible_cusp && kind != VertexKind::hidden_cusp) continue;
+    int arriving = -1, leaving = -1;
+    for (std::size_t e = 0; e < d.edges.size(); ++e) {
+      if (d.edges[e].to == static_cast<int>(v)) arriving = static_cast<int>(e);
+      if (d.edges[e].from == static_cast<int>(v)) leaving = static_cast<int>(e);
+    }
+    if (arriving < 0 || leaving < 0) continue;
+    const bool move_leaving = d.edges[static_cast<std::size_t>(leaving)].hidden;
+    std::vector<Eigen::Vector2d>& m = lines[static_cast<std::size_t>(move_leaving ? leaving : arriving)];
+    const std::vector<Eigen::Vector2d>& f = lines[static_cast<std::size_t>(move_leaving ? arriving : leaving)];
+    const Eigen::Vector2d cusp = to_plane(d.vertices[v].position);
+    for (std::size_t k = 1; k + 1 < m.size() && k < m.size() / 2; ++k) {
+      Eigen::Vector2d& p = move_leaving ? m[k] : m[m.size() - 1 - k];
+      const double gap = std::min(0.5 * spacing, 0.15 * (p - cusp).norm());
+      const auto [dist, at] = side_of(f, p);
+      if (dist >= gap) continue;
+      const Eigen::Vector2d off = p - at;
+      Eigen::Vector2d left = off.norm() > 1e-9 ? Eigen::Vector2d(dist >= 0 ? off.normalized() : -off.normalized())
+                                               : Eigen::Vector2d(p - cusp).normalized();
+      p = at + gap * left;
+    }
+  }
 }
 
 /// Splits every chord of the meshed domain (both ends on contours, not itself a contour) at its
@@ -113,17 +161,20 @@ void check_chains_are_disjoint(const LabeledDrawing& d, const PlanarTriangulatio
   for (int v : t.vertex_points) owner[static_cast<std::size_t>(v)] = -2;
   for (std::size_t i = 0; i < t.edge_chains.size(); ++i) {
     const std::vector<int>& c = t.edge_chains[i];
-    bool ok = c.front() == t.vertex_points[static_cast<std::size_t>(d.edges[i].from)] &&
-              c.back() == t.vertex_points[static_cast<std::size_t>(d.edges[i].to)];
-    for (std::size_t k = 1; ok && k + 1 < c.size(); ++k) {
+    int bad = -1;
+    if (c.front() != t.vertex_points[static_cast<std::size_t>(d.edges[i].from)]) bad = c.front();
+    if (c.back() != t.vertex_points[static_cast<std::size_t>(d.edges[i].to)]) bad = c.back();
+    for (std::size_t k = 1; bad < 0 && k + 1 < c.size(); ++k) {
       int& o = owner[static_cast<std::size_t>(c[k])];
-      ok = o == -1;
+      if (o != -1) bad = c[k];
       o = static_cast<int>(i);
     }
-    if (!ok)
+    if (bad >= 0) {
+      const Eigen::Vector2d at = t.points[static_cast<std::size_t>(bad)];
       throw InvalidInput("triangulate_drawing: contour " + std::to_string(i) + " from " +
                          plane::describe(d.vertices[static_cast<std::size_t>(d.edges[i].from)].position) +
-                         " touches another contour");
+                         " crosses or touches another contour at " + plane::describe({at.x(), -at.y()}));
+    }
   }
 }
 
@@ -142,16 +193,16 @@ PlanarTriangulation triangulate_drawing(const LabeledDrawing& d, const PlanarTri
     const Eigen::Vector2d p = to_plane(v.position);
     vertex_handles.push_back(cdt.insert(Point(p.x(), p.y())));
   }
+  std::vector<std::vector<Eigen::Vector2d>> lines;
+  for (const DrawingEdge& e : d.edges) lines.push_back(resampled_edge(d, e, spacing));
+  separate_cusp_branches(d, lines, spacing);
   std::vector<CdtPlus::Constraint_id> constraints;
   for (std::size_t i = 0; i < d.edges.size(); ++i) {
-    const std::vector<Point> q = resampled_edge(d, d.edges[i], spacing);
-    try {
-      constraints.push_back(cdt.insert_constraint(q.begin(), q.end()));
-    } catch (const std::exception&) {
-      throw InvalidInput("triangulate_drawing: contour " + std::to_string(i) + " from " +
-                         plane::describe(d.vertices[static_cast<std::size_t>(d.edges[i].from)].position) +
-                         " crosses another contour");
-    }
+    std::vector<Point> q;
+    for (const Eigen::Vector2d& p : lines[i]) q.emplace_back(p.x(), p.y());
+    // With exact predicates CGAL splits crossing constraints at their intersection, which
+    // check_chains_are_disjoint reports.
+    constraints.push_back(cdt.insert_constraint(q.begin(), q.end()));
   }
   const double s = std::sin(options.min_angle_deg * M_PI / 180.0);
   CGAL::refine_Delaunay_mesh_2(cdt, Criteria(s * s, 1.25 * spacing));

@@ -22,6 +22,10 @@ PartPayload mirrored(const BlobPayload& blob, const Eigen::Matrix3d& reflect) {
   return BlobPayload{blob.surface.rotated(reflect), blob.width};  // any orthogonal map works (seed §4.2)
 }
 
+/// A contour surface's mirror keeps the drawing it was inferred from: its mesh is the reflection,
+/// which no drawing in the sketching view produces.
+PartPayload mirrored(const ContourPayload& contour, const Eigen::Matrix3d&) { return contour; }
+
 /// The size below which a child's offset from the plane counts as lying on it: 5 % of a blob's
 /// width, or of the half-extent of another part's mesh.
 double on_plane_tolerance(const Part& part) {

@@ -4,6 +4,7 @@
 
 #include "inkshape/core/completion/huffman_validator.h"
 #include "inkshape/core/contour/self_intersections.h"
+#include "inkshape/core/geometry/contour_generator.h"
 #include "inkshape/core/geometry/mesh_topology.h"
 #include "inkshape/core/geometry/silhouette.h"
 #include "inkshape/core/sketch/errors.h"
@@ -41,7 +42,75 @@ struct Expected {
   int genus, components;
 };
 
-void check_surface(const Sketch& sketch, Expected expected, const ContourSurfaceOptions& options = {}) {
+Eigen::Vector2d to_canvas(const Eigen::Vector3d& w, const Canvas& c) {
+  const double s = c.width / 6.0;
+  return {c.width / 2.0 + w.x() * s, c.height / 2.0 - w.y() * s};
+}
+
+// The mesh's own contour generator seen from +z, keeping the points no triangle hides (a ray
+// toward the eye), in canvas pixels.
+std::vector<Eigen::Vector2d> visible_contour(const Mesh& m, const Canvas& canvas) {
+  std::vector<Eigen::Vector2d> out;
+  for (const SilhouettePoint& sp : contour_generator(m, View{})) {
+    const Eigen::Vector3d& p = sp.position;
+    bool hidden = false;
+    for (std::size_t i = 0; i < m.triangles.size() && !hidden; ++i) {
+      const Eigen::Vector3d& a = m.positions[m.triangles[i][0]];
+      const Eigen::Vector3d& b = m.positions[m.triangles[i][1]];
+      const Eigen::Vector3d& c = m.positions[m.triangles[i][2]];
+      const double den = (b.x() - a.x()) * (c.y() - a.y()) - (c.x() - a.x()) * (b.y() - a.y());
+      if (den == 0) continue;
+      const double u = ((p.x() - a.x()) * (c.y() - a.y()) - (c.x() - a.x()) * (p.y() - a.y())) / den;
+      const double v = ((b.x() - a.x()) * (p.y() - a.y()) - (p.x() - a.x()) * (b.y() - a.y())) / den;
+      if (u < -1e-9 || v < -1e-9 || u + v > 1 + 1e-9) continue;
+      hidden = a.z() + u * (b.z() - a.z()) + v * (c.z() - a.z()) > p.z() + 1e-3;
+    }
+    if (!hidden) out.push_back(to_canvas(p, canvas));
+  }
+  return out;
+}
+
+double distance_to_strokes(const Eigen::Vector2d& p, const Sketch& sketch) {
+  double best = 1e300;
+  for (const Stroke& st : sketch.strokes)
+    for (std::size_t i = 1; i < st.points.size(); ++i) {
+      const Eigen::Vector2d a(st.points[i - 1].x, st.points[i - 1].y), b(st.points[i].x, st.points[i].y);
+      const Eigen::Vector2d ab = b - a;
+      const double t = ab.squaredNorm() > 0 ? std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+      best = std::min(best, (a + t * ab - p).norm());
+    }
+  return best;
+}
+
+double drawing_diagonal(const Sketch& sketch) {
+  Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
+  for (const Stroke& st : sketch.strokes)
+    for (const auto& q : st.points)
+      lo = lo.cwiseMin(Eigen::Vector2d(q.x, q.y)), hi = hi.cwiseMax(Eigen::Vector2d(q.x, q.y));
+  return (hi - lo).norm();
+}
+
+// The largest disc inside the filled drawing: half its "width" where it is widest (a 3-4 chamfer
+// distance transform of the mask), in pixels.
+double inscribed_radius(const Silhouette& s) {
+  const int w = s.width, h = s.height;
+  std::vector<int> d(static_cast<std::size_t>(w) * h);
+  for (std::size_t i = 0; i < d.size(); ++i) d[i] = s.covered[i] ? 1 << 28 : 0;
+  auto at = [&](int x, int y) -> int& { return d[static_cast<std::size_t>(y) * w + x]; };
+  for (int y = 1; y < h; ++y)
+    for (int x = 1; x + 1 < w; ++x)
+      at(x, y) = std::min({at(x, y), at(x - 1, y) + 3, at(x, y - 1) + 3, at(x - 1, y - 1) + 4, at(x + 1, y - 1) + 4});
+  int best = 0;
+  for (int y = h - 2; y >= 0; --y)
+    for (int x = w - 2; x >= 1; --x) {
+      at(x, y) = std::min({at(x, y), at(x + 1, y) + 3, at(x, y + 1) + 3, at(x + 1, y + 1) + 4, at(x - 1, y + 1) + 4});
+      best = std::max(best, at(x, y));
+    }
+  return best / 3.0;
+}
+
+// The checks on one drawing (see the test names below).
+ContourSurface check_surface(const Sketch& sketch, Expected expected, const ContourSurfaceOptions& options = {}) {
   const ContourSurface s = build_contour_surface(sketch, options);
   const MeshTopology top = mesh_topology(s.mesh);
   EXPECT_TRUE(top.closed);
@@ -56,6 +125,14 @@ void check_surface(const Sketch& sketch, Expected expected, const ContourSurface
   const Silhouette drawn = filled_drawing(s.completion.configurations[0].drawing, sketch.canvas);
   const Silhouette seen = rasterize_silhouette(s.mesh, View{});
   EXPECT_GE(intersection_over_union(drawn, seen), 0.97);
+  const auto [lo, hi] = s.mesh.bounds();
+  EXPECT_GE((hi.z() - lo.z()) * sketch.canvas.width / 6.0, inscribed_radius(drawn));  // not flat
+  const std::vector<Eigen::Vector2d> contour = visible_contour(s.mesh, sketch.canvas);
+  double sum = 0;
+  for (const auto& p : contour) sum += distance_to_strokes(p, sketch);
+  EXPECT_FALSE(contour.empty());
+  EXPECT_LE(sum / std::max<std::size_t>(contour.size(), 1), 0.01 * drawing_diagonal(sketch));
+  return s;
 }
 
 TEST(ContourSurface, CorpusDrawingsBecomeClosedSurfacesOfTheirGenus) {
@@ -64,6 +141,48 @@ TEST(ContourSurface, CorpusDrawingsBecomeClosedSurfacesOfTheirGenus) {
   for (const auto& [name, expected] : cases) {
     SCOPED_TRACE(name);
     check_surface(sketch(name), expected);
+  }
+}
+
+// Drawings of known surfaces (the oracle of tests/core/visible_contours.h): tori tilted until
+// their hole shows two cusps and two tees, beans seen obliquely, two bodies, a body with a leg
+// behind it. Each becomes a surface of the true genus and component count.
+TEST(ContourSurface, OracleDrawingsBecomeSurfacesOfTheTrueTopology) {
+  struct Case {
+    std::string name;
+    std::vector<SurfaceMesh> meshes;
+    Expected expected;
+  };
+  const std::vector<Case> cases = {
+      {"ellipsoid", {transformed(ellipsoid(2.0, 1.0, 0.8), rotation_z(20) * rotation_x(30), {0, 0, 0})}, {0, 1}},
+      {"torus_0", {transformed(torus(1.5, 0.55), rotation_x(0), {0, 0, 0})}, {1, 1}},
+      // Nearly edge-on the hole is hidden: the drawing shows one fold between two cusps, which the
+      // completion closes cusp to cusp (seed Figure 3.22), a sphere folded over, not a torus.
+      {"torus_78", {transformed(torus(1.5, 0.55), rotation_x(78), {0, 0, 0})}, {0, 1}},
+      {"torus_66", {transformed(torus(1.5, 0.55), rotation_x(66), {0, 0, 0})}, {1, 1}},
+      {"bean", {transformed(bean(1.5, 0.5, 0.9), rotation_x(60) * rotation_y(-60), {0, 0, 0})}, {0, 1}},
+      {"bean_mirrored", {transformed(bean(1.5, 0.5, 0.9), rotation_x(50) * rotation_y(60), {0, 0, 0})}, {0, 1}},
+      {"bean_bigger", {transformed(bean(1.95, 0.65, 1.56), rotation_x(70) * rotation_y(-60), {0, 0, 0})}, {0, 1}},
+      {"two_ellipsoids",
+       {transformed(ellipsoid(1.2, 0.8, 0.8), Eigen::Matrix3d::Identity(), {-0.6, 0, 1.0}),
+        transformed(ellipsoid(1.3, 0.9, 0.7), Eigen::Matrix3d::Identity(), {0.9, 0.3, -1.0})},
+       {0, 2}},
+      {"body_with_leg",
+       {transformed(ellipsoid(1.8, 0.8, 0.8), Eigen::Matrix3d::Identity(), {0, 0.4, 0}),
+        transformed(ellipsoid(0.3, 0.9, 0.3), rotation_z(10), {0.9, -0.6, -0.3})},
+       {0, 2}},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    const OracleDrawing d = visible_contours(c.meshes);
+    ASSERT_EQ(d.degenerate, "");
+    try {
+      const ContourSurface s = check_surface(d.sketch, c.expected);
+      EXPECT_EQ(s.completion.junctions.tees(), static_cast<std::size_t>(d.tees));
+      EXPECT_EQ(s.completion.junctions.cusps(), static_cast<std::size_t>(d.cusps));
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << e.what();
+    }
   }
 }
 

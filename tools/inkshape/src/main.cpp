@@ -10,10 +10,13 @@
 #include <nlohmann/json.hpp>
 
 #include "inkshape/core/completion/figural_completion.h"
+#include "inkshape/core/contour/contour_surface.h"
+#include "inkshape/core/contour/self_intersections.h"
 #include "inkshape/core/geometry/mesh_topology.h"
 #include "inkshape/core/io/scene_export.h"
 #include "inkshape/core/io/session_json.h"
 #include "inkshape/core/io/sketch_json.h"
+#include "inkshape/core/scene/contour_parts.h"
 #include "inkshape/core/scene/session.h"
 #include "inkshape/core/sketch/errors.h"
 #include "inkshape/util/text_file.h"
@@ -70,20 +73,20 @@ struct Outputs {
 };
 
 // Exports the scene to every requested file and writes the report; all writes are atomic.
-int finish(const core::Session& session, const Outputs& out, json report, double model_ms) {
+int finish(const core::Scene& scene, const Outputs& out, json report, double model_ms) {
   const auto t0 = std::chrono::steady_clock::now();
   for (const std::string& path : out.meshes) {
     std::string bytes;
     try {
-      bytes = core::export_scene(session.scene(), core::mesh_format_for(path));
+      bytes = core::export_scene(scene, core::mesh_format_for(path));
     } catch (const std::exception& e) {
       return fail(path + ": " + e.what());
     }
     if (auto s = inkshape::util::write_file_atomic(path, bytes); !s) return fail(s.error().message);
-    std::fprintf(stderr, "wrote %s (%zu parts, %zu bytes)\n", path.c_str(), session.scene().size(), bytes.size());
+    std::fprintf(stderr, "wrote %s (%zu parts, %zu bytes)\n", path.c_str(), scene.size(), bytes.size());
   }
   json parts = json::array();
-  for (core::PartId id : session.scene().ids()) parts.push_back(part_report(session.scene(), id));
+  for (core::PartId id : scene.ids()) parts.push_back(part_report(scene, id));
   report["parts"] = parts;
   report["stages"] = {{"model_ms", model_ms}, {"export_ms", elapsed_ms(t0)}};
   if (!out.report.empty()) {
@@ -123,15 +126,85 @@ bool apply_all(core::Session& session, const std::vector<std::pair<std::string, 
   return true;
 }
 
-int cmd_inflate(const std::string& path, const std::string& mode, const Outputs& out) {
+// Options of `inflate` that only contour mode reads.
+struct ContourFlags {
+  int alternative = 1;  // 1-based, as `complete` numbers them
+  std::string inflation = "energy";
+  bool given = false;
+};
+
+json contour_report(const core::ContourSurface& s, const std::string& path, const ContourFlags& flags) {
+  const core::MeshTopology t = core::mesh_topology(s.mesh);
+  json configs = json::array();
+  for (const auto& c : s.completion.configurations) {
+    std::size_t hidden_cusps = 0;
+    for (const auto& h : c.hidden) hidden_cusps += h.hidden_cusp.has_value();
+    configs.push_back({{"energy", c.energy}, {"hidden_contours", c.hidden.size()}, {"hidden_cusps", hidden_cusps}});
+  }
+  const core::ContourStageTimes& ms = s.times;
+  return {{"input", path},
+          {"mode", "contour"},
+          {"inflation", flags.inflation},
+          {"completion",
+           {{"tees", s.completion.junctions.tees()},
+            {"cusps", s.completion.junctions.cusps()},
+            {"configurations", configs},
+            {"alternative", s.alternative + 1}}},
+          {"surface",
+           {{"vertices", s.mesh.positions.size()},
+            {"faces", s.mesh.triangles.size()},
+            {"closed", t.closed},
+            {"manifold", t.manifold},
+            {"oriented", t.oriented},
+            {"components", t.components},
+            {"genus", t.genus},
+            {"self_intersections", core::count_self_intersections(s.mesh)},
+            {"stack_order_violations", s.order_violations},
+            {"panels", s.panels},
+            {"clusters", s.clusters}}},
+          {"contour_stages",
+           {{"completion_ms", ms.completion},
+            {"triangulation_ms", ms.triangulation},
+            {"panels_ms", ms.panels},
+            {"paneling_ms", ms.paneling},
+            {"embedding_ms", ms.embedding},
+            {"inflation_ms", ms.inflation},
+            {"mesh_ms", ms.mesh}}}};
+}
+
+// SmoothSketch on a file (seed ch. 3): one contour-surface part.
+int cmd_inflate_contour(const std::string& path, const core::Sketch& sketch, const ContourFlags& flags,
+                        const Outputs& out) {
+  core::ContourSurfaceOptions o;
+  o.alternative = flags.alternative - 1;
+  o.inflation = flags.inflation == "mass-spring" ? core::ContourInflation::mass_spring : core::ContourInflation::energy;
+  const auto t0 = std::chrono::steady_clock::now();
+  core::ContourSurface surface;
+  try {
+    surface = core::build_contour_surface(sketch, o);
+  } catch (const std::exception& e) {
+    return fail(path + ": " + e.what());
+  }
+  const double ms = elapsed_ms(t0);
+  std::fprintf(stderr, "%s: %zu tees, %zu cusps; alternative %d of %zu; %zu panels; %zu triangles (%.1f ms)\n",
+               path.c_str(), surface.completion.junctions.tees(), surface.completion.junctions.cusps(),
+               flags.alternative, surface.completion.configurations.size(), surface.panels,
+               surface.mesh.triangles.size(), ms);
+  core::Scene scene;
+  core::add_contour_surface(scene, surface, sketch.strokes, "contour");
+  return finish(scene, out, contour_report(surface, path, flags), ms);
+}
+
+int cmd_inflate(const std::string& path, const std::string& mode, const ContourFlags& contour, const Outputs& out) {
   auto loaded = load_document(path, core::parse_sketch_json);
   if (!loaded) return fail(loaded.error().message);
   const core::Sketch& sketch = *loaded;
   const std::string m = mode.empty() ? std::string(core::mode_name(sketch.mode)) : mode;
-  if (core::parse_mode(m) != core::Mode::blobs)
-    return fail("mode \"" + m +
-                "\" is not available yet (contour and curves modes are their own issues); use --mode blobs");
   if (sketch.strokes.empty()) return fail(path + ": the sketch has no strokes");
+  if (core::parse_mode(m) == core::Mode::contour) return cmd_inflate_contour(path, sketch, contour, out);
+  if (contour.given) return fail("--alternative and --inflation apply to --mode contour only");
+  if (core::parse_mode(m) != core::Mode::blobs)
+    return fail("mode \"" + m + "\" is not available yet (curves mode is its own issue); use --mode blobs or contour");
   core::SessionOptions options;
   options.canvas = sketch.canvas;
   core::Session session(options);
@@ -143,7 +216,7 @@ int cmd_inflate(const std::string& path, const std::string& mode, const Outputs&
   const bool ok = apply_all(session, ops, log);
   const double ms = elapsed_ms(t0);
   if (!ok) return 1;
-  return finish(session, out, {{"input", path}, {"mode", "blobs"}, {"operations", log}}, ms);
+  return finish(session.scene(), out, {{"input", path}, {"mode", "blobs"}, {"operations", log}}, ms);
 }
 
 int cmd_run(const std::string& path, const Outputs& out, const std::string& save) {
@@ -170,7 +243,7 @@ int cmd_run(const std::string& path, const Outputs& out, const std::string& save
       return fail(s.error().message);
   }
   if (session.scene().size() == 0) return fail(path + ": the session leaves an empty scene: nothing to write");
-  return finish(session, out, {{"input", path}, {"mode", "blobs"}, {"operations", log}}, ms);
+  return finish(session.scene(), out, {{"input", path}, {"mode", "blobs"}, {"operations", log}}, ms);
 }
 
 json point_json(const Eigen::Vector2d& p) { return {p.x(), p.y()}; }
@@ -325,13 +398,24 @@ int main(int argc, char** argv) {
   std::string sketch_path, mode;
   Outputs inflate_out;
   auto* inflate = app.add_subcommand(
-      "inflate", "inflate every closed stroke of a sketch into a blob, with automatic hierarchy (seed ch. 4)");
+      "inflate",
+      "blobs: inflate every closed stroke into a blob, with automatic hierarchy (seed ch. 4); contour: complete the "
+      "drawing's hidden contours and build its smooth closed surface (seed ch. 3)");
   inflate->add_option("SKETCH", sketch_path, "sketch/1 JSON document")->required()->check(CLI::ExistingFile);
-  inflate->add_option("--mode", mode, "modelling mode (blobs; default: the sketch's own mode)")
+  inflate->add_option("--mode", mode, "modelling mode: blobs or contour (default: the sketch's own mode)")
       ->check(CLI::IsMember({"blobs", "contour", "curves"}));
+  ContourFlags contour;
+  auto* alternative =
+      inflate->add_option("--alternative", contour.alternative, "contour mode: the completion to build, 1 the best")
+          ->check(CLI::Range(1, 16));
+  auto* inflation = inflate
+                        ->add_option("--inflation", contour.inflation,
+                                     "contour mode: energy (Poisson heights, the default) or mass-spring (seed §3.7.1)")
+                        ->check(CLI::IsMember({"energy", "mass-spring"}));
   inflate->add_option("-o,--output", inflate_out.meshes, "mesh file(s) to write: .obj, .ply, .stl or .glb")->required();
   inflate->add_option("--report", inflate_out.report,
-                      "JSON report: per part vertex/face counts, closed, manifold, genus, parent; timings");
+                      "JSON report: per part vertex/face counts, closed, manifold, genus, parent; timings; in contour "
+                      "mode also the completion, every stage's time and the self-intersection count");
 
   std::string session_path, save;
   Outputs run_out;
@@ -371,7 +455,8 @@ int main(int argc, char** argv) {
         return fail(e.what());
       }
     }
-  if (*inflate) return cmd_inflate(sketch_path, mode, inflate_out);
+  contour.given = alternative->count() + inflation->count() > 0;
+  if (*inflate) return cmd_inflate(sketch_path, mode, contour, inflate_out);
   if (*run) return cmd_run(session_path, run_out, save);
   if (*complete) return cmd_complete(complete_path, as_json, svg, alternatives, beam);
   return 0;

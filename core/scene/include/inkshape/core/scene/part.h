@@ -11,6 +11,7 @@
 
 #include "inkshape/core/geometry/mesh.h"
 #include "inkshape/core/implicit/variational_implicit.h"
+#include "inkshape/core/sketch/stroke.h"
 
 namespace inkshape::core {
 
@@ -27,7 +28,15 @@ struct BlobPayload {
 
 /// Each modelling system's data of a part: the contour-surface (seed chapter 3) and curves
 /// (chapter 5) systems add their own alternative here, with their own operations.
-using PartPayload = std::variant<BlobPayload>;
+/// What a contour-surface part carries (seed chapter 3): the visible contours it was inferred from
+/// and the completion chosen for them, enough to rebuild it or offer another alternative (§3.8).
+struct ContourPayload {
+  std::vector<Stroke> strokes;  // canvas pixels
+  int alternative = 0;          // the completion configuration, 0 the best
+  friend bool operator==(const ContourPayload&, const ContourPayload&) = default;
+};
+
+using PartPayload = std::variant<BlobPayload, ContourPayload>;
 
 /// A part's geometry: its display mesh and its system's payload, in the part frame. Immutable
 /// once made and shared between the scene's undo states: an edit makes a new shape, so an undo
@@ -65,6 +74,8 @@ struct Part {
   const Mesh& mesh() const { return shape->mesh; }
   /// The blob payload, or null for a part of another system.
   const BlobPayload* blob() const { return std::get_if<BlobPayload>(&shape->payload); }
+  /// The contour-surface payload, or null for a part of another system.
+  const ContourPayload* contour() const { return std::get_if<ContourPayload>(&shape->payload); }
 
   friend bool operator==(const Part& a, const Part& b) {
     const bool same_shape = a.shape == b.shape || (a.shape && b.shape && *a.shape == *b.shape);
