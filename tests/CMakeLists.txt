@@ -39,6 +39,14 @@ inkshape_test(core_tests
   core/completion/labeled_drawing_test.cpp
   core/completion/pairing_search_test.cpp
   core/contour/contour_surface_test.cpp
+  core/contour/embedding_test.cpp
+  core/contour/energy_inflation_test.cpp
+  core/contour/mass_spring_inflation_test.cpp
+  core/contour/paneling_test.cpp
+  core/contour/panels_test.cpp
+  core/contour/planar_triangulation_test.cpp
+  core/contour/self_intersections_test.cpp
+  core/contour/stack_order_test.cpp
   core/scene/blob_operations_test.cpp
   core/scene/blob_parts_test.cpp
   core/scene/hierarchy_test.cpp
@@ -162,9 +170,34 @@ add_test(NAME cli.run_session
 add_test(NAME cli.inflate_open_stroke_is_refused
   COMMAND inkshape inflate ${SKETCHES}/open_segment.json --mode blobs -o ${CLI_OUT}/open.glb)
 set_tests_properties(cli.inflate_open_stroke_is_refused PROPERTIES PASS_REGULAR_EXPRESSION "strokes\\[0\\] \\(stroke\\): stroke is open")
-add_test(NAME cli.inflate_contour_mode_says_not_yet
-  COMMAND inkshape inflate ${SKETCHES}/bean.json -o ${CLI_OUT}/bean.glb)
-set_tests_properties(cli.inflate_contour_mode_says_not_yet PROPERTIES PASS_REGULAR_EXPRESSION "use --mode blobs")
+# Contour mode (seed ch. 3): the bean's sketch is a contour drawing, so it is the default mode.
+add_test(NAME cli.inflate_contour_bean
+  COMMAND inkshape inflate ${SKETCHES}/bean.json -o ${CLI_OUT}/bean_contour.glb -o ${CLI_OUT}/bean_contour.obj
+          --report ${CLI_OUT}/bean_contour.json)
+set_tests_properties(cli.inflate_contour_bean PROPERTIES PASS_REGULAR_EXPRESSION "1 tees, 1 cusps; alternative 1 of 1"
+  FIXTURES_SETUP bean_contour)
+add_test(NAME cli.inflate_contour_report
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_contour_report.py ${CLI_OUT}/bean_contour.json 0)
+set_tests_properties(cli.inflate_contour_report PROPERTIES FIXTURES_REQUIRED bean_contour)
+add_test(NAME cli.inflate_contour_torus_mass_spring
+  COMMAND inkshape inflate ${SKETCHES}/torus.json --mode contour --inflation mass-spring -o ${CLI_OUT}/torus.stl
+          --report ${CLI_OUT}/torus_contour.json)
+set_tests_properties(cli.inflate_contour_torus_mass_spring PROPERTIES FIXTURES_SETUP torus_contour)
+add_test(NAME cli.inflate_contour_torus_report
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_contour_report.py ${CLI_OUT}/torus_contour.json 1)
+set_tests_properties(cli.inflate_contour_torus_report PROPERTIES FIXTURES_REQUIRED torus_contour)
+add_test(NAME cli.inflate_contour_impossible_names_reason
+  COMMAND inkshape inflate ${SKETCHES}/open_segment.json --mode contour -o ${CLI_OUT}/open.glb)
+set_tests_properties(cli.inflate_contour_impossible_names_reason PROPERTIES PASS_REGULAR_EXPRESSION "open segment")
+add_test(NAME cli.inflate_contour_impossible_exits_1
+  COMMAND inkshape inflate ${SKETCHES}/open_segment.json --mode contour -o ${CLI_OUT}/open.glb)
+set_tests_properties(cli.inflate_contour_impossible_exits_1 PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli.inflate_contour_missing_alternative
+  COMMAND inkshape inflate ${SKETCHES}/bean.json --alternative 3 -o ${CLI_OUT}/bean3.glb)
+set_tests_properties(cli.inflate_contour_missing_alternative PROPERTIES PASS_REGULAR_EXPRESSION "alternative 3 of 1 does not exist")
+add_test(NAME cli.inflate_blobs_refuses_contour_options
+  COMMAND inkshape inflate ${SKETCHES}/circle.json --mode blobs --inflation energy -o ${CLI_OUT}/c.glb)
+set_tests_properties(cli.inflate_blobs_refuses_contour_options PROPERTIES PASS_REGULAR_EXPRESSION "contour only")
 add_test(NAME cli.unknown_format_is_refused
   COMMAND inkshape inflate ${SKETCHES}/circle.json --mode blobs -o ${CLI_OUT}/circle.fbx)
 set_tests_properties(cli.unknown_format_is_refused PROPERTIES PASS_REGULAR_EXPRESSION "unknown mesh format")

@@ -5,7 +5,7 @@
 #include <CGAL/Delaunay_mesh_face_base_2.h>
 #include <CGAL/Delaunay_mesh_size_criteria_2.h>
 #include <CGAL/Delaunay_mesh_vertex_base_2.h>
-#include <CGAL/Delaunay_mesher_2.h>
+#include <CGAL/Delaunay_mesher_no_edge_refinement_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <algorithm>
 #include <cmath>
@@ -112,9 +112,10 @@ void separate_cusp_branches(const LabeledDrawing& d, std::vector<std::vector<Eig
   }
 }
 
-/// Splits every chord of the meshed domain (both ends on contours, not itself a contour) at its
-/// midpoint. Delaunay insertion only makes edges at the new point, so one pass leaves no chord.
-void split_chords(CdtPlus& cdt) {
+/// Splits every chord (both ends on contours, not itself a contour) at its midpoint, inside the
+/// drawing or out (the meshed domain's marks do not follow later insertions). Delaunay insertion
+/// only makes edges at the new point, so a pass leaves no chord but where a midpoint fell on one.
+std::size_t split_chords(CdtPlus& cdt) {
   std::vector<Point> midpoints;
   auto on_contour = [&](CdtPlus::Vertex_handle v) {
     auto e = cdt.incident_edges(v), done = e;
@@ -126,12 +127,12 @@ void split_chords(CdtPlus& cdt) {
   };
   for (auto e : cdt.finite_edges()) {
     const auto f = e.first;
-    const auto g = f->neighbor(e.second);
-    if (cdt.is_constrained(e) || !(f->is_in_domain() || (!cdt.is_infinite(g) && g->is_in_domain()))) continue;
+    if (cdt.is_constrained(e)) continue;
     const auto a = f->vertex(CdtPlus::cw(e.second)), b = f->vertex(CdtPlus::ccw(e.second));
     if (on_contour(a) && on_contour(b)) midpoints.push_back(CGAL::midpoint(a->point(), b->point()));
   }
   for (const Point& p : midpoints) cdt.insert(p);
+  return midpoints.size();
 }
 
 PlanarTriangulation collect(const CdtPlus& cdt, const std::vector<CdtPlus::Constraint_id>& constraints,
@@ -205,8 +206,10 @@ PlanarTriangulation triangulate_drawing(const LabeledDrawing& d, const PlanarTri
     constraints.push_back(cdt.insert_constraint(q.begin(), q.end()));
   }
   const double s = std::sin(options.min_angle_deg * M_PI / 180.0);
-  CGAL::refine_Delaunay_mesh_2(cdt, Criteria(s * s, 1.25 * spacing));
-  split_chords(cdt);
+  // Without refining the contours: their samples stay exactly the drawing's (a Steiner point
+  // constructed on a constraint in floating point falls beside it and leaves a sliver).
+  CGAL::refine_Delaunay_mesh_2_without_edge_refinement(cdt, Criteria(s * s, 1.25 * spacing));
+  for (int pass = 0; pass < 4 && split_chords(cdt) > 0; ++pass) {}
   PlanarTriangulation out = collect(cdt, constraints, vertex_handles);
   out.spacing_px = spacing;
   check_chains_are_disjoint(d, out);

@@ -131,7 +131,7 @@ ContourSurface check_surface(const Sketch& sketch, Expected expected, const Cont
   double sum = 0;
   for (const auto& p : contour) sum += distance_to_strokes(p, sketch);
   EXPECT_FALSE(contour.empty());
-  EXPECT_LE(sum / std::max<std::size_t>(contour.size(), 1), 0.01 * drawing_diagonal(sketch));
+  EXPECT_LE(sum / static_cast<double>(std::max<std::size_t>(contour.size(), 1)), 0.01 * drawing_diagonal(sketch));
   return s;
 }
 

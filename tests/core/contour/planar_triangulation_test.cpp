@@ -1,0 +1,107 @@
+#include "inkshape/core/contour/planar_triangulation.h"
+
+#include <cmath>
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "inkshape/core/completion/huffman_validator.h"
+#include "inkshape/core/sketch/errors.h"
+
+#include "contour_fixtures.h"
+
+namespace inkshape::core {
+namespace {
+
+using namespace test_fixtures;
+
+double smallest_angle_deg(const PlanarTriangulation& t, const std::array<int, 3>& tri) {
+  double best = 180;
+  for (int c = 0; c < 3; ++c) {
+    const Eigen::Vector2d& p = t.points[tri[c]];
+    const Eigen::Vector2d u = t.points[tri[(c + 1) % 3]] - p, w = t.points[tri[(c + 2) % 3]] - p;
+    best = std::min(best, std::acos(std::clamp(u.normalized().dot(w.normalized()), -1.0, 1.0)) * 180 / M_PI);
+  }
+  return best;
+}
+
+bool inside_drawing(const LabeledDrawing& d, const PlanarTriangulation& t, const std::array<int, 3>& tri) {
+  const Eigen::Vector2d c = (t.points[tri[0]] + t.points[tri[1]] + t.points[tri[2]]) / 3;
+  return sheets_at(d, {c.x(), -c.y()}) > 0;
+}
+
+TEST(PlanarTriangulation, ChainsRunBetweenTheirVerticesAndTrianglesAreCounterClockwise) {
+  for (const LabeledDrawing& d : {labeled("bean"), tilted_torus()}) {
+    const PlanarTriangulation t = triangulate_drawing(d);
+    ASSERT_EQ(t.edge_chains.size(), d.edges.size());
+    for (std::size_t e = 0; e < d.edges.size(); ++e) {
+      EXPECT_GE(t.edge_chains[e].size(), 3u);
+      EXPECT_EQ(t.edge_chains[e].front(), t.vertex_points[d.edges[e].from]);
+      EXPECT_EQ(t.edge_chains[e].back(), t.vertex_points[d.edges[e].to]);
+    }
+    for (const auto& tri : t.triangles) {
+      const Eigen::Vector2d u = t.points[tri[1]] - t.points[tri[0]], w = t.points[tri[2]] - t.points[tri[0]];
+      EXPECT_GT(u.x() * w.y() - u.y() * w.x(), 0);
+    }
+  }
+}
+
+// Quality bounds (seed §3.5.2): Delaunay refinement gives 20 degrees away from the drawing's own
+// small angles (the zero angle of a cusp's wedge, the chords split after refinement).
+TEST(PlanarTriangulation, TrianglesInsideTheDrawingAreWellShaped) {
+  const LabeledDrawing d = labeled("bean");
+  const PlanarTriangulation t = triangulate_drawing(d);
+  std::size_t inside = 0, poor = 0;
+  for (const auto& tri : t.triangles)
+    if (inside_drawing(d, t, tri)) {
+      ++inside;
+      poor += smallest_angle_deg(t, tri) < 15;
+    }
+  EXPECT_GT(inside, 1000u);
+  EXPECT_LT(static_cast<double>(poor), 0.03 * static_cast<double>(inside));
+}
+
+// No edge inside the drawing joins two contour points unless it is a contour edge itself: glued
+// sheets could otherwise share it (the seed's mid-edge vertices, Figure 3.28).
+TEST(PlanarTriangulation, NoChordJoinsTwoContourPoints) {
+  const LabeledDrawing d = tilted_torus();
+  const PlanarTriangulation t = triangulate_drawing(d);
+  std::set<int> on_contour;
+  std::set<std::pair<int, int>> contour_edges;
+  for (const auto& c : t.edge_chains)
+    for (std::size_t j = 0; j < c.size(); ++j) {
+      on_contour.insert(c[j]);
+      if (j > 0) contour_edges.insert({std::min(c[j - 1], c[j]), std::max(c[j - 1], c[j])});
+    }
+  for (const auto& tri : t.triangles) {
+    if (!inside_drawing(d, t, tri)) continue;
+    for (int k = 0; k < 3; ++k) {
+      const int a = tri[k], b = tri[(k + 1) % 3];
+      if (contour_edges.count({std::min(a, b), std::max(a, b)})) continue;
+      EXPECT_FALSE(on_contour.count(a) && on_contour.count(b))
+          << "chord (" << t.points[a].transpose() << ") - (" << t.points[b].transpose() << ")";
+    }
+  }
+}
+
+TEST(PlanarTriangulation, CrossingContoursAreRefusedWithWhere) {
+  LabeledDrawing d;
+  for (double cx : {400.0, 520.0}) {
+    DrawingEdge e;
+    for (int i = 0; i <= 64; ++i)
+      e.points.emplace_back(cx + 100 * std::cos(-2 * M_PI * i / 64), 380 + 100 * std::sin(-2 * M_PI * i / 64));
+    e.from = e.to = static_cast<int>(d.vertices.size());
+    e.next = static_cast<int>(d.edges.size());
+    d.vertices.push_back({VertexKind::loop, e.points.front()});
+    d.edges.push_back(e);
+  }
+  try {
+    triangulate_drawing(d);
+    FAIL() << "no error";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("crosses or touches another contour at ("), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace inkshape::core
