@@ -1,4 +1,4 @@
-// Benchmarks of the blob modelling hot paths (seed chapter 4): stroke -> mesh, thin-plate fits of
+// Benchmarks of the modelling hot paths: blobs (seed chapter 4): stroke -> mesh, thin-plate fits of
 // 500/1000/2000 constraints, polygonizing, merging two blobs.
 #include <cmath>
 #include <fstream>
@@ -162,3 +162,58 @@ static void BM_HiddenCuspLookup(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_HiddenCuspLookup);
+
+// Contour surfaces (seed §3.5-3.7): strokes to final mesh for the bean (one tee, one cusp) and the
+// torus tilted to show two tees and two cusps, with each stage's mean time as a counter.
+#include "inkshape/core/contour/contour_surface.h"
+
+static void run_contour(benchmark::State& state, const inkshape::core::Sketch& s,
+                        inkshape::core::ContourInflation inflation) {
+  inkshape::core::ContourSurfaceOptions o;
+  o.inflation = inflation;
+  inkshape::core::ContourStageTimes sum;
+  std::size_t triangles = 0;
+  for (auto _ : state) {
+    const inkshape::core::ContourSurface c = inkshape::core::build_contour_surface(s, o);
+    const auto& t = c.times;
+    sum.completion += t.completion, sum.triangulation += t.triangulation, sum.panels += t.panels;
+    sum.paneling += t.paneling, sum.embedding += t.embedding, sum.inflation += t.inflation, sum.mesh += t.mesh;
+    triangles = c.mesh.triangles.size();
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["completion_ms"] = sum.completion / n;
+  state.counters["triangulation_ms"] = sum.triangulation / n;
+  state.counters["panels_ms"] = sum.panels / n;
+  state.counters["paneling_ms"] = sum.paneling / n;
+  state.counters["embedding_ms"] = sum.embedding / n;
+  state.counters["inflation_ms"] = sum.inflation / n;
+  state.counters["mesh_ms"] = sum.mesh / n;
+  state.counters["triangles"] = static_cast<double>(triangles);
+}
+
+static inkshape::core::Sketch bean_sketch() {
+  std::ifstream in(std::string(INKSHAPE_SKETCHES) + "/bean.json");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return inkshape::core::parse_sketch_json(ss.str());
+}
+
+static inkshape::core::Sketch tilted_torus_sketch() {
+  namespace o = inkshape::core::test_oracle;
+  return o::visible_contours({o::transformed(o::torus(1.5, 0.55), o::rotation_x(66), {0, 0, 0})}).sketch;
+}
+
+static void BM_ContourBean(benchmark::State& state) {
+  run_contour(state, bean_sketch(), inkshape::core::ContourInflation::energy);
+}
+BENCHMARK(BM_ContourBean)->Unit(benchmark::kMillisecond);
+
+static void BM_ContourBeanMassSpring(benchmark::State& state) {
+  run_contour(state, bean_sketch(), inkshape::core::ContourInflation::mass_spring);
+}
+BENCHMARK(BM_ContourBeanMassSpring)->Unit(benchmark::kMillisecond);
+
+static void BM_ContourTiltedTorus(benchmark::State& state) {
+  run_contour(state, tilted_torus_sketch(), inkshape::core::ContourInflation::energy);
+}
+BENCHMARK(BM_ContourTiltedTorus)->Unit(benchmark::kMillisecond);

@@ -104,43 +104,53 @@ void interpolate_edges(const PlanarTriangulation& t, const Paneling& p, const Sp
     }
 }
 
-/// Harmonic extension over panel interiors with Floater's mean-value weights.
+/// Harmonic extension over panel interiors with Floater's mean-value weights. The weights are
+/// those of the plane's triangles, the same for every sheet over them: one system over the
+/// triangulation's interior points, one right-hand side per sheet.
 void harmonic_interiors(const PlanarTriangulation& t, const Paneling& p, std::vector<double>& depth) {
-  const std::size_t n = p.vertex_count();
-  std::vector<int> unknown(n, -1);
-  int m = 0;
-  for (std::size_t v = 0; v < n; ++v)
-    if (!p.on_contour[v]) unknown[v] = m++;
+  std::vector<int> row(t.points.size(), -1);
+  int m = 0, sheets = 0;
+  for (std::size_t v = 0; v < p.vertex_count(); ++v)
+    if (!p.on_contour[v] && row[static_cast<std::size_t>(p.point[v])] < 0)
+      row[static_cast<std::size_t>(p.point[v])] = m++;
+  for (int s : p.triangle_sheet) sheets = std::max(sheets, s + 1);
   if (m == 0) return;
   std::vector<Eigen::Triplet<double>> a;
-  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(m);
-  for (const auto& tri : p.triangles)
+  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(m, sheets);
+  std::vector<std::pair<int, int>> unknown_at;  // (row, sheet) of surface vertices off the contours
+  unknown_at.assign(p.vertex_count(), {-1, -1});
+  for (std::size_t f = 0; f < p.triangles.size(); ++f) {
+    const auto& tri = t.triangles[static_cast<std::size_t>(p.triangle_source[f])];
+    const int sheet = p.triangle_sheet[f];
+    const auto& surface = p.triangles[f];  // odd sheets have corners 1 and 2 swapped
+    auto vertex_at = [&](int corner) { return sheet % 2 == 0 || corner == 0 ? surface[corner] : surface[3 - corner]; };
     for (int c = 0; c < 3; ++c) {
-      const int i = tri[static_cast<std::size_t>(c)];
-      const int r = unknown[static_cast<std::size_t>(i)];
+      const int r = row[static_cast<std::size_t>(tri[c])];
       if (r < 0) continue;
-      const Eigen::Vector2d& x = t.points[static_cast<std::size_t>(p.point[static_cast<std::size_t>(i)])];
-      const int j = tri[static_cast<std::size_t>((c + 1) % 3)], k = tri[static_cast<std::size_t>((c + 2) % 3)];
-      const Eigen::Vector2d xj = t.points[static_cast<std::size_t>(p.point[static_cast<std::size_t>(j)])] - x;
-      const Eigen::Vector2d xk = t.points[static_cast<std::size_t>(p.point[static_cast<std::size_t>(k)])] - x;
+      unknown_at[static_cast<std::size_t>(vertex_at(c))] = {r, sheet};
+      const Eigen::Vector2d& x = t.points[static_cast<std::size_t>(tri[c])];
+      const int j = (c + 1) % 3, k = (c + 2) % 3;
+      const Eigen::Vector2d xj = t.points[static_cast<std::size_t>(tri[j])] - x;
+      const Eigen::Vector2d xk = t.points[static_cast<std::size_t>(tri[k])] - x;
       const double half_tan = std::tan(0.5 * std::acos(std::clamp(xj.normalized().dot(xk.normalized()), -1.0, 1.0)));
       for (const auto& [nb, len] : {std::pair{j, xj.norm()}, std::pair{k, xk.norm()}}) {
         const double w = half_tan / len;
-        a.emplace_back(r, r, w);
-        const int cn = unknown[static_cast<std::size_t>(nb)];
-        if (cn >= 0)
-          a.emplace_back(r, cn, -w);
-        else
-          rhs[r] += w * depth[static_cast<std::size_t>(nb)];
+        const int col = row[static_cast<std::size_t>(tri[nb])];
+        if (sheet == 0) {
+          a.emplace_back(r, r, w);
+          if (col >= 0) a.emplace_back(r, col, -w);
+        }
+        if (col < 0) rhs(r, sheet) += w * depth[static_cast<std::size_t>(vertex_at(nb))];
       }
     }
+  }
   Eigen::SparseMatrix<double> mat(m, m);
   mat.setFromTriplets(a.begin(), a.end());
   Eigen::SparseLU<Eigen::SparseMatrix<double>> lu(mat);
   if (lu.info() != Eigen::Success) throw NumericalFailure("embed_paneling: the harmonic extension is singular");
-  const Eigen::VectorXd z = lu.solve(rhs);
-  for (std::size_t v = 0; v < n; ++v)
-    if (unknown[v] >= 0) depth[v] = z[unknown[v]];
+  const Eigen::MatrixXd z = lu.solve(rhs);
+  for (std::size_t v = 0; v < p.vertex_count(); ++v)
+    if (unknown_at[v].first >= 0) depth[v] = z(unknown_at[v].first, unknown_at[v].second);
 }
 
 }  // namespace

@@ -16,22 +16,27 @@ namespace inkshape::core {
 
 namespace {
 
-/// The Dirichlet problem sum_j w_ij (x_i - x_j) = b_i on the vertices off the folds, with the value
-/// at a fold vertex given per triangle corner (`boundary`), cotangent weights clamped at 0.
-std::vector<double> solve_off_folds(const PlanarTriangulation& t, const Paneling& p, const std::vector<double>& b,
-                                    const std::function<double(std::size_t, int)>& boundary) {
+/// The Dirichlet problems sum_j w_ij (x_i - x_j) = b_i on the vertices off the folds, one per
+/// (source, boundary) pair, with the value at a fold vertex given per triangle corner; cotangent
+/// weights clamped at 0. One factorization serves them all.
+struct DirichletProblem {
+  std::vector<double> source;                        // per vertex
+  std::function<double(std::size_t, int)> boundary;  // (triangle, corner) -> value at a fold vertex
+};
+std::vector<std::vector<double>> solve_off_folds(const PlanarTriangulation& t, const Paneling& p,
+                                                 const std::vector<DirichletProblem>& problems) {
   const std::size_t n = p.vertex_count();
   std::vector<int> unknown(n, -1);
   int m = 0;
   for (std::size_t v = 0; v < n; ++v)
     if (!p.on_fold[v]) unknown[v] = m++;
-  std::vector<double> x(n, 0.0);
+  std::vector<std::vector<double>> x(problems.size(), std::vector<double>(n, 0.0));
   if (m == 0) return x;
   std::vector<Eigen::Triplet<double>> a;
-  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(m);
-  for (int v = 0; v < static_cast<int>(n); ++v)
-    if (unknown[static_cast<std::size_t>(v)] >= 0)
-      rhs[unknown[static_cast<std::size_t>(v)]] = b[static_cast<std::size_t>(v)];
+  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(m, static_cast<int>(problems.size()));
+  for (std::size_t v = 0; v < n; ++v)
+    for (std::size_t k = 0; k < problems.size(); ++k)
+      if (unknown[v] >= 0) rhs(unknown[v], static_cast<int>(k)) = problems[k].source[v];
   surface_operators::for_each_cotangent(t, p, [&](std::size_t f, int r, int o, int oc, double w) {
     const int row = unknown[static_cast<std::size_t>(r)];
     if (row < 0) return;
@@ -40,30 +45,33 @@ std::vector<double> solve_off_folds(const PlanarTriangulation& t, const Paneling
     if (col >= 0)
       a.emplace_back(row, col, -w);
     else
-      rhs[row] += w * boundary(f, oc);
+      for (std::size_t k = 0; k < problems.size(); ++k)
+        rhs(row, static_cast<int>(k)) += w * problems[k].boundary(f, oc);
   });
   Eigen::SparseMatrix<double> mat(m, m);
   mat.setFromTriplets(a.begin(), a.end());
   for (int i = 0; i < m; ++i) mat.coeffRef(i, i) += 1e-12;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(mat);
   if (solver.info() != Eigen::Success) throw NumericalFailure("inflate_energy: the Poisson system is singular");
-  const Eigen::VectorXd sol = solver.solve(rhs);
+  const Eigen::MatrixXd sol = solver.solve(rhs);
   for (std::size_t v = 0; v < n; ++v)
-    if (unknown[v] >= 0) x[v] = sol[unknown[v]];
+    for (std::size_t k = 0; k < problems.size(); ++k)
+      if (unknown[v] >= 0) x[k][v] = sol(unknown[v], static_cast<int>(k));
   return x;
 }
 
 }  // namespace
 
 InflationFields inflation_fields(const PlanarTriangulation& t, const Paneling& p, double inflation) {
-  InflationFields out;
   std::vector<double> source = surface_operators::vertex_areas(t, p);
   for (double& a : source) a *= 4.0 * inflation;
-  out.f = solve_off_folds(t, p, source, [](std::size_t, int) { return 0.0; });
-  for (double& v : out.f) v = std::max(0.0, v);
   const std::vector<double> zero(p.vertex_count(), 0.0);
-  out.s = solve_off_folds(t, p, zero,
-                          [&](std::size_t f, int c) { return double(p.corner_side[f][static_cast<std::size_t>(c)]); });
+  auto fields = solve_off_folds(
+      t, p,
+      {{source, [](std::size_t, int) { return 0.0; }},
+       {zero, [&](std::size_t f, int c) { return double(p.corner_side[f][static_cast<std::size_t>(c)]); }}});
+  InflationFields out{std::move(fields[0]), std::move(fields[1])};
+  for (double& v : out.f) v = std::max(0.0, v);
   return out;
 }
 

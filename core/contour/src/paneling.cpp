@@ -255,6 +255,7 @@ void add_triangles(Paneling& out, const LabeledDrawing& d, const PlanarTriangula
       out.corner_side.push_back(side);
       out.triangle_sheet.push_back(s);
       out.triangle_panel.push_back(triangle_panel[i]);
+      out.triangle_source.push_back(static_cast<int>(i));
     }
   }
 }
