@@ -47,6 +47,7 @@ inkshape_test(core_tests
   core/contour/planar_triangulation_test.cpp
   core/contour/self_intersections_test.cpp
   core/contour/stack_order_test.cpp
+  core/contour/surface_remeshing_test.cpp
   core/scene/blob_operations_test.cpp
   core/scene/blob_parts_test.cpp
   core/scene/hierarchy_test.cpp
@@ -180,7 +181,7 @@ add_test(NAME cli.inflate_contour_report
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_contour_report.py ${CLI_OUT}/bean_contour.json 0)
 set_tests_properties(cli.inflate_contour_report PROPERTIES FIXTURES_REQUIRED bean_contour)
 add_test(NAME cli.inflate_contour_torus_mass_spring
-  COMMAND inkshape inflate ${SKETCHES}/torus.json --mode contour --inflation mass-spring -o ${CLI_OUT}/torus.stl
+  COMMAND inkshape inflate ${SKETCHES}/torus.json --mode contour --inflation mass-spring --remesh -o ${CLI_OUT}/torus.stl
           --report ${CLI_OUT}/torus_contour.json)
 set_tests_properties(cli.inflate_contour_torus_mass_spring PROPERTIES FIXTURES_SETUP torus_contour)
 add_test(NAME cli.inflate_contour_torus_report

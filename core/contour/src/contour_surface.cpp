@@ -67,6 +67,12 @@ ContourSurface surface_from_labeled_drawing(const LabeledDrawing& drawing, const
   out.order_violations = stack_order_violations(p, z);
   out.mesh = world_mesh(t, p, z, canvas);
   out.times.mesh = clock.lap();
+  if (o.remesh) {
+    SurfaceRemeshing r = remesh_surface(out.mesh, p.folds, o.remeshing);
+    out.remeshed = r.remeshed;
+    out.mesh = std::move(r.mesh);
+    out.times.remeshing = clock.lap();
+  }
   out.panels = panels.panels.size();
   for (const auto& c : p.vertex_clusters) out.clusters += c.size();
   out.surface_vertices = p.vertex_count();

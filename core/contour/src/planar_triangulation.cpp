@@ -12,6 +12,7 @@
 #include <map>
 #include <string>
 
+#include "inkshape/core/completion/huffman_validator.h"
 #include "inkshape/core/geometry/plane.h"
 #include "inkshape/core/sketch/errors.h"
 
@@ -108,6 +109,35 @@ void separate_cusp_branches(const LabeledDrawing& d, std::vector<std::vector<Eig
       Eigen::Vector2d left = off.norm() > 1e-9 ? Eigen::Vector2d(dist >= 0 ? off.normalized() : -off.normalized())
                                                : Eigen::Vector2d(p - cusp).normalized();
       p = at + gap * left;
+    }
+  }
+}
+
+/// Rows of points along the left (surface) side of every contour, at fractions of the spacing
+/// that grow quadratically: every contour is a fold, where the inflation rises as sqrt(distance)
+/// (energy_inflation.h), so rows at distances d_j ~ j^2 give the surface evenly spaced rings in 3D
+/// (ours; the seed remeshes in 3D instead, §3.7.1). Only beside contours with two sheets on their
+/// left (a rim with nothing passing through: more sheets would be flat there and the rows thin in
+/// 3D too), and not near the drawing's vertices, where contours meet.
+void add_fold_rows(CdtPlus& cdt, const LabeledDrawing& d, const std::vector<std::vector<Eigen::Vector2d>>& lines,
+                   double spacing, const std::vector<double>& fractions) {
+  std::vector<Eigen::Vector2d> corners;
+  for (const DrawingVertex& v : d.vertices) corners.push_back(to_plane(v.position));
+  for (const auto& q : lines) {
+    const std::size_t mid = q.size() / 2;
+    const Eigen::Vector2d along = (q[mid + 1] - q[mid - 1]).normalized();
+    const Eigen::Vector2d beside = q[mid] + 0.25 * spacing * Eigen::Vector2d(-along.y(), along.x());
+    if (sheets_at(d, {beside.x(), -beside.y()}) != 2) continue;
+    for (std::size_t i = 1; i + 1 < q.size(); ++i) {
+      const bool near_vertex = std::any_of(corners.begin(), corners.end(),
+                                           [&](const Eigen::Vector2d& c) { return (c - q[i]).norm() < 2 * spacing; });
+      if (near_vertex) continue;
+      const Eigen::Vector2d t = (q[i + 1] - q[i - 1]).normalized();
+      const Eigen::Vector2d left(-t.y(), t.x());
+      for (double f : fractions) {
+        const Eigen::Vector2d p = q[i] + f * spacing * left;
+        cdt.insert(Point(p.x(), p.y()));
+      }
     }
   }
 }
@@ -209,6 +239,7 @@ PlanarTriangulation triangulate_drawing(const LabeledDrawing& d, const PlanarTri
   // Without refining the contours: their samples stay exactly the drawing's (a Steiner point
   // constructed on a constraint in floating point falls beside it and leaves a sliver).
   CGAL::refine_Delaunay_mesh_2_without_edge_refinement(cdt, Criteria(s * s, 1.25 * spacing));
+  add_fold_rows(cdt, d, lines, spacing, options.fold_rows);
   for (int pass = 0; pass < 4 && split_chords(cdt) > 0; ++pass) {}
   PlanarTriangulation out = collect(cdt, constraints, vertex_handles);
   out.spacing_px = spacing;

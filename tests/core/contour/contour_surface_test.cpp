@@ -125,6 +125,17 @@ ContourSurface check_surface(const Sketch& sketch, Expected expected, const Cont
   const Silhouette drawn = filled_drawing(s.completion.configurations[0].drawing, sketch.canvas);
   const Silhouette seen = rasterize_silhouette(s.mesh, View{});
   EXPECT_GE(intersection_over_union(drawn, seen), 0.97);
+  std::size_t slivers = 0;  // triangles with an angle under 5 degrees in 3D
+  for (const auto& t : s.mesh.triangles)
+    for (int c = 0; c < 3; ++c) {
+      const Eigen::Vector3d u = s.mesh.positions[t[(c + 1) % 3]] - s.mesh.positions[t[c]];
+      const Eigen::Vector3d w = s.mesh.positions[t[(c + 2) % 3]] - s.mesh.positions[t[c]];
+      if (std::acos(std::clamp(u.normalized().dot(w.normalized()), -1.0, 1.0)) < 5 * M_PI / 180) {
+        ++slivers;
+        break;
+      }
+    }
+  EXPECT_LE(static_cast<double>(slivers), 0.01 * static_cast<double>(s.mesh.triangles.size()));
   const auto [lo, hi] = s.mesh.bounds();
   EXPECT_GE((hi.z() - lo.z()) * sketch.canvas.width / 6.0, inscribed_radius(drawn));  // not flat
   const std::vector<Eigen::Vector2d> contour = visible_contour(s.mesh, sketch.canvas);

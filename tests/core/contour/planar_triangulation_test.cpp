@@ -47,10 +47,13 @@ TEST(PlanarTriangulation, ChainsRunBetweenTheirVerticesAndTrianglesAreCounterClo
 }
 
 // Quality bounds (seed §3.5.2): Delaunay refinement gives 20 degrees away from the drawing's own
-// small angles (the zero angle of a cusp's wedge, the chords split after refinement).
+// small angles (the zero angle of a cusp's wedge, the chords split after refinement). The rows
+// beside the rims are thin on purpose (they are even in 3D) and left out here.
 TEST(PlanarTriangulation, TrianglesInsideTheDrawingAreWellShaped) {
   const LabeledDrawing d = labeled("bean");
-  const PlanarTriangulation t = triangulate_drawing(d);
+  PlanarTriangulationOptions o;
+  o.fold_rows = {};
+  const PlanarTriangulation t = triangulate_drawing(d, o);
   std::size_t inside = 0, poor = 0;
   for (const auto& tri : t.triangles)
     if (inside_drawing(d, t, tri)) {
@@ -82,6 +85,19 @@ TEST(PlanarTriangulation, NoChordJoinsTwoContourPoints) {
           << "chord (" << t.points[a].transpose() << ") - (" << t.points[b].transpose() << ")";
     }
   }
+}
+
+// Beside a rim (two sheets on the left), rows at spacing / 64 ... spacing / 2: the closest
+// points to the outline of a circle are that close.
+TEST(PlanarTriangulation, RimsGetRowsOfPointsCloseBeside) {
+  const LabeledDrawing d = labeled("circle");
+  const PlanarTriangulation t = triangulate_drawing(d);
+  std::size_t close = 0;
+  for (const Eigen::Vector2d& p : t.points) {
+    const double r = (p - Eigen::Vector2d(512, -384)).norm();
+    close += r < 200 - 0.5 * t.spacing_px / 64 && r > 200 - 2.0 * t.spacing_px / 64;
+  }
+  EXPECT_GT(close, 50u);
 }
 
 TEST(PlanarTriangulation, CrossingContoursAreRefusedWithWhere) {

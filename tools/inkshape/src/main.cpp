@@ -130,6 +130,7 @@ bool apply_all(core::Session& session, const std::vector<std::pair<std::string, 
 struct ContourFlags {
   int alternative = 1;  // 1-based, as `complete` numbers them
   std::string inflation = "energy";
+  bool remesh = false;
   bool given = false;
 };
 
@@ -160,6 +161,7 @@ json contour_report(const core::ContourSurface& s, const std::string& path, cons
             {"genus", t.genus},
             {"self_intersections", core::count_self_intersections(s.mesh)},
             {"stack_order_violations", s.order_violations},
+            {"remeshed", s.remeshed},
             {"panels", s.panels},
             {"clusters", s.clusters}}},
           {"contour_stages",
@@ -169,7 +171,8 @@ json contour_report(const core::ContourSurface& s, const std::string& path, cons
             {"paneling_ms", ms.paneling},
             {"embedding_ms", ms.embedding},
             {"inflation_ms", ms.inflation},
-            {"mesh_ms", ms.mesh}}}};
+            {"mesh_ms", ms.mesh},
+            {"remeshing_ms", ms.remeshing}}}};
 }
 
 // SmoothSketch on a file (seed ch. 3): one contour-surface part.
@@ -178,6 +181,7 @@ int cmd_inflate_contour(const std::string& path, const core::Sketch& sketch, con
   core::ContourSurfaceOptions o;
   o.alternative = flags.alternative - 1;
   o.inflation = flags.inflation == "mass-spring" ? core::ContourInflation::mass_spring : core::ContourInflation::energy;
+  o.remesh = flags.remesh;
   const auto t0 = std::chrono::steady_clock::now();
   core::ContourSurface surface;
   try {
@@ -202,7 +206,7 @@ int cmd_inflate(const std::string& path, const std::string& mode, const ContourF
   const std::string m = mode.empty() ? std::string(core::mode_name(sketch.mode)) : mode;
   if (sketch.strokes.empty()) return fail(path + ": the sketch has no strokes");
   if (core::parse_mode(m) == core::Mode::contour) return cmd_inflate_contour(path, sketch, contour, out);
-  if (contour.given) return fail("--alternative and --inflation apply to --mode contour only");
+  if (contour.given) return fail("--alternative, --inflation and --remesh apply to --mode contour only");
   if (core::parse_mode(m) != core::Mode::blobs)
     return fail("mode \"" + m + "\" is not available yet (curves mode is its own issue); use --mode blobs or contour");
   core::SessionOptions options;
@@ -412,6 +416,10 @@ int main(int argc, char** argv) {
                         ->add_option("--inflation", contour.inflation,
                                      "contour mode: energy (Poisson heights, the default) or mass-spring (seed §3.7.1)")
                         ->check(CLI::IsMember({"energy", "mass-spring"}));
+  auto* remesh =
+      inflate->add_flag("--remesh", contour.remesh,
+                        "contour mode: remesh the surface isotropically, contours kept (seed §3.7.1; slower, "
+                        "even triangles)");
   inflate->add_option("-o,--output", inflate_out.meshes, "mesh file(s) to write: .obj, .ply, .stl or .glb")->required();
   inflate->add_option("--report", inflate_out.report,
                       "JSON report: per part vertex/face counts, closed, manifold, genus, parent; timings; in contour "
@@ -455,7 +463,7 @@ int main(int argc, char** argv) {
         return fail(e.what());
       }
     }
-  contour.given = alternative->count() + inflation->count() > 0;
+  contour.given = alternative->count() + inflation->count() + remesh->count() > 0;
   if (*inflate) return cmd_inflate(sketch_path, mode, contour, inflate_out);
   if (*run) return cmd_run(session_path, run_out, save);
   if (*complete) return cmd_complete(complete_path, as_json, svg, alternatives, beam);

@@ -9,6 +9,7 @@
 #include "inkshape/core/contour/energy_inflation.h"
 #include "inkshape/core/contour/mass_spring_inflation.h"
 #include "inkshape/core/contour/planar_triangulation.h"
+#include "inkshape/core/contour/surface_remeshing.h"
 #include "inkshape/core/geometry/mesh.h"
 #include "inkshape/core/sketch/sketch.h"
 
@@ -24,11 +25,14 @@ struct ContourSurfaceOptions {
   EmbeddingOptions embedding;
   EnergyInflationOptions energy;
   MassSpringInflationOptions mass_spring;
+  bool remesh = false;  // isotropic remeshing of the inflated surface, contours protected (seed §3.7.1)
+  SurfaceRemeshingOptions remeshing;
 };
 
 /// Milliseconds spent in each stage of build_contour_surface.
 struct ContourStageTimes {
-  double completion = 0, triangulation = 0, panels = 0, paneling = 0, embedding = 0, inflation = 0, mesh = 0;
+  double completion = 0, triangulation = 0, panels = 0, paneling = 0, embedding = 0, inflation = 0, mesh = 0,
+         remeshing = 0;
 };
 
 /// A contour drawing's surface and what was built on the way.
@@ -38,12 +42,13 @@ struct ContourSurface {
   int alternative = 0;
   std::size_t panels = 0, clusters = 0, surface_vertices = 0;
   std::size_t order_violations = 0;  // stack pairs out of order after inflation (0: no self-intersection)
+  bool remeshed = false;             // false when not asked, or when the remeshed surface would intersect itself
   ContourStageTimes times;
 };
 
 /// SmoothSketch from strokes to surface (seed §3.4-3.7): figural completion, the chosen
 /// configuration's labeled drawing triangulated (§3.5.2), its panels (§3.5.1), Williams' paneling
-/// (§3.5.3), the topological embedding (§3.6) and the inflation (§3.7). Throws
+/// (§3.5.3), the topological embedding (§3.6), the inflation (§3.7) and the remeshing (§3.7.1). Throws
 /// UncompletableDrawing with the completion's reason, InvalidInput for an alternative that does
 /// not exist or a degenerate drawing, NumericalFailure when a solve fails.
 ContourSurface build_contour_surface(const Sketch& sketch, const ContourSurfaceOptions& options = {});

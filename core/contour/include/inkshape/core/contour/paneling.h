@@ -20,7 +20,7 @@ struct Paneling {
   std::vector<std::array<int, 3>> triangles;  // outward: even sheets counter-clockwise from +z, odd ones reversed
   std::vector<int> triangle_sheet;            // sheet index in its panel's stack, 0 nearest the viewer
   std::vector<int> triangle_panel;
-  std::vector<int> triangle_source;           // the triangulation's triangle it is a copy of
+  std::vector<int> triangle_source;  // the triangulation's triangle it is a copy of
   /// Per triangle corner: +1 when it lies on the fold of a contour whose front sheet it is, -1 when it is
   /// the back sheet, 0 elsewhere (the side a fold vertex is approached from; energy_inflation.h).
   std::vector<std::array<signed char, 3>> corner_side;

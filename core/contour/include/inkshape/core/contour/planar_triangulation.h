@@ -12,6 +12,8 @@ namespace inkshape::core {
 struct PlanarTriangulationOptions {
   double spacing_px = 0;      // contour sampling and triangle size; 0: 1/60 of the drawing's diagonal, in [3, 12] px
   double min_angle_deg = 20;  // the mesher's quality bound (Ruppert/Shewchuk; CGAL guarantees up to 20.7)
+  /// Rows of points beside every contour, at these fractions of the spacing (see add_fold_rows).
+  std::vector<double> fold_rows = {1.0 / 64, 1.0 / 16, 1.0 / 4, 1.0 / 2};
 };
 
 /// The labeled drawing as one constrained Delaunay triangulation (seed §3.5.2). Points are in
