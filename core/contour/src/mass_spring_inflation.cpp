@@ -74,9 +74,10 @@ std::vector<double> inflate_mass_spring(const PlanarTriangulation& t, const Pane
     const double third = std::abs(u.x() * w.y() - u.y() * w.x()) / 6.0;
     for (int v : tri) push[v] += sign * third * 4.0 * o.pressure * o.length / height;
   }
-  // Relaxation by implicit (backward Euler) steps, with mass = area and the ordering springs
-  // C e^(1 - d) of seed §3.6 between stack neighbours, d in units of the gap.
-  const double tau = 4.0 * height * height, gap = o.min_gap * height;
+  // Relaxation by implicit (backward Euler) steps, mass = area. Ordering springs C e^(1 - d) between
+  // stack neighbours would be far stiffer than this step allows explicitly; the stack order is kept
+  // afterwards by enforce_stack_order's inequality constraints instead.
+  const double tau = 40.0 * height * height, gap = o.min_gap * height;
   Eigen::SparseMatrix<double> m(static_cast<int>(n), static_cast<int>(n));
   m.setFromTriplets(lap.begin(), lap.end());
   for (std::size_t v = 0; v < n; ++v) m.coeffRef(static_cast<int>(v), static_cast<int>(v)) += area[v] / tau;
@@ -86,12 +87,6 @@ std::vector<double> inflate_mass_spring(const PlanarTriangulation& t, const Pane
   for (int step = 0; step < o.steps; ++step) {
     Eigen::VectorXd rhs = push;
     for (std::size_t v = 0; v < n; ++v) rhs[static_cast<int>(v)] += area[v] / tau * zv[static_cast<int>(v)];
-    for (const auto& [front, back] : p.order) {
-      const double d = (zv[front] - zv[back]) / gap;
-      if (d >= 1) continue;
-      const double f = 10.0 * std::exp(std::min(1 - d, 20.0)) * area[static_cast<std::size_t>(front)] / height;
-      rhs[front] += f, rhs[back] -= f;
-    }
     const Eigen::VectorXd next = solver.solve(rhs);
     const double change = (next - zv).cwiseAbs().maxCoeff();
     zv = next;

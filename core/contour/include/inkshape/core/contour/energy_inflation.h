@@ -8,9 +8,9 @@
 namespace inkshape::core {
 
 struct EnergyInflationOptions {
-  double inflation = 1.0;    // 1: a disc becomes a sphere (Monster Mash's c = 4)
-  double layer_step = 0.35;  // the embedding's unit step, as a fraction of the thickest point's height
-  double min_gap = 0.02;     // the least distance between sheets of a stack, same fraction
+  double inflation = 1.0;   // 1: a disc becomes a sphere (Monster Mash's c = 4)
+  double layer_step = 1.0;  // the embedding's unit step, as a fraction of the thickest point's height
+  double min_gap = 0.02;    // the least distance between sheets of a stack, same fraction
 };
 
 /// Poisson inflation of the embedded paneling (ours, after Monster Mash, docs/contour_labels.md
