@@ -75,7 +75,7 @@ InflationFields inflation_fields(const PlanarTriangulation& t, const Paneling& p
   return out;
 }
 
-// Ours, after Monster Mash (docs/contour_labels.md §3); seed §3.7.2 for the role.
+// Ours, after Monster Mash (docs/contour_surfaces.md §5); seed §3.7.2 for the role.
 std::vector<double> inflate_energy(const PlanarTriangulation& t, const Paneling& p,
                                    const std::vector<double>& embedding, const EnergyInflationOptions& o) {
   const InflationFields fields = inflation_fields(t, p, o.inflation);

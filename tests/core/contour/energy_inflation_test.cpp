@@ -14,7 +14,7 @@ namespace {
 
 using namespace test_fixtures;
 
-// Monster Mash's check (docs/contour_labels.md §3): on a disc -Lap f = 4 gives f = r^2 - |x|^2,
+// Monster Mash's check (docs/contour_surfaces.md §5): on a disc -Lap f = 4 gives f = r^2 - |x|^2,
 // so sqrt(f) is a hemisphere: its top is the radius, and it rises vertically from the rim.
 TEST(EnergyInflation, ADiscBecomesAHemisphereOnEachSide) {
   const Paneled p = paneled(labeled("circle"));

@@ -13,8 +13,8 @@ struct EnergyInflationOptions {
   double min_gap = 0.02;    // the least distance between sheets of a stack, same fraction
 };
 
-/// Poisson inflation of the embedded paneling (ours, after Monster Mash, docs/contour_labels.md
-/// §3; the seed's §3.7.2 minimizes curvature with Surface Evolver instead). The surface cut along
+/// Poisson inflation of the embedded paneling (ours, after Monster Mash, docs/contour_surfaces.md
+/// §5; the seed's §3.7.2 minimizes curvature with Surface Evolver instead). The surface cut along
 /// its folds falls into patches; on each, f solves -Lap f = 4 c with f = 0 on the folds (cotangent
 /// weights of the drawing's metric, clamped at 0 so that f >= 0), and sqrt(f) rises vertically from
 /// every fold as a contour generator must. Its sign s is harmonic with s = +1 at folds the patch

@@ -33,9 +33,9 @@ struct PlanarTriangulation {
 /// inserted as a constraint, Delaunay refinement with the angle and size bounds inside the drawing,
 /// then every chord (an unconstrained edge with both ends on contours) split at its midpoint, so
 /// that no two sheets glued along a contour can share an edge that is not a contour edge (the role
-/// of the seed's mid-edge vertices, §3.5.3). One 2D point serves every sheet above it; distinct
-/// drawing points at one location (Figure 3.25) stay distinct as different sectors around it (see
-/// paneling.h). Throws InvalidInput when two contours cross away from the drawing's vertices.
+/// of the seed's mid-edge vertices, §3.5.3; docs/contour_surfaces.md §1). One 2D point serves every sheet above it;
+/// distinct drawing points at one location (Figure 3.25) stay distinct as different sectors around it (see paneling.h).
+/// Throws InvalidInput when two contours cross away from the drawing's vertices.
 PlanarTriangulation triangulate_drawing(const LabeledDrawing& drawing, const PlanarTriangulationOptions& options = {});
 
 /// The drawing in plane coordinates (y up), as triangulate_drawing sees it.

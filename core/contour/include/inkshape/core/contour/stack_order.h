@@ -24,7 +24,7 @@ std::vector<double> enforce_stack_order(const Paneling& paneling, const std::vec
 
 /// The pairs of Paneling::order that are not strictly in front (z(front) <= z(back)): 0 means the
 /// surface, whose sheets all lie over one triangulation and interpolate linearly, has no
-/// self-intersection (docs/contour_labels.md §3).
+/// self-intersection (docs/contour_surfaces.md §5).
 std::size_t stack_order_violations(const Paneling& paneling, const std::vector<double>& z);
 
 }  // namespace inkshape::core
