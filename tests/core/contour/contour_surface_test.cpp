@@ -1,5 +1,7 @@
 #include "inkshape/core/contour/contour_surface.h"
 
+#include <map>
+
 #include <gtest/gtest.h>
 
 #include "inkshape/core/completion/huffman_validator.h"
@@ -53,6 +55,37 @@ std::vector<Eigen::Vector2d> visible_contour(const Mesh& m, const Canvas& canvas
   std::vector<Eigen::Vector2d> out;
   for (const SilhouettePoint& sp : contour_generator(m, View{})) {
     const Eigen::Vector3d& p = sp.position;
+    bool hidden = false;
+    for (std::size_t i = 0; i < m.triangles.size() && !hidden; ++i) {
+      const Eigen::Vector3d& a = m.positions[m.triangles[i][0]];
+      const Eigen::Vector3d& b = m.positions[m.triangles[i][1]];
+      const Eigen::Vector3d& c = m.positions[m.triangles[i][2]];
+      const double den = (b.x() - a.x()) * (c.y() - a.y()) - (c.x() - a.x()) * (b.y() - a.y());
+      if (den == 0) continue;
+      const double u = ((p.x() - a.x()) * (c.y() - a.y()) - (c.x() - a.x()) * (p.y() - a.y())) / den;
+      const double v = ((b.x() - a.x()) * (p.y() - a.y()) - (p.x() - a.x()) * (b.y() - a.y())) / den;
+      if (u < -1e-9 || v < -1e-9 || u + v > 1 + 1e-9) continue;
+      hidden = a.z() + u * (b.z() - a.z()) + v * (c.z() - a.z()) > p.z() + 1e-3;
+    }
+    if (!hidden) out.push_back(to_canvas(p, canvas));
+  }
+  return out;
+}
+
+// The mesh's contour generator from its faces: the edges between a triangle facing the eye and one
+// facing away, sampled at their ends and middles, kept where no triangle hides them.
+std::vector<Eigen::Vector2d> visible_face_contour(const Mesh& m, const Canvas& canvas) {
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<double>> facing;
+  for (const auto& t : m.triangles) {
+    const double nz = (m.positions[t[1]] - m.positions[t[0]]).cross(m.positions[t[2]] - m.positions[t[0]]).z();
+    for (int c = 0; c < 3; ++c) facing[{std::min(t[c], t[(c + 1) % 3]), std::max(t[c], t[(c + 1) % 3])}].push_back(nz);
+  }
+  std::vector<Eigen::Vector3d> points;
+  for (const auto& [e, nz] : facing)
+    if (nz.size() == 2 && nz[0] * nz[1] < 0)
+      for (double u : {0.0, 0.5, 1.0}) points.push_back((1 - u) * m.positions[e.first] + u * m.positions[e.second]);
+  std::vector<Eigen::Vector2d> out;
+  for (const Eigen::Vector3d& p : points) {
     bool hidden = false;
     for (std::size_t i = 0; i < m.triangles.size() && !hidden; ++i) {
       const Eigen::Vector3d& a = m.positions[m.triangles[i][0]];
@@ -195,6 +228,89 @@ TEST(ContourSurface, OracleDrawingsBecomeSurfacesOfTheTrueTopology) {
       ADD_FAILURE() << e.what();
     }
   }
+}
+
+// The bean's visible contour has a cusp where the drawing has one: the mesh's own contour, seen
+// from the front, reaches the drawn cusp and turns hidden there (its hidden branch is not seen).
+TEST(ContourSurface, TheBeansVisibleContourEndsInTheDrawnCusp) {
+  const ContourSurface s = build_contour_surface(sketch("bean"));
+  const LabeledDrawing& d = s.completion.configurations[0].drawing;
+  const std::vector<Eigen::Vector2d> seen = visible_face_contour(s.mesh, sketch("bean").canvas);
+  for (std::size_t v = 0; v < d.vertices.size(); ++v) {
+    if (d.vertices[v].kind != VertexKind::visible_cusp) continue;
+    const Eigen::Vector2d cusp = d.vertices[v].position;
+    double nearest = 1e9;
+    for (const auto& p : seen) nearest = std::min(nearest, (p - cusp).norm());
+    EXPECT_LE(nearest, 4.0);
+    for (const DrawingEdge& e : d.edges) {
+      if (!e.hidden || e.from != static_cast<int>(v)) continue;
+      for (const Eigen::Vector2d& h : e.points) {
+        const double from_cusp = (h - cusp).norm();
+        if (from_cusp < 15 || from_cusp > 40) continue;
+        double closest = 1e9;
+        for (const auto& p : seen) closest = std::min(closest, (p - h).norm());
+        // Away from the visible branch it hugs, the hidden branch is not part of the seen contour.
+        double to_visible = 1e9;
+        for (const Stroke& st : sketch("bean").strokes)
+          for (const auto& q : st.points) to_visible = std::min(to_visible, (Eigen::Vector2d(q.x, q.y) - h).norm());
+        if (to_visible > 6) {
+          EXPECT_GT(closest, 3.0) << "hidden branch seen at " << h.transpose();
+        }
+      }
+    }
+  }
+}
+
+// Sweeps of views (as the completion's own oracle test): every generic view of the bean, the torus
+// tilting towards edge-on, two bodies and a body with a leg turning about becomes a closed,
+// ordered, self-intersection-free surface with the true number of components.
+TEST(ContourSurface, OracleSweepsOfViews) {
+  struct Sweep {
+    std::string name;
+    std::vector<SurfaceMesh> meshes;
+    int components;
+  };
+  std::vector<Sweep> views;
+  for (double rx : {50.0, 70.0})
+    for (double ry : {-60.0, -45.0, 45.0, 60.0})
+      views.push_back({"bean rx " + std::to_string(rx) + " ry " + std::to_string(ry),
+                       {transformed(bean(1.5, 0.5, 0.9), rotation_x(rx) * rotation_y(ry), {0, 0, 0})},
+                       1});
+  for (double tilt = 50; tilt <= 74; tilt += 8)
+    views.push_back(
+        {"torus tilt " + std::to_string(tilt), {transformed(torus(1.5, 0.55), rotation_x(tilt), {0, 0, 0})}, 1});
+  for (double ry : {-40.0, 40.0}) {
+    const Eigen::Matrix3d r = rotation_x(20) * rotation_y(ry);
+    views.push_back({"two ellipsoids ry " + std::to_string(ry),
+                     {transformed(ellipsoid(1.2, 0.8, 0.8), r, r * Eigen::Vector3d(-0.6, 0, 1.0)),
+                      transformed(ellipsoid(1.3, 0.9, 0.7), r, r * Eigen::Vector3d(0.9, 0.3, -1.0))},
+                     2});
+    views.push_back({"body with leg ry " + std::to_string(ry),
+                     {transformed(ellipsoid(1.8, 0.8, 0.8), r, r * Eigen::Vector3d(0, 0.4, 0)),
+                      transformed(ellipsoid(0.3, 0.9, 0.3), r * rotation_z(10), r * Eigen::Vector3d(0.9, -0.6, -0.3))},
+                     2});
+  }
+  int generic = 0;
+  for (const Sweep& v : views) {
+    SCOPED_TRACE(v.name);
+    const OracleDrawing d = visible_contours(v.meshes);
+    if (!d.degenerate.empty()) continue;
+    ++generic;
+    try {
+      const ContourSurface s = build_contour_surface(d.sketch);
+      const MeshTopology top = mesh_topology(s.mesh);
+      EXPECT_TRUE(top.closed && top.manifold && top.oriented);
+      EXPECT_EQ(top.components, v.components);
+      EXPECT_EQ(s.order_violations, 0u);
+      EXPECT_EQ(count_self_intersections(s.mesh), 0u);
+      EXPECT_GE(intersection_over_union(filled_drawing(s.completion.configurations[0].drawing, d.sketch.canvas),
+                                        rasterize_silhouette(s.mesh, View{})),
+                0.97);
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << e.what();
+    }
+  }
+  EXPECT_GE(generic, 10);
 }
 
 }  // namespace
