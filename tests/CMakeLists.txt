@@ -50,6 +50,8 @@ inkshape_test(core_tests
   core/contour/surface_remeshing_test.cpp
   core/scene/blob_operations_test.cpp
   core/scene/blob_parts_test.cpp
+  core/scene/contour_operations_test.cpp
+  core/scene/contour_parts_test.cpp
   core/scene/hierarchy_test.cpp
   core/scene/part_motion_test.cpp
   core/scene/picking_test.cpp

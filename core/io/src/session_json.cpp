@@ -21,6 +21,14 @@ PartId part_id(const json& o, const char* key, const std::string& where, bool re
   return static_cast<PartId>(v);
 }
 
+/// "alternative": 1 the best (as `inkshape complete` numbers them), stored from 0.
+int alternative(const json& o, const std::string& where) {
+  if (!o.contains("alternative")) return 0;
+  const double v = finite_number(o["alternative"], where + ".alternative");
+  if (v < 1 || v != std::floor(v) || v > 64) throw InvalidInput(where + ".alternative: expected 1, 2, ...");
+  return static_cast<int>(v) - 1;
+}
+
 Eigen::Vector3d vec3(const json& v, const std::string& where) {
   if (!v.is_array() || v.size() != 3) throw InvalidInput(where + ": expected [x, y, z]");
   return {finite_number(v[0], where), finite_number(v[1], where), finite_number(v[2], where)};
@@ -101,6 +109,16 @@ Operation parse_operation(const json& o, const std::string& where) {
   }
   if (name == "oversketch") return op::Oversketch{part_id(o, "part", where, false), detail::stroke_from_json(o, where)};
   if (name == "delete") return op::Delete{part_id(o, "part", where, false)};
+  if (name == "mode") {
+    const std::optional<Mode> m =
+        o.contains("mode") && o["mode"].is_string() ? parse_mode(o["mode"].get<std::string>()) : std::nullopt;
+    if (!m) throw InvalidInput(where + ".mode: expected blobs, contour or curves");
+    return op::ModeOp{*m};
+  }
+  if (name == "contour_stroke") return op::ContourStroke{detail::stroke_from_json(o, where)};
+  if (name == "complete") return op::Complete{alternative(o, where)};
+  if (name == "choose_alternative")
+    return op::ChooseAlternative{part_id(o, "part", where, false), alternative(o, where)};
   if (name == "undo") return op::Undo{};
   if (name == "redo") return op::Redo{};
   throw InvalidInput(where + ": unknown operation \"" + name + "\"");
@@ -146,6 +164,13 @@ json operation_json(const Operation& operation) {
     stroke_into(s->target);
   }
   if (auto* d = std::get_if<op::Delete>(&operation)) part_into(d->part);
+  if (auto* m = std::get_if<op::ModeOp>(&operation)) o["mode"] = std::string(mode_name(m->mode));
+  if (auto* c = std::get_if<op::ContourStroke>(&operation)) stroke_into(c->stroke);
+  if (auto* c = std::get_if<op::Complete>(&operation)) o["alternative"] = c->alternative + 1;
+  if (auto* c = std::get_if<op::ChooseAlternative>(&operation)) {
+    part_into(c->part);
+    o["alternative"] = c->alternative + 1;
+  }
   return o;
 }
 

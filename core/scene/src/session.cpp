@@ -17,6 +17,7 @@ OperationResult Session::run(const Operation& operation, SessionState& s) const 
   OperationResult r;
   r.operation = operation_name(operation);
   const BlobModelling blobs{options_.blobs, options_.hierarchy};
+  const ContourModelling contour{options_.canvas, options_.contour};
   std::visit(
       [&](const auto& o) {
         using T = std::decay_t<decltype(o)>;
@@ -24,6 +25,8 @@ OperationResult Session::run(const Operation& operation, SessionState& s) const 
           // Handled by apply: they move between states instead of making one.
         } else if constexpr (requires { apply_operation(o, s, r); }) {
           apply_operation(o, s, r);
+        } else if constexpr (requires { apply_operation(o, s, contour, r); }) {
+          apply_operation(o, s, contour, r);
         } else {
           apply_operation(o, s, blobs, r);
         }

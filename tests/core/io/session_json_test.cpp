@@ -28,6 +28,29 @@ TEST(SessionJson, SaveLoadReplayGivesTheSameMeshes) {
   EXPECT_EQ(to_session_json(replayed.options().canvas, replayed.log()), text);
 }
 
+// Contour mode in a session (seed ch. 3): the mode switch, the drawing's strokes, the completion and
+// the choice of alternative replay to the same scene, blobs and contour surfaces together.
+TEST(SessionJson, ContourOperationsReplayToTheSameScene) {
+  SessionOptions o;
+  o.canvas = sketch("bean").canvas;
+  Session s(o);
+  s.apply(op::StrokeOp{circle_stroke(150, 150, 60)});
+  s.apply(op::ModeOp{Mode::contour});
+  s.apply(op::ContourStroke{sketch("bean").strokes[0]});
+  s.apply(op::Complete{0});
+  s.apply(op::Translate{kNoPart, 15, 5, false, {0, 0}});
+  s.apply(op::ChooseAlternative{2, 0});
+  s.apply(op::ModeOp{Mode::blobs});
+  const std::string text = to_session_json(s.options().canvas, s.log());
+  EXPECT_NE(text.find("\"contour_stroke\""), std::string::npos);
+  const SessionDocument doc = parse_session_json(text);
+  ASSERT_EQ(doc.operations.size(), s.log().size());
+  EXPECT_TRUE(std::holds_alternative<op::ChooseAlternative>(doc.operations[5]));
+  const Session replayed = replay_session(doc);
+  EXPECT_EQ(replayed.scene(), s.scene());
+  EXPECT_EQ(to_session_json(replayed.options().canvas, replayed.log()), text);
+}
+
 TEST(SessionJson, ASketchIsASessionOfStrokes) {
   const SessionDocument doc = parse_session_json(test::read_file("sketches/two_blobs.json"));
   EXPECT_EQ(doc.sketch.strokes.size(), 2u);
@@ -48,6 +71,15 @@ TEST(SessionJson, BadDocumentsNameTheOperation) {
       error("{\"inkshape\":\"session/1\",\"operations\":[{\"op\":\"fly\"}]}").find("operations[0]: unknown operation"),
       std::string::npos);
   EXPECT_NE(error("{\"inkshape\":\"session/1\",\"operations\":[{\"op\":\"undo\"}]}").find("nothing to undo"),
+            std::string::npos);
+  EXPECT_NE(error("{\"inkshape\":\"session/1\",\"operations\":[{\"op\":\"mode\",\"mode\":\"sideways\"}]}")
+                .find("operations[0].mode: expected blobs, contour or curves"),
+            std::string::npos);
+  EXPECT_NE(error("{\"inkshape\":\"session/1\",\"operations\":[{\"op\":\"complete\"}]}")
+                .find("operations[0] (complete): nothing is drawn"),
+            std::string::npos);
+  EXPECT_NE(error("{\"inkshape\":\"session/1\",\"operations\":[{\"op\":\"complete\",\"alternative\":0}]}")
+                .find("alternative: expected 1, 2"),
             std::string::npos);
   EXPECT_NE(error("{\"inkshape\":\"session/1\",\"operations\":[{\"op\":\"merge\",\"parts\":[1,2]}]}")
                 .find("operations[0] (merge)"),

@@ -33,6 +33,9 @@ struct BlobPayload {
 struct ContourPayload {
   std::vector<Stroke> strokes;  // canvas pixels
   int alternative = 0;          // the completion configuration, 0 the best
+  /// Where the part frame sat in the sketching view's world when the surface was built (its centre
+  /// of mass): a rebuilt surface, placed the same way, follows every move since.
+  Eigen::Vector3d built_at = Eigen::Vector3d::Zero();
   friend bool operator==(const ContourPayload&, const ContourPayload&) = default;
 };
 

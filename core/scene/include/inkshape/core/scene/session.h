@@ -6,6 +6,7 @@
 
 #include "inkshape/core/blobs/blob.h"
 #include "inkshape/core/scene/blob_operations.h"
+#include "inkshape/core/scene/contour_operations.h"
 #include "inkshape/core/scene/hierarchy.h"
 #include "inkshape/core/scene/scene.h"
 #include "inkshape/core/scene/scene_operations.h"
@@ -19,7 +20,8 @@ namespace inkshape::core {
 /// system's (blob_operations.h; the contour and curves systems add theirs here). Parts are named
 /// by id; ids are assigned in order, so a replay of the same operations names the same parts.
 using Operation = std::variant<op::ViewOp, op::Select, op::Translate, op::Rotate, op::Delete, op::Undo, op::Redo,
-                               op::StrokeOp, op::Symmetrize, op::Merge, op::MergeGuided, op::Oversketch>;
+                               op::StrokeOp, op::Symmetrize, op::Merge, op::MergeGuided, op::Oversketch, op::ModeOp,
+                               op::ContourStroke, op::Complete, op::ChooseAlternative>;
 
 /// The operation's name as the session document spells it.
 std::string operation_name(const Operation& op);
@@ -28,6 +30,7 @@ struct SessionOptions {
   Canvas canvas;
   BlobOptions blobs;
   HierarchyOptions hierarchy;
+  ContourSurfaceOptions contour;
   std::size_t max_undo = 200;
 };
 

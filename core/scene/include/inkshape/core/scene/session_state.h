@@ -6,6 +6,8 @@
 
 #include "inkshape/core/scene/hierarchy.h"
 #include "inkshape/core/scene/scene.h"
+#include "inkshape/core/sketch/sketch.h"
+#include "inkshape/core/sketch/stroke.h"
 #include "inkshape/core/sketch/view.h"
 
 namespace inkshape::core {
@@ -17,6 +19,8 @@ struct SessionState {
   Scene scene;
   View view;
   PartId selected = kNoPart;
+  Mode mode = Mode::blobs;              // what a pen stroke does (seed ch. 3, 4, 5)
+  std::vector<Stroke> contour_strokes;  // contour mode: the visible contours drawn since the last completion
 };
 
 /// What one operation did: for the report, the log and the viewer's flash.
@@ -28,6 +32,9 @@ struct OperationResult {
   double milliseconds = 0;
   /// Stage timings of a stroke: fit, polygonize, hierarchy (milliseconds).
   std::vector<std::pair<std::string, double>> stages;
+  /// What the user should see about it, when there is something to say (a contour drawing's
+  /// completion: its tees, cusps and configurations, or why it cannot be completed yet).
+  std::string message;
 };
 
 /// The part an operation names, kNoPart meaning the selected one. Throws InvalidOperation when

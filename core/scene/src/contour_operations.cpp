@@ -1,0 +1,75 @@
+#include "inkshape/core/scene/contour_operations.h"
+
+#include <string>
+
+#include "inkshape/core/scene/contour_parts.h"
+#include "inkshape/core/sketch/errors.h"
+
+namespace inkshape::core {
+
+namespace {
+
+Sketch drawing(const std::vector<Stroke>& strokes, const Canvas& canvas) { return {canvas, Mode::contour, strokes}; }
+
+std::string summary(const FiguralCompletion& f) {
+  return std::to_string(f.junctions.tees()) + " tees, " + std::to_string(f.junctions.cusps()) + " cusps; " +
+         std::to_string(f.configurations.size()) + " configurations";
+}
+
+ContourSurface build(const std::vector<Stroke>& strokes, int alternative, const ContourModelling& m,
+                     OperationResult& r) {
+  ContourSurfaceOptions o = m.contour;
+  o.alternative = alternative;
+  ContourSurface surface = build_contour_surface(drawing(strokes, m.canvas), o);
+  const ContourStageTimes& t = surface.times;
+  r.stages = {{"completion", t.completion}, {"triangulation", t.triangulation}, {"paneling", t.panels + t.paneling},
+              {"embedding", t.embedding},   {"inflation", t.inflation},         {"remeshing", t.remeshing}};
+  r.message = summary(surface.completion) + "; alternative " + std::to_string(alternative + 1) + " of " +
+              std::to_string(surface.completion.configurations.size());
+  return surface;
+}
+
+}  // namespace
+
+void apply_operation(const op::ModeOp& o, SessionState& s, const ContourModelling&, OperationResult& r) {
+  if (o.mode == Mode::curves) throw InvalidOperation("curves mode is not available yet");
+  s.mode = o.mode;
+  r.message = "mode: " + std::string(mode_name(o.mode));
+}
+
+// seed §3.4.
+void apply_operation(const op::ContourStroke& o, SessionState& s, const ContourModelling& m, OperationResult& r) {
+  s.contour_strokes.push_back(o.stroke);
+  try {
+    r.message = summary(complete_figure(drawing(s.contour_strokes, m.canvas), m.contour.completion));
+  } catch (const UncompletableDrawing& e) {
+    r.message = "not completable yet: " + std::string(e.what());
+  }
+}
+
+// seed §3.5-3.7.
+void apply_operation(const op::Complete& o, SessionState& s, const ContourModelling& m, OperationResult& r) {
+  if (s.contour_strokes.empty()) throw InvalidOperation("nothing is drawn in contour mode to complete");
+  const ContourSurface surface = build(s.contour_strokes, o.alternative, m, r);
+  const PartId id = add_contour_surface(s.scene, surface, s.contour_strokes, "contour");
+  s.contour_strokes.clear();
+  s.selected = id;
+  r.created.push_back(id);
+}
+
+// seed §3.8.
+void apply_operation(const op::ChooseAlternative& o, SessionState& s, const ContourModelling& m, OperationResult& r) {
+  const PartId id = resolve_part(o.part, s);
+  const ContourPayload* payload = s.scene.part(id).contour();
+  if (!payload) throw InvalidOperation("part " + std::to_string(id) + " is not a contour surface");
+  const ContourPayload rebuilt{payload->strokes, o.alternative, payload->built_at};
+  const ContourSurface surface = build(rebuilt.strokes, o.alternative, m, r);
+  // In place: the new surface in the part's frame as the first one was placed in it, so the part
+  // keeps every move and turn made since.
+  const Eigen::Isometry3d to_local(Eigen::Translation3d(-rebuilt.built_at));
+  s.scene.edit(id).shape = make_shape(surface.mesh.transformed(to_local), rebuilt);
+  r.created.push_back(id);
+  r.removed.push_back(id);
+}
+
+}  // namespace inkshape::core

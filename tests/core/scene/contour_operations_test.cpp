@@ -1,0 +1,112 @@
+#include "inkshape/core/scene/contour_operations.h"
+
+#include <gtest/gtest.h>
+
+#include "inkshape/core/geometry/mesh_topology.h"
+#include "inkshape/core/scene/session.h"
+#include "inkshape/core/sketch/errors.h"
+
+#include "blob_fixtures.h"
+
+namespace inkshape::core {
+namespace {
+
+using namespace test_fixtures;
+
+Session contour_session() {
+  SessionOptions o;
+  o.canvas = sketch("bean").canvas;
+  Session s(o);
+  s.apply(op::ModeOp{Mode::contour});
+  return s;
+}
+
+TEST(ContourOperations, StrokesCompleteAtOnceAndCompleteBuildsOneSurface) {
+  Session s = contour_session();
+  const OperationResult drawn = s.apply(op::ContourStroke{sketch("bean").strokes[0]});
+  EXPECT_EQ(drawn.message, "1 tees, 1 cusps; 1 configurations");
+  EXPECT_EQ(s.scene().size(), 0u);
+  const OperationResult built = s.apply(op::Complete{});
+  ASSERT_EQ(built.created.size(), 1u);
+  const Part& p = s.scene().part(built.created[0]);
+  ASSERT_NE(p.contour(), nullptr);
+  EXPECT_EQ(p.contour()->strokes, sketch("bean").strokes);
+  EXPECT_EQ(s.selected(), p.id);
+  const MeshTopology t = mesh_topology(p.mesh());
+  EXPECT_TRUE(t.closed && t.manifold && t.oriented);
+  EXPECT_EQ(t.genus, 0);
+  // A new drawing begins: completing again has nothing to build.
+  EXPECT_THROW(s.apply(op::Complete{}), InvalidOperation);
+}
+
+// A drawing in progress often cannot be completed yet: the stroke is kept and the reason shown; only
+// completing it fails, with the reason, and leaves everything as it was.
+TEST(ContourOperations, AnIncompleteDrawingSaysWhyAndIsNotBuilt) {
+  Session s = contour_session();
+  const OperationResult r = s.apply(op::ContourStroke{sketch("open_segment").strokes[0]});
+  EXPECT_NE(r.message.find("not completable yet: open segment"), std::string::npos) << r.message;
+  const std::size_t log = s.log().size();
+  try {
+    s.apply(op::Complete{});
+    FAIL() << "no error";
+  } catch (const UncompletableDrawing& e) {
+    EXPECT_EQ(e.reason(), UncompletableDrawing::Reason::open_segment);
+  }
+  EXPECT_EQ(s.scene().size(), 0u);
+  EXPECT_EQ(s.log().size(), log);
+  EXPECT_THROW(s.apply(op::ContourStroke{Stroke{{{10, 10}, {10, 10}}}}), InvalidInput);
+}
+
+TEST(ContourOperations, ChoosingAnAlternativeRebuildsThePartInPlace) {
+  Session s = contour_session();
+  s.apply(op::ContourStroke{sketch("bean").strokes[0]});
+  const PartId id = s.apply(op::Complete{}).created[0];
+  s.apply(op::Translate{id, 30, 10, false, {0, 0}});
+  const Scene before = s.scene();
+  s.apply(op::ChooseAlternative{id, 0});
+  EXPECT_EQ(s.scene().ids(), before.ids());
+  EXPECT_TRUE(s.scene().world_transform(id).isApprox(before.world_transform(id)));
+  ASSERT_EQ(s.scene().part(id).mesh().positions.size(), before.part(id).mesh().positions.size());
+  for (std::size_t v = 0; v < before.part(id).mesh().positions.size(); ++v)
+    EXPECT_LT((s.scene().part(id).mesh().positions[v] - before.part(id).mesh().positions[v]).norm(), 1e-9);
+  // The bean has one configuration: a second does not exist, and nothing changes.
+  const Scene rebuilt = s.scene();
+  EXPECT_THROW(s.apply(op::ChooseAlternative{id, 1}), InvalidInput);
+  EXPECT_EQ(s.scene(), rebuilt);
+  s.apply(op::StrokeOp{circle_stroke(150, 150, 60)});
+  EXPECT_THROW(s.apply(op::ChooseAlternative{kNoPart, 0}), InvalidOperation);  // a blob is selected
+}
+
+// Both kinds of parts live in one scene; undo across a mode switch restores the previous state
+// exactly, the drawing in progress included.
+TEST(ContourOperations, ModesShareTheSceneAndUndoCrossesThem) {
+  SessionOptions o;
+  o.canvas = sketch("bean").canvas;
+  Session s(o);
+  s.apply(op::StrokeOp{circle_stroke(150, 150, 60)});
+  const Scene blobs_only = s.scene();
+  s.apply(op::ModeOp{Mode::contour});
+  s.apply(op::ContourStroke{sketch("bean").strokes[0]});
+  s.apply(op::Complete{});
+  EXPECT_EQ(s.scene().size(), 2u);
+  int blobs = 0, contours = 0;
+  for (PartId id : s.scene().ids()) {
+    blobs += s.scene().part(id).blob() != nullptr;
+    contours += s.scene().part(id).contour() != nullptr;
+  }
+  EXPECT_EQ(blobs, 1);
+  EXPECT_EQ(contours, 1);
+  s.apply(op::Undo{});  // the completion
+  EXPECT_EQ(s.scene(), blobs_only);
+  s.apply(op::Undo{});  // the contour stroke
+  s.apply(op::Undo{});  // the mode switch
+  EXPECT_EQ(s.scene(), blobs_only);
+  s.apply(op::Redo{});
+  s.apply(op::Redo{});
+  s.apply(op::Redo{});
+  EXPECT_EQ(s.scene().size(), 2u);
+  EXPECT_THROW(s.apply(op::ModeOp{Mode::curves}), InvalidOperation);
+}
+
+}  // namespace
+}  // namespace inkshape::core
