@@ -227,6 +227,10 @@ if(XVFB_RUN)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/live_blobs.sh ${PROJECT_BINARY_DIR} ${SKETCHES}/animal_blobs.json
             ${CMAKE_CURRENT_BINARY_DIR}/e2e_live_blobs $<TARGET_FILE:screenshot_iou>)
   set_tests_properties(e2e.live_blobs PROPERTIES TIMEOUT 180)
+  add_test(NAME e2e.live_contour
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/live_contour.sh ${PROJECT_BINARY_DIR} ${SKETCHES}/bean.json
+            ${CMAKE_CURRENT_BINARY_DIR}/e2e_live_contour $<TARGET_FILE:screenshot_iou>)
+  set_tests_properties(e2e.live_contour PROPERTIES TIMEOUT 180)
   add_test(NAME e2e.kiosk_fullscreen
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/fullscreen.sh ${PROJECT_BINARY_DIR} ${SKETCHES}/two_blobs.json
             ${CMAKE_CURRENT_BINARY_DIR}/e2e_fullscreen)

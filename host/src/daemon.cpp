@@ -81,7 +81,10 @@ struct Daemon::Impl {
     session_ = std::make_unique<core::Session>(session_options_);
     GestureConfig gc;
     auto b = parse_button_action(o_.barrel), sb = parse_button_action(o_.secondary_barrel);
-    if (!b || !sb) return make_error("button actions are none, drag, undo, redo or next_mode");
+    if (!b || !sb) return make_error("button actions are none, drag, undo, redo, next_mode or complete");
+    const std::optional<core::Mode> mode = core::parse_mode(o_.mode);
+    if (!mode || *mode == core::Mode::curves) return make_error("--mode is blobs or contour");
+    if (*mode != core::Mode::blobs) session_->apply(core::op::ModeOp{*mode});
     gc.barrel = *b;
     gc.secondary_barrel = *sb;
     gestures_ = GestureMapper(gc);
@@ -140,7 +143,9 @@ struct Daemon::Impl {
     }
   }
 
-  void status(const std::string& text) { server_->publish(protocol::StatusMessage{"blobs", text}); }
+  void status(const std::string& text) {
+    server_->publish(protocol::StatusMessage{std::string(core::mode_name(session_->mode())), text});
+  }
 
   // The pen path: never waits on the model, a viewer or the disk.
   void input_loop() {
@@ -201,11 +206,14 @@ struct Daemon::Impl {
     }
   }
 
-  // Applies one operation; a failure is logged and shown, and the daemon goes on.
+  // Applies one operation; a failure is logged and shown, and the daemon goes on. What the
+  // operation has to say (a contour drawing's completion) goes to the status line.
   bool apply(const core::Operation& op) {
     try {
       const core::OperationResult r = session_->apply(op);
-      log_(LogLevel::info, r.operation + " (" + std::to_string(static_cast<int>(r.milliseconds)) + " ms)");
+      log_(LogLevel::info, r.operation + " (" + std::to_string(static_cast<int>(r.milliseconds)) + " ms)" +
+                               (r.message.empty() ? "" : ": " + r.message));
+      if (!r.message.empty()) status(r.message);
       return true;
     } catch (const std::exception& e) {
       log_(LogLevel::warning, core::operation_name(op) + " ignored: " + e.what());
@@ -214,12 +222,38 @@ struct Daemon::Impl {
     }
   }
 
+  /// Contour mode (seed §3.5-3.7): builds the drawing in progress, once per drawing (a drawing
+  /// that cannot be completed says why and waits for more strokes).
+  void complete_drawing() {
+    if (session_->mode() != core::Mode::contour || session_->contour_strokes().empty()) return;
+    if (completion_tried_ == session_->log().size()) return;
+    completion_tried_ = session_->log().size();
+    apply(core::op::Complete{});
+  }
+
+  /// The pen has been away complete_after_s: the drawing is done.
+  bool complete_if_pen_away() {
+    if (o_.complete_after_s <= 0 || session_->mode() != core::Mode::contour) return false;
+    const auto away = Clock::now() - Clock::time_point(Clock::duration(last_pen_.load()));
+    if (away < std::chrono::duration<double>(o_.complete_after_s)) return false;
+    const std::size_t before = session_->log().size();
+    complete_drawing();
+    return session_->log().size() != before;
+  }
+
+  void switch_mode(core::Mode m) {
+    if (session_->mode() != m) apply(core::op::ModeOp{m});
+  }
+
   void handle(const Gesture& g) {
     const core::Scene& scene = session_->scene();
     const core::View& view = session_->view();
-    if (auto* d = std::get_if<gesture::Draw>(&g))
-      apply(core::op::StrokeOp{d->stroke});
-    else if (auto* e = std::get_if<gesture::Erase>(&g)) {
+    if (auto* d = std::get_if<gesture::Draw>(&g)) {
+      if (session_->mode() == core::Mode::contour)
+        apply(core::op::ContourStroke{d->stroke});
+      else
+        apply(core::op::StrokeOp{d->stroke});
+    } else if (auto* e = std::get_if<gesture::Erase>(&g)) {
       const core::PartId id = core::part_at(scene, view, e->x, e->y);
       if (id != core::kNoPart) apply(core::op::Delete{id});
     } else if (auto* drag = std::get_if<gesture::Drag>(&g)) {
@@ -231,7 +265,9 @@ struct Daemon::Impl {
     else if (std::holds_alternative<gesture::Redo>(g))
       apply(core::op::Redo{});
     else if (std::holds_alternative<gesture::NextMode>(g))
-      status("only blobs mode is available in this version");
+      switch_mode(session_->mode() == core::Mode::blobs ? core::Mode::contour : core::Mode::blobs);
+    else if (std::holds_alternative<gesture::Complete>(g))
+      complete_drawing();
   }
 
   void handle_commands() {
@@ -243,11 +279,33 @@ struct Daemon::Impl {
         apply(core::op::Redo{});
       else if (c.kind == K::export_scene)
         export_scene(c.argument);
-      else if (c.kind == K::mode)
-        status(c.argument == "blobs" ? "mode: blobs" : "mode \"" + c.argument + "\" is not available yet");
-      else
-        status("no alternative completions in blobs mode");
+      else if (c.kind == K::mode) {
+        const std::optional<core::Mode> m =
+            c.argument == "next" ? (session_->mode() == core::Mode::blobs ? core::Mode::contour : core::Mode::blobs)
+                                 : core::parse_mode(c.argument);
+        if (m)
+          switch_mode(*m);
+        else
+          status("no mode \"" + c.argument + "\" (blobs, contour, curves)");
+      } else {
+        choose_alternative(c.argument);
+      }
     }
+  }
+
+  /// The viewer's choose_alternative command: "next" cycles, a number (1 the best) picks, on the
+  /// selected contour surface (seed §3.8).
+  void choose_alternative(const std::string& argument) {
+    const core::PartId id = session_->selected();
+    const core::ContourPayload* c =
+        id != core::kNoPart && session_->scene().contains(id) ? session_->scene().part(id).contour() : nullptr;
+    if (!c) return status("select a contour surface to choose its alternative");
+    int k = 0;
+    if (argument == "next" || argument.empty())
+      k = c->alternative + 1;
+    else if (std::sscanf(argument.c_str(), "%d", &k) == 1)
+      k -= 1;
+    if (!apply(core::op::ChooseAlternative{id, k}) && argument == "next") apply(core::op::ChooseAlternative{id, 0});
   }
 
   void publish_changes(bool input_ended) {
@@ -255,7 +313,9 @@ struct Daemon::Impl {
     for (core::PartId id : ch.removed) server_->publish_remove(id);
     for (core::PartId id : ch.changed) server_->publish_mesh(mesh_frame(session_->scene(), id));
     server_->publish(protocol::SceneEnd{static_cast<std::uint32_t>(session_->scene().size()), input_ended});
-    status(std::to_string(session_->scene().size()) + " parts" + (input_ended ? "; input ended" : ""));
+    const std::size_t drawn = session_->contour_strokes().size();
+    status(std::to_string(session_->scene().size()) + " parts" +
+           (drawn > 0 ? "; " + std::to_string(drawn) + " contours drawn" : "") + (input_ended ? "; input ended" : ""));
   }
 
   /// The scene and session as they are now, to `dir` (the export folder by default), written by
@@ -324,16 +384,22 @@ struct Daemon::Impl {
 
   void model_loop() {
     std::optional<Work> w;
-    const auto tick = std::chrono::milliseconds(
-        o_.idle_reset_s > 0 ? std::clamp(static_cast<long>(o_.idle_reset_s * 250), 50L, 1000L) : 60'000L);
-    while (queue_.pop(w, stop_, tick)) {
+    long tick_ms = o_.idle_reset_s > 0 ? std::clamp(static_cast<long>(o_.idle_reset_s * 250), 50L, 1000L) : 60'000L;
+    if (o_.complete_after_s > 0)
+      tick_ms = std::min(tick_ms, std::clamp(static_cast<long>(o_.complete_after_s * 250), 20L, 1000L));
+    while (queue_.pop(w, stop_, std::chrono::milliseconds(tick_ms))) {
       if (!w) {
+        if (complete_if_pen_away()) {
+          publish_changes(false);
+          export_scene();
+        }
         reset_if_idle();
         continue;
       }
       handle_commands();
       if (w->kind == Work::Kind::gesture) handle(w->gesture);
       const bool ended = w->kind == Work::Kind::input_ended;
+      if (ended) complete_drawing();  // the input is over: so is the drawing
       publish_changes(ended);
       export_scene();
       if (ended && o_.once) {
@@ -358,6 +424,7 @@ struct Daemon::Impl {
   core::SessionOptions session_options_;
   SceneWriter writer_;
   std::atomic<Clock::rep> last_pen_{Clock::now().time_since_epoch().count()};
+  std::size_t completion_tried_ = static_cast<std::size_t>(-1);  // the session log's size at the last try
   std::atomic<bool> stop_{false}, finished_{false};
   std::thread model_, input_;
 };

@@ -56,7 +56,7 @@ Expected<void> apply_four_numbers(const std::string& k, const std::string& v, Op
   return Ok{};
 }
 
-/// idle-reset (seconds, >= 0) and archive-keep (a count).
+/// idle-reset and complete-after (seconds, >= 0) and archive-keep (a count).
 Expected<void> apply_kiosk_number(const std::string& k, const std::string& v, Options& o) {
   char* end = nullptr;
   const double x = std::strtod(v.c_str(), &end);
@@ -64,6 +64,8 @@ Expected<void> apply_kiosk_number(const std::string& k, const std::string& v, Op
     return make_error(k + " needs a number >= 0, got \"" + v + "\"");
   if (k == "idle-reset")
     o.idle_reset_s = x;
+  else if (k == "complete-after")
+    o.complete_after_s = x;
   else if (x != static_cast<double>(static_cast<std::size_t>(x)))
     return make_error("archive-keep needs a whole number");
   else
@@ -82,7 +84,8 @@ Expected<void> apply_config(const std::string& path, Options& o) {
       {"canvas", &Options::canvas},     {"export", &Options::export_dir},
       {"socket", &Options::socket},     {"log-level", &Options::log_level},
       {"quirks", &Options::quirks_dir}, {"device", &Options::device},
-      {"barrel", &Options::barrel},     {"secondary-barrel", &Options::secondary_barrel}};
+      {"barrel", &Options::barrel},     {"secondary-barrel", &Options::secondary_barrel},
+      {"mode", &Options::mode}};
   for (const util::ConfigLine& line : *lines) {
     const std::string where = path + ":" + std::to_string(line.number) + ": ";
     const auto* text_key =
@@ -92,7 +95,7 @@ Expected<void> apply_config(const std::string& path, Options& o) {
     } else if (line.key == "fullscreen") {
       // The viewer's key (inkshape-view --config reads it); checked here so a typo is an error.
       if (!util::parse_config_bool(line.value)) return make_error(where + "fullscreen needs true or false");
-    } else if (line.key == "idle-reset" || line.key == "archive-keep") {
+    } else if (line.key == "idle-reset" || line.key == "archive-keep" || line.key == "complete-after") {
       if (auto r = apply_kiosk_number(line.key, line.value, o); !r) return make_error(where + r.error().message);
     } else if (line.key == "active-area" || line.key == "pressure-curve") {
       if (auto r = apply_four_numbers(line.key, line.value, o); !r) return make_error(where + r.error().message);
@@ -176,11 +179,19 @@ int main(int argc, char** argv) {
                  "folder where scene.glb, scene.obj and session.json are written after each change");
   app.add_option("--config", o.config,
                  "kiosk config file (key = value: canvas, active-area, pressure-curve, export, socket, log-level, "
-                 "quirks, device, barrel, secondary-barrel, idle-reset, archive-keep)");
+                 "quirks, device, barrel, secondary-barrel, idle-reset, archive-keep, mode, complete-after)");
   app.add_option("--log-level", o.log_level, "error, warning, info or debug")->capture_default_str();
   app.add_option("--canvas", o.canvas, "canvas size WxH in pixels")->capture_default_str();
   app.add_option("--quirks", o.quirks_dir, "folder of .quirks files (default: the bundled ones)");
-  app.add_option("--barrel", o.barrel, "what the barrel button does: drag, undo, redo, next_mode, none")
+  app.add_option("--barrel", o.barrel, "what the barrel button does: drag, undo, redo, next_mode, complete, none")
+      ->capture_default_str();
+  app.add_option("--mode", o.mode, "the mode the session starts in: blobs or contour (next_mode switches)")
+      ->check(CLI::IsMember({"blobs", "contour"}))
+      ->capture_default_str();
+  app.add_option("--complete-after", o.complete_after_s,
+                 "contour mode: complete the drawing once the pen has been away this many seconds (0: only by a "
+                 "complete button, or when the input ends)")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   app.add_option("--secondary-barrel", o.secondary_barrel, "what the second button does")->capture_default_str();
   app.add_option("--idle-reset", o.idle_reset_s,

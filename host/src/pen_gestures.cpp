@@ -10,6 +10,7 @@ std::optional<ButtonAction> parse_button_action(const std::string& s) {
   if (s == "undo") return ButtonAction::undo;
   if (s == "redo") return ButtonAction::redo;
   if (s == "next_mode") return ButtonAction::next_mode;
+  if (s == "complete") return ButtonAction::complete;
   return std::nullopt;
 }
 
@@ -26,6 +27,7 @@ void GestureMapper::feed(const StrokeEvent& e, std::vector<Gesture>& out) {
         case ButtonAction::undo: out.push_back(gesture::Undo{}); break;
         case ButtonAction::redo: out.push_back(gesture::Redo{}); break;
         case ButtonAction::next_mode: out.push_back(gesture::NextMode{}); break;
+        case ButtonAction::complete: out.push_back(gesture::Complete{}); break;
         case ButtonAction::drag:
         case ButtonAction::none: break;
       }

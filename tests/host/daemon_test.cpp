@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <mutex>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -71,6 +72,49 @@ TEST(Daemon, IdleResetArchivesTheSessionAndKeepsTheNewestArchives) {
   // The live session was cleared: what is left to export is an empty scene.
   const std::string live = test::read_file_abs(o.export_dir + "/session.json");
   EXPECT_EQ(live.find("\"op\": \"stroke\""), std::string::npos) << live;
+  std::filesystem::remove_all(dir);
+}
+
+// Contour mode live (seed ch. 3): each pen-up adds a visible contour, and once the pen has been
+// away complete_after_s the drawing becomes a surface, without the input ending (a tablet's never
+// does).
+TEST(Daemon, ContourModeCompletesTheDrawingWhenThePenStaysAway) {
+  const auto dir = std::filesystem::temp_directory_path() / ("inkshape_contour_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  const core::Sketch sketch = core::parse_sketch_json(test::read_file("sketches/bean.json"));
+  auto source = std::make_unique<test::VisitorsSource>(std::vector<host::Recording>{replay::synthesize_trace(sketch)},
+                                                       std::chrono::milliseconds(100));
+  DaemonOptions o;
+  o.socket = (dir / "s.sock").string();
+  o.export_dir = (dir / "export").string();
+  o.mode = "contour";
+  o.complete_after_s = 0.3;
+  std::filesystem::create_directories(dir);
+  std::vector<std::string> log;
+  std::mutex log_mutex;
+  Daemon d(o, [&](LogLevel, const std::string& m) {
+    std::lock_guard lock(log_mutex);
+    log.push_back(m);
+  });
+  ASSERT_TRUE(d.start(std::move(source)));
+  const auto deadline = Clock::now() + std::chrono::seconds(15);
+  auto session = [&] {
+    std::error_code ec;
+    return std::filesystem::exists(o.export_dir + "/session.json", ec)
+               ? test::read_file_abs(o.export_dir + "/session.json")
+               : std::string();
+  };
+  while (Clock::now() < deadline && session().find("\"op\": \"complete\"") == std::string::npos)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  d.shutdown();
+  const std::string text = session();
+  EXPECT_NE(text.find("\"op\": \"mode\""), std::string::npos) << text.substr(0, 400);
+  EXPECT_NE(text.find("\"op\": \"contour_stroke\""), std::string::npos);
+  EXPECT_NE(text.find("\"op\": \"complete\""), std::string::npos);
+  std::lock_guard lock(log_mutex);
+  EXPECT_TRUE(std::any_of(log.begin(), log.end(), [](const std::string& m) {
+    return m.find("contour_stroke") != std::string::npos && m.find("1 tees, 1 cusps") != std::string::npos;
+  }));
   std::filesystem::remove_all(dir);
 }
 

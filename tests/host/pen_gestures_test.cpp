@@ -87,6 +87,13 @@ TEST(PenGestures, ButtonClicksAndTaps) {
   EXPECT_TRUE(std::holds_alternative<gesture::Draw>(out[1]));
   EXPECT_EQ(parse_button_action("redo"), ButtonAction::redo);
   EXPECT_FALSE(parse_button_action("fly"));
+  // Contour mode's button: complete the drawing now.
+  out.clear();
+  GestureMapper c({.barrel = ButtonAction::drag, .secondary_barrel = *parse_button_action("complete")});
+  c.feed(button(PenButton::secondary_barrel, true), out);
+  c.feed(button(PenButton::secondary_barrel, false), out);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_TRUE(std::holds_alternative<gesture::Complete>(out[0]));
 }
 
 }  // namespace

@@ -166,6 +166,8 @@ void on_key(GLFWwindow* w, int key, int, int action, int) {
     case GLFW_KEY_U: s.client->send(protocol::Command{K::undo, ""}); break;
     case GLFW_KEY_Y: s.client->send(protocol::Command{K::redo, ""}); break;
     case GLFW_KEY_E: s.client->send(protocol::Command{K::export_scene, ""}); break;
+    case GLFW_KEY_M: s.client->send(protocol::Command{K::mode, "next"}); break;
+    case GLFW_KEY_A: s.client->send(protocol::Command{K::choose_alternative, "next"}); break;
     case GLFW_KEY_ESCAPE:
     case GLFW_KEY_Q: glfwSetWindowShouldClose(w, GLFW_TRUE); break;
     default: break;

@@ -24,11 +24,12 @@ struct Drag {
 struct Undo {};
 struct Redo {};
 struct NextMode {};
+struct Complete {};  // contour mode: build the drawing in progress (seed §3.5-3.7)
 }  // namespace gesture
-using Gesture =
-    std::variant<gesture::Draw, gesture::Erase, gesture::Drag, gesture::Undo, gesture::Redo, gesture::NextMode>;
+using Gesture = std::variant<gesture::Draw, gesture::Erase, gesture::Drag, gesture::Undo, gesture::Redo,
+                             gesture::NextMode, gesture::Complete>;
 
-enum class ButtonAction { none, drag, undo, redo, next_mode };
+enum class ButtonAction { none, drag, undo, redo, next_mode, complete };
 
 /// Which button does what (configurable in the kiosk config file).
 struct GestureConfig {
@@ -38,12 +39,12 @@ struct GestureConfig {
   double min_stroke_px = 6.0;
 };
 
-/// Parses "none|drag|undo|redo|next_mode".
+/// Parses "none|drag|undo|redo|next_mode|complete".
 std::optional<ButtonAction> parse_button_action(const std::string& s);
 
 /// A pure state machine from stroke events to gestures: tip strokes draw, the eraser end erases
 /// what its stroke starts on, a tip stroke with a "drag" button held drags, a click of an
-/// undo/redo/next_mode button hovering does that. No clock, no I/O.
+/// undo/redo/next_mode/complete button hovering does that. No clock, no I/O.
 class GestureMapper {
  public:
   explicit GestureMapper(GestureConfig config = {}) : config_(config) {}

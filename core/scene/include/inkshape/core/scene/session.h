@@ -51,6 +51,9 @@ class Session {
   const Scene& scene() const { return state_.scene; }
   const View& view() const { return state_.view; }
   PartId selected() const { return state_.selected; }
+  Mode mode() const { return state_.mode; }
+  /// Contour mode: the visible contours drawn since the last completion.
+  const std::vector<Stroke>& contour_strokes() const { return state_.contour_strokes; }
   const SessionOptions& options() const { return options_; }
   /// Every operation applied successfully, in order (undo and redo included): saving this and
   /// replaying it rebuilds the same scene.

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# End to end in contour mode (seed ch. 3), as a user runs it: synth the bean sketch into a trace,
+# replay it through inkshaped --mode contour (the input ending completes the drawing), take the
+# viewer's screenshot of the final scene, stop the daemon; then the rendered surface must cover
+# the drawing (IoU >= 0.9), and the exported session, replayed by `inkshape run`, must give one
+# closed genus-0 part with no self-intersection.
+#   live_contour.sh BUILD_DIR SKETCH WORK_DIR IOU_TOOL
+set -euo pipefail
+build="$1"; sketch="$2"; work="$3"; iou="$4"
+rm -rf "$work"; mkdir -p "$work"
+"$build/tools/replay/inkshape-replay" synth "$sketch" -o "$work/trace.hid.txt"
+sock="$work/inkshape.sock"
+"$build/host/inkshaped" --replay "$work/trace.hid.txt" --speed 0 --mode contour --socket "$sock" \
+  --export "$work/export" --log-level info 2> "$work/daemon.log" &
+daemon=$!
+xvfb-run -a -s "-screen 0 1280x1024x24" \
+  "$build/viewer/inkshape-view" --socket "$sock" --screenshot "$work/shot.png" --no-grid --timeout 90 \
+  > "$work/view.log" 2>&1 || { echo "viewer failed:"; cat "$work/view.log"; kill "$daemon"; exit 1; }
+kill -TERM "$daemon"
+wait "$daemon" || { echo "daemon failed:"; cat "$work/daemon.log"; exit 1; }
+grep -q "contour_stroke.*1 tees, 1 cusps" "$work/daemon.log" || { echo "no completion on pen-up:"; cat "$work/daemon.log"; exit 1; }
+parts=$(grep -c '^g ' "$work/export/scene.obj")
+echo "exported parts: $parts"
+test "$parts" -eq 1
+"$iou" "$work/shot.png" "$sketch" 0.9
+"$build/tools/inkshape/inkshape" run "$work/export/session.json" -o "$work/replayed.obj" --report "$work/replayed.json"
+python3 - "$work/replayed.json" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+parts = r["parts"]
+assert len(parts) == 1, parts
+p = parts[0]
+assert p["origin"] == "contour" and p["closed"] and p["manifold"] and p["genus"] == 0, p
+print("replayed: one closed genus-0 contour surface")
+PY
+cmp "$work/replayed.obj" "$work/export/scene.obj" && echo "replay gives the daemon's mesh"
