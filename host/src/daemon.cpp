@@ -11,6 +11,7 @@
 #include <optional>
 #include <thread>
 
+#include "inkshape/core/completion/figural_completion.h"
 #include "inkshape/core/io/scene_export.h"
 #include "inkshape/core/io/session_json.h"
 #include "inkshape/core/scene/picking.h"
@@ -308,7 +309,49 @@ struct Daemon::Impl {
     if (!apply(core::op::ChooseAlternative{id, k}) && argument == "next") apply(core::op::ChooseAlternative{id, 0});
   }
 
+  /// Contour mode's drawing in progress as the viewer's overlay (docs/protocol.md, overlay): the
+  /// visible contours drawn, and the best completion's hidden contours with their labels and hidden
+  /// cusps. Sent when the drawing changes; empty when there is none.
+  void publish_overlay() {
+    const std::vector<core::Stroke>& drawn = session_->contour_strokes();
+    if (drawn == overlay_of_) return;
+    overlay_of_ = drawn;
+    protocol::Overlay ov;
+    for (const core::Stroke& st : drawn) {
+      protocol::Overlay::Curve c{0, {}};
+      for (const auto& p : st.points) c.points.push_back({static_cast<float>(p.x), static_cast<float>(p.y)});
+      ov.curves.push_back(std::move(c));
+    }
+    if (!drawn.empty()) {
+      try {
+        const core::Sketch sketch{session_->options().canvas, core::Mode::contour, drawn};
+        const core::FiguralCompletion f = core::complete_figure(sketch, session_->options().contour.completion);
+        add_hidden_contours(f.configurations.front().drawing, ov);
+      } catch (const std::exception&) {
+        // Not completable yet: the status line has said why; only the visible contours show.
+      }
+    }
+    server_->publish(std::move(ov));
+  }
+
+  static void add_hidden_contours(const core::LabeledDrawing& d, protocol::Overlay& ov) {
+    for (const core::DrawingEdge& e : d.edges) {
+      if (!e.hidden) continue;
+      protocol::Overlay::Curve c{static_cast<std::uint8_t>(std::min(e.label, 2)), {}};
+      for (const auto& p : e.points) c.points.push_back({static_cast<float>(p.x()), static_cast<float>(p.y())});
+      ov.curves.push_back(std::move(c));
+    }
+    for (const core::DrawingVertex& v : d.vertices) {
+      if (v.kind != core::VertexKind::hidden_cusp) continue;
+      protocol::Overlay::Curve c{3, {}};  // a diamond around the hidden cusp
+      const float x = static_cast<float>(v.position.x()), y = static_cast<float>(v.position.y()), r = 5;
+      c.points = {{x + r, y}, {x, y + r}, {x - r, y}, {x, y - r}, {x + r, y}};
+      ov.curves.push_back(std::move(c));
+    }
+  }
+
   void publish_changes(bool input_ended) {
+    publish_overlay();
     const SceneChanges ch = scene_changes(session_->scene(), published_);
     for (core::PartId id : ch.removed) server_->publish_remove(id);
     for (core::PartId id : ch.changed) server_->publish_mesh(mesh_frame(session_->scene(), id));
@@ -425,6 +468,7 @@ struct Daemon::Impl {
   SceneWriter writer_;
   std::atomic<Clock::rep> last_pen_{Clock::now().time_since_epoch().count()};
   std::size_t completion_tried_ = static_cast<std::size_t>(-1);  // the session log's size at the last try
+  std::vector<core::Stroke> overlay_of_;                         // the drawing the last overlay showed
   std::atomic<bool> stop_{false}, finished_{false};
   std::thread model_, input_;
 };

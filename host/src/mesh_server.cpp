@@ -123,6 +123,7 @@ void MeshServer::publish(protocol::Frame frame) {
   {
     std::lock_guard lock(mutex_);
     if (std::holds_alternative<protocol::StatusMessage>(frame)) last_status_ = o.bytes;
+    if (std::holds_alternative<protocol::Overlay>(frame)) last_overlay_ = o.bytes;
     if (auto* e = std::get_if<protocol::SceneEnd>(&frame)) input_ended_ = e->input_ended;
     enqueue_all(std::move(o));
   }
@@ -158,6 +159,7 @@ void MeshServer::welcome(Client& c) {
   for (const auto& [part, mesh] : scene_) enqueue(c, {part, false, protocol::encode(mesh)});
   // Said as last published: a viewer that connects after a replay ended knows the scene is final.
   enqueue(c, {0, false, protocol::encode(protocol::SceneEnd{static_cast<std::uint32_t>(scene_.size()), input_ended_})});
+  if (!last_overlay_.empty()) enqueue(c, {0, false, last_overlay_});
   if (!last_status_.empty()) enqueue(c, {0, false, last_status_});
 }
 

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <mutex>
 #include <thread>
 
@@ -13,6 +14,7 @@
 #include "inkshape/host/recording.h"
 #include "inkshape/replay/synth.h"
 
+#include "socket_client.h"
 #include "test_data.h"
 #include "visitors_source.h"
 
@@ -115,6 +117,45 @@ TEST(Daemon, ContourModeCompletesTheDrawingWhenThePenStaysAway) {
   EXPECT_TRUE(std::any_of(log.begin(), log.end(), [](const std::string& m) {
     return m.find("contour_stroke") != std::string::npos && m.find("1 tees, 1 cusps") != std::string::npos;
   }));
+  std::filesystem::remove_all(dir);
+}
+
+// The drawing in progress reaches viewers as the overlay: the drawn contour, the hidden contours
+// by their labels (the bean: 1 from the cusp to the hidden cusp, 2 on to the tee) and the hidden
+// cusp's marker; a viewer that connects later gets it too.
+TEST(Daemon, ContourModeSendsTheHiddenContoursAsTheOverlay) {
+  const auto dir = std::filesystem::temp_directory_path() / ("inkshape_overlay_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  const core::Sketch sketch = core::parse_sketch_json(test::read_file("sketches/bean.json"));
+  auto source = std::make_unique<test::VisitorsSource>(std::vector<host::Recording>{replay::synthesize_trace(sketch)},
+                                                       std::chrono::milliseconds(100));
+  DaemonOptions o;
+  o.socket = (dir / "s.sock").string();
+  o.export_dir = (dir / "export").string();
+  o.mode = "contour";
+  o.complete_after_s = 0;  // only a button completes: the drawing stays in progress
+  std::filesystem::create_directories(dir);
+  Daemon d(o, [](LogLevel, const std::string&) {});
+  ASSERT_TRUE(d.start(std::move(source)));
+  const auto deadline = Clock::now() + std::chrono::seconds(15);
+  auto drawn = [&] {
+    std::error_code ec;
+    return std::filesystem::exists(o.export_dir + "/session.json", ec) &&
+           test::read_file_abs(o.export_dir + "/session.json").find("contour_stroke") != std::string::npos;
+  };
+  while (Clock::now() < deadline && !drawn()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  ASSERT_TRUE(drawn());
+  const int fd = test::connect_unix(o.socket);
+  ASSERT_GE(fd, 0);
+  const std::vector<protocol::Frame> frames = test::read_frames_until(
+      fd, [](const protocol::Frame& f) { return std::holds_alternative<protocol::Overlay>(f); });
+  ::close(fd);
+  d.shutdown();
+  ASSERT_FALSE(frames.empty());
+  ASSERT_TRUE(std::holds_alternative<protocol::Overlay>(frames.back()));
+  std::map<int, int> by_label;
+  for (const auto& c : std::get<protocol::Overlay>(frames.back()).curves) ++by_label[c.label];
+  EXPECT_EQ(by_label, (std::map<int, int>{{0, 1}, {1, 1}, {2, 1}, {3, 1}}));
   std::filesystem::remove_all(dir);
 }
 

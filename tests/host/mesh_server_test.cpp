@@ -12,43 +12,17 @@
 
 #include <gtest/gtest.h>
 
+#include "socket_client.h"
+
 namespace inkshape::host {
 namespace {
 
 using namespace protocol;
 
-int connect_to(const std::string& path) {
-  const int fd = ::socket(AF_UNIX, SOCK_STREAM, 0);
-  sockaddr_un a{};
-  a.sun_family = AF_UNIX;
-  std::strncpy(a.sun_path, path.c_str(), sizeof(a.sun_path) - 1);
-  if (::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) {
-    ::close(fd);
-    return -1;
-  }
-  return fd;
-}
+int connect_to(const std::string& path) { return test::connect_unix(path); }
 
-// Reads frames until `pred` holds for one or the timeout; returns all frames read.
 std::vector<Frame> read_until(int fd, const std::function<bool(const Frame&)>& pred, int timeout_ms = 3000) {
-  FrameReader r;
-  std::vector<Frame> out;
-  const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
-  timeval tv{0, 50'000};
-  ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
-  while (std::chrono::steady_clock::now() < until) {
-    std::uint8_t buf[65536];
-    const ssize_t n = ::recv(fd, buf, sizeof buf, 0);
-    if (n == 0) break;
-    if (n > 0) r.feed(std::span(buf, static_cast<std::size_t>(n)));
-    while (true) {
-      auto f = r.next();
-      if (!f || !f->has_value()) break;
-      out.push_back(**f);
-      if (pred(out.back())) return out;
-    }
-  }
-  return out;
+  return test::read_frames_until(fd, pred, timeout_ms);
 }
 
 // A mesh of ~100 KB (a few of them fill a socket's buffer), first coordinate x.
@@ -98,15 +72,19 @@ TEST_F(MeshServerTest, NewClientsGetTheWholeScene) {
   server_->publish_mesh(mesh(1, 0));
   server_->publish_mesh(mesh(2, 0));
   server_->publish_remove(1);
-  server_->publish(SceneEnd{1, true});  // a replay ended: later viewers must know the scene is final
+  server_->publish(SceneEnd{1, true});                 // a replay ended: later viewers must know the scene is final
+  const Overlay overlay{{{1, {{10, 20}, {30, 40}}}}};  // contour mode's drawing in progress
+  server_->publish(overlay);
   const int fd = connect_to(path_);
   ASSERT_GE(fd, 0);
-  auto frames = read_until(fd, [](const Frame& f) { return std::holds_alternative<SceneEnd>(f); });
-  ASSERT_GE(frames.size(), 3u);
+  // The scene, then the last overlay (before the status).
+  auto frames = read_until(fd, [](const Frame& f) { return std::holds_alternative<Overlay>(f); });
+  ASSERT_GE(frames.size(), 4u);
   EXPECT_TRUE(std::holds_alternative<Hello>(frames[0]));
   EXPECT_EQ(std::get<MeshFrame>(frames[1]).part, 2u);
   EXPECT_EQ(std::get<SceneEnd>(frames[2]).parts, 1u);
   EXPECT_TRUE(std::get<SceneEnd>(frames[2]).input_ended);
+  EXPECT_EQ(std::get<Overlay>(frames.back()), overlay);
   ::close(fd);
 }
 

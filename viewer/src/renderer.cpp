@@ -15,6 +15,37 @@ namespace inkshape::viewer {
 
 namespace {
 
+/// A polyline cut into dashes `on` long with gaps `off` long (canvas pixels).
+std::vector<std::vector<std::array<float, 2>>> dashes(const std::vector<std::array<float, 2>>& q, float on, float off) {
+  std::vector<std::vector<std::array<float, 2>>> out;
+  if (q.size() < 2) return out;
+  bool drawing = true;
+  float left = on;
+  out.push_back({q[0]});
+  for (std::size_t i = 1; i < q.size(); ++i) {
+    std::array<float, 2> a = q[i - 1];
+    const std::array<float, 2> b = q[i];
+    float len = std::hypot(b[0] - a[0], b[1] - a[1]);
+    while (len > left) {
+      const float t = left / len;
+      a = {a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])};
+      len -= left;
+      if (drawing) out.back().push_back(a);
+      drawing = !drawing;
+      if (drawing) out.push_back({a});
+      left = drawing ? on : off;
+    }
+    left -= len;
+    if (drawing) out.back().push_back(b);
+  }
+  if (out.back().size() < 2) out.pop_back();
+  return out;
+}
+
+}  // namespace
+
+namespace {
+
 const char* kMeshVs = R"(#version 330 core
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;
@@ -217,11 +248,19 @@ void Renderer::draw(const Camera& camera, int width, int height, int canvas_widt
     lines(xyz, GL_LINE_STRIP, colour);
   };
   glDisable(GL_DEPTH_TEST);
-  for (const auto& c : overlay_.curves)
-    canvas_line(c.points.begin(), c.points.end(),
-                c.label == 1   ? std::array<float, 3>{0.3f, 0.5f, 1.0f}
-                : c.label == 2 ? std::array<float, 3>{1.0f, 0.3f, 0.3f}
-                               : std::array<float, 3>{0.6f, 0.6f, 0.6f});
+  // Overlay labels (docs/protocol.md): 0 a drawn contour, 1 and 2 hidden contours (dashed, coloured
+  // as `inkshape complete --svg`), 3 a hidden cusp's marker.
+  for (const auto& c : overlay_.curves) {
+    const std::array<float, 3> colour = c.label == 0   ? std::array<float, 3>{0.95f, 0.95f, 0.98f}
+                                        : c.label == 1 ? std::array<float, 3>{0.3f, 0.5f, 1.0f}
+                                        : c.label == 2 ? std::array<float, 3>{1.0f, 0.3f, 0.3f}
+                                                       : std::array<float, 3>{1.0f, 0.3f, 1.0f};
+    if (c.label == 1 || c.label == 2) {
+      for (const auto& dash : dashes(c.points, 7.0f, 5.0f)) canvas_line(dash.begin(), dash.end(), colour);
+    } else {
+      canvas_line(c.points.begin(), c.points.end(), colour);
+    }
+  }
   if (!ink_.empty()) canvas_line(ink_.begin(), ink_.end(), {0.95f, 0.95f, 0.98f});
   glEnable(GL_DEPTH_TEST);
 }

@@ -78,6 +78,7 @@ class MeshServer {
   std::vector<std::unique_ptr<Client>> clients_;
   std::map<std::uint32_t, protocol::MeshFrame> scene_;
   std::vector<std::uint8_t> last_status_;
+  std::vector<std::uint8_t> last_overlay_;  // contour mode's drawing in progress, for late viewers
   bool input_ended_ = false;
   std::vector<protocol::Command> commands_;
   bool got_command_ = false;

@@ -1,0 +1,53 @@
+#pragma once
+
+// A bare viewer for tests: connects to a daemon's Unix socket and reads frames.
+#include <chrono>
+#include <cstring>
+#include <functional>
+#include <span>
+#include <string>
+#include <sys/socket.h>
+#include <sys/un.h>
+#include <unistd.h>
+#include <vector>
+
+#include "inkshape/protocol/protocol.h"
+
+namespace inkshape::test {
+
+inline int connect_unix(const std::string& path) {
+  const int fd = ::socket(AF_UNIX, SOCK_STREAM, 0);
+  sockaddr_un a{};
+  a.sun_family = AF_UNIX;
+  std::strncpy(a.sun_path, path.c_str(), sizeof(a.sun_path) - 1);
+  if (::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) {
+    ::close(fd);
+    return -1;
+  }
+  return fd;
+}
+
+/// Reads frames until `pred` holds for one or the timeout; returns all frames read.
+inline std::vector<protocol::Frame> read_frames_until(int fd, const std::function<bool(const protocol::Frame&)>& pred,
+                                                      int timeout_ms = 3000) {
+  protocol::FrameReader r;
+  std::vector<protocol::Frame> out;
+  const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
+  timeval tv{0, 50'000};
+  ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+  while (std::chrono::steady_clock::now() < until) {
+    std::uint8_t buf[65536];
+    const ssize_t n = ::recv(fd, buf, sizeof buf, 0);
+    if (n == 0) break;
+    if (n > 0) r.feed(std::span(buf, static_cast<std::size_t>(n)));
+    while (true) {
+      auto f = r.next();
+      if (!f || !f->has_value()) break;
+      out.push_back(**f);
+      if (pred(out.back())) return out;
+    }
+  }
+  return out;
+}
+
+}  // namespace inkshape::test
