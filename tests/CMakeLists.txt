@@ -39,6 +39,7 @@ inkshape_test(core_tests
   core/completion/labeled_drawing_test.cpp
   core/completion/pairing_search_test.cpp
   core/contour/contour_surface_test.cpp
+  core/contour/control_points_test.cpp
   core/contour/embedding_test.cpp
   core/contour/energy_inflation_test.cpp
   core/contour/mass_spring_inflation_test.cpp

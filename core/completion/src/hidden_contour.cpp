@@ -118,14 +118,16 @@ PairCompletion complete_pair(const ContourJunctions& j, int a, int b, const Hidd
                endpoint_energy(from.direction, -hc.direction, o.energy) +
                endpoint_energy(-hc.direction, to.direction, o.energy);
   }
-  if (PairRule r = check_endpoint(j, from, h.pieces.front(), true); r != PairRule::ok) {
-    out.rule = r;
-    return out;
-  }
-  if (PairRule r = check_endpoint(j, to, h.pieces.back(), false); r != PairRule::ok) {
-    out.rule = r;
-    return out;
-  }
+  out.rule = check_hidden_contour(j, h, o);
+  return out;
+}
+
+// seed §3.4.3, Rules 1-4 on a contour as it is (after completion, or with a control point moved, §3.8).
+PairRule check_hidden_contour(const ContourJunctions& j, const HiddenContour& h, const HiddenContourOptions& o) {
+  const ContourEndpoint& from = j.endpoints.at(static_cast<std::size_t>(h.from));
+  const ContourEndpoint& to = j.endpoints.at(static_cast<std::size_t>(h.to));
+  if (PairRule r = check_endpoint(j, from, h.pieces.front(), true); r != PairRule::ok) return r;
+  if (PairRule r = check_endpoint(j, to, h.pieces.back(), false); r != PairRule::ok) return r;
   // Rule 4: no crossing with a visible contour away from the contour's own ends. At a cusp the
   // hidden branch is tangent to the visible one and runs within a pixel of it for a while, which
   // the polylines see as crossings: up to the probe point, where Rule 2 has checked the side, they
@@ -144,11 +146,10 @@ PairCompletion complete_pair(const ContourJunctions& j, int a, int b, const Hidd
       if (near_any(x, {from.position, to.position}, o.endpoint_clearance_px)) continue;
       if (chain == from.chain && (x - from.position).norm() < hug_from) continue;
       if (chain == to.chain && (x - to.position).norm() < hug_to) continue;
-      out.rule = PairRule::rule4_crosses_visible;
-      return out;
+      return PairRule::rule4_crosses_visible;
     }
   }
-  return out;
+  return PairRule::ok;
 }
 
 Eigen::Vector2d rule_probe(const CubicBezier& piece, bool at_start) { return piece.at(at_start ? 0.25 : 0.75); }

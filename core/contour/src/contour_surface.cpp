@@ -90,6 +90,7 @@ ContourSurface build_contour_surface(const Sketch& sketch, const ContourSurfaceO
   if (o.alternative < 0 || static_cast<std::size_t>(o.alternative) >= completion.configurations.size())
     throw InvalidInput("build_contour_surface: alternative " + std::to_string(o.alternative + 1) + " of " +
                        std::to_string(completion.configurations.size()) + " does not exist");
+  apply_control_point_moves(completion, o.alternative, o.moves, o.completion.hidden);
   ContourSurface out = surface_from_labeled_drawing(
       completion.configurations[static_cast<std::size_t>(o.alternative)].drawing, sketch.canvas, o);
   out.times.completion = completion_ms;

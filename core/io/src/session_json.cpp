@@ -34,6 +34,26 @@ Eigen::Vector3d vec3(const json& v, const std::string& where) {
   return {finite_number(v[0], where), finite_number(v[1], where), finite_number(v[2], where)};
 }
 
+/// {"op": "move_control_point", "part", "hidden", "piece", "control": 1-based, "position": [x, y]}.
+op::MoveControlPoint move_control_point(const json& o, const std::string& where) {
+  op::MoveControlPoint m;
+  m.part = part_id(o, "part", where, false);
+  auto index = [&](const char* key, int low, int high) {
+    const double v = o.contains(key) ? finite_number(o[key], where + "." + key) : -1.0;
+    if (v < low || v > high || v != std::floor(v))
+      throw InvalidInput(where + "." + key + ": expected " + std::to_string(low) + " to " + std::to_string(high));
+    return static_cast<int>(v);
+  };
+  m.move.hidden = index("hidden", 1, 1000) - 1;  // as `inkshape complete --json` lists them, from 1
+  m.move.piece = index("piece", 1, 2) - 1;
+  m.move.control = index("control", 1, 2);
+  if (!o.contains("position") || !o["position"].is_array() || o["position"].size() != 2)
+    throw InvalidInput(where + ".position: expected [x, y]");
+  m.move.position = {finite_number(o["position"][0], where + ".position"),
+                     finite_number(o["position"][1], where + ".position")};
+  return m;
+}
+
 Operation parse_operation(const json& o, const std::string& where) {
   if (!o.is_object() || !o.contains("op") || !o["op"].is_string())
     throw InvalidInput(where + ": expected {\"op\": NAME, ...}");
@@ -119,6 +139,7 @@ Operation parse_operation(const json& o, const std::string& where) {
   if (name == "complete") return op::Complete{alternative(o, where)};
   if (name == "choose_alternative")
     return op::ChooseAlternative{part_id(o, "part", where, false), alternative(o, where)};
+  if (name == "move_control_point") return move_control_point(o, where);
   if (name == "undo") return op::Undo{};
   if (name == "redo") return op::Redo{};
   throw InvalidInput(where + ": unknown operation \"" + name + "\"");
@@ -170,6 +191,13 @@ json operation_json(const Operation& operation) {
   if (auto* c = std::get_if<op::ChooseAlternative>(&operation)) {
     part_into(c->part);
     o["alternative"] = c->alternative + 1;
+  }
+  if (auto* c = std::get_if<op::MoveControlPoint>(&operation)) {
+    part_into(c->part);
+    o["hidden"] = c->move.hidden + 1;
+    o["piece"] = c->move.piece + 1;
+    o["control"] = c->move.control;
+    o["position"] = {c->move.position.x(), c->move.position.y()};
   }
   return o;
 }

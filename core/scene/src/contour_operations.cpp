@@ -16,10 +16,11 @@ std::string summary(const FiguralCompletion& f) {
          std::to_string(f.configurations.size()) + " configurations";
 }
 
-ContourSurface build(const std::vector<Stroke>& strokes, int alternative, const ContourModelling& m,
-                     OperationResult& r) {
+ContourSurface build(const std::vector<Stroke>& strokes, int alternative, const ContourModelling& m, OperationResult& r,
+                     const std::vector<ControlPointMove>& moves = {}) {
   ContourSurfaceOptions o = m.contour;
   o.alternative = alternative;
+  o.moves = moves;
   ContourSurface surface = build_contour_surface(drawing(strokes, m.canvas), o);
   const ContourStageTimes& t = surface.times;
   r.stages = {{"completion", t.completion}, {"triangulation", t.triangulation}, {"paneling", t.panels + t.paneling},
@@ -27,6 +28,21 @@ ContourSurface build(const std::vector<Stroke>& strokes, int alternative, const 
   r.message = summary(surface.completion) + "; alternative " + std::to_string(alternative + 1) + " of " +
               std::to_string(surface.completion.configurations.size());
   return surface;
+}
+
+/// The contour part `id` rebuilt in place from its drawing with `alternative` and `moves`.
+void rebuild(SessionState& s, PartId id, int alternative, std::vector<ControlPointMove> moves,
+             const ContourModelling& m, OperationResult& r) {
+  const ContourPayload* payload = s.scene.part(id).contour();
+  if (!payload) throw InvalidOperation("part " + std::to_string(id) + " is not a contour surface");
+  const ContourPayload rebuilt{payload->strokes, alternative, std::move(moves), payload->built_at};
+  const ContourSurface surface = build(rebuilt.strokes, alternative, m, r, rebuilt.moves);
+  // In place: the new surface in the part's frame as the first one was placed in it, so the part
+  // keeps every move and turn made since.
+  const Eigen::Isometry3d to_local(Eigen::Translation3d(-rebuilt.built_at));
+  s.scene.edit(id).shape = make_shape(surface.mesh.transformed(to_local), rebuilt);
+  r.created.push_back(id);
+  r.removed.push_back(id);
 }
 
 }  // namespace
@@ -59,17 +75,20 @@ void apply_operation(const op::Complete& o, SessionState& s, const ContourModell
 
 // seed §3.8.
 void apply_operation(const op::ChooseAlternative& o, SessionState& s, const ContourModelling& m, OperationResult& r) {
+  rebuild(s, resolve_part(o.part, s), o.alternative, {}, m, r);
+}
+
+// seed §3.8.
+void apply_operation(const op::MoveControlPoint& o, SessionState& s, const ContourModelling& m, OperationResult& r) {
   const PartId id = resolve_part(o.part, s);
   const ContourPayload* payload = s.scene.part(id).contour();
   if (!payload) throw InvalidOperation("part " + std::to_string(id) + " is not a contour surface");
-  const ContourPayload rebuilt{payload->strokes, o.alternative, payload->built_at};
-  const ContourSurface surface = build(rebuilt.strokes, o.alternative, m, r);
-  // In place: the new surface in the part's frame as the first one was placed in it, so the part
-  // keeps every move and turn made since.
-  const Eigen::Isometry3d to_local(Eigen::Translation3d(-rebuilt.built_at));
-  s.scene.edit(id).shape = make_shape(surface.mesh.transformed(to_local), rebuilt);
-  r.created.push_back(id);
-  r.removed.push_back(id);
+  // A point moved again keeps its last position only.
+  std::vector<ControlPointMove> moves;
+  for (const ControlPointMove& k : payload->moves)
+    if (k.hidden != o.move.hidden || k.piece != o.move.piece || k.control != o.move.control) moves.push_back(k);
+  moves.push_back(o.move);
+  rebuild(s, id, payload->alternative, std::move(moves), m, r);
 }
 
 }  // namespace inkshape::core

@@ -7,7 +7,7 @@ PartId add_contour_surface(Scene& scene, const ContourSurface& surface, std::vec
   Part p;
   p.name = std::move(name);
   p.shape = make_shape(surface.mesh.transformed(Eigen::Isometry3d(Eigen::Translation3d(-centre))),
-                       ContourPayload{std::move(strokes), surface.alternative, centre});
+                       ContourPayload{std::move(strokes), surface.alternative, {}, centre});
   p.origin = "contour";
   return scene.add(std::move(p), Eigen::Isometry3d(Eigen::Translation3d(centre)));
 }

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "inkshape/core/completion/figural_completion.h"
 #include "inkshape/core/sketch/errors.h"
 
 #include "blob_fixtures.h"
@@ -40,6 +41,8 @@ TEST(SessionJson, ContourOperationsReplayToTheSameScene) {
   s.apply(op::Complete{0});
   s.apply(op::Translate{kNoPart, 15, 5, false, {0, 0}});
   s.apply(op::ChooseAlternative{2, 0});
+  const Eigen::Vector2d control = complete_figure(sketch("bean")).configurations[0].hidden[0].pieces[1].p[1];
+  s.apply(op::MoveControlPoint{2, {0, 1, 1, control + Eigen::Vector2d(6, -4)}});
   s.apply(op::ModeOp{Mode::blobs});
   const std::string text = to_session_json(s.options().canvas, s.log());
   EXPECT_NE(text.find("\"contour_stroke\""), std::string::npos);

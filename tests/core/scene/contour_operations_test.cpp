@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "inkshape/core/completion/figural_completion.h"
 #include "inkshape/core/geometry/mesh_topology.h"
 #include "inkshape/core/scene/session.h"
 #include "inkshape/core/sketch/errors.h"
@@ -106,6 +107,45 @@ TEST(ContourOperations, ModesShareTheSceneAndUndoCrossesThem) {
   s.apply(op::Redo{});
   EXPECT_EQ(s.scene().size(), 2u);
   EXPECT_THROW(s.apply(op::ModeOp{Mode::curves}), InvalidOperation);
+}
+
+// Dragging a hidden control point (seed §3.8): the bean's hidden contour runs from its tee through
+// the hidden cusp (piece 1, label 2) and on to its cusp (piece 2, label 1).
+TEST(ContourOperations, AMovedControlPointReshapesTheSurface) {
+  Session s = contour_session();
+  s.apply(op::ContourStroke{sketch("bean").strokes[0]});
+  const PartId id = s.apply(op::Complete{}).created[0];
+  const FiguralCompletion f = complete_figure(sketch("bean"));
+  const Eigen::Vector2d control = f.configurations[0].hidden[0].pieces[1].p[1];
+  const Mesh before = s.scene().part(id).mesh();
+  s.apply(op::MoveControlPoint{id, {0, 1, 1, control + Eigen::Vector2d(6, -4)}});
+  const Part& p = s.scene().part(id);
+  ASSERT_EQ(p.contour()->moves.size(), 1u);
+  EXPECT_NE(p.mesh().positions, before.positions);
+  const MeshTopology t = mesh_topology(p.mesh());
+  EXPECT_TRUE(t.closed && t.manifold && t.oriented);
+  EXPECT_EQ(t.genus, 0);
+  // Moved again: the point keeps only its last position.
+  s.apply(op::MoveControlPoint{id, {0, 1, 1, control + Eigen::Vector2d(3, -2)}});
+  EXPECT_EQ(s.scene().part(id).contour()->moves.size(), 1u);
+  EXPECT_EQ(s.scene().part(id).contour()->moves[0].position, control + Eigen::Vector2d(3, -2));
+}
+
+// A position that makes the hidden contour cross the outline breaks Rule 4: refused with the
+// rule's name, and the part stays as it was (the point snaps back).
+TEST(ContourOperations, AControlPointThatBreaksARuleSnapsBack) {
+  Session s = contour_session();
+  s.apply(op::ContourStroke{sketch("bean").strokes[0]});
+  const PartId id = s.apply(op::Complete{}).created[0];
+  const Scene before = s.scene();
+  try {
+    s.apply(op::MoveControlPoint{id, {0, 0, 1, {560, 100}}});
+    FAIL() << "no error";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("rule 4"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(s.scene(), before);
+  EXPECT_THROW(s.apply(op::MoveControlPoint{id, {3, 0, 1, {600, 300}}}), InvalidInput);  // no such contour
 }
 
 }  // namespace

@@ -60,6 +60,11 @@ struct PairCompletion {
 PairCompletion complete_pair(const ContourJunctions& junctions, int a, int b, const HiddenCuspTable& table,
                              const HiddenContourOptions& options = {});
 
+/// The first of Rules 1-4 (seed §3.4.3) that a hidden contour as it stands breaks, `ok` when none:
+/// the checks complete_pair makes, for a contour whose control points the user moved (§3.8).
+PairRule check_hidden_contour(const ContourJunctions& junctions, const HiddenContour& contour,
+                              const HiddenContourOptions& options = {});
+
 /// The point of a hidden piece the rules look at near one of its ends: a quarter of the way from it
 /// (our reading of the seed's "Bezier point closest to" the endpoint, Figure 3.16).
 Eigen::Vector2d rule_probe(const CubicBezier& piece, bool at_start);

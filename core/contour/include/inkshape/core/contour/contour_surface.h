@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "inkshape/core/completion/figural_completion.h"
+#include "inkshape/core/contour/control_points.h"
 #include "inkshape/core/contour/embedding.h"
 #include "inkshape/core/contour/energy_inflation.h"
 #include "inkshape/core/contour/mass_spring_inflation.h"
@@ -19,7 +20,8 @@ enum class ContourInflation { energy, mass_spring };
 
 struct ContourSurfaceOptions {
   FiguralCompletionOptions completion;
-  int alternative = 0;  // which completion configuration, 0 the best (seed §3.8)
+  int alternative = 0;                  // which completion configuration, 0 the best (seed §3.8)
+  std::vector<ControlPointMove> moves;  // hidden control points the user moved in it (§3.8)
   ContourInflation inflation = ContourInflation::energy;
   PlanarTriangulationOptions triangulation;
   EmbeddingOptions embedding;
@@ -50,7 +52,8 @@ struct ContourSurface {
 /// configuration's labeled drawing triangulated (§3.5.2), its panels (§3.5.1), Williams' paneling
 /// (§3.5.3), the topological embedding (§3.6), the inflation (§3.7) and the remeshing (§3.7.1). Throws
 /// UncompletableDrawing with the completion's reason, InvalidInput for an alternative that does
-/// not exist or a degenerate drawing, NumericalFailure when a solve fails.
+/// not exist, a control point move that breaks a rule (named) or a degenerate drawing,
+/// NumericalFailure when a solve fails.
 ContourSurface build_contour_surface(const Sketch& sketch, const ContourSurfaceOptions& options = {});
 
 /// The stages after completion, for one labeled drawing on a canvas (tests and benchmarks).

@@ -29,6 +29,11 @@ struct ChooseAlternative {
   PartId part = kNoPart;  // a contour-surface part
   int alternative = 0;
 };
+struct MoveControlPoint {
+  static constexpr std::string_view name = "move_control_point";
+  PartId part = kNoPart;  // a contour-surface part
+  ControlPointMove move;  // a hidden contour's control point, in its current completion
+};
 }  // namespace op
 
 /// What contour-mode operations are modelled with.
@@ -52,5 +57,10 @@ void apply_operation(const op::Complete& o, SessionState& s, const ContourModell
 /// same id, placement and place in the hierarchy. Throws InvalidOperation for a part that is not a
 /// contour surface, InvalidInput for an alternative that does not exist.
 void apply_operation(const op::ChooseAlternative& o, SessionState& s, const ContourModelling& m, OperationResult& r);
+/// Moves a hidden contour's Bezier control point (seed §3.8) and rebuilds the part in place; the
+/// other pairs' completion is kept. A position that breaks one of Rules 1-5 or Huffman's rules
+/// throws InvalidInput naming it, and the part stays as it was (the point snaps back). Throws
+/// InvalidOperation for a part that is not a contour surface.
+void apply_operation(const op::MoveControlPoint& o, SessionState& s, const ContourModelling& m, OperationResult& r);
 
 }  // namespace inkshape::core

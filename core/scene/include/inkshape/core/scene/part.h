@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "inkshape/core/contour/control_points.h"
 #include "inkshape/core/geometry/mesh.h"
 #include "inkshape/core/implicit/variational_implicit.h"
 #include "inkshape/core/sketch/stroke.h"
@@ -31,8 +32,9 @@ struct BlobPayload {
 /// What a contour-surface part carries (seed chapter 3): the visible contours it was inferred from
 /// and the completion chosen for them, enough to rebuild it or offer another alternative (§3.8).
 struct ContourPayload {
-  std::vector<Stroke> strokes;  // canvas pixels
-  int alternative = 0;          // the completion configuration, 0 the best
+  std::vector<Stroke> strokes;          // canvas pixels
+  int alternative = 0;                  // the completion configuration, 0 the best
+  std::vector<ControlPointMove> moves;  // hidden control points moved in it, in order (seed §3.8)
   /// Where the part frame sat in the sketching view's world when the surface was built (its centre
   /// of mass): a rebuilt surface, placed the same way, follows every move since.
   Eigen::Vector3d built_at = Eigen::Vector3d::Zero();

@@ -21,7 +21,7 @@ namespace inkshape::core {
 /// by id; ids are assigned in order, so a replay of the same operations names the same parts.
 using Operation = std::variant<op::ViewOp, op::Select, op::Translate, op::Rotate, op::Delete, op::Undo, op::Redo,
                                op::StrokeOp, op::Symmetrize, op::Merge, op::MergeGuided, op::Oversketch, op::ModeOp,
-                               op::ContourStroke, op::Complete, op::ChooseAlternative>;
+                               op::ContourStroke, op::Complete, op::ChooseAlternative, op::MoveControlPoint>;
 
 /// The operation's name as the session document spells it.
 std::string operation_name(const Operation& op);

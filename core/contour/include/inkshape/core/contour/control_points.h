@@ -1,0 +1,27 @@
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "inkshape/core/completion/figural_completion.h"
+
+namespace inkshape::core {
+
+/// A hidden contour's Bezier control point moved by the user (seed §3.8): piece `piece` of hidden
+/// contour `hidden` of the chosen configuration, its control point 1 or 2, to `position` (canvas px).
+struct ControlPointMove {
+  int hidden = 0, piece = 0, control = 1;
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();
+  friend bool operator==(const ControlPointMove&, const ControlPointMove&) = default;
+};
+
+/// Applies the moves to configuration `alternative` of a completion, in order, checks the moved
+/// contours against Rules 1-5 (seed §3.4.3) and glues and labels the drawing again (§3.4.4), which
+/// must pass Huffman's rules. Only the moved contours are checked again; the completion of the
+/// other pairs is kept as it was. Throws InvalidInput naming the rule a move breaks (the user's
+/// point snaps back) or a control point that does not exist.
+void apply_control_point_moves(FiguralCompletion& completion, int alternative,
+                               const std::vector<ControlPointMove>& moves, const HiddenContourOptions& options = {});
+
+}  // namespace inkshape::core
