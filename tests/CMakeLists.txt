@@ -156,6 +156,7 @@ if(INKSHAPE_BUILD_BENCHMARKS)
   set_target_properties(contour_fidelity PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bench)
   add_executable(daemon_bench bench/daemon_bench.cpp)
   target_link_libraries(daemon_bench PRIVATE benchmark::benchmark inkshape::daemon inkshape::replay inkshape::core_io inkshape_warnings)
+  target_compile_definitions(daemon_bench PRIVATE INKSHAPE_SKETCHES="${INKSHAPE_TEST_DATA}/sketches")
   set_target_properties(daemon_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bench)
   # Not a Google Benchmark: an hour of kiosk visitors through the daemon, memory and export folder.
   add_executable(kiosk_soak bench/kiosk_soak.cpp)

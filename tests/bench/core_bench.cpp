@@ -217,3 +217,25 @@ static void BM_ContourTiltedTorus(benchmark::State& state) {
   run_contour(state, tilted_torus_sketch(), inkshape::core::ContourInflation::energy);
 }
 BENCHMARK(BM_ContourTiltedTorus)->Unit(benchmark::kMillisecond);
+
+// Dragging a hidden control point of the bean (seed §3.8): one move_control_point, from the
+// moved contour's rule checks to the rebuilt surface part.
+#include "inkshape/core/scene/session.h"
+
+static void BM_ContourDragControlPoint(benchmark::State& state) {
+  namespace c = inkshape::core;
+  const c::Sketch bean = bean_sketch();
+  c::SessionOptions o;
+  o.canvas = bean.canvas;
+  c::Session s(o);
+  s.apply(c::op::ModeOp{c::Mode::contour});
+  s.apply(c::op::ContourStroke{bean.strokes[0]});
+  const c::PartId id = s.apply(c::op::Complete{}).created[0];
+  const Eigen::Vector2d control = c::complete_figure(bean).configurations[0].hidden[0].pieces[1].p[1];
+  int k = 0;
+  for (auto _ : state) {
+    const double dx = (k++ % 2 == 0) ? 4.0 : -2.0;
+    benchmark::DoNotOptimize(s.apply(c::op::MoveControlPoint{id, {0, 1, 1, control + Eigen::Vector2d(dx, -dx)}}));
+  }
+}
+BENCHMARK(BM_ContourDragControlPoint)->Unit(benchmark::kMillisecond);

@@ -1,6 +1,7 @@
 // Live-path latencies of the daemon, in-process (host::Daemon) with a real socket client:
 //  - pen-up -> mesh frame received, for one 400 px blob stroke (median over the iterations);
-//  - ink latency: a pen report handed to the daemon -> its ink frame received by the viewer.
+//  - ink latency: a pen report handed to the daemon -> its ink frame received by the viewer;
+//  - contour mode: pen-up of the bean -> the overlay of its hidden contours received.
 // The pen is the device-proto firmware model (inkshape-replay synth) played at its real 200 Hz.
 #include <algorithm>
 #include <atomic>
@@ -12,7 +13,9 @@
 #include <cstring>
 #include <deque>
 #include <filesystem>
+#include <fstream>
 #include <mutex>
+#include <sstream>
 #include <sys/socket.h>
 #include <sys/un.h>
 #include <thread>
@@ -20,6 +23,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "inkshape/core/io/sketch_json.h"
 #include "inkshape/host/daemon.h"
 #include "inkshape/protocol/protocol.h"
 #include "inkshape/replay/synth.h"
@@ -169,6 +173,84 @@ void BM_PenUpToMeshFrame(benchmark::State& state) {
   state.counters["ink_frames"] = static_cast<double>(ink_ms.size());
 }
 BENCHMARK(BM_PenUpToMeshFrame)->UseManualTime()->Iterations(10)->Unit(benchmark::kMillisecond);
+
+// Contour mode (seed §3.4): pen-up of the bean's stroke -> the overlay with its hidden contours
+// received by the viewer (the drawing is completed at once). An undo from the viewer clears the
+// drawing between iterations.
+void BM_PenUpToContourOverlay(benchmark::State& state) {
+  std::ifstream in(std::string(INKSHAPE_SKETCHES) + "/bean.json");
+  std::stringstream text;
+  text << in.rdbuf();
+  const host::Recording rec = replay::synthesize_trace(core::parse_sketch_json(text.str()), {});
+  host::DeviceInfo dev;
+  dev.name = rec.devices[0].name;
+  dev.vendor_id = rec.devices[0].vendor_id;
+  dev.product_id = rec.devices[0].product_id;
+  dev.report_descriptor = rec.devices[0].descriptor;
+  std::vector<std::pair<double, std::vector<std::uint8_t>>> reports;
+  for (const auto& e : rec.events)
+    reports.emplace_back(static_cast<double>(e.time_us - rec.events[0].time_us) / 1e6, e.bytes);
+  const std::string sock =
+      (std::filesystem::temp_directory_path() / ("inkshape_bench_c" + std::to_string(::getpid()) + ".sock")).string();
+  auto source = std::make_unique<QueueSource>(dev);
+  QueueSource* src = source.get();
+  host::DaemonOptions o;
+  o.socket = sock;
+  o.mode = "contour";
+  o.complete_after_s = 0;
+  host::Daemon daemon(o, [](host::LogLevel, const std::string&) {});
+  if (!daemon.start(std::move(source))) {
+    state.SkipWithError("daemon did not start");
+    return;
+  }
+  const int fd = connect_to(sock);
+  protocol::FrameReader reader;
+  // Frames until `done` holds for one; the time of the pen-up report before it.
+  auto receive_until = [&](auto done, Clock::time_point& pen_up) -> bool {
+    while (true) {
+      std::uint8_t buf[1 << 16];
+      const ssize_t n = ::recv(fd, buf, sizeof buf, 0);
+      if (n <= 0) return false;
+      const Clock::time_point now = Clock::now();
+      reader.feed(std::span(buf, static_cast<std::size_t>(n)));
+      while (true) {
+        auto f = reader.next();
+        if (!f || !f->has_value()) break;
+        if (auto* ink = std::get_if<protocol::Ink>(&**f); ink && ink->state == protocol::Ink::State::ended)
+          pen_up = src->last_before(now);
+        if (done(**f)) {
+          pen_up = pen_up == Clock::time_point{} ? now : pen_up;
+          state.SetIterationTime(std::chrono::duration<double>(now - pen_up).count());
+          return true;
+        }
+      }
+    }
+  };
+  std::vector<double> ms;
+  for (auto _ : state) {
+    src->push(reports);
+    Clock::time_point pen_up{};
+    const bool ok = receive_until(
+        [](const protocol::Frame& f) {
+          const auto* ov = std::get_if<protocol::Overlay>(&f);
+          return ov && ov->curves.size() > 1;
+        },
+        pen_up);
+    if (!ok) {
+      state.SkipWithError("connection lost");
+      break;
+    }
+    ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - pen_up).count());
+    const std::vector<std::uint8_t> undo = protocol::encode(protocol::Command{protocol::Command::Kind::undo, ""});
+    if (::send(fd, undo.data(), undo.size(), MSG_NOSIGNAL) != static_cast<ssize_t>(undo.size())) break;
+    Clock::time_point ignored{};
+    receive_until([](const protocol::Frame& f) { return std::holds_alternative<protocol::Overlay>(f); }, ignored);
+  }
+  ::close(fd);
+  std::sort(ms.begin(), ms.end());
+  state.counters["pen_up_to_overlay_median_ms"] = ms.empty() ? 0.0 : ms[ms.size() / 2];
+}
+BENCHMARK(BM_PenUpToContourOverlay)->UseManualTime()->Iterations(10)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
