@@ -280,7 +280,12 @@ struct Daemon::Impl {
         apply(core::op::Redo{});
       else if (c.kind == K::export_scene)
         export_scene(c.argument);
-      else if (c.kind == K::mode) {
+      else if (c.kind == K::complete) {
+        completion_tried_ = static_cast<std::size_t>(-1);  // asked for: try again even if it failed before
+        if (session_->mode() != core::Mode::contour || session_->contour_strokes().empty())
+          status("nothing to complete: draw contours in contour mode first");
+        complete_drawing();
+      } else if (c.kind == K::mode) {
         const std::optional<core::Mode> m =
             c.argument == "next" ? (session_->mode() == core::Mode::blobs ? core::Mode::contour : core::Mode::blobs)
                                  : core::parse_mode(c.argument);

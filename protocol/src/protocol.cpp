@@ -222,7 +222,7 @@ Expected<Frame> read_command(Reader& r) {
   Command c;
   std::uint8_t kind;
   if (!r.u8(kind) || !r.str(c.argument)) return r.error("truncated");
-  if (kind < 1 || kind > 5) return r.error("unknown command " + std::to_string(kind));
+  if (kind < 1 || kind > 6) return r.error("unknown command " + std::to_string(kind));
   c.kind = static_cast<Command::Kind>(kind);
   return Frame{std::move(c)};
 }

@@ -27,7 +27,8 @@ std::vector<Frame> samples() {
           StatusMessage{"blobs", "7 parts"},
           SceneEnd{7},
           Command{Command::Kind::mode, "contour"},
-          Command{Command::Kind::undo, ""}};
+          Command{Command::Kind::undo, ""},
+          Command{Command::Kind::complete, ""}};
 }
 
 TEST(Protocol, EveryFrameRoundTrips) {
@@ -103,6 +104,11 @@ TEST(Protocol, OversizedUnknownAndInconsistentFramesAreRefused) {
   auto d = decode(3, std::span(b2.data() + 6, b2.size() - 6));
   ASSERT_FALSE(d);
   EXPECT_NE(d.error().message.find("out of range"), std::string::npos);
+  // A command past version 2's: kind 7 is unknown.
+  const std::vector<std::uint8_t> seventh = {7, 0, 0};  // u8 kind, empty string
+  auto c = decode(16, seventh);
+  ASSERT_FALSE(c);
+  EXPECT_NE(c.error().message.find("unknown command 7"), std::string::npos);
 }
 
 TEST(Protocol, RandomGarbageNeverCrashes) {

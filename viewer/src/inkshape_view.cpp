@@ -33,6 +33,7 @@ struct State {
   bool dragging = false, panning = false;
   double last_x = 0, last_y = 0;
   viewer::ViewerClient* client = nullptr;
+  std::uint16_t daemon_version = 0;  // from its hello: commands it knows (docs/protocol.md)
 };
 
 int write_screenshot(int w, int h, const std::string& path) {
@@ -168,6 +169,9 @@ void on_key(GLFWwindow* w, int key, int, int action, int) {
     case GLFW_KEY_E: s.client->send(protocol::Command{K::export_scene, ""}); break;
     case GLFW_KEY_M: s.client->send(protocol::Command{K::mode, "next"}); break;
     case GLFW_KEY_A: s.client->send(protocol::Command{K::choose_alternative, "next"}); break;
+    case GLFW_KEY_C:  // complete needs a version-2 daemon; an older one would drop us for it
+      if (s.daemon_version >= 2) s.client->send(protocol::Command{K::complete, ""});
+      break;
     case GLFW_KEY_ESCAPE:
     case GLFW_KEY_Q: glfwSetWindowShouldClose(w, GLFW_TRUE); break;
     default: break;
@@ -277,7 +281,10 @@ int render_loop(GLFWwindow* window, const ViewerOptions& o, State& state, viewer
       glfwWaitEvents();
     const std::deque<protocol::Frame> frames = inbox.take();
     if (!frames.empty()) state.dirty = true;
-    for (const auto& f : frames) progress.apply(f, renderer);
+    for (const auto& f : frames) {
+      progress.apply(f, renderer);
+      if (auto* h = std::get_if<protocol::Hello>(&f)) state.daemon_version = h->version;
+    }
     if (inbox.take_disconnected()) {
       state.dirty = true;
       if (!progress.final_scene) progress.status = "daemon gone (" + client.last_error() + "); reconnecting";

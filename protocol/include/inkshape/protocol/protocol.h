@@ -15,7 +15,7 @@
 ///   frame = u32 length (of what follows) | u16 type | payload
 namespace inkshape::protocol {
 
-inline constexpr std::uint16_t kVersion = 1;
+inline constexpr std::uint16_t kVersion = 2;  // 2: the complete command (docs/protocol.md)
 /// Frames longer than this are refused (a mesh of ~1.5 M triangles fits).
 inline constexpr std::uint32_t kDefaultMaxFrame = 64u << 20;
 
@@ -85,7 +85,14 @@ struct SceneEnd {
 };
 
 struct Command {
-  enum class Kind : std::uint8_t { mode = 1, undo = 2, redo = 3, choose_alternative = 4, export_scene = 5 };
+  enum class Kind : std::uint8_t {
+    mode = 1,
+    undo = 2,
+    redo = 3,
+    choose_alternative = 4,
+    export_scene = 5,
+    complete = 6
+  };
   Kind kind = Kind::undo;
   std::string argument;  // the mode's name, the alternative's index, the export folder
   friend bool operator==(const Command&, const Command&) = default;
