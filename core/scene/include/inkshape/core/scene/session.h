@@ -17,7 +17,7 @@
 namespace inkshape::core {
 
 /// Every session operation: the scene-wide ones (scene_operations.h) and each modelling
-/// system's (blob_operations.h; the contour and curves systems add theirs here). Parts are named
+/// system's (blob_operations.h, contour_operations.h; the curves system adds its own here). Parts are named
 /// by id; ids are assigned in order, so a replay of the same operations names the same parts.
 using Operation = std::variant<op::ViewOp, op::Select, op::Translate, op::Rotate, op::Delete, op::Undo, op::Redo,
                                op::StrokeOp, op::Symmetrize, op::Merge, op::MergeGuided, op::Oversketch, op::ModeOp,
