@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "inkshape/core/completion/figural_completion.h"
+#include "inkshape/core/contour/control_points.h"
 #include "inkshape/core/io/scene_export.h"
 #include "inkshape/core/io/session_json.h"
 #include "inkshape/core/scene/picking.h"
@@ -316,27 +317,58 @@ struct Daemon::Impl {
 
   /// Contour mode's drawing in progress as the viewer's overlay (docs/protocol.md, overlay): the
   /// visible contours drawn, and the best completion's hidden contours with their labels and hidden
-  /// cusps. Sent when the drawing changes; empty when there is none.
+  /// cusps. With no drawing in progress and a contour surface selected where it was built, its
+  /// hidden contours and their Bezier control points as handles (seed §3.8). Sent on change.
   void publish_overlay() {
     const std::vector<core::Stroke>& drawn = session_->contour_strokes();
-    if (drawn == overlay_of_) return;
+    const core::Part* selected = nullptr;
+    if (session_->selected() != core::kNoPart && session_->scene().contains(session_->selected()))
+      selected = &session_->scene().part(session_->selected());
+    const core::ContourPayload* surface = selected ? selected->contour() : nullptr;
+    if (surface && !session_->scene()
+                        .world_transform(selected->id)
+                        .isApprox(Eigen::Isometry3d(Eigen::Translation3d(surface->built_at))))
+      surface = nullptr;  // moved or turned: its drawing no longer lies under it
+    const void* shape = surface ? selected->shape.get() : nullptr;
+    if (drawn == overlay_of_ && shape == overlay_shape_) return;
     overlay_of_ = drawn;
+    overlay_shape_ = shape;
     protocol::Overlay ov;
     for (const core::Stroke& st : drawn) {
       protocol::Overlay::Curve c{0, {}};
       for (const auto& p : st.points) c.points.push_back({static_cast<float>(p.x), static_cast<float>(p.y)});
       ov.curves.push_back(std::move(c));
     }
-    if (!drawn.empty()) {
-      try {
-        const core::Sketch sketch{session_->options().canvas, core::Mode::contour, drawn};
-        const core::FiguralCompletion f = core::complete_figure(sketch, session_->options().contour.completion);
-        add_hidden_contours(f.configurations.front().drawing, ov);
-      } catch (const std::exception&) {
-        // Not completable yet: the status line has said why; only the visible contours show.
+    try {
+      if (!drawn.empty()) {
+        add_hidden_contours(completed(drawn).configurations.front().drawing, ov);
+      } else if (surface) {
+        core::FiguralCompletion f = completed(surface->strokes);
+        core::apply_control_point_moves(f, surface->alternative, surface->moves);
+        const core::CompletionConfiguration& c = f.configurations.at(static_cast<std::size_t>(surface->alternative));
+        add_hidden_contours(c.drawing, ov);
+        add_handles(c, ov);
       }
+    } catch (const std::exception&) {
+      // Not completable yet: the status line has said why; only the visible contours show.
     }
     server_->publish(std::move(ov));
+  }
+
+  core::FiguralCompletion completed(const std::vector<core::Stroke>& strokes) const {
+    const core::Sketch sketch{session_->options().canvas, core::Mode::contour, strokes};
+    return core::complete_figure(sketch, session_->options().contour.completion);
+  }
+
+  /// A square around each movable control point (label 4).
+  static void add_handles(const core::CompletionConfiguration& c, protocol::Overlay& ov) {
+    for (const core::HiddenContour& h : c.hidden)
+      for (const core::CubicBezier& piece : h.pieces)
+        for (int k : {1, 2}) {
+          const float x = static_cast<float>(piece.p[static_cast<std::size_t>(k)].x());
+          const float y = static_cast<float>(piece.p[static_cast<std::size_t>(k)].y()), r = 4;
+          ov.curves.push_back({4, {{x - r, y - r}, {x + r, y - r}, {x + r, y + r}, {x - r, y + r}, {x - r, y - r}}});
+        }
   }
 
   static void add_hidden_contours(const core::LabeledDrawing& d, protocol::Overlay& ov) {
@@ -474,6 +506,7 @@ struct Daemon::Impl {
   std::atomic<Clock::rep> last_pen_{Clock::now().time_since_epoch().count()};
   std::size_t completion_tried_ = static_cast<std::size_t>(-1);  // the session log's size at the last try
   std::vector<core::Stroke> overlay_of_;                         // the drawing the last overlay showed
+  const void* overlay_shape_ = nullptr;                          // ... and the contour surface whose handles it showed
   std::atomic<bool> stop_{false}, finished_{false};
   std::thread model_, input_;
 };

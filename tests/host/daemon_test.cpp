@@ -108,7 +108,21 @@ TEST(Daemon, ContourModeCompletesTheDrawingWhenThePenStaysAway) {
   };
   while (Clock::now() < deadline && session().find("\"op\": \"complete\"") == std::string::npos)
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  // The new surface is selected: the overlay shows its hidden contours and, as handles, the four
+  // control points of its two hidden pieces (seed §3.8).
+  const int fd = test::connect_unix(o.socket);
+  ASSERT_GE(fd, 0);
+  const auto frames = test::read_frames_until(fd, [](const protocol::Frame& f) {
+    const auto* ov = std::get_if<protocol::Overlay>(&f);
+    return ov && !ov->curves.empty() && ov->curves.back().label == 4;
+  });
+  ::close(fd);
   d.shutdown();
+  ASSERT_FALSE(frames.empty());
+  ASSERT_TRUE(std::holds_alternative<protocol::Overlay>(frames.back()));
+  std::map<int, int> by_label;
+  for (const auto& c : std::get<protocol::Overlay>(frames.back()).curves) ++by_label[c.label];
+  EXPECT_EQ(by_label, (std::map<int, int>{{1, 1}, {2, 1}, {3, 1}, {4, 4}}));
   const std::string text = session();
   EXPECT_NE(text.find("\"op\": \"mode\""), std::string::npos) << text.substr(0, 400);
   EXPECT_NE(text.find("\"op\": \"contour_stroke\""), std::string::npos);

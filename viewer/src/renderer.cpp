@@ -249,12 +249,13 @@ void Renderer::draw(const Camera& camera, int width, int height, int canvas_widt
   };
   glDisable(GL_DEPTH_TEST);
   // Overlay labels (docs/protocol.md): 0 a drawn contour, 1 and 2 hidden contours (dashed, coloured
-  // as `inkshape complete --svg`), 3 a hidden cusp's marker.
+  // as `inkshape complete --svg`), 3 a hidden cusp's marker, 4 a control point's handle.
   for (const auto& c : overlay_.curves) {
     const std::array<float, 3> colour = c.label == 0   ? std::array<float, 3>{0.95f, 0.95f, 0.98f}
                                         : c.label == 1 ? std::array<float, 3>{0.3f, 0.5f, 1.0f}
                                         : c.label == 2 ? std::array<float, 3>{1.0f, 0.3f, 0.3f}
-                                                       : std::array<float, 3>{1.0f, 0.3f, 1.0f};
+                                        : c.label == 3 ? std::array<float, 3>{1.0f, 0.3f, 1.0f}
+                                                       : std::array<float, 3>{1.0f, 0.85f, 0.2f};
     if (c.label == 1 || c.label == 2) {
       for (const auto& dash : dashes(c.points, 7.0f, 5.0f)) canvas_line(dash.begin(), dash.end(), colour);
     } else {
