@@ -33,16 +33,10 @@ Mesh world_mesh(const PlanarTriangulation& t, const Paneling& p, const std::vect
     const Eigen::Vector2d& q = t.points[static_cast<std::size_t>(p.point[v])];
     m.positions.emplace_back((q.x() - w / 2) * s, (q.y() + h / 2) * s, z[v] * s);
   }
-  m.normals.assign(m.positions.size(), Eigen::Vector3d::Zero());
-  for (const auto& tri : p.triangles) {
+  for (const auto& tri : p.triangles)
     m.triangles.push_back(
         {static_cast<std::uint32_t>(tri[0]), static_cast<std::uint32_t>(tri[1]), static_cast<std::uint32_t>(tri[2])});
-    const Eigen::Vector3d& a = m.positions[static_cast<std::size_t>(tri[0])];
-    const Eigen::Vector3d n =
-        (m.positions[static_cast<std::size_t>(tri[1])] - a).cross(m.positions[static_cast<std::size_t>(tri[2])] - a);
-    for (int v : tri) m.normals[static_cast<std::size_t>(v)] += n;
-  }
-  for (auto& n : m.normals) n = n.norm() > 0 ? n.normalized() : Eigen::Vector3d::UnitZ();
+  compute_vertex_normals(m);
   return m;
 }
 

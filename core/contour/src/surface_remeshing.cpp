@@ -23,17 +23,13 @@ Mesh to_mesh(const SurfaceMesh& m) {
     const auto& p = m.point(v);
     out.positions.emplace_back(p.x(), p.y(), p.z());
   }
-  out.normals.assign(out.positions.size(), Eigen::Vector3d::Zero());
   for (auto f : m.faces()) {
     std::array<std::uint32_t, 3> t{};
     int k = 0;
     for (auto v : CGAL::vertices_around_face(m.halfedge(f), m)) t[static_cast<std::size_t>(k++)] = index[v.idx()];
     out.triangles.push_back(t);
-    const Eigen::Vector3d n =
-        (out.positions[t[1]] - out.positions[t[0]]).cross(out.positions[t[2]] - out.positions[t[0]]);
-    for (auto i : t) out.normals[i] += n;
   }
-  for (auto& n : out.normals) n = n.norm() > 0 ? n.normalized() : Eigen::Vector3d::UnitZ();
+  compute_vertex_normals(out);
   return out;
 }
 

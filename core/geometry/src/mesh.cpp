@@ -21,6 +21,16 @@ std::pair<Eigen::Vector3d, Eigen::Vector3d> Mesh::bounds() const {
   return {lo, hi};
 }
 
+void compute_vertex_normals(Mesh& mesh) {
+  mesh.normals.assign(mesh.positions.size(), Eigen::Vector3d::Zero());
+  for (const auto& t : mesh.triangles) {
+    const Eigen::Vector3d& a = mesh.positions[t[0]];
+    const Eigen::Vector3d n = (mesh.positions[t[1]] - a).cross(mesh.positions[t[2]] - a);
+    for (auto i : t) mesh.normals[i] += n;
+  }
+  for (auto& n : mesh.normals) n = n.norm() > 0 ? n.normalized() : Eigen::Vector3d::UnitZ();
+}
+
 double mesh_volume(const Mesh& mesh) {
   double v = 0.0;
   for (const auto& t : mesh.triangles) v += mesh.positions[t[0]].dot(mesh.positions[t[1]].cross(mesh.positions[t[2]]));

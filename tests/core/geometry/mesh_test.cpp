@@ -22,6 +22,19 @@ TEST(Mesh, VolumeIsPositiveForOutwardTriangles) {
   EXPECT_NEAR(mesh_volume(inward), -1.0, 1e-12);
 }
 
+// A cube's corner normals point out along its diagonal; a vertex no triangle uses gets +z.
+TEST(Mesh, VertexNormalsAreTheAreaWeightedFaceNormals) {
+  Mesh m = unit_cube();
+  m.positions.emplace_back(5, 5, 5);
+  compute_vertex_normals(m);
+  ASSERT_EQ(m.normals.size(), 9u);
+  for (int i = 0; i < 8; ++i) {
+    EXPECT_NEAR(m.normals[i].norm(), 1.0, 1e-12);
+    EXPECT_GT(m.normals[i].dot(m.positions[i] - Eigen::Vector3d(0.5, 0.5, 0.5)), 0.5);
+  }
+  EXPECT_EQ(m.normals[8], Eigen::Vector3d::UnitZ());
+}
+
 TEST(Mesh, TransformMovesPositionsAndTurnsNormals) {
   const Eigen::Isometry3d t = Eigen::Translation3d(1, 2, 3) * Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ());
   const Mesh m = unit_cube().transformed(t);

@@ -23,6 +23,10 @@ struct Mesh {
   std::pair<Eigen::Vector3d, Eigen::Vector3d> bounds() const;
 };
 
+/// Sets every vertex normal to the area-weighted mean of its triangles' normals (+z for a vertex
+/// of no area): for meshes made from positions alone (contour surfaces, remeshed surfaces).
+void compute_vertex_normals(Mesh& mesh);
+
 /// Signed volume (positive for an outward-oriented closed mesh).
 double mesh_volume(const Mesh& mesh);
 
