@@ -68,10 +68,7 @@ std::vector<double> inflate_mass_spring(const PlanarTriangulation& t, const Pane
   for (std::size_t f = 0; f < p.triangles.size(); ++f) {
     const double sign = p.triangle_sheet[f] % 2 == 0 ? 1.0 : -1.0;
     const auto& tri = p.triangles[f];
-    const Eigen::Vector2d& a = surface_operators::position(t, p, tri[0]);
-    const Eigen::Vector2d u = surface_operators::position(t, p, tri[1]) - a;
-    const Eigen::Vector2d w = surface_operators::position(t, p, tri[2]) - a;
-    const double third = std::abs(u.x() * w.y() - u.y() * w.x()) / 6.0;
+    const double third = surface_operators::triangle_area(t, p, tri) / 3.0;
     for (int v : tri) push[v] += sign * third * 4.0 * o.pressure * o.length / height;
   }
   // Relaxation by implicit (backward Euler) steps, mass = area. Ordering springs C e^(1 - d) between

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -38,13 +39,18 @@ void for_each_cotangent(const PlanarTriangulation& t, const Paneling& p, Fn fn) 
   }
 }
 
+/// A surface triangle's area in the plane.
+inline double triangle_area(const PlanarTriangulation& t, const Paneling& p, const std::array<int, 3>& tri) {
+  const Eigen::Vector2d& a = position(t, p, tri[0]);
+  const Eigen::Vector2d u = position(t, p, tri[1]) - a, w = position(t, p, tri[2]) - a;
+  return std::abs(u.x() * w.y() - u.y() * w.x()) / 2.0;
+}
+
 /// A third of the area of every triangle around each vertex (the lumped mass).
 inline std::vector<double> vertex_areas(const PlanarTriangulation& t, const Paneling& p) {
   std::vector<double> area(p.vertex_count(), 0.0);
   for (const auto& tri : p.triangles) {
-    const Eigen::Vector2d& a = position(t, p, tri[0]);
-    const Eigen::Vector2d u = position(t, p, tri[1]) - a, w = position(t, p, tri[2]) - a;
-    const double third = std::abs(u.x() * w.y() - u.y() * w.x()) / 6.0;
+    const double third = triangle_area(t, p, tri) / 3.0;
     for (int v : tri) area[static_cast<std::size_t>(v)] += third;
   }
   return area;
