@@ -15,6 +15,18 @@ namespace inkshape::viewer {
 
 namespace {
 
+/// Overlay labels (docs/protocol.md): 0 a drawn contour, 1 and 2 hidden contours (dashed, coloured
+/// as `inkshape complete --svg`), 3 a hidden cusp's marker, 4 a control point's handle.
+std::array<float, 3> overlay_colour(std::uint8_t label) {
+  switch (label) {
+    case 0: return {0.95f, 0.95f, 0.98f};
+    case 1: return {0.3f, 0.5f, 1.0f};
+    case 2: return {1.0f, 0.3f, 0.3f};
+    case 3: return {1.0f, 0.3f, 1.0f};
+    default: return {1.0f, 0.85f, 0.2f};
+  }
+}
+
 /// A polyline cut into dashes `on` long with gaps `off` long (canvas pixels).
 std::vector<std::vector<std::array<float, 2>>> dashes(const std::vector<std::array<float, 2>>& q, float on, float off) {
   std::vector<std::vector<std::array<float, 2>>> out;
@@ -248,14 +260,8 @@ void Renderer::draw(const Camera& camera, int width, int height, int canvas_widt
     lines(xyz, GL_LINE_STRIP, colour);
   };
   glDisable(GL_DEPTH_TEST);
-  // Overlay labels (docs/protocol.md): 0 a drawn contour, 1 and 2 hidden contours (dashed, coloured
-  // as `inkshape complete --svg`), 3 a hidden cusp's marker, 4 a control point's handle.
   for (const auto& c : overlay_.curves) {
-    const std::array<float, 3> colour = c.label == 0   ? std::array<float, 3>{0.95f, 0.95f, 0.98f}
-                                        : c.label == 1 ? std::array<float, 3>{0.3f, 0.5f, 1.0f}
-                                        : c.label == 2 ? std::array<float, 3>{1.0f, 0.3f, 0.3f}
-                                        : c.label == 3 ? std::array<float, 3>{1.0f, 0.3f, 1.0f}
-                                                       : std::array<float, 3>{1.0f, 0.85f, 0.2f};
+    const std::array<float, 3> colour = overlay_colour(c.label);
     if (c.label == 1 || c.label == 2) {
       for (const auto& dash : dashes(c.points, 7.0f, 5.0f)) canvas_line(dash.begin(), dash.end(), colour);
     } else {

@@ -32,7 +32,7 @@ class Renderer {
   void clear();
   /// Live ink: points of the stroke being drawn (canvas px); cleared when it ends.
   void ink(const protocol::Ink& ink);
-  /// 2D curves over the drawing (hidden contours): label 1 blue, 2 red, others grey.
+  /// 2D curves over the drawing (contour mode: drawn and hidden contours, hidden cusps, handles).
   void overlay(const protocol::Overlay& o) { overlay_ = o; }
   void draw(const Camera& camera, int width, int height, int canvas_width, int canvas_height, bool grid);
   std::size_t part_count() const { return parts_.size(); }

@@ -1,5 +1,7 @@
 #include "inkshape/core/io/session_json.h"
 
+#include <optional>
+
 #include "inkshape/core/sketch/errors.h"
 
 #include "json_stroke.h"
@@ -52,6 +54,22 @@ op::MoveControlPoint move_control_point(const json& o, const std::string& where)
   m.move.position = {finite_number(o["position"][0], where + ".position"),
                      finite_number(o["position"][1], where + ".position")};
   return m;
+}
+
+/// The mode switch and the contour-mode operations (seed ch. 3), or nothing for another name.
+std::optional<Operation> contour_operation(const std::string& name, const json& o, const std::string& where) {
+  if (name == "mode") {
+    const std::optional<Mode> m =
+        o.contains("mode") && o["mode"].is_string() ? parse_mode(o["mode"].get<std::string>()) : std::nullopt;
+    if (!m) throw InvalidInput(where + ".mode: expected blobs, contour or curves");
+    return op::ModeOp{*m};
+  }
+  if (name == "contour_stroke") return op::ContourStroke{detail::stroke_from_json(o, where)};
+  if (name == "complete") return op::Complete{alternative(o, where)};
+  if (name == "choose_alternative")
+    return op::ChooseAlternative{part_id(o, "part", where, false), alternative(o, where)};
+  if (name == "move_control_point") return move_control_point(o, where);
+  return std::nullopt;
 }
 
 Operation parse_operation(const json& o, const std::string& where) {
@@ -129,17 +147,7 @@ Operation parse_operation(const json& o, const std::string& where) {
   }
   if (name == "oversketch") return op::Oversketch{part_id(o, "part", where, false), detail::stroke_from_json(o, where)};
   if (name == "delete") return op::Delete{part_id(o, "part", where, false)};
-  if (name == "mode") {
-    const std::optional<Mode> m =
-        o.contains("mode") && o["mode"].is_string() ? parse_mode(o["mode"].get<std::string>()) : std::nullopt;
-    if (!m) throw InvalidInput(where + ".mode: expected blobs, contour or curves");
-    return op::ModeOp{*m};
-  }
-  if (name == "contour_stroke") return op::ContourStroke{detail::stroke_from_json(o, where)};
-  if (name == "complete") return op::Complete{alternative(o, where)};
-  if (name == "choose_alternative")
-    return op::ChooseAlternative{part_id(o, "part", where, false), alternative(o, where)};
-  if (name == "move_control_point") return move_control_point(o, where);
+  if (auto c = contour_operation(name, o, where)) return *c;
   if (name == "undo") return op::Undo{};
   if (name == "redo") return op::Redo{};
   throw InvalidInput(where + ": unknown operation \"" + name + "\"");
