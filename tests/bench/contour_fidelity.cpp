@@ -10,6 +10,7 @@
 
 #include "inkshape/core/contour/contour_surface.h"
 
+#include "../core/mesh_angles.h"
 #include "../core/visible_contours.h"
 
 namespace {
@@ -65,20 +66,6 @@ double mean_distance(const std::vector<Eigen::Vector3d>& from, const NearestPoin
   return sum / static_cast<double>(from.size());
 }
 
-double share_under_20_degrees(const Mesh& m) {
-  std::size_t n = 0;
-  for (const auto& t : m.triangles)
-    for (int c = 0; c < 3; ++c) {
-      const Eigen::Vector3d u = m.positions[t[(c + 1) % 3]] - m.positions[t[c]];
-      const Eigen::Vector3d w = m.positions[t[(c + 2) % 3]] - m.positions[t[c]];
-      if (std::acos(std::clamp(u.normalized().dot(w.normalized()), -1.0, 1.0)) < 20 * M_PI / 180) {
-        ++n;
-        break;
-      }
-    }
-  return static_cast<double>(n) / static_cast<double>(m.triangles.size());
-}
-
 void measure(const char* name, const std::vector<SurfaceMesh>& meshes) {
   const OracleDrawing d = visible_contours(meshes);
   std::vector<Eigen::Vector3d> truth;
@@ -101,7 +88,8 @@ void measure(const char* name, const std::vector<SurfaceMesh>& meshes) {
     const NearestPoints near_ours(ours, 0.05);
     const double both =
         0.5 * (mean_distance(ours, near_truth, 0, nullptr) + mean_distance(truth, near_ours, 0, nullptr));
-    std::printf(" %.3f | %.0f ms | %.1f %% |", both / width, ms, 100 * share_under_20_degrees(s.mesh));
+    std::printf(" %.3f | %.0f ms | %.1f %% |", both / width, ms,
+                100 * test_fixtures::share_with_angle_under(s.mesh, 20));
   }
   std::printf("\n");
 }

@@ -25,6 +25,7 @@
 
 #include "inkshape/core/io/sketch_json.h"
 #include "inkshape/host/daemon.h"
+#include "inkshape/host/recording.h"
 #include "inkshape/protocol/protocol.h"
 #include "inkshape/replay/synth.h"
 
@@ -86,6 +87,15 @@ int connect_to(const std::string& path) {
   return fd;
 }
 
+/// A recording as the benchmark plays it: its pen, and its reports timed from the first.
+std::pair<host::DeviceInfo, std::vector<std::pair<double, std::vector<std::uint8_t>>>> played(
+    const host::Recording& rec) {
+  std::vector<std::pair<double, std::vector<std::uint8_t>>> reports;
+  for (const auto& e : rec.events)
+    reports.emplace_back(static_cast<double>(e.time_us - rec.events[0].time_us) / 1e6, e.bytes);
+  return {host::recorded_device_info(rec, 0), std::move(reports)};
+}
+
 void BM_PenUpToMeshFrame(benchmark::State& state) {
   core::Sketch sk;
   core::Stroke s;
@@ -93,14 +103,7 @@ void BM_PenUpToMeshFrame(benchmark::State& state) {
     s.points.push_back({512 + 200 * std::cos(2 * M_PI * i / 120), 384 + 200 * std::sin(2 * M_PI * i / 120)});
   sk.strokes.push_back(s);
   const host::Recording rec = replay::synthesize_trace(sk, {});
-  host::DeviceInfo dev;
-  dev.name = rec.devices[0].name;
-  dev.vendor_id = rec.devices[0].vendor_id;
-  dev.product_id = rec.devices[0].product_id;
-  dev.report_descriptor = rec.devices[0].descriptor;
-  std::vector<std::pair<double, std::vector<std::uint8_t>>> reports;
-  for (const auto& e : rec.events)
-    reports.emplace_back(static_cast<double>(e.time_us - rec.events[0].time_us) / 1e6, e.bytes);
+  const auto [dev, reports] = played(rec);
 
   const std::string sock =
       (std::filesystem::temp_directory_path() / ("inkshape_bench_" + std::to_string(::getpid()) + ".sock")).string();
@@ -182,14 +185,7 @@ void BM_PenUpToContourOverlay(benchmark::State& state) {
   std::stringstream text;
   text << in.rdbuf();
   const host::Recording rec = replay::synthesize_trace(core::parse_sketch_json(text.str()), {});
-  host::DeviceInfo dev;
-  dev.name = rec.devices[0].name;
-  dev.vendor_id = rec.devices[0].vendor_id;
-  dev.product_id = rec.devices[0].product_id;
-  dev.report_descriptor = rec.devices[0].descriptor;
-  std::vector<std::pair<double, std::vector<std::uint8_t>>> reports;
-  for (const auto& e : rec.events)
-    reports.emplace_back(static_cast<double>(e.time_us - rec.events[0].time_us) / 1e6, e.bytes);
+  const auto [dev, reports] = played(rec);
   const std::string sock =
       (std::filesystem::temp_directory_path() / ("inkshape_bench_c" + std::to_string(::getpid()) + ".sock")).string();
   auto source = std::make_unique<QueueSource>(dev);

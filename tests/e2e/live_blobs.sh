@@ -9,14 +9,9 @@ build="$1"; sketch="$2"; work="$3"; iou="$4"
 rm -rf "$work"; mkdir -p "$work"
 "$build/tools/replay/inkshape-replay" synth "$sketch" -o "$work/trace.hid.txt"
 sock="$work/inkshape.sock"
-"$build/host/inkshaped" --replay "$work/trace.hid.txt" --speed 0 --socket "$sock" \
-  --export "$work/export" 2> "$work/daemon.log" &
-daemon=$!
-xvfb-run -a -s "-screen 0 1280x1024x24" \
-  "$build/viewer/inkshape-view" --socket "$sock" --screenshot "$work/shot.png" --no-grid --timeout 90 \
-  > "$work/view.log" 2>&1 || { echo "viewer failed:"; cat "$work/view.log"; kill "$daemon"; exit 1; }
-kill -TERM "$daemon"
-wait "$daemon" || { echo "daemon failed:"; cat "$work/daemon.log"; exit 1; }
+source "$(dirname "$0")/replay_and_shoot.sh"
+screen=1280x1024x24; viewer_args=(--socket "$sock" --no-grid)
+replay_and_shoot --socket "$sock" --export "$work/export"
 test ! -e "$sock" || { echo "the daemon left its socket behind"; exit 1; }
 parts=$(grep -c '^g ' "$work/export/scene.obj")
 echo "exported parts: $parts"

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <thread>
@@ -77,100 +78,95 @@ TEST(Daemon, IdleResetArchivesTheSessionAndKeepsTheNewestArchives) {
   std::filesystem::remove_all(dir);
 }
 
-// Contour mode live (seed ch. 3): each pen-up adds a visible contour, and once the pen has been
-// away complete_after_s the drawing becomes a surface, without the input ending (a tablet's never
-// does).
-TEST(Daemon, ContourModeCompletesTheDrawingWhenThePenStaysAway) {
-  const auto dir = std::filesystem::temp_directory_path() / ("inkshape_contour_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  const core::Sketch sketch = core::parse_sketch_json(test::read_file("sketches/bean.json"));
-  auto source = std::make_unique<test::VisitorsSource>(std::vector<host::Recording>{replay::synthesize_trace(sketch)},
-                                                       std::chrono::milliseconds(100));
-  DaemonOptions o;
-  o.socket = (dir / "s.sock").string();
-  o.export_dir = (dir / "export").string();
-  o.mode = "contour";
-  o.complete_after_s = 0.3;
-  std::filesystem::create_directories(dir);
+/// The bean drawn once into a contour-mode daemon that then never hears the pen again (a tablet's
+/// input never ends), with its export folder and socket in a folder of its own.
+struct ContourDaemon {
+  std::filesystem::path dir;
+  DaemonOptions options;
   std::vector<std::string> log;
   std::mutex log_mutex;
-  Daemon d(o, [&](LogLevel, const std::string& m) {
-    std::lock_guard lock(log_mutex);
-    log.push_back(m);
-  });
-  ASSERT_TRUE(d.start(std::move(source)));
-  const auto deadline = Clock::now() + std::chrono::seconds(15);
-  auto session = [&] {
+  std::unique_ptr<Daemon> daemon;
+
+  ContourDaemon(const std::string& name, double complete_after_s)
+      : dir(std::filesystem::temp_directory_path() / (name + std::to_string(::getpid()))) {
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    options.socket = (dir / "s.sock").string();
+    options.export_dir = (dir / "export").string();
+    options.mode = "contour";
+    options.complete_after_s = complete_after_s;
+    const core::Sketch bean = core::parse_sketch_json(test::read_file("sketches/bean.json"));
+    daemon = std::make_unique<Daemon>(options, [this](LogLevel, const std::string& m) {
+      std::lock_guard lock(log_mutex);
+      log.push_back(m);
+    });
+    started = static_cast<bool>(daemon->start(std::make_unique<test::VisitorsSource>(
+        std::vector<host::Recording>{replay::synthesize_trace(bean)}, std::chrono::milliseconds(100))));
+  }
+  ~ContourDaemon() {
+    daemon.reset();
+    std::filesystem::remove_all(dir);
+  }
+  std::string session() const {
     std::error_code ec;
-    return std::filesystem::exists(o.export_dir + "/session.json", ec)
-               ? test::read_file_abs(o.export_dir + "/session.json")
-               : std::string();
-  };
-  while (Clock::now() < deadline && session().find("\"op\": \"complete\"") == std::string::npos)
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    const std::string path = options.export_dir + "/session.json";
+    return std::filesystem::exists(path, ec) ? test::read_file_abs(path) : std::string();
+  }
+  /// Waits up to 15 s for the exported session to name the operation.
+  bool wait_for_op(const std::string& op) const {
+    const auto deadline = Clock::now() + std::chrono::seconds(15);
+    const std::string key = "\"op\": \"" + op + "\"";
+    while (Clock::now() < deadline && session().find(key) == std::string::npos)
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    return session().find(key) != std::string::npos;
+  }
+  /// A viewer connecting now: the curves per label of the first overlay it gets that `done` accepts.
+  std::map<int, int> overlay_labels(const std::function<bool(const protocol::Overlay&)>& done) const {
+    const int fd = test::connect_unix(options.socket);
+    if (fd < 0) return {};
+    const auto frames = test::read_frames_until(fd, [&](const protocol::Frame& f) {
+      const auto* ov = std::get_if<protocol::Overlay>(&f);
+      return ov && done(*ov);
+    });
+    ::close(fd);
+    std::map<int, int> by_label;
+    if (!frames.empty() && std::holds_alternative<protocol::Overlay>(frames.back()))
+      for (const auto& c : std::get<protocol::Overlay>(frames.back()).curves) ++by_label[c.label];
+    return by_label;
+  }
+  bool started = false;
+};
+
+// Contour mode live (seed ch. 3): each pen-up adds a visible contour, and once the pen has been
+// away complete_after_s the drawing becomes a surface, without the input ending.
+TEST(Daemon, ContourModeCompletesTheDrawingWhenThePenStaysAway) {
+  ContourDaemon run("inkshape_contour_", 0.3);
+  ASSERT_TRUE(run.started);
+  ASSERT_TRUE(run.wait_for_op("complete"));
   // The new surface is selected: the overlay shows its hidden contours and, as handles, the four
   // control points of its two hidden pieces (seed §3.8).
-  const int fd = test::connect_unix(o.socket);
-  ASSERT_GE(fd, 0);
-  const auto frames = test::read_frames_until(fd, [](const protocol::Frame& f) {
-    const auto* ov = std::get_if<protocol::Overlay>(&f);
-    return ov && !ov->curves.empty() && ov->curves.back().label == 4;
-  });
-  ::close(fd);
-  d.shutdown();
-  ASSERT_FALSE(frames.empty());
-  ASSERT_TRUE(std::holds_alternative<protocol::Overlay>(frames.back()));
-  std::map<int, int> by_label;
-  for (const auto& c : std::get<protocol::Overlay>(frames.back()).curves) ++by_label[c.label];
+  const auto by_label =
+      run.overlay_labels([](const protocol::Overlay& ov) { return !ov.curves.empty() && ov.curves.back().label == 4; });
   EXPECT_EQ(by_label, (std::map<int, int>{{1, 1}, {2, 1}, {3, 1}, {4, 4}}));
-  const std::string text = session();
+  run.daemon->shutdown();
+  const std::string text = run.session();
   EXPECT_NE(text.find("\"op\": \"mode\""), std::string::npos) << text.substr(0, 400);
   EXPECT_NE(text.find("\"op\": \"contour_stroke\""), std::string::npos);
-  EXPECT_NE(text.find("\"op\": \"complete\""), std::string::npos);
-  std::lock_guard lock(log_mutex);
-  EXPECT_TRUE(std::any_of(log.begin(), log.end(), [](const std::string& m) {
+  std::lock_guard lock(run.log_mutex);
+  EXPECT_TRUE(std::any_of(run.log.begin(), run.log.end(), [](const std::string& m) {
     return m.find("contour_stroke") != std::string::npos && m.find("1 tees, 1 cusps") != std::string::npos;
   }));
-  std::filesystem::remove_all(dir);
 }
 
 // The drawing in progress reaches viewers as the overlay: the drawn contour, the hidden contours
 // by their labels (the bean: 1 from the cusp to the hidden cusp, 2 on to the tee) and the hidden
 // cusp's marker; a viewer that connects later gets it too.
 TEST(Daemon, ContourModeSendsTheHiddenContoursAsTheOverlay) {
-  const auto dir = std::filesystem::temp_directory_path() / ("inkshape_overlay_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  const core::Sketch sketch = core::parse_sketch_json(test::read_file("sketches/bean.json"));
-  auto source = std::make_unique<test::VisitorsSource>(std::vector<host::Recording>{replay::synthesize_trace(sketch)},
-                                                       std::chrono::milliseconds(100));
-  DaemonOptions o;
-  o.socket = (dir / "s.sock").string();
-  o.export_dir = (dir / "export").string();
-  o.mode = "contour";
-  o.complete_after_s = 0;  // only a button completes: the drawing stays in progress
-  std::filesystem::create_directories(dir);
-  Daemon d(o, [](LogLevel, const std::string&) {});
-  ASSERT_TRUE(d.start(std::move(source)));
-  const auto deadline = Clock::now() + std::chrono::seconds(15);
-  auto drawn = [&] {
-    std::error_code ec;
-    return std::filesystem::exists(o.export_dir + "/session.json", ec) &&
-           test::read_file_abs(o.export_dir + "/session.json").find("contour_stroke") != std::string::npos;
-  };
-  while (Clock::now() < deadline && !drawn()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  ASSERT_TRUE(drawn());
-  const int fd = test::connect_unix(o.socket);
-  ASSERT_GE(fd, 0);
-  const std::vector<protocol::Frame> frames = test::read_frames_until(
-      fd, [](const protocol::Frame& f) { return std::holds_alternative<protocol::Overlay>(f); });
-  ::close(fd);
-  d.shutdown();
-  ASSERT_FALSE(frames.empty());
-  ASSERT_TRUE(std::holds_alternative<protocol::Overlay>(frames.back()));
-  std::map<int, int> by_label;
-  for (const auto& c : std::get<protocol::Overlay>(frames.back()).curves) ++by_label[c.label];
-  EXPECT_EQ(by_label, (std::map<int, int>{{0, 1}, {1, 1}, {2, 1}, {3, 1}}));
-  std::filesystem::remove_all(dir);
+  ContourDaemon run("inkshape_overlay_", 0);  // only a button completes: the drawing stays in progress
+  ASSERT_TRUE(run.started);
+  ASSERT_TRUE(run.wait_for_op("contour_stroke"));
+  EXPECT_EQ(run.overlay_labels([](const protocol::Overlay&) { return true; }),
+            (std::map<int, int>{{0, 1}, {1, 1}, {2, 1}, {3, 1}}));
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include "inkshape/core/sketch/errors.h"
 
 #include "blob_fixtures.h"
+#include "mesh_angles.h"
 #include "visible_contours.h"
 
 namespace inkshape::core {
@@ -49,25 +50,30 @@ Eigen::Vector2d to_canvas(const Eigen::Vector3d& w, const Canvas& c) {
   return {c.width / 2.0 + w.x() * s, c.height / 2.0 - w.y() * s};
 }
 
+// Whether a triangle of the mesh lies above p seen from +z (a ray toward the eye; inclusive of the
+// triangles' edges, where a hidden fold lies under the sheets in front of it).
+bool hidden_from_eye(const Mesh& m, const Eigen::Vector3d& p) {
+  for (const auto& t : m.triangles) {
+    const Eigen::Vector3d& a = m.positions[t[0]];
+    const Eigen::Vector3d& b = m.positions[t[1]];
+    const Eigen::Vector3d& c = m.positions[t[2]];
+    const double den = (b.x() - a.x()) * (c.y() - a.y()) - (c.x() - a.x()) * (b.y() - a.y());
+    if (den == 0) continue;
+    const double u = ((p.x() - a.x()) * (c.y() - a.y()) - (c.x() - a.x()) * (p.y() - a.y())) / den;
+    const double v = ((b.x() - a.x()) * (p.y() - a.y()) - (p.x() - a.x()) * (b.y() - a.y())) / den;
+    if (u < -1e-9 || v < -1e-9 || u + v > 1 + 1e-9) continue;
+    if (a.z() + u * (b.z() - a.z()) + v * (c.z() - a.z()) > p.z() + 1e-3) return true;
+  }
+  return false;
+}
+
 // The mesh's own contour generator seen from +z, keeping the points no triangle hides (a ray
 // toward the eye), in canvas pixels.
 std::vector<Eigen::Vector2d> visible_contour(const Mesh& m, const Canvas& canvas) {
   std::vector<Eigen::Vector2d> out;
   for (const SilhouettePoint& sp : contour_generator(m, View{})) {
     const Eigen::Vector3d& p = sp.position;
-    bool hidden = false;
-    for (std::size_t i = 0; i < m.triangles.size() && !hidden; ++i) {
-      const Eigen::Vector3d& a = m.positions[m.triangles[i][0]];
-      const Eigen::Vector3d& b = m.positions[m.triangles[i][1]];
-      const Eigen::Vector3d& c = m.positions[m.triangles[i][2]];
-      const double den = (b.x() - a.x()) * (c.y() - a.y()) - (c.x() - a.x()) * (b.y() - a.y());
-      if (den == 0) continue;
-      const double u = ((p.x() - a.x()) * (c.y() - a.y()) - (c.x() - a.x()) * (p.y() - a.y())) / den;
-      const double v = ((b.x() - a.x()) * (p.y() - a.y()) - (p.x() - a.x()) * (b.y() - a.y())) / den;
-      if (u < -1e-9 || v < -1e-9 || u + v > 1 + 1e-9) continue;
-      hidden = a.z() + u * (b.z() - a.z()) + v * (c.z() - a.z()) > p.z() + 1e-3;
-    }
-    if (!hidden) out.push_back(to_canvas(p, canvas));
+    if (!hidden_from_eye(m, p)) out.push_back(to_canvas(p, canvas));
   }
   return out;
 }
@@ -86,19 +92,7 @@ std::vector<Eigen::Vector2d> visible_face_contour(const Mesh& m, const Canvas& c
       for (double u : {0.0, 0.5, 1.0}) points.push_back((1 - u) * m.positions[e.first] + u * m.positions[e.second]);
   std::vector<Eigen::Vector2d> out;
   for (const Eigen::Vector3d& p : points) {
-    bool hidden = false;
-    for (std::size_t i = 0; i < m.triangles.size() && !hidden; ++i) {
-      const Eigen::Vector3d& a = m.positions[m.triangles[i][0]];
-      const Eigen::Vector3d& b = m.positions[m.triangles[i][1]];
-      const Eigen::Vector3d& c = m.positions[m.triangles[i][2]];
-      const double den = (b.x() - a.x()) * (c.y() - a.y()) - (c.x() - a.x()) * (b.y() - a.y());
-      if (den == 0) continue;
-      const double u = ((p.x() - a.x()) * (c.y() - a.y()) - (c.x() - a.x()) * (p.y() - a.y())) / den;
-      const double v = ((b.x() - a.x()) * (p.y() - a.y()) - (p.x() - a.x()) * (b.y() - a.y())) / den;
-      if (u < -1e-9 || v < -1e-9 || u + v > 1 + 1e-9) continue;
-      hidden = a.z() + u * (b.z() - a.z()) + v * (c.z() - a.z()) > p.z() + 1e-3;
-    }
-    if (!hidden) out.push_back(to_canvas(p, canvas));
+    if (!hidden_from_eye(m, p)) out.push_back(to_canvas(p, canvas));
   }
   return out;
 }
@@ -158,17 +152,7 @@ ContourSurface check_surface(const Sketch& sketch, Expected expected, const Cont
   const Silhouette drawn = filled_drawing(s.completion.configurations[0].drawing, sketch.canvas);
   const Silhouette seen = rasterize_silhouette(s.mesh, View{});
   EXPECT_GE(intersection_over_union(drawn, seen), 0.97);
-  std::size_t slivers = 0;  // triangles with an angle under 5 degrees in 3D
-  for (const auto& t : s.mesh.triangles)
-    for (int c = 0; c < 3; ++c) {
-      const Eigen::Vector3d u = s.mesh.positions[t[(c + 1) % 3]] - s.mesh.positions[t[c]];
-      const Eigen::Vector3d w = s.mesh.positions[t[(c + 2) % 3]] - s.mesh.positions[t[c]];
-      if (std::acos(std::clamp(u.normalized().dot(w.normalized()), -1.0, 1.0)) < 5 * M_PI / 180) {
-        ++slivers;
-        break;
-      }
-    }
-  EXPECT_LE(static_cast<double>(slivers), 0.01 * static_cast<double>(s.mesh.triangles.size()));
+  EXPECT_LE(share_with_angle_under(s.mesh, 5), 0.01);  // slivers in 3D
   const auto [lo, hi] = s.mesh.bounds();
   EXPECT_GE((hi.z() - lo.z()) * sketch.canvas.width / 6.0, inscribed_radius(drawn));  // not flat
   const std::vector<Eigen::Vector2d> contour = visible_contour(s.mesh, sketch.canvas);
