@@ -34,6 +34,7 @@ target_link_libraries(inkshape_host_hid PUBLIC inkshape::host PRIVATE inkshape_w
 # The daemon's engine: pen path -> modelling session -> viewers on the socket and exports.
 add_library(inkshape_daemon
   src/daemon.cpp
+  src/contour_overlay.cpp
   src/mesh_server.cpp
   src/scene_frames.cpp
   src/scene_writer.cpp)

@@ -53,6 +53,7 @@ inkshape_test(core_tests
   core/scene/blob_parts_test.cpp
   core/scene/contour_operations_test.cpp
   core/scene/contour_parts_test.cpp
+  core/scene/control_point_drag_test.cpp
   core/scene/hierarchy_test.cpp
   core/scene/part_motion_test.cpp
   core/scene/picking_test.cpp
@@ -111,6 +112,7 @@ inkshape_test(host_tests
   host/device_access_test.cpp
   host/scene_writer_test.cpp
   host/daemon_test.cpp
+  host/contour_overlay_test.cpp
   host/uclogic_params_test.cpp
   host/hid_pen_source_test.cpp
   host/mesh_server_test.cpp

@@ -50,4 +50,45 @@ inline std::vector<protocol::Frame> read_frames_until(int fd, const std::functio
   return out;
 }
 
+/// A viewer that talks back: it keeps every frame it read, and its reader across reads.
+class TestViewer {
+ public:
+  explicit TestViewer(const std::string& socket) : fd_(connect_unix(socket)) {
+    timeval tv{0, 50'000};
+    if (fd_ >= 0) ::setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+  }
+  ~TestViewer() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  TestViewer(const TestViewer&) = delete;
+  TestViewer& operator=(const TestViewer&) = delete;
+  bool connected() const { return fd_ >= 0; }
+  bool send(const protocol::Frame& f) const {
+    const auto b = protocol::encode(f);
+    return ::send(fd_, b.data(), b.size(), MSG_NOSIGNAL) == static_cast<ssize_t>(b.size());
+  }
+  /// Reads until `pred` holds for a frame read now, or the timeout; false on the timeout.
+  bool read_until(const std::function<bool(const protocol::Frame&)>& pred, int timeout_ms = 15000) {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
+    while (std::chrono::steady_clock::now() < until) {
+      std::uint8_t buf[65536];
+      const ssize_t n = ::recv(fd_, buf, sizeof buf, 0);
+      if (n == 0) return false;
+      if (n > 0) reader_.feed(std::span(buf, static_cast<std::size_t>(n)));
+      while (true) {
+        auto f = reader_.next();
+        if (!f || !f->has_value()) break;
+        frames.push_back(**f);
+        if (pred(frames.back())) return true;
+      }
+    }
+    return false;
+  }
+  std::vector<protocol::Frame> frames;  // every frame read, in order
+
+ private:
+  int fd_;
+  protocol::FrameReader reader_;
+};
+
 }  // namespace inkshape::test

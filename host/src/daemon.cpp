@@ -15,9 +15,11 @@
 #include "inkshape/core/contour/control_points.h"
 #include "inkshape/core/io/scene_export.h"
 #include "inkshape/core/io/session_json.h"
+#include "inkshape/core/scene/control_point_drag.h"
 #include "inkshape/core/scene/picking.h"
 #include "inkshape/core/scene/session.h"
 #include "inkshape/core/sketch/errors.h"
+#include "inkshape/host/contour_overlay.h"
 #include "inkshape/host/mesh_server.h"
 #include "inkshape/host/pen_gestures.h"
 #include "inkshape/host/pen_pipeline.h"
@@ -36,12 +38,21 @@ struct Work {
   Gesture gesture;
 };
 
+bool is_drag_move(const Work& w) {
+  return w.kind == Work::Kind::gesture && std::holds_alternative<gesture::DragMove>(w.gesture);
+}
+
 class WorkQueue {
  public:
+  /// Queues work; a drag's position replaces one still waiting, so the model thread gets the
+  /// latest position and the pen path never waits for it (seed §3.8's live drag).
   void push(Work w) {
     {
       std::lock_guard lock(m_);
-      q_.push_back(std::move(w));
+      if (is_drag_move(w) && !q_.empty() && is_drag_move(q_.back()))
+        q_.back() = std::move(w);
+      else
+        q_.push_back(std::move(w));
     }
     cv_.notify_one();
   }
@@ -149,6 +160,13 @@ struct Daemon::Impl {
     server_->publish(protocol::StatusMessage{std::string(core::mode_name(session_->mode())), text});
   }
 
+  /// Shows `text` now and keeps it in the status line the work in hand ends with.
+  void say(const std::string& text) {
+    if (text.empty()) return;
+    status(text);
+    said_ = text;
+  }
+
   // The pen path: never waits on the model, a viewer or the disk.
   void input_loop() {
     std::vector<StrokeEvent> events;
@@ -215,11 +233,11 @@ struct Daemon::Impl {
       const core::OperationResult r = session_->apply(op);
       log_(LogLevel::info, r.operation + " (" + std::to_string(static_cast<int>(r.milliseconds)) + " ms)" +
                                (r.message.empty() ? "" : ": " + r.message));
-      if (!r.message.empty()) status(r.message);
+      say(r.message);
       return true;
     } catch (const std::exception& e) {
       log_(LogLevel::warning, core::operation_name(op) + " ignored: " + e.what());
-      status(core::operation_name(op) + " ignored: " + e.what());
+      say(core::operation_name(op) + " ignored: " + e.what());
       return false;
     }
   }
@@ -258,8 +276,13 @@ struct Daemon::Impl {
     } else if (auto* e = std::get_if<gesture::Erase>(&g)) {
       const core::PartId id = core::part_at(scene, view, e->x, e->y);
       if (id != core::kNoPart) apply(core::op::Delete{id});
+    } else if (auto* m = std::get_if<gesture::DragMove>(&g)) {
+      // Contour mode: the barrel held on a handle drags its control point (seed §3.8).
+      if (session_->mode() == core::Mode::contour) drag_handle({m->x0, m->y0}, {m->x, m->y}, DragPhase::moving);
     } else if (auto* drag = std::get_if<gesture::Drag>(&g)) {
-      const core::PartId id = core::part_at(scene, view, drag->x0, drag->y0);
+      const bool handle = session_->mode() == core::Mode::contour &&
+                          drag_handle({drag->x0, drag->y0}, {drag->x1, drag->y1}, DragPhase::released);
+      const core::PartId id = handle ? core::kNoPart : core::part_at(scene, view, drag->x0, drag->y0);
       if (id != core::kNoPart)
         apply(core::op::Translate{id, drag->x1 - drag->x0, drag->y1 - drag->y0, false, {drag->x0, drag->y0}});
     } else if (std::holds_alternative<gesture::Undo>(g))
@@ -270,34 +293,54 @@ struct Daemon::Impl {
       switch_mode(session_->mode() == core::Mode::blobs ? core::Mode::contour : core::Mode::blobs);
     else if (std::holds_alternative<gesture::Complete>(g))
       complete_drawing();
+    else if (std::holds_alternative<gesture::DragCancelled>(g) && drag_)
+      end_drag(false);
   }
 
-  void handle_commands() {
-    for (const auto& c : server_->take_commands()) {
-      using K = protocol::Command::Kind;
-      if (c.kind == K::undo)
-        apply(core::op::Undo{});
-      else if (c.kind == K::redo)
-        apply(core::op::Redo{});
-      else if (c.kind == K::export_scene)
-        export_scene(c.argument);
-      else if (c.kind == K::complete) {
-        completion_tried_ = static_cast<std::size_t>(-1);  // asked for: try again even if it failed before
-        if (session_->mode() != core::Mode::contour || session_->contour_strokes().empty())
-          status("nothing to complete: draw contours in contour mode first");
-        complete_drawing();
-      } else if (c.kind == K::mode) {
-        const std::optional<core::Mode> m =
-            c.argument == "next" ? (session_->mode() == core::Mode::blobs ? core::Mode::contour : core::Mode::blobs)
-                                 : core::parse_mode(c.argument);
-        if (m)
-          switch_mode(*m);
-        else
-          status("no mode \"" + c.argument + "\" (blobs, contour, curves)");
-      } else {
-        choose_alternative(c.argument);
-      }
+  void handle_requests() {
+    for (const protocol::ViewerRequest& r : server_->take_requests()) {
+      if (const auto* c = std::get_if<protocol::Command>(&r))
+        handle_command(*c);
+      else
+        handle_drag(std::get<protocol::HandleDrag>(r));
     }
+  }
+
+  void handle_command(const protocol::Command& c) {
+    using K = protocol::Command::Kind;
+    if (c.kind == K::undo)
+      apply(core::op::Undo{});
+    else if (c.kind == K::redo)
+      apply(core::op::Redo{});
+    else if (c.kind == K::export_scene)
+      export_scene(c.argument);
+    else if (c.kind == K::complete) {
+      completion_tried_ = static_cast<std::size_t>(-1);  // asked for: try again even if it failed before
+      if (session_->mode() != core::Mode::contour || session_->contour_strokes().empty())
+        status("nothing to complete: draw contours in contour mode first");
+      complete_drawing();
+    } else if (c.kind == K::mode) {
+      const std::optional<core::Mode> m =
+          c.argument == "next" ? (session_->mode() == core::Mode::blobs ? core::Mode::contour : core::Mode::blobs)
+                               : core::parse_mode(c.argument);
+      if (m)
+        switch_mode(*m);
+      else
+        status("no mode \"" + c.argument + "\" (blobs, contour, curves)");
+    } else {
+      choose_alternative(c.argument);
+    }
+  }
+
+  /// The viewer's handle_drag (protocol version 3): its positions arrive coalesced.
+  void handle_drag(const protocol::HandleDrag& d) {
+    using S = protocol::HandleDrag::State;
+    const DragPhase phase = d.state == S::moving     ? DragPhase::moving
+                            : d.state == S::released ? DragPhase::released
+                                                     : DragPhase::cancelled;
+    if (!drag_handle({d.x0, d.y0}, {d.x, d.y}, phase) && !drag_ && phase == DragPhase::released)
+      status("no handle of the selected contour surface at (" + std::to_string(static_cast<int>(d.x0)) + ", " +
+             std::to_string(static_cast<int>(d.y0)) + ")");
   }
 
   /// The viewer's choose_alternative command: "next" cycles, a number (1 the best) picks, on the
@@ -315,39 +358,38 @@ struct Daemon::Impl {
     if (!apply(core::op::ChooseAlternative{id, k}) && argument == "next") apply(core::op::ChooseAlternative{id, 0});
   }
 
-  /// Contour mode's drawing in progress as the viewer's overlay (docs/protocol.md, overlay): the
-  /// visible contours drawn, and the best completion's hidden contours with their labels and hidden
-  /// cusps. With no drawing in progress and a contour surface selected where it was built, its
-  /// hidden contours and their Bezier control points as handles (seed §3.8). Sent on change.
+  /// The selected contour surface when it sits where it was built, so that its drawing lies under
+  /// it: the surface whose hidden contours and handles the overlay shows (seed §3.8).
+  const core::ContourPayload* edited_surface() const {
+    const core::PartId id = session_->selected();
+    if (id == core::kNoPart || !session_->scene().contains(id)) return nullptr;
+    const core::ContourPayload* surface = session_->scene().part(id).contour();
+    if (!surface ||
+        !session_->scene().world_transform(id).isApprox(Eigen::Isometry3d(Eigen::Translation3d(surface->built_at))))
+      return nullptr;  // moved or turned: its drawing no longer lies under it
+    return surface;
+  }
+
+  /// Contour mode's overlay (docs/protocol.md, overlay): the drawing in progress with its best
+  /// completion, or, with none in progress, the edited surface's hidden contours and handles. Sent
+  /// on change; a handle drag sends its own as it goes.
   void publish_overlay() {
+    if (drag_) return;
     const std::vector<core::Stroke>& drawn = session_->contour_strokes();
-    const core::Part* selected = nullptr;
-    if (session_->selected() != core::kNoPart && session_->scene().contains(session_->selected()))
-      selected = &session_->scene().part(session_->selected());
-    const core::ContourPayload* surface = selected ? selected->contour() : nullptr;
-    if (surface && !session_->scene()
-                        .world_transform(selected->id)
-                        .isApprox(Eigen::Isometry3d(Eigen::Translation3d(surface->built_at))))
-      surface = nullptr;  // moved or turned: its drawing no longer lies under it
-    const void* shape = surface ? selected->shape.get() : nullptr;
-    if (drawn == overlay_of_ && shape == overlay_shape_) return;
+    const core::ContourPayload* surface = drawn.empty() ? edited_surface() : nullptr;
+    const void* shape = surface ? session_->scene().part(session_->selected()).shape.get() : nullptr;
+    if (!overlay_stale_ && drawn == overlay_of_ && shape == overlay_shape_) return;
+    overlay_stale_ = false;
     overlay_of_ = drawn;
     overlay_shape_ = shape;
-    protocol::Overlay ov;
-    for (const core::Stroke& st : drawn) {
-      protocol::Overlay::Curve c{0, {}};
-      for (const auto& p : st.points) c.points.push_back({static_cast<float>(p.x), static_cast<float>(p.y)});
-      ov.curves.push_back(std::move(c));
-    }
+    protocol::Overlay ov = drawing_overlay(drawn, nullptr);
     try {
       if (!drawn.empty()) {
-        add_hidden_contours(completed(drawn).configurations.front().drawing, ov);
+        ov = drawing_overlay(drawn, &completed(drawn).configurations.front().drawing);
       } else if (surface) {
         core::FiguralCompletion f = completed(surface->strokes);
         core::apply_control_point_moves(f, surface->alternative, surface->moves);
-        const core::CompletionConfiguration& c = f.configurations.at(static_cast<std::size_t>(surface->alternative));
-        add_hidden_contours(c.drawing, ov);
-        add_handles(c, ov);
+        ov = handles_overlay(f.configurations.at(static_cast<std::size_t>(surface->alternative)));
       }
     } catch (const std::exception&) {
       // Not completable yet: the status line has said why; only the visible contours show.
@@ -360,31 +402,72 @@ struct Daemon::Impl {
     return core::complete_figure(sketch, session_->options().contour.completion);
   }
 
-  /// A square around each movable control point (label 4).
-  static void add_handles(const core::CompletionConfiguration& c, protocol::Overlay& ov) {
-    for (const core::HiddenContour& h : c.hidden)
-      for (const core::CubicBezier& piece : h.pieces)
-        for (int k : {1, 2}) {
-          const float x = static_cast<float>(piece.p[static_cast<std::size_t>(k)].x());
-          const float y = static_cast<float>(piece.p[static_cast<std::size_t>(k)].y()), r = 4;
-          ov.curves.push_back({4, {{x - r, y - r}, {x + r, y - r}, {x + r, y + r}, {x - r, y + r}, {x - r, y - r}}});
-        }
+  enum class DragPhase { moving, released, cancelled };
+
+  /// A drag from the viewer or the pen that began at `from`: when it began on a handle of the
+  /// edited surface, its control point follows to `to` (seed §3.8). Returns false when the drag is
+  /// not a handle's.
+  bool drag_handle(const Eigen::Vector2d& from, const Eigen::Vector2d& to, DragPhase phase) {
+    if (!drag_ && !begin_drag(from)) {
+      if (phase != DragPhase::moving) no_handle_at_.reset();  // that drag is over
+      return false;
+    }
+    if (phase == DragPhase::cancelled) {
+      end_drag(false);
+      return true;
+    }
+    if (to != drag_tried_) preview_drag(to);
+    if (phase == DragPhase::released) end_drag(true);
+    return true;
   }
 
-  static void add_hidden_contours(const core::LabeledDrawing& d, protocol::Overlay& ov) {
-    for (const core::DrawingEdge& e : d.edges) {
-      if (!e.hidden) continue;
-      protocol::Overlay::Curve c{static_cast<std::uint8_t>(std::min(e.label, 2)), {}};
-      for (const auto& p : e.points) c.points.push_back({static_cast<float>(p.x()), static_cast<float>(p.y())});
-      ov.curves.push_back(std::move(c));
+  bool begin_drag(const Eigen::Vector2d& at) {
+    if (no_handle_at_ == at) return false;  // this drag was tried and is not a handle's
+    no_handle_at_ = at;
+    if (!session_->contour_strokes().empty() || !edited_surface()) return false;
+    const core::ContourModelling m{session_->options().canvas, session_->options().contour};
+    try {
+      // The square's corner is sqrt(2) radii away: a press anywhere on the square takes it.
+      drag_ = core::ControlPointDrag::begin(session_->scene(), session_->selected(), at, m, 1.5 * kHandleRadius);
+    } catch (const std::exception& e) {
+      status(std::string("cannot drag: ") + e.what());
     }
-    for (const core::DrawingVertex& v : d.vertices) {
-      if (v.kind != core::VertexKind::hidden_cusp) continue;
-      protocol::Overlay::Curve c{3, {}};  // a diamond around the hidden cusp
-      const float x = static_cast<float>(v.position.x()), y = static_cast<float>(v.position.y()), r = 5;
-      c.points = {{x + r, y}, {x, y + r}, {x - r, y}, {x, y - r}, {x + r, y}};
-      ov.curves.push_back(std::move(c));
+    if (!drag_) return false;
+    drag_tried_ = drag_->point().position;
+    log_(LogLevel::debug, "dragging " + describe(drag_->point()));
+    return true;
+  }
+
+  /// The surface with the dragged point at `to`, to the viewers as a preview of the part (the
+  /// session changes when the drag ends); a position that breaks a rule says which and snaps back.
+  void preview_drag(const Eigen::Vector2d& to) {
+    drag_tried_ = to;
+    const core::PartId id = drag_->part();
+    try {
+      const core::Mesh mesh = drag_->move_to(to);
+      server_->publish_mesh(mesh_frame(session_->scene(), id, mesh));
+      published_[id] = 0;  // the viewer shows a preview: the part is sent again when the drag ends
+      status(describe(drag_->point()) + " follows");
+    } catch (const std::exception& e) {
+      log_(LogLevel::info, std::string("drag snapped back: ") + e.what());
+      say(std::string("snapped back: ") + e.what());
     }
+    server_->publish(handles_overlay(drag_->configuration()));
+  }
+
+  static std::string describe(const core::ControlPointMove& m) {
+    return "control point " + std::to_string(m.control) + " of piece " + std::to_string(m.piece + 1) +
+           " of hidden contour " + std::to_string(m.hidden + 1);
+  }
+
+  /// The drag ends: released, it becomes one MoveControlPoint of the session (one undo takes it
+  /// back); cancelled, the part shows as it was.
+  void end_drag(bool commit) {
+    const std::optional<core::op::MoveControlPoint> done = commit ? drag_->finish() : std::nullopt;
+    drag_.reset();
+    no_handle_at_.reset();
+    overlay_stale_ = true;
+    if (done) apply(*done);
   }
 
   void publish_changes(bool input_ended) {
@@ -394,8 +477,9 @@ struct Daemon::Impl {
     for (core::PartId id : ch.changed) server_->publish_mesh(mesh_frame(session_->scene(), id));
     server_->publish(protocol::SceneEnd{static_cast<std::uint32_t>(session_->scene().size()), input_ended});
     const std::size_t drawn = session_->contour_strokes().size();
-    status(std::to_string(session_->scene().size()) + " parts" +
+    status((said_.empty() ? "" : said_ + "; ") + std::to_string(session_->scene().size()) + " parts" +
            (drawn > 0 ? "; " + std::to_string(drawn) + " contours drawn" : "") + (input_ended ? "; input ended" : ""));
+    said_.clear();
   }
 
   /// The scene and session as they are now, to `dir` (the export folder by default), written by
@@ -476,9 +560,12 @@ struct Daemon::Impl {
         reset_if_idle();
         continue;
       }
-      handle_commands();
+      const std::size_t before = session_->log().size();
+      handle_requests();
       if (w->kind == Work::Kind::gesture) handle(w->gesture);
       const bool ended = w->kind == Work::Kind::input_ended;
+      if (drag_ && (ended || session_->log().size() != before)) end_drag(false);  // the scene changed under it
+      if (drag_) continue;            // viewers see the drag's previews; the session and its files are unchanged
       if (ended) complete_drawing();  // the input is over: so is the drawing
       publish_changes(ended);
       export_scene();
@@ -507,6 +594,11 @@ struct Daemon::Impl {
   std::size_t completion_tried_ = static_cast<std::size_t>(-1);  // the session log's size at the last try
   std::vector<core::Stroke> overlay_of_;                         // the drawing the last overlay showed
   const void* overlay_shape_ = nullptr;                          // ... and the contour surface whose handles it showed
+  bool overlay_stale_ = false;                                   // a drag's overlay is showing: send the overlay again
+  std::optional<core::ControlPointDrag> drag_;                   // a handle being dragged (seed §3.8)
+  Eigen::Vector2d drag_tried_ = Eigen::Vector2d::Zero();         // ... the last position it was shown at
+  std::optional<Eigen::Vector2d> no_handle_at_;                  // a drag that began here is not a handle's
+  std::string said_;  // what the operations of the work in hand had to say, for the status line
   std::atomic<bool> stop_{false}, finished_{false};
   std::thread model_, input_;
 };

@@ -130,9 +130,21 @@ void MeshServer::publish(protocol::Frame frame) {
   wake();
 }
 
-std::vector<protocol::Command> MeshServer::take_commands() {
+std::vector<protocol::ViewerRequest> MeshServer::take_requests() {
   std::lock_guard lock(mutex_);
-  return std::exchange(commands_, {});
+  return std::exchange(requests_, {});
+}
+
+void MeshServer::receive(protocol::ViewerRequest request) {
+  using D = protocol::HandleDrag;
+  const D* now = std::get_if<D>(&request);
+  const D* pending = requests_.empty() ? nullptr : std::get_if<D>(&requests_.back());
+  if (now && pending && now->state == D::State::moving && pending->state == D::State::moving &&
+      now->x0 == pending->x0 && now->y0 == pending->y0)
+    requests_.back() = std::move(request);
+  else
+    requests_.push_back(std::move(request));
+  got_request_ = true;
 }
 
 std::size_t MeshServer::client_count() const {
@@ -188,8 +200,9 @@ bool MeshServer::service_read(Client& c) {
     }
     if (!f->has_value()) break;
     if (auto* cmd = std::get_if<protocol::Command>(&**f)) {
-      commands_.push_back(*cmd);
-      got_command_ = true;
+      receive(*cmd);
+    } else if (auto* drag = std::get_if<protocol::HandleDrag>(&**f)) {
+      receive(*drag);
     } else if (auto* h = std::get_if<protocol::Hello>(&**f))
       c.name = h->name.empty() ? c.name : h->name;
     else {
@@ -254,8 +267,8 @@ void MeshServer::run() {
         ::close(c.fd);
     }
     clients_ = std::move(kept);
-    if (got_command_ && options_.on_command) {
-      got_command_ = false;
+    if (got_request_ && options_.on_command) {
+      got_request_ = false;
       options_.on_command();  // must not call back into the server's locked functions
     }
     if (fds[0].revents & POLLIN) {

@@ -1,6 +1,7 @@
 #include "inkshape/host/pen_gestures.h"
 
 #include <cmath>
+#include <utility>
 
 namespace inkshape::host {
 
@@ -33,16 +34,29 @@ void GestureMapper::feed(const StrokeEvent& e, std::vector<Gesture>& out) {
       }
       break;
     }
+    case T::began:
+      x0_ = e.point.x;
+      y0_ = e.point.y;
+      stroke_drags_ = dragging() && e.tool != core::Tool::eraser;
+      break;
+    case T::moved:
+      // A stroke is a drag once the drag button is held during it, until the tip lifts.
+      stroke_drags_ = stroke_drags_ || (dragging() && e.tool != core::Tool::eraser);
+      if (stroke_drags_) out.push_back(gesture::DragMove{x0_, y0_, e.point.x, e.point.y});
+      break;
+    case T::cancelled:
+      if (stroke_drags_) out.push_back(gesture::DragCancelled{});
+      stroke_drags_ = false;
+      break;
     case T::ended: {
+      const bool drag = std::exchange(stroke_drags_, false) || dragging();
       const auto& pts = e.stroke.points;
       if (pts.empty()) break;
       if (e.stroke.tool == core::Tool::eraser) {
         out.push_back(gesture::Erase{pts.front().x, pts.front().y});
         break;
       }
-      const bool dragging = (barrel_down_ && config_.barrel == ButtonAction::drag) ||
-                            (secondary_down_ && config_.secondary_barrel == ButtonAction::drag);
-      if (dragging) {
+      if (drag) {
         out.push_back(gesture::Drag{pts.front().x, pts.front().y, pts.back().x, pts.back().y});
         break;
       }

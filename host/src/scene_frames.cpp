@@ -5,6 +5,10 @@
 namespace inkshape::host {
 
 protocol::MeshFrame mesh_frame(const core::Scene& scene, core::PartId id) {
+  return mesh_frame(scene, id, scene.part(id).mesh());
+}
+
+protocol::MeshFrame mesh_frame(const core::Scene& scene, core::PartId id, const core::Mesh& mesh) {
   const core::Part& p = scene.part(id);
   protocol::MeshFrame f;
   f.part = id;
@@ -12,14 +16,14 @@ protocol::MeshFrame mesh_frame(const core::Scene& scene, core::PartId id) {
   const Eigen::Matrix4d m = scene.world_transform(id).matrix();
   for (int c = 0; c < 4; ++c)
     for (int r = 0; r < 4; ++r) f.transform[static_cast<std::size_t>(c * 4 + r)] = static_cast<float>(m(r, c));
-  f.positions.reserve(3 * p.mesh().positions.size());
-  for (const Eigen::Vector3d& v : p.mesh().positions)
+  f.positions.reserve(3 * mesh.positions.size());
+  for (const Eigen::Vector3d& v : mesh.positions)
     for (int k = 0; k < 3; ++k) f.positions.push_back(static_cast<float>(v[k]));
-  f.normals.reserve(3 * p.mesh().normals.size());
-  for (const Eigen::Vector3d& v : p.mesh().normals)
+  f.normals.reserve(3 * mesh.normals.size());
+  for (const Eigen::Vector3d& v : mesh.normals)
     for (int k = 0; k < 3; ++k) f.normals.push_back(static_cast<float>(v[k]));
-  f.indices.reserve(3 * p.mesh().triangles.size());
-  for (const auto& t : p.mesh().triangles) f.indices.insert(f.indices.end(), t.begin(), t.end());
+  f.indices.reserve(3 * mesh.triangles.size());
+  for (const auto& t : mesh.triangles) f.indices.insert(f.indices.end(), t.begin(), t.end());
   return f;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 
@@ -141,6 +142,11 @@ std::vector<std::uint8_t> encode(const Frame& frame) {
                    w.u8(static_cast<std::uint8_t>(c.kind));
                    w.str(c.argument);
                  },
+                 [&](const HandleDrag& d) {
+                   w.u16(static_cast<std::uint16_t>(Type::handle_drag));
+                   for (float v : {d.x0, d.y0, d.x, d.y}) w.f32(v);
+                   w.u8(static_cast<std::uint8_t>(d.state));
+                 },
              },
              frame);
   std::vector<std::uint8_t>& b = w.bytes();
@@ -227,6 +233,17 @@ Expected<Frame> read_command(Reader& r) {
   return Frame{std::move(c)};
 }
 
+Expected<Frame> read_handle_drag(Reader& r) {
+  HandleDrag d;
+  std::uint8_t state;
+  if (!r.f32(d.x0) || !r.f32(d.y0) || !r.f32(d.x) || !r.f32(d.y) || !r.u8(state)) return r.error("truncated");
+  if (state > 2) return r.error("unknown drag state " + std::to_string(state));
+  for (float v : {d.x0, d.y0, d.x, d.y})
+    if (!std::isfinite(v)) return r.error("a position is not finite");
+  d.state = static_cast<HandleDrag::State>(state);
+  return Frame{d};
+}
+
 /// Each frame type's name (for errors) and payload reader (docs/protocol.md).
 struct FrameType {
   Type type;
@@ -242,6 +259,7 @@ constexpr FrameType kFrameTypes[] = {
     {Type::status, "status", read_status},
     {Type::scene_end, "scene_end", read_scene_end},
     {Type::command, "command", read_command},
+    {Type::handle_drag, "handle_drag", read_handle_drag},
 };
 
 }  // namespace

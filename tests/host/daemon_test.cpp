@@ -11,8 +11,12 @@
 
 #include <gtest/gtest.h>
 
+#include "inkshape/core/completion/figural_completion.h"
+#include "inkshape/core/contour/control_points.h"
+#include "inkshape/core/io/session_json.h"
 #include "inkshape/core/io/sketch_json.h"
 #include "inkshape/host/recording.h"
+#include "inkshape/host/scene_frames.h"
 #include "inkshape/replay/synth.h"
 
 #include "socket_client.h"
@@ -87,7 +91,13 @@ struct ContourDaemon {
   std::mutex log_mutex;
   std::unique_ptr<Daemon> daemon;
 
-  ContourDaemon(const std::string& name, double complete_after_s)
+  ContourDaemon(const std::string& name, double complete_after_s, const std::string& sketch = "bean")
+      : ContourDaemon(
+            name, complete_after_s,
+            {replay::synthesize_trace(core::parse_sketch_json(test::read_file("sketches/" + sketch + ".json")))}) {}
+  /// The daemon fed `visitors`, `gap` apart (the pen away all that time).
+  ContourDaemon(const std::string& name, double complete_after_s, std::vector<host::Recording> visitors,
+                std::chrono::milliseconds gap = std::chrono::milliseconds(100))
       : dir(std::filesystem::temp_directory_path() / (name + std::to_string(::getpid()))) {
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
@@ -95,13 +105,11 @@ struct ContourDaemon {
     options.export_dir = (dir / "export").string();
     options.mode = "contour";
     options.complete_after_s = complete_after_s;
-    const core::Sketch bean = core::parse_sketch_json(test::read_file("sketches/bean.json"));
     daemon = std::make_unique<Daemon>(options, [this](LogLevel, const std::string& m) {
       std::lock_guard lock(log_mutex);
       log.push_back(m);
     });
-    started = static_cast<bool>(daemon->start(std::make_unique<test::VisitorsSource>(
-        std::vector<host::Recording>{replay::synthesize_trace(bean)}, std::chrono::milliseconds(100))));
+    started = static_cast<bool>(daemon->start(std::make_unique<test::VisitorsSource>(std::move(visitors), gap)));
   }
   ~ContourDaemon() {
     daemon.reset();
@@ -167,6 +175,126 @@ TEST(Daemon, ContourModeSendsTheHiddenContoursAsTheOverlay) {
   ASSERT_TRUE(run.wait_for_op("contour_stroke"));
   EXPECT_EQ(run.overlay_labels([](const protocol::Overlay&) { return true; }),
             (std::map<int, int>{{0, 1}, {1, 1}, {2, 1}, {3, 1}}));
+}
+
+/// The last mesh frame of `part` among a viewer's frames.
+const protocol::MeshFrame* last_mesh(const std::vector<protocol::Frame>& frames, std::uint32_t part) {
+  const protocol::MeshFrame* last = nullptr;
+  for (const auto& f : frames)
+    if (const auto* m = std::get_if<protocol::MeshFrame>(&f); m && m->part == part) last = m;
+  return last;
+}
+
+bool is_scene_end(const protocol::Frame& f) { return std::holds_alternative<protocol::SceneEnd>(f); }
+
+/// The movable control points of a drawing's configuration `alternative` (0 the best), computed
+/// here, apart from the daemon.
+std::vector<core::ControlPointMove> handles_of(const std::string& sketch, int alternative) {
+  const core::FiguralCompletion f =
+      core::complete_figure(core::parse_sketch_json(test::read_file("sketches/" + sketch + ".json")));
+  return core::movable_control_points(f.configurations.at(static_cast<std::size_t>(alternative)));
+}
+
+// seed §3.8 at the pen: the cross (a bar behind an upright bar) has two completions. A viewer picks
+// the second and drags one of its control points; the surface follows while dragging and the
+// release puts one move in the session. The exported session, replayed on its own (as `inkshape
+// run` does), gives the meshes the viewer was sent.
+TEST(Daemon, AViewerChoosesAnAlternativeAndDragsAControlPoint) {
+  ContourDaemon run("inkshape_drag_", 0.3, "cross");
+  ASSERT_TRUE(run.started);
+  ASSERT_TRUE(run.wait_for_op("complete"));
+  test::TestViewer viewer(run.options.socket);
+  ASSERT_TRUE(viewer.connected());
+  ASSERT_TRUE(viewer.read_until(is_scene_end));
+  ASSERT_TRUE(viewer.send(protocol::Command{protocol::Command::Kind::choose_alternative, "2"}));
+  ASSERT_TRUE(run.wait_for_op("choose_alternative"));
+  ASSERT_TRUE(viewer.read_until(is_scene_end));
+  const core::ControlPointMove h = handles_of("cross", 1).at(0);
+  const auto x0 = static_cast<float>(h.position.x()), y0 = static_cast<float>(h.position.y());
+  using S = protocol::HandleDrag::State;
+  const std::size_t before_drag = viewer.frames.size();
+  for (int k = 1; k <= 3; ++k)
+    ASSERT_TRUE(viewer.send(protocol::HandleDrag{x0 + 1, y0 + 1, x0 + 2.0f * k, y0 + 1.0f * k, S::moving}));
+  // The surface follows before the release: a preview of part 1 arrives.
+  ASSERT_TRUE(
+      viewer.read_until([](const protocol::Frame& f) { return std::holds_alternative<protocol::MeshFrame>(f); }));
+  ASSERT_TRUE(viewer.send(protocol::HandleDrag{x0 + 1, y0 + 1, x0 + 6, y0 + 3, S::released}));
+  ASSERT_TRUE(run.wait_for_op("move_control_point"));
+  ASSERT_TRUE(viewer.read_until(is_scene_end));
+  run.daemon->shutdown();
+  EXPECT_GT(viewer.frames.size(), before_drag);
+
+  const core::Session replayed = core::replay_session(core::parse_session_json(run.session()));
+  ASSERT_EQ(replayed.scene().size(), 1u);
+  const core::PartId id = replayed.scene().ids().front();
+  const core::ContourPayload* payload = replayed.scene().part(id).contour();
+  ASSERT_NE(payload, nullptr);
+  EXPECT_EQ(payload->alternative, 1);
+  ASSERT_EQ(payload->moves.size(), 1u);
+  EXPECT_EQ(payload->moves[0].position, Eigen::Vector2d(x0 + 6, y0 + 3));
+  const protocol::MeshFrame* shown = last_mesh(viewer.frames, id);
+  ASSERT_NE(shown, nullptr);
+  EXPECT_EQ(*shown, mesh_frame(replayed.scene(), id));
+}
+
+// seed §3.8 with the pen: after the bean is built, a stroke with the barrel held that begins on a
+// handle drags that control point; its previews reach the viewer and the lift puts one move in the
+// session, at the pen's last point.
+TEST(Daemon, ThePenDragsAHandleWithTheBarrelHeld) {
+  const core::Sketch bean = core::parse_sketch_json(test::read_file("sketches/bean.json"));
+  const core::ControlPointMove h = handles_of("bean", 0).at(2);  // piece 2's control point 1
+  const Eigen::Vector2d to = h.position + Eigen::Vector2d(6, -4);
+  core::Sketch drag{bean.canvas, core::Mode::contour, {core::Stroke{}}};
+  for (int k = 0; k <= 10; ++k) {
+    const Eigen::Vector2d p = h.position + (to - h.position) * (k / 10.0);
+    drag.strokes[0].points.push_back({p.x(), p.y()});
+  }
+  replay::SynthOptions barrel;
+  barrel.barrel_strokes = {0};
+  // The pen stays away between the two long enough for the bean to be built.
+  ContourDaemon run("inkshape_pen_drag_", 0.3, {replay::synthesize_trace(bean), replay::synthesize_trace(drag, barrel)},
+                    std::chrono::milliseconds(1000));
+  ASSERT_TRUE(run.started);
+  const bool moved = run.wait_for_op("move_control_point");
+  if (!moved) {
+    std::lock_guard lock(run.log_mutex);
+    for (const auto& m : run.log) std::fprintf(stderr, "%s\n", m.c_str());
+  }
+  ASSERT_TRUE(moved) << run.session();
+  run.daemon->shutdown();
+  const core::Session replayed = core::replay_session(core::parse_session_json(run.session()));
+  ASSERT_EQ(replayed.scene().size(), 1u);
+  const core::ContourPayload* payload = replayed.scene().part(replayed.scene().ids().front()).contour();
+  ASSERT_NE(payload, nullptr);
+  ASSERT_EQ(payload->moves.size(), 1u);
+  EXPECT_EQ(payload->moves[0].piece, h.piece);
+  EXPECT_EQ(payload->moves[0].control, h.control);
+  EXPECT_LT((payload->moves[0].position - to).norm(), 1.0);                   // the tablet's resolution
+  EXPECT_EQ(run.session().find("\"op\": \"translate\""), std::string::npos);  // a handle drag, not a part drag
+}
+
+// A position that makes the hidden contour cross the outline breaks Rule 4: the viewer is told why,
+// the session gets no move, and the part the viewer shows is the one it had (the point snaps back).
+TEST(Daemon, ADragThatBreaksRuleFourSnapsBackWithItsReason) {
+  ContourDaemon run("inkshape_snap_", 0.3);
+  ASSERT_TRUE(run.started);
+  ASSERT_TRUE(run.wait_for_op("complete"));
+  test::TestViewer viewer(run.options.socket);
+  ASSERT_TRUE(viewer.read_until(is_scene_end));
+  const protocol::MeshFrame before = *last_mesh(viewer.frames, 1);
+  const core::ControlPointMove h = handles_of("bean", 0).at(0);  // piece 1's control point 1
+  const auto x0 = static_cast<float>(h.position.x()), y0 = static_cast<float>(h.position.y());
+  using S = protocol::HandleDrag::State;
+  ASSERT_TRUE(viewer.send(protocol::HandleDrag{x0, y0, 560, 100, S::moving}));
+  ASSERT_TRUE(viewer.send(protocol::HandleDrag{x0, y0, 560, 100, S::released}));
+  ASSERT_TRUE(viewer.read_until([](const protocol::Frame& f) {
+    const auto* st = std::get_if<protocol::StatusMessage>(&f);
+    return st && st->text.find("rule 4") != std::string::npos;
+  }));
+  ASSERT_TRUE(viewer.read_until(is_scene_end));
+  run.daemon->shutdown();
+  EXPECT_EQ(run.session().find("move_control_point"), std::string::npos);
+  EXPECT_EQ(*last_mesh(viewer.frames, 1), before);
 }
 
 }  // namespace

@@ -135,13 +135,42 @@ TEST_F(MeshServerTest, CommandsReachTheDaemon) {
   const int fd = connect_to(path_);
   const auto b = encode(Command{Command::Kind::export_scene, "/tmp/x"});
   ASSERT_EQ(::send(fd, b.data(), b.size(), 0), static_cast<ssize_t>(b.size()));
-  std::vector<Command> got;
+  std::vector<ViewerRequest> got;
   for (int i = 0; i < 200 && got.empty(); ++i) {
-    got = server_->take_commands();
+    got = server_->take_requests();
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   ASSERT_EQ(got.size(), 1u);
-  EXPECT_EQ(got[0].argument, "/tmp/x");
+  ASSERT_TRUE(std::holds_alternative<Command>(got[0]));
+  EXPECT_EQ(std::get<Command>(got[0]).argument, "/tmp/x");
+  ::close(fd);
+}
+
+// A drag's positions coalesce while the modeller is busy: it gets the latest one and the release,
+// in order after what came before them.
+TEST_F(MeshServerTest, HandleDragPositionsCoalesceToTheLatest) {
+  const int fd = connect_to(path_);
+  std::vector<std::uint8_t> stream = encode(Command{Command::Kind::undo, ""});
+  using S = HandleDrag::State;
+  for (int k = 1; k <= 20; ++k) {
+    const auto d = encode(HandleDrag{100, 50, 100.0f + static_cast<float>(k), 50, S::moving});
+    stream.insert(stream.end(), d.begin(), d.end());
+  }
+  const auto released = encode(HandleDrag{100, 50, 120, 50, S::released});
+  stream.insert(stream.end(), released.begin(), released.end());
+  ASSERT_EQ(::send(fd, stream.data(), stream.size(), 0), static_cast<ssize_t>(stream.size()));
+  std::vector<ViewerRequest> got;
+  for (int i = 0; i < 200; ++i) {
+    for (auto& r : server_->take_requests()) got.push_back(std::move(r));
+    if (!got.empty() && std::holds_alternative<HandleDrag>(got.back()) &&
+        std::get<HandleDrag>(got.back()).state == S::released)
+      break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ASSERT_EQ(got.size(), 3u);
+  EXPECT_TRUE(std::holds_alternative<Command>(got[0]));
+  EXPECT_EQ(std::get<HandleDrag>(got[1]), (HandleDrag{100, 50, 120, 50, S::moving}));
+  EXPECT_EQ(std::get<HandleDrag>(got[2]).state, S::released);
   ::close(fd);
 }
 

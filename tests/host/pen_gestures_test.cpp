@@ -42,6 +42,55 @@ TEST(PenGestures, TipDrawsEraserErasesBarrelDrags) {
   EXPECT_EQ(d.y1 - d.y0, 20);
 }
 
+StrokeEvent point_event(StrokeEvent::Type type, double x, double y) {
+  StrokeEvent e;
+  e.type = type;
+  e.point.x = x;
+  e.point.y = y;
+  return e;
+}
+
+// A drag says where the tip is as it moves, from where it went down, then where it lifted; a
+// stroke without the drag button says nothing until it ends.
+TEST(PenGestures, ADragReportsEveryMoveFromWhereItBegan) {
+  GestureMapper g;
+  std::vector<Gesture> out;
+  using T = StrokeEvent::Type;
+  g.feed(point_event(T::began, 10, 10), out);
+  g.feed(point_event(T::moved, 20, 15), out);
+  EXPECT_TRUE(out.empty());
+  g.feed(ended({{10, 10}, {20, 15}}), out);
+  out.clear();
+  g.feed(button(PenButton::barrel, true), out);
+  g.feed(point_event(T::began, 10, 10), out);
+  g.feed(point_event(T::moved, 20, 15), out);
+  g.feed(point_event(T::moved, 30, 20), out);
+  g.feed(ended({{10, 10}, {20, 15}, {30, 20}}), out);
+  ASSERT_EQ(out.size(), 3u);
+  const auto& m = std::get<gesture::DragMove>(out[1]);
+  EXPECT_EQ(m.x0, 10);
+  EXPECT_EQ(m.y0, 10);
+  EXPECT_EQ(m.x, 30);
+  EXPECT_EQ(m.y, 20);
+  EXPECT_EQ(std::get<gesture::Drag>(out[2]).x1, 30);
+  g.feed(button(PenButton::barrel, false), out);
+  // The barrel pressed after the tip went down makes the rest of the stroke a drag, and the pen
+  // leaving mid-drag cancels it.
+  out.clear();
+  g.feed(point_event(T::began, 10, 10), out);
+  g.feed(button(PenButton::barrel, true), out);
+  g.feed(point_event(T::moved, 20, 15), out);
+  g.feed(button(PenButton::barrel, false), out);
+  g.feed(point_event(T::cancelled, 20, 15), out);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_TRUE(std::holds_alternative<gesture::DragMove>(out[0]));
+  EXPECT_TRUE(std::holds_alternative<gesture::DragCancelled>(out[1]));
+  out.clear();
+  g.feed(ended({{10, 10}, {100, 10}}), out);  // the next stroke draws
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_TRUE(std::holds_alternative<gesture::Draw>(out[0]));
+}
+
 // The barrel held while the pen leaves: the builder's release ends the drag mode, so the next
 // stroke draws.
 TEST(PenGestures, LeavingWithTheBarrelHeldEndsTheDrag) {

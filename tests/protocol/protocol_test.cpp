@@ -1,6 +1,7 @@
 #include "inkshape/protocol/protocol.h"
 
 #include <cstring>
+#include <limits>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -28,7 +29,9 @@ std::vector<Frame> samples() {
           SceneEnd{7},
           Command{Command::Kind::mode, "contour"},
           Command{Command::Kind::undo, ""},
-          Command{Command::Kind::complete, ""}};
+          Command{Command::Kind::complete, ""},
+          HandleDrag{612.5f, 300.25f, 620, 296, HandleDrag::State::moving},
+          HandleDrag{612.5f, 300.25f, 630, 290, HandleDrag::State::released}};
 }
 
 TEST(Protocol, EveryFrameRoundTrips) {
@@ -109,6 +112,18 @@ TEST(Protocol, OversizedUnknownAndInconsistentFramesAreRefused) {
   auto c = decode(16, seventh);
   ASSERT_FALSE(c);
   EXPECT_NE(c.error().message.find("unknown command 7"), std::string::npos);
+  // A drag whose state is unknown, or whose position is not a number.
+  HandleDrag drag;
+  auto db = encode(drag);
+  db.back() = 3;
+  auto bad_state = decode(17, std::span(db.data() + 6, db.size() - 6));
+  ASSERT_FALSE(bad_state);
+  EXPECT_NE(bad_state.error().message.find("unknown drag state 3"), std::string::npos);
+  drag.x = std::numeric_limits<float>::quiet_NaN();
+  db = encode(drag);
+  auto nan = decode(17, std::span(db.data() + 6, db.size() - 6));
+  ASSERT_FALSE(nan);
+  EXPECT_NE(nan.error().message.find("not finite"), std::string::npos);
 }
 
 TEST(Protocol, RandomGarbageNeverCrashes) {

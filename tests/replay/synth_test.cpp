@@ -7,6 +7,7 @@
 
 #include "inkshape/core/io/sketch_json.h"
 #include "inkshape/core/sketch/errors.h"
+#include "inkshape/host/pen_pipeline.h"
 #include "inkshape/replay/trace_decode.h"
 
 #include "test_data.h"
@@ -100,6 +101,34 @@ TEST(Synth, EraserStrokesStayEraser) {
   const TraceDecode td = through_text(sk);
   ASSERT_EQ(td.sketch.strokes.size(), 1u);
   EXPECT_EQ(td.sketch.strokes[0].tool, core::Tool::eraser);
+}
+
+// A barrel stroke holds the button from the hover approach to the lift: the stroke events see it
+// pressed before the tip goes down and released after it lifts; the other strokes never see it.
+TEST(Synth, BarrelStrokesHoldTheButtonAroundTheStroke) {
+  core::Sketch sk;
+  sk.strokes = {core::Stroke{{{100, 100}, {200, 150}}}, core::Stroke{{{300, 300}, {360, 320}}}};
+  SynthOptions so;
+  so.barrel_strokes = {1};
+  const host::Recording rec = synthesize_trace(sk, so);
+  host::NormalizerConfig n;
+  n.canvas = sk.canvas;
+  auto pipeline = host::PenPipeline::create(host::recorded_device_info(rec, 0), {}, n);
+  ASSERT_TRUE(pipeline);
+  std::vector<host::StrokeEvent> events;
+  for (const host::RecordedEvent& e : rec.events)
+    ASSERT_TRUE(pipeline->feed(e.bytes, static_cast<double>(e.time_us) * 1e-6, events));
+  std::string order;  // b/e stroke began/ended, P/R barrel pressed/released
+  using T = host::StrokeEvent::Type;
+  for (const host::StrokeEvent& e : events) {
+    if (e.type == T::began) order += 'b';
+    if (e.type == T::ended) order += 'e';
+    if ((e.type == T::button_pressed || e.type == T::button_released) && e.button == host::PenButton::barrel)
+      order += e.type == T::button_pressed ? 'P' : 'R';
+  }
+  EXPECT_EQ(order, "bePbeR");
+  so.barrel_strokes = {2};
+  EXPECT_THROW(synthesize_trace(sk, so), core::InvalidInput);
 }
 
 TEST(Synth, EmptyStrokeIsInvalid) {

@@ -53,4 +53,22 @@ void apply_control_point_moves(FiguralCompletion& f, int alternative, const std:
   c.drawing = std::move(d);
 }
 
+std::vector<ControlPointMove> movable_control_points(const CompletionConfiguration& c) {
+  std::vector<ControlPointMove> out;
+  for (std::size_t h = 0; h < c.hidden.size(); ++h)
+    for (std::size_t k = 0; k < c.hidden[h].pieces.size(); ++k)
+      for (int control : {1, 2})
+        out.push_back({static_cast<int>(h), static_cast<int>(k), control,
+                       c.hidden[h].pieces[k].p[static_cast<std::size_t>(control)]});
+  return out;
+}
+
+std::vector<ControlPointMove> with_move(const std::vector<ControlPointMove>& moves, const ControlPointMove& move) {
+  std::vector<ControlPointMove> out;
+  for (const ControlPointMove& k : moves)
+    if (k.hidden != move.hidden || k.piece != move.piece || k.control != move.control) out.push_back(k);
+  out.push_back(move);
+  return out;
+}
+
 }  // namespace inkshape::core

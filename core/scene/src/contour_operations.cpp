@@ -83,12 +83,7 @@ void apply_operation(const op::MoveControlPoint& o, SessionState& s, const Conto
   const PartId id = resolve_part(o.part, s);
   const ContourPayload* payload = s.scene.part(id).contour();
   if (!payload) throw InvalidOperation("part " + std::to_string(id) + " is not a contour surface");
-  // A point moved again keeps its last position only.
-  std::vector<ControlPointMove> moves;
-  for (const ControlPointMove& k : payload->moves)
-    if (k.hidden != o.move.hidden || k.piece != o.move.piece || k.control != o.move.control) moves.push_back(k);
-  moves.push_back(o.move);
-  rebuild(s, id, payload->alternative, std::move(moves), m, r);
+  rebuild(s, id, payload->alternative, with_move(payload->moves, o.move), m, r);
 }
 
 }  // namespace inkshape::core

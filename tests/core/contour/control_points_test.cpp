@@ -41,5 +41,28 @@ TEST(ControlPoints, AMoveThatBreaksARuleIsRefusedAndChangesNothing) {
   EXPECT_THROW(apply_control_point_moves(f, 0, {{0, 2, 1, {600, 300}}}), InvalidInput);  // piece 3
 }
 
+// The handles are the inner control points of every piece; moving each to where it is changes nothing.
+TEST(ControlPoints, TheMovablePointsAreTheInnerControlPointsOfEveryPiece) {
+  FiguralCompletion f = complete_figure(sketch("bean"));
+  const CompletionConfiguration before = f.configurations[0];
+  const std::vector<ControlPointMove> handles = movable_control_points(before);
+  ASSERT_EQ(handles.size(), 4u);  // 2 pieces x control points 1 and 2
+  for (const ControlPointMove& h : handles) {
+    const CubicBezier& piece =
+        before.hidden.at(static_cast<std::size_t>(h.hidden)).pieces.at(static_cast<std::size_t>(h.piece));
+    EXPECT_EQ(h.position, piece.p.at(static_cast<std::size_t>(h.control)));
+  }
+  apply_control_point_moves(f, 0, handles);
+  EXPECT_EQ(f.configurations[0].hidden[0].pieces[0].p, before.hidden[0].pieces[0].p);
+  EXPECT_EQ(f.configurations[0].hidden[0].pieces[1].p, before.hidden[0].pieces[1].p);
+}
+
+TEST(ControlPoints, APointMovedAgainKeepsItsLastPositionOnly) {
+  const ControlPointMove a{0, 1, 1, {1, 2}}, b{0, 1, 2, {3, 4}}, a2{0, 1, 1, {5, 6}};
+  EXPECT_EQ(with_move({a, b}, a2), (std::vector<ControlPointMove>{b, a2}));
+  EXPECT_EQ(with_move({a}, b), (std::vector<ControlPointMove>{a, b}));
+  EXPECT_EQ(with_move({}, a), std::vector<ControlPointMove>{a});
+}
+
 }  // namespace
 }  // namespace inkshape::core

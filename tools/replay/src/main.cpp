@@ -252,7 +252,8 @@ int cmd_strokes(const CommonOptions& o, const std::string& out, const std::strin
   return 0;
 }
 
-int cmd_synth(const std::string& sketch_path, const std::string& out, unsigned rate) {
+int cmd_synth(const std::string& sketch_path, const std::string& out, unsigned rate,
+              const std::vector<std::size_t>& barrel) {
   auto text = util::read_text_file(sketch_path);
   if (!text) return fail(text.error().message);
   try {
@@ -260,6 +261,10 @@ int cmd_synth(const std::string& sketch_path, const std::string& out, unsigned r
     replay::SynthOptions so;
     if (rate < 10 || rate > 2000) return fail("--rate must be 10..2000 Hz");
     so.rate_hz = static_cast<std::uint16_t>(rate);
+    for (std::size_t k : barrel) {
+      if (k == 0) return fail("--barrel counts strokes from 1");
+      so.barrel_strokes.push_back(k - 1);
+    }
     const host::Recording rec = replay::synthesize_trace(sketch, so);
     if (auto r = util::write_file_atomic(out, host::write_hid_recording(rec)); !r) return fail(r.error().message);
     std::fprintf(stderr, "synth: %zu strokes -> %zu reports, %.2f s, %s\n", sketch.strokes.size(), rec.events.size(),
@@ -372,6 +377,8 @@ int main(int argc, char** argv) {
   synth->add_option("SKETCH", synth_in, "sketch/1 JSON")->required();
   synth->add_option("-o,--output", synth_out, "trace to write")->required();
   synth->add_option("--rate", synth_rate, "report rate in Hz")->capture_default_str();
+  std::vector<std::size_t> synth_barrel;
+  synth->add_option("--barrel", synth_barrel, "strokes (1 the first) drawn with the barrel button held: drags");
 
   std::string rec_device, rec_vidpid, rec_out;
   double rec_seconds = 0;
@@ -390,7 +397,7 @@ int main(int argc, char** argv) {
   try {
     if (info->parsed()) return cmd_info(info_opts);
     if (strokes->parsed()) return cmd_strokes(strokes_opts, strokes_out, strokes_png);
-    if (synth->parsed()) return cmd_synth(synth_in, synth_out, synth_rate);
+    if (synth->parsed()) return cmd_synth(synth_in, synth_out, synth_rate, synth_barrel);
     if (record->parsed()) {
       if (rec_device.empty() && rec_vidpid.empty()) return fail("record needs --device PATH or --vid-pid VID:PID");
       return cmd_record(rec_device, rec_vidpid, rec_out, rec_seconds);

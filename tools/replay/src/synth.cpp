@@ -71,7 +71,8 @@ class TraceSynth {
   }
 
   /// Hover approach, contact held until the debounced tip is down, the path, lift-off, away.
-  void stroke(const std::vector<TimedPoint>& pts, bool eraser) {
+  void stroke(const std::vector<TimedPoint>& pts, bool eraser, bool barrel) {
+    barrel_ = barrel;
     const int approach = std::max(settle_ + 1, static_cast<int>(options_.approach_s / period_));
     for (int i = 0; i < approach; ++i)  // descend from 15 mm to the surface above the first point
       emit(pen_at(pts.front(), static_cast<float>(15.0 * (1.0 - static_cast<double>(i + 1) / approach) + 0.5), eraser,
@@ -83,6 +84,7 @@ class TraceSynth {
     for (int i = 0; i < lift; ++i)  // lift off and rise out of range
       emit(pen_at(pts.back(), static_cast<float>(0.5 + 15.0 * static_cast<double>(i + 1) / lift), eraser, false));
     const int away = std::max(settle_ + 1, static_cast<int>(options_.away_s / period_));
+    barrel_ = false;
     for (int i = 0; i < away; ++i) emit(dp::PenState{});
   }
 
@@ -101,6 +103,7 @@ class TraceSynth {
     mapping_.to_tablet(px, py, tx, ty);
     pen.x_mm = static_cast<float>(tx);
     pen.y_mm = static_cast<float>(ty);
+    pen.barrel = barrel_;
     return pen;
   }
 
@@ -146,16 +149,23 @@ class TraceSynth {
   int settle_;  // samples a switch needs to be seen
   host::Recording rec_;
   std::int64_t sample_ = 0;
+  bool barrel_ = false;  // held through the stroke being drawn
 };
 
 }  // namespace
 
 host::Recording synthesize_trace(const core::Sketch& sketch, const SynthOptions& options) {
   TraceSynth synth(sketch.canvas, options);
+  for (std::size_t b : options.barrel_strokes)
+    if (b >= sketch.strokes.size())
+      throw core::InvalidInput("barrel stroke " + std::to_string(b + 1) + " of " +
+                               std::to_string(sketch.strokes.size()) + " does not exist");
   for (std::size_t si = 0; si < sketch.strokes.size(); ++si) {
     const core::Stroke& stroke = sketch.strokes[si];
     if (stroke.points.empty()) throw core::InvalidInput("strokes[" + std::to_string(si) + "] has no points");
-    synth.stroke(timed_points(stroke, options.speed_px_per_s), stroke.tool == core::Tool::eraser);
+    const bool barrel =
+        std::find(options.barrel_strokes.begin(), options.barrel_strokes.end(), si) != options.barrel_strokes.end();
+    synth.stroke(timed_points(stroke, options.speed_px_per_s), stroke.tool == core::Tool::eraser, barrel);
   }
   return synth.take();
 }

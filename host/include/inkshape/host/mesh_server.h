@@ -22,7 +22,7 @@ struct MeshServerOptions {
   std::string socket_path;                // created with mode 0600; an old socket file is replaced
   std::uint32_t max_frame_in = 1u << 16;  // viewers send small commands only
   std::size_t max_queued_frames = 4096;   // per client; beyond it the oldest ink frames go
-  /// Called on the server's thread when a viewer's command arrives (take it with take_commands).
+  /// Called on the server's thread when a viewer's request arrives (take it with take_requests).
   std::function<void()> on_command;
 };
 
@@ -42,8 +42,10 @@ class MeshServer {
   void publish_mesh(protocol::MeshFrame mesh);
   void publish_remove(std::uint32_t part);
   void publish(protocol::Frame frame);  // ink, status, overlay, scene_end
-  /// Commands viewers sent since the last call.
-  std::vector<protocol::Command> take_commands();
+  /// Commands and handle drags viewers sent since the last call, in order. Drag positions
+  /// coalesce: a moving drag not taken yet is replaced by the next one of the same drag, so a slow
+  /// modeller gets the latest position, not a backlog.
+  std::vector<protocol::ViewerRequest> take_requests();
   std::size_t client_count() const;
   /// Waits until every client's outbox is empty (or the timeout); for an orderly exit.
   bool flush(std::chrono::milliseconds timeout);
@@ -80,8 +82,9 @@ class MeshServer {
   std::vector<std::uint8_t> last_status_;
   std::vector<std::uint8_t> last_overlay_;  // contour mode's drawing in progress, for late viewers
   bool input_ended_ = false;
-  std::vector<protocol::Command> commands_;
-  bool got_command_ = false;
+  void receive(protocol::ViewerRequest request);
+  std::vector<protocol::ViewerRequest> requests_;
+  bool got_request_ = false;
   std::atomic<bool> stop_{false};
   std::thread thread_;
 };

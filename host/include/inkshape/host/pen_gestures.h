@@ -20,14 +20,18 @@ struct Erase {
 };  // the eraser end touched here
 struct Drag {
   double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
-};  // tip stroke with the drag button held
+};  // tip stroke with the drag button held, when the tip lifts
+struct DragMove {
+  double x0 = 0, y0 = 0, x = 0, y = 0;
+};                        // ... and while it moves: it began at (x0, y0) and is at (x, y) now
+struct DragCancelled {};  // ... or the pen left or was lost before the tip lifted
 struct Undo {};
 struct Redo {};
 struct NextMode {};
 struct Complete {};  // contour mode: build the drawing in progress (seed §3.5-3.7)
 }  // namespace gesture
-using Gesture = std::variant<gesture::Draw, gesture::Erase, gesture::Drag, gesture::Undo, gesture::Redo,
-                             gesture::NextMode, gesture::Complete>;
+using Gesture = std::variant<gesture::Draw, gesture::Erase, gesture::Drag, gesture::DragMove, gesture::DragCancelled,
+                             gesture::Undo, gesture::Redo, gesture::NextMode, gesture::Complete>;
 
 enum class ButtonAction { none, drag, undo, redo, next_mode, complete };
 
@@ -44,7 +48,8 @@ std::optional<ButtonAction> parse_button_action(const std::string& s);
 
 /// A pure state machine from stroke events to gestures: tip strokes draw, the eraser end erases
 /// what its stroke starts on, a tip stroke with a "drag" button held drags, a click of an
-/// undo/redo/next_mode/complete button hovering does that. No clock, no I/O.
+/// undo/redo/next_mode/complete button hovering does that. A drag says where the tip is as it
+/// moves (DragMove) and where it lifted (Drag). No clock, no I/O.
 class GestureMapper {
  public:
   explicit GestureMapper(GestureConfig config = {}) : config_(config) {}
@@ -54,8 +59,14 @@ class GestureMapper {
   ButtonAction action_of(PenButton b) const {
     return b == PenButton::barrel ? config_.barrel : config_.secondary_barrel;
   }
+  bool dragging() const {
+    return (barrel_down_ && config_.barrel == ButtonAction::drag) ||
+           (secondary_down_ && config_.secondary_barrel == ButtonAction::drag);
+  }
   GestureConfig config_;
   bool barrel_down_ = false, secondary_down_ = false;
+  double x0_ = 0, y0_ = 0;     // where the tip went down
+  bool stroke_drags_ = false;  // the drag button was held during the stroke in progress
 };
 
 }  // namespace inkshape::host

@@ -10,6 +10,8 @@ namespace inkshape::host {
 
 /// A part as a mesh frame: its mesh in its own frame (float32) and its world transform.
 protocol::MeshFrame mesh_frame(const core::Scene& scene, core::PartId id);
+/// ... with another mesh in the part's frame (a preview of an edit in progress).
+protocol::MeshFrame mesh_frame(const core::Scene& scene, core::PartId id, const core::Mesh& mesh);
 
 /// What changed between two publications of a scene: parts to (re)send and parts removed.
 /// `published` maps each part to a fingerprint of what was last sent and is updated.

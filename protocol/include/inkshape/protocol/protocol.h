@@ -15,7 +15,7 @@
 ///   frame = u32 length (of what follows) | u16 type | payload
 namespace inkshape::protocol {
 
-inline constexpr std::uint16_t kVersion = 2;  // 2: the complete command (docs/protocol.md)
+inline constexpr std::uint16_t kVersion = 3;  // 2: the complete command; 3: handle_drag (docs/protocol.md)
 /// Frames longer than this are refused (a mesh of ~1.5 M triangles fits).
 inline constexpr std::uint32_t kDefaultMaxFrame = 64u << 20;
 
@@ -26,8 +26,9 @@ enum class Type : std::uint16_t {
   remove = 4,
   overlay = 5,
   status = 6,
-  scene_end = 7,  // every part of the current scene has been sent
-  command = 16,   // viewer -> daemon
+  scene_end = 7,     // every part of the current scene has been sent
+  command = 16,      // viewer -> daemon
+  handle_drag = 17,  // viewer -> daemon, version 3
 };
 
 struct Hello {
@@ -98,11 +99,23 @@ struct Command {
   friend bool operator==(const Command&, const Command&) = default;
 };
 
+/// A hidden contour's control point dragged in the viewer (seed §3.8), canvas pixels: the drag
+/// began at (x0, y0), over one of the overlay's handles, and the pointer is now at (x, y).
+struct HandleDrag {
+  enum class State : std::uint8_t { moving = 0, released = 1, cancelled = 2 };
+  float x0 = 0, y0 = 0, x = 0, y = 0;
+  State state = State::moving;
+  friend bool operator==(const HandleDrag&, const HandleDrag&) = default;
+};
+
+/// What a viewer asks of the daemon.
+using ViewerRequest = std::variant<Command, HandleDrag>;
+
 /// Where the daemon listens and viewers connect by default: $XDG_RUNTIME_DIR/inkshape.sock, or
 /// /tmp/inkshape.sock without a runtime folder.
 std::string default_socket_path();
 
-using Frame = std::variant<Hello, Ink, MeshFrame, Remove, Overlay, StatusMessage, SceneEnd, Command>;
+using Frame = std::variant<Hello, Ink, MeshFrame, Remove, Overlay, StatusMessage, SceneEnd, Command, HandleDrag>;
 
 /// The frame's bytes on the wire, header included.
 std::vector<std::uint8_t> encode(const Frame& frame);

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <vector>
+
 #include "inkshape/core/sketch/sketch.h"
 #include "inkshape/host/recording.h"
 
@@ -11,6 +13,8 @@ struct SynthOptions {
   double approach_s = 0.08;     // hover descent before contact
   double lift_s = 0.08;         // rise after lift-off
   double away_s = 0.25;         // out of range between strokes
+  /// Strokes (0-based) drawn with the barrel button held from the approach to the lift: drags.
+  std::vector<std::size_t> barrel_strokes;
 };
 
 /// A natural pressure profile for strokes drawn without pressure: a quick rise, a plateau and a
@@ -20,7 +24,7 @@ double default_pressure(double u);
 /// Drives the device-proto firmware model along a sketch's strokes (hover approach, contact with
 /// the stroke's pressure or default_pressure, lift-off, out of proximity) and records what it
 /// sends: a trace with the reference tablet's descriptor. Throws core::InvalidInput for a stroke
-/// with no points.
+/// with no points or a barrel stroke that does not exist.
 host::Recording synthesize_trace(const core::Sketch& sketch, const SynthOptions& options = {});
 
 }  // namespace inkshape::replay

@@ -24,4 +24,13 @@ struct ControlPointMove {
 void apply_control_point_moves(FiguralCompletion& completion, int alternative,
                                const std::vector<ControlPointMove>& moves, const HiddenContourOptions& options = {});
 
+/// Every control point the user may move in a configuration (seed §3.8), where it is now: points 1
+/// and 2 of each Bezier piece of each hidden contour (the end points stay on their junctions). These
+/// are the handles a viewer shows.
+std::vector<ControlPointMove> movable_control_points(const CompletionConfiguration& configuration);
+
+/// `moves` with `move` appended; an earlier move of the same control point is dropped, so a point
+/// moved again keeps its last position only.
+std::vector<ControlPointMove> with_move(const std::vector<ControlPointMove>& moves, const ControlPointMove& move);
+
 }  // namespace inkshape::core
