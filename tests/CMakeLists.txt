@@ -125,6 +125,8 @@ target_link_libraries(host_tests PRIVATE inkshape::host inkshape::host_hid inksh
 
 inkshape_test(util_tests util/text_file_test.cpp util/config_lines_test.cpp)
 target_link_libraries(util_tests PRIVATE inkshape::util)
+inkshape_test(viewer_tests viewer/camera_test.cpp viewer/overlay_handles_test.cpp)
+target_link_libraries(viewer_tests PRIVATE inkshape::viewer)
 inkshape_test(protocol_tests protocol/protocol_test.cpp)
 target_link_libraries(protocol_tests PRIVATE inkshape::protocol)
 

@@ -1,9 +1,13 @@
-# The 2D drawing of strokes (PNG), used by the replay tool and the viewer's screenshots.
+# The 2D drawing of strokes (PNG), used by the replay tool and the viewer's screenshots; the
+# viewer's camera and what a press picks in the overlay (tested without a display).
 add_library(inkshape_viewer
-  src/ink_image.cpp)
+  src/ink_image.cpp
+  src/camera.cpp
+  src/overlay_handles.cpp)
 add_library(inkshape::viewer ALIAS inkshape_viewer)
 target_include_directories(inkshape_viewer PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(inkshape_viewer PUBLIC inkshape::core_sketch inkshape::util PRIVATE inkshape_warnings PNG::PNG)
+target_link_libraries(inkshape_viewer PUBLIC inkshape::core_sketch inkshape::util inkshape::protocol Eigen3::Eigen
+  PRIVATE inkshape_warnings PNG::PNG)
 
 # inkshape-view: GLFW + OpenGL 3.3 core. It speaks the protocol only: strokes from the sketch
 # folder of the core, nothing of its meshing (no OpenMesh, no tinygltf).

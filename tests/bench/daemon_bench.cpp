@@ -1,7 +1,9 @@
 // Live-path latencies of the daemon, in-process (host::Daemon) with a real socket client:
 //  - pen-up -> mesh frame received, for one 400 px blob stroke (median over the iterations);
 //  - ink latency: a pen report handed to the daemon -> its ink frame received by the viewer;
-//  - contour mode: pen-up of the bean -> the overlay of its hidden contours received.
+//  - contour mode: pen-up of the bean -> the overlay of its hidden contours received;
+//  - a hidden control point's drag (seed §3.8): one position sent -> the new surface received, and
+//    a burst of positions at the pen's rate -> the surface of the last one received (coalescing).
 // The pen is the device-proto firmware model (inkshape-replay synth) played at its real 200 Hz.
 #include <algorithm>
 #include <atomic>
@@ -23,6 +25,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include "inkshape/core/completion/figural_completion.h"
+#include "inkshape/core/contour/control_points.h"
 #include "inkshape/core/io/sketch_json.h"
 #include "inkshape/host/daemon.h"
 #include "inkshape/host/recording.h"
@@ -247,6 +251,105 @@ void BM_PenUpToContourOverlay(benchmark::State& state) {
   state.counters["pen_up_to_overlay_median_ms"] = ms.empty() ? 0.0 : ms[ms.size() / 2];
 }
 BENCHMARK(BM_PenUpToContourOverlay)->UseManualTime()->Iterations(10)->Unit(benchmark::kMillisecond);
+
+core::Sketch bundled_sketch(const std::string& name) {
+  std::ifstream in(std::string(INKSHAPE_SKETCHES) + "/" + name + ".json");
+  std::stringstream text;
+  text << in.rdbuf();
+  return core::parse_sketch_json(text.str());
+}
+
+/// A viewer's socket: frames until `done` holds for one; false when the daemon went away.
+struct BenchViewer {
+  explicit BenchViewer(int socket) : fd(socket) {}
+  int fd = -1;
+  protocol::FrameReader reader;
+  template <class Done>
+  bool until(Done done) {
+    while (true) {
+      std::uint8_t buf[1 << 16];
+      const ssize_t n = ::recv(fd, buf, sizeof buf, 0);
+      if (n <= 0) return false;
+      reader.feed(std::span(buf, static_cast<std::size_t>(n)));
+      while (true) {
+        auto f = reader.next();
+        if (!f || !f->has_value()) break;
+        if (done(**f)) return true;
+      }
+    }
+  }
+  bool send(const protocol::Frame& f) const {
+    const auto b = protocol::encode(f);
+    return ::send(fd, b.data(), b.size(), MSG_NOSIGNAL) == static_cast<ssize_t>(b.size());
+  }
+};
+
+/// The overlay shows a handle centred at `p`: the surface of that position has been sent before it.
+bool shows_handle_at(const protocol::Frame& f, const Eigen::Vector2d& p) {
+  const auto* ov = std::get_if<protocol::Overlay>(&f);
+  if (!ov) return false;
+  for (const auto& c : ov->curves) {
+    if (c.label != 4 || c.points.size() != 5) continue;
+    const Eigen::Vector2d centre((c.points[0][0] + c.points[2][0]) / 2, (c.points[0][1] + c.points[2][1]) / 2);
+    if ((centre - p).norm() < 1e-3) return true;
+  }
+  return false;
+}
+
+// Dragging the bean's hidden control point from a viewer (seed §3.8). `burst` = 1: one position
+// sent -> its surface (mesh frame, then the overlay with the point there) received. `burst` = 20:
+// 20 positions 5 ms apart (a 200 Hz pen) -> the surface of the last received, measured from the
+// last one sent: coalescing keeps it near one update, however long the burst.
+void BM_HandleDragToSurface(benchmark::State& state) {
+  const core::Sketch bean = bundled_sketch("bean");
+  const auto [dev, reports] = played(replay::synthesize_trace(bean, {}));
+  const std::string sock =
+      (std::filesystem::temp_directory_path() / ("inkshape_bench_d" + std::to_string(::getpid()) + ".sock")).string();
+  auto source = std::make_unique<QueueSource>(dev);
+  QueueSource* src = source.get();
+  host::DaemonOptions o;
+  o.socket = sock;
+  o.mode = "contour";
+  o.complete_after_s = 0;
+  host::Daemon daemon(o, [](host::LogLevel, const std::string&) {});
+  if (!daemon.start(std::move(source))) return state.SkipWithError("daemon did not start");
+  BenchViewer viewer(connect_to(sock));
+  src->push(reports);
+  const auto is_mesh = [](const protocol::Frame& f) { return std::holds_alternative<protocol::MeshFrame>(f); };
+  // The drawing is in the session once its overlay (with the hidden contours) is out.
+  viewer.until([](const protocol::Frame& f) {
+    const auto* ov = std::get_if<protocol::Overlay>(&f);
+    return ov && ov->curves.size() > 1;
+  });
+  if (!viewer.send(protocol::Command{protocol::Command::Kind::complete, ""}) || !viewer.until(is_mesh))
+    return state.SkipWithError("no surface");
+  const core::ControlPointMove h = core::movable_control_points(core::complete_figure(bean).configurations[0]).at(2);
+  const auto burst = static_cast<int>(state.range(0));
+  std::vector<double> ms;
+  int k = 0;
+  for (auto _ : state) {
+    Eigen::Vector2d last;
+    Clock::time_point sent;
+    for (int b = 0; b < burst; ++b, ++k) {
+      if (b > 0) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      last = h.position + Eigen::Vector2d(1 + k % 6, -(k % 4));
+      sent = Clock::now();
+      viewer.send(protocol::HandleDrag{static_cast<float>(h.position.x()), static_cast<float>(h.position.y()),
+                                       static_cast<float>(last.x()), static_cast<float>(last.y()),
+                                       protocol::HandleDrag::State::moving});
+    }
+    if (!viewer.until([&](const protocol::Frame& f) { return shows_handle_at(f, last); }))
+      return state.SkipWithError("connection lost");
+    const double t = std::chrono::duration<double>(Clock::now() - sent).count();
+    state.SetIterationTime(t);
+    ms.push_back(t * 1e3);
+  }
+  viewer.send(protocol::HandleDrag{0, 0, 0, 0, protocol::HandleDrag::State::cancelled});
+  ::close(viewer.fd);
+  std::sort(ms.begin(), ms.end());
+  state.counters["drag_to_surface_median_ms"] = ms.empty() ? 0.0 : ms[ms.size() / 2];
+}
+BENCHMARK(BM_HandleDragToSurface)->Arg(1)->Arg(20)->UseManualTime()->Iterations(10)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

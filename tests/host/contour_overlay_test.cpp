@@ -40,9 +40,11 @@ TEST(ContourOverlay, ADrawingShowsItsContoursAndWhenCompletedItsHiddenOnes) {
   EXPECT_GE(count(ov, 1), 1u);  // the hidden contour's label-1 piece (seed Figure 3.17)
   EXPECT_GE(count(ov, 2), 1u);  // ... and its label-2 piece
   ASSERT_EQ(count(ov, overlay_label::hidden_cusp), 1u);
-  for (const auto& c : ov.curves)
-    if (c.label == overlay_label::hidden_cusp)
+  for (const auto& c : ov.curves) {
+    if (c.label == overlay_label::hidden_cusp) {
       EXPECT_LT((centre(c) - f.configurations[0].hidden[0].hidden_cusp->position).norm(), 1e-3);
+    }
+  }
   EXPECT_EQ(count(ov, overlay_label::handle), 0u);
 }
 

@@ -213,8 +213,8 @@ TEST(Daemon, AViewerChoosesAnAlternativeAndDragsAControlPoint) {
   const auto x0 = static_cast<float>(h.position.x()), y0 = static_cast<float>(h.position.y());
   using S = protocol::HandleDrag::State;
   const std::size_t before_drag = viewer.frames.size();
-  for (int k = 1; k <= 3; ++k)
-    ASSERT_TRUE(viewer.send(protocol::HandleDrag{x0 + 1, y0 + 1, x0 + 2.0f * k, y0 + 1.0f * k, S::moving}));
+  for (float k : {1.0f, 2.0f, 3.0f})
+    ASSERT_TRUE(viewer.send(protocol::HandleDrag{x0 + 1, y0 + 1, x0 + 2 * k, y0 + k, S::moving}));
   // The surface follows before the release: a preview of part 1 arrives.
   ASSERT_TRUE(
       viewer.read_until([](const protocol::Frame& f) { return std::holds_alternative<protocol::MeshFrame>(f); }));

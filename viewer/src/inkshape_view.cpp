@@ -1,15 +1,19 @@
 // inkshape-view: shows what inkshaped serves (docs/protocol.md): parts, live ink, status. Orbit
 // with the left mouse button or the arrow keys, pan with the right button, zoom with the wheel
-// or +/-; R resets to the sketching view; U/Y undo/redo; E asks the daemon to export.
+// or +/-; R resets to the sketching view; U/Y undo/redo; E asks the daemon to export; contour
+// mode: M switches mode, C completes, A cycles alternatives, and the left button on a handle
+// drags a hidden control point (seed §3.8).
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #define GL_GLEXT_PROTOTYPES
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <deque>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include <CLI/CLI.hpp>
@@ -17,7 +21,9 @@
 
 #include "inkshape/util/config_lines.h"
 #include "inkshape/util/text_file.h"
+#include "inkshape/viewer/camera.h"
 #include "inkshape/viewer/ink_image.h"
+#include "inkshape/viewer/overlay_handles.h"
 
 #include "renderer.h"
 #include "status_text.h"
@@ -33,7 +39,12 @@ struct State {
   bool dragging = false, panning = false;
   double last_x = 0, last_y = 0;
   viewer::ViewerClient* client = nullptr;
-  std::uint16_t daemon_version = 0;  // from its hello: commands it knows (docs/protocol.md)
+  std::uint16_t daemon_version = 0;   // from its hello: commands it knows (docs/protocol.md)
+  Eigen::Vector2i canvas{1024, 768};  // px, the daemon's (--size)
+  protocol::Overlay overlay;          // the last one the daemon sent: its handles can be dragged
+  /// A handle being dragged: where its control point was (canvas px), and the press's offset from it.
+  std::optional<Eigen::Vector2d> handle_from;
+  Eigen::Vector2d handle_offset = Eigen::Vector2d::Zero();
 };
 
 int write_screenshot(int w, int h, const std::string& path) {
@@ -132,13 +143,50 @@ Expected<GLFWwindow*> open_window(const ViewerOptions& o) {
 
 State& state_of(GLFWwindow* w) { return *static_cast<State*>(glfwGetWindowUserPointer(w)); }
 
+/// The canvas point under the cursor position (x, y).
+Eigen::Vector2d canvas_at(GLFWwindow* w, const State& s, double x, double y) {
+  int ww, wh;
+  glfwGetWindowSize(w, &ww, &wh);
+  return s.camera.canvas_point({x, y}, {ww, wh}, s.canvas);
+}
+
+/// Tells the daemon where the dragged handle is now (protocol version 3).
+void send_handle_drag(GLFWwindow* w, const State& s, double x, double y, protocol::HandleDrag::State phase) {
+  const Eigen::Vector2d at = canvas_at(w, s, x, y) + s.handle_offset;
+  s.client->send(protocol::HandleDrag{static_cast<float>(s.handle_from->x()), static_cast<float>(s.handle_from->y()),
+                                      static_cast<float>(at.x()), static_cast<float>(at.y()), phase});
+}
+
+/// The left button on a handle of the overlay drags its control point; elsewhere it orbits.
+void on_left_button(GLFWwindow* w, State& s, bool pressed) {
+  using P = protocol::HandleDrag::State;
+  if (!pressed) {
+    if (s.handle_from) send_handle_drag(w, s, s.last_x, s.last_y, P::released);
+    s.handle_from.reset();
+    s.dragging = false;
+    return;
+  }
+  if (s.daemon_version >= 3) {  // an older daemon would drop us for a handle_drag
+    int ww, wh;
+    glfwGetWindowSize(w, &ww, &wh);
+    const Eigen::Vector2d at = canvas_at(w, s, s.last_x, s.last_y);
+    // A handle's square, or 8 window px around it when zoomed out.
+    const double radius = std::max(6.0, 8.0 / s.camera.window_px_per_canvas_px({ww, wh}, s.canvas));
+    s.handle_from = viewer::handle_at(s.overlay, at, radius);
+    if (s.handle_from) s.handle_offset = *s.handle_from - at;
+  }
+  s.dragging = !s.handle_from;
+}
+
 void on_cursor(GLFWwindow* w, double x, double y) {
   State& s = state_of(w);
   const double dx = x - s.last_x, dy = y - s.last_y;
   if (s.dragging || s.panning) s.dirty = true;
   s.last_x = x;
   s.last_y = y;
-  if (s.dragging) {
+  if (s.handle_from) {
+    send_handle_drag(w, s, x, y, protocol::HandleDrag::State::moving);
+  } else if (s.dragging) {
     s.camera.yaw += dx * 0.4;
     s.camera.pitch = std::clamp(s.camera.pitch + dy * 0.4, -89.0, 89.0);
   } else if (s.panning) {
@@ -184,7 +232,7 @@ void install_input(GLFWwindow* window, State& state) {
   glfwSetMouseButtonCallback(window, [](GLFWwindow* w, int button, int action, int) {
     State& s = state_of(w);
     glfwGetCursorPos(w, &s.last_x, &s.last_y);
-    if (button == GLFW_MOUSE_BUTTON_LEFT) s.dragging = action == GLFW_PRESS;
+    if (button == GLFW_MOUSE_BUTTON_LEFT) on_left_button(w, s, action == GLFW_PRESS);
     if (button == GLFW_MOUSE_BUTTON_RIGHT) s.panning = action == GLFW_PRESS;
   });
   glfwSetCursorPosCallback(window, on_cursor);
@@ -284,6 +332,7 @@ int render_loop(GLFWwindow* window, const ViewerOptions& o, State& state, viewer
     for (const auto& f : frames) {
       progress.apply(f, renderer);
       if (auto* h = std::get_if<protocol::Hello>(&f)) state.daemon_version = h->version;
+      if (auto* ov = std::get_if<protocol::Overlay>(&f)) state.overlay = *ov;
     }
     if (inbox.take_disconnected()) {
       state.dirty = true;
@@ -339,6 +388,7 @@ int main(int argc, char** argv) {
     viewer::ViewerClient client(o.socket);
     State state;
     state.client = &client;
+    state.canvas = {o.width, o.height};
     if (o.orbit.size() == 2) {
       state.camera.yaw = o.orbit[0];
       state.camera.pitch = o.orbit[1];

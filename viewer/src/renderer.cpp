@@ -98,27 +98,6 @@ void set_matrix(unsigned program, const char* name, const Eigen::Matrix4f& m) {
 
 }  // namespace
 
-Eigen::Matrix4d Camera::view() const {
-  Eigen::Matrix4d v = Eigen::Matrix4d::Identity();
-  v.topLeftCorner<3, 3>() = (Eigen::AngleAxisd(pitch * M_PI / 180, Eigen::Vector3d::UnitX()) *
-                             Eigen::AngleAxisd(yaw * M_PI / 180, Eigen::Vector3d::UnitY()))
-                                .toRotationMatrix();
-  v(0, 3) = -pan.x();
-  v(1, 3) = -pan.y();
-  return v;
-}
-
-Eigen::Matrix4d Camera::projection(int width, int height) const {
-  const double half_w = 3.0 / zoom, half_h = half_w * height / std::max(width, 1);
-  const double near = -50, far = 50;
-  Eigen::Matrix4d p = Eigen::Matrix4d::Identity();
-  p(0, 0) = 1 / half_w;
-  p(1, 1) = 1 / half_h;
-  p(2, 2) = -2 / (far - near);
-  p(2, 3) = -(far + near) / (far - near);
-  return p;
-}
-
 Renderer::Renderer() {
   program_ = compile_program(kMeshVs, kMeshFs);
   flat_program_ = compile_program(kLineVs, kLineFs);

@@ -8,18 +8,9 @@
 #include <Eigen/Core>
 
 #include "inkshape/protocol/protocol.h"
+#include "inkshape/viewer/camera.h"
 
 namespace inkshape::viewer {
-
-/// The orbit camera. The default is the sketching view: orthographic, looking down -z at the
-/// canvas, whose width spans 6 world units (the core's View), so a part lies over its drawing.
-struct Camera {
-  double yaw = 0, pitch = 0;  // degrees; world-to-view = Rx(pitch) Ry(yaw)
-  double zoom = 1;            // > 1 magnifies
-  Eigen::Vector2d pan{0, 0};  // world units in the view plane
-  Eigen::Matrix4d view() const;
-  Eigen::Matrix4d projection(int width, int height) const;
-};
 
 /// OpenGL 3.3 core drawing of the scene: smooth-shaded parts, a ground grid with shadows, the
 /// live ink. Needs a current context.
