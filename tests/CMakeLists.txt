@@ -142,6 +142,9 @@ target_include_directories(core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAK
 target_include_directories(device_proto_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # quirk_values_test.cpp tests a private header of host/src.
 target_include_directories(host_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/host/src)
+# The daemon's exported sessions are replayed by the inkshape command, as a user would.
+target_compile_definitions(host_tests PRIVATE INKSHAPE_CLI="$<TARGET_FILE:inkshape>")
+add_dependencies(host_tests inkshape)
 target_include_directories(replay_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(util_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(protocol_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

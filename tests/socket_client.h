@@ -27,36 +27,41 @@ inline int connect_unix(const std::string& path) {
   return fd;
 }
 
-/// Reads frames until `pred` holds for one or the timeout; returns all frames read.
-inline std::vector<protocol::Frame> read_frames_until(int fd, const std::function<bool(const protocol::Frame&)>& pred,
-                                                      int timeout_ms = 3000) {
-  protocol::FrameReader r;
-  std::vector<protocol::Frame> out;
+/// Reads frames from `fd` into `frames` until `pred` holds for one read now (true), or the
+/// timeout or the end of the stream (false); `reader` keeps a partial frame for the next call.
+inline bool read_into(int fd, protocol::FrameReader& reader, std::vector<protocol::Frame>& frames,
+                      const std::function<bool(const protocol::Frame&)>& pred, int timeout_ms) {
   const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
   timeval tv{0, 50'000};
   ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
   while (std::chrono::steady_clock::now() < until) {
     std::uint8_t buf[65536];
     const ssize_t n = ::recv(fd, buf, sizeof buf, 0);
-    if (n == 0) break;
-    if (n > 0) r.feed(std::span(buf, static_cast<std::size_t>(n)));
+    if (n == 0) return false;
+    if (n > 0) reader.feed(std::span(buf, static_cast<std::size_t>(n)));
     while (true) {
-      auto f = r.next();
+      auto f = reader.next();
       if (!f || !f->has_value()) break;
-      out.push_back(**f);
-      if (pred(out.back())) return out;
+      frames.push_back(**f);
+      if (pred(frames.back())) return true;
     }
   }
+  return false;
+}
+
+/// Reads frames until `pred` holds for one or the timeout; returns all frames read.
+inline std::vector<protocol::Frame> read_frames_until(int fd, const std::function<bool(const protocol::Frame&)>& pred,
+                                                      int timeout_ms = 3000) {
+  protocol::FrameReader r;
+  std::vector<protocol::Frame> out;
+  read_into(fd, r, out, pred, timeout_ms);
   return out;
 }
 
 /// A viewer that talks back: it keeps every frame it read, and its reader across reads.
 class TestViewer {
  public:
-  explicit TestViewer(const std::string& socket) : fd_(connect_unix(socket)) {
-    timeval tv{0, 50'000};
-    if (fd_ >= 0) ::setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
-  }
+  explicit TestViewer(const std::string& socket) : fd_(connect_unix(socket)) {}
   ~TestViewer() {
     if (fd_ >= 0) ::close(fd_);
   }
@@ -69,20 +74,7 @@ class TestViewer {
   }
   /// Reads until `pred` holds for a frame read now, or the timeout; false on the timeout.
   bool read_until(const std::function<bool(const protocol::Frame&)>& pred, int timeout_ms = 15000) {
-    const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
-    while (std::chrono::steady_clock::now() < until) {
-      std::uint8_t buf[65536];
-      const ssize_t n = ::recv(fd_, buf, sizeof buf, 0);
-      if (n == 0) return false;
-      if (n > 0) reader_.feed(std::span(buf, static_cast<std::size_t>(n)));
-      while (true) {
-        auto f = reader_.next();
-        if (!f || !f->has_value()) break;
-        frames.push_back(**f);
-        if (pred(frames.back())) return true;
-      }
-    }
-    return false;
+    return read_into(fd_, reader_, frames, pred, timeout_ms);
   }
   std::vector<protocol::Frame> frames;  // every frame read, in order
 

@@ -181,29 +181,43 @@ void BM_PenUpToMeshFrame(benchmark::State& state) {
 }
 BENCHMARK(BM_PenUpToMeshFrame)->UseManualTime()->Iterations(10)->Unit(benchmark::kMillisecond);
 
+core::Sketch bundled_sketch(const std::string& name) {
+  std::ifstream in(std::string(INKSHAPE_SKETCHES) + "/" + name + ".json");
+  std::stringstream text;
+  text << in.rdbuf();
+  return core::parse_sketch_json(text.str());
+}
+
+/// inkshaped in contour mode, completing only when told, fed by a QueueSource of `device`.
+struct ContourBenchDaemon {
+  ContourBenchDaemon(const std::string& tag, const host::DeviceInfo& device)
+      : socket(
+            (std::filesystem::temp_directory_path() / ("inkshape_bench_" + tag + std::to_string(::getpid()) + ".sock"))
+                .string()) {
+    auto source = std::make_unique<QueueSource>(device);
+    src = source.get();
+    host::DaemonOptions o;
+    o.socket = socket;
+    o.mode = "contour";
+    o.complete_after_s = 0;
+    daemon = std::make_unique<host::Daemon>(o, [](host::LogLevel, const std::string&) {});
+    started = static_cast<bool>(daemon->start(std::move(source)));
+  }
+  std::string socket;
+  QueueSource* src = nullptr;
+  std::unique_ptr<host::Daemon> daemon;
+  bool started = false;
+};
+
 // Contour mode (seed §3.4): pen-up of the bean's stroke -> the overlay with its hidden contours
 // received by the viewer (the drawing is completed at once). An undo from the viewer clears the
 // drawing between iterations.
 void BM_PenUpToContourOverlay(benchmark::State& state) {
-  std::ifstream in(std::string(INKSHAPE_SKETCHES) + "/bean.json");
-  std::stringstream text;
-  text << in.rdbuf();
-  const host::Recording rec = replay::synthesize_trace(core::parse_sketch_json(text.str()), {});
-  const auto [dev, reports] = played(rec);
-  const std::string sock =
-      (std::filesystem::temp_directory_path() / ("inkshape_bench_c" + std::to_string(::getpid()) + ".sock")).string();
-  auto source = std::make_unique<QueueSource>(dev);
-  QueueSource* src = source.get();
-  host::DaemonOptions o;
-  o.socket = sock;
-  o.mode = "contour";
-  o.complete_after_s = 0;
-  host::Daemon daemon(o, [](host::LogLevel, const std::string&) {});
-  if (!daemon.start(std::move(source))) {
-    state.SkipWithError("daemon did not start");
-    return;
-  }
-  const int fd = connect_to(sock);
+  const auto [dev, reports] = played(replay::synthesize_trace(bundled_sketch("bean"), {}));
+  ContourBenchDaemon d("c", dev);
+  if (!d.started) return state.SkipWithError("daemon did not start");
+  QueueSource* src = d.src;
+  const int fd = connect_to(d.socket);
   protocol::FrameReader reader;
   // Frames until `done` holds for one; the time of the pen-up report before it.
   auto receive_until = [&](auto done, Clock::time_point& pen_up) -> bool {
@@ -252,13 +266,6 @@ void BM_PenUpToContourOverlay(benchmark::State& state) {
 }
 BENCHMARK(BM_PenUpToContourOverlay)->UseManualTime()->Iterations(10)->Unit(benchmark::kMillisecond);
 
-core::Sketch bundled_sketch(const std::string& name) {
-  std::ifstream in(std::string(INKSHAPE_SKETCHES) + "/" + name + ".json");
-  std::stringstream text;
-  text << in.rdbuf();
-  return core::parse_sketch_json(text.str());
-}
-
 /// A viewer's socket: frames until `done` holds for one; false when the daemon went away.
 struct BenchViewer {
   explicit BenchViewer(int socket) : fd(socket) {}
@@ -303,18 +310,10 @@ bool shows_handle_at(const protocol::Frame& f, const Eigen::Vector2d& p) {
 void BM_HandleDragToSurface(benchmark::State& state) {
   const core::Sketch bean = bundled_sketch("bean");
   const auto [dev, reports] = played(replay::synthesize_trace(bean, {}));
-  const std::string sock =
-      (std::filesystem::temp_directory_path() / ("inkshape_bench_d" + std::to_string(::getpid()) + ".sock")).string();
-  auto source = std::make_unique<QueueSource>(dev);
-  QueueSource* src = source.get();
-  host::DaemonOptions o;
-  o.socket = sock;
-  o.mode = "contour";
-  o.complete_after_s = 0;
-  host::Daemon daemon(o, [](host::LogLevel, const std::string&) {});
-  if (!daemon.start(std::move(source))) return state.SkipWithError("daemon did not start");
-  BenchViewer viewer(connect_to(sock));
-  src->push(reports);
+  ContourBenchDaemon d("d", dev);
+  if (!d.started) return state.SkipWithError("daemon did not start");
+  BenchViewer viewer(connect_to(d.socket));
+  d.src->push(reports);
   const auto is_mesh = [](const protocol::Frame& f) { return std::holds_alternative<protocol::MeshFrame>(f); };
   // The drawing is in the session once its overlay (with the hidden contours) is out.
   viewer.until([](const protocol::Frame& f) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -198,7 +199,7 @@ std::vector<core::ControlPointMove> handles_of(const std::string& sketch, int al
 // seed §3.8 at the pen: the cross (a bar behind an upright bar) has two completions. A viewer picks
 // the second and drags one of its control points; the surface follows while dragging and the
 // release puts one move in the session. The exported session, replayed on its own (as `inkshape
-// run` does), gives the meshes the viewer was sent.
+// run` does), gives the meshes the viewer was sent, and `inkshape run` writes the daemon's export.
 TEST(Daemon, AViewerChoosesAnAlternativeAndDragsAControlPoint) {
   ContourDaemon run("inkshape_drag_", 0.3, "cross");
   ASSERT_TRUE(run.started);
@@ -235,6 +236,11 @@ TEST(Daemon, AViewerChoosesAnAlternativeAndDragsAControlPoint) {
   const protocol::MeshFrame* shown = last_mesh(viewer.frames, id);
   ASSERT_NE(shown, nullptr);
   EXPECT_EQ(*shown, mesh_frame(replayed.scene(), id));
+  // `inkshape run` on the exported session writes the daemon's exported scene, byte for byte.
+  const std::string out = (run.dir / "replayed.obj").string();
+  const std::string command = std::string(INKSHAPE_CLI) + " run " + run.options.export_dir + "/session.json -o " + out;
+  ASSERT_EQ(std::system((command + " 2>/dev/null").c_str()), 0) << command;
+  EXPECT_EQ(test::read_file_abs(out), test::read_file_abs(run.options.export_dir + "/scene.obj"));
 }
 
 // seed §3.8 with the pen: after the bean is built, a stroke with the barrel held that begins on a
