@@ -94,7 +94,8 @@ struct Daemon::Impl {
     session_ = std::make_unique<core::Session>(session_options_);
     GestureConfig gc;
     auto b = parse_button_action(o_.barrel), sb = parse_button_action(o_.secondary_barrel);
-    if (!b || !sb) return make_error("button actions are none, drag, undo, redo, next_mode or complete");
+    if (!b || !sb)
+      return make_error("button actions are none, drag, undo, redo, next_mode, complete or next_alternative");
     const std::optional<core::Mode> mode = core::parse_mode(o_.mode);
     if (!mode || *mode == core::Mode::curves) return make_error("--mode is blobs or contour");
     if (*mode != core::Mode::blobs) session_->apply(core::op::ModeOp{*mode});
@@ -293,6 +294,8 @@ struct Daemon::Impl {
       switch_mode(session_->mode() == core::Mode::blobs ? core::Mode::contour : core::Mode::blobs);
     else if (std::holds_alternative<gesture::Complete>(g))
       complete_drawing();
+    else if (std::holds_alternative<gesture::NextAlternative>(g))
+      choose_alternative("next");
     else if (std::holds_alternative<gesture::DragCancelled>(g) && drag_)
       end_drag(false);
   }

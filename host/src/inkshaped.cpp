@@ -183,7 +183,8 @@ int main(int argc, char** argv) {
   app.add_option("--log-level", o.log_level, "error, warning, info or debug")->capture_default_str();
   app.add_option("--canvas", o.canvas, "canvas size WxH in pixels")->capture_default_str();
   app.add_option("--quirks", o.quirks_dir, "folder of .quirks files (default: the bundled ones)");
-  app.add_option("--barrel", o.barrel, "what the barrel button does: drag, undo, redo, next_mode, complete, none")
+  app.add_option("--barrel", o.barrel,
+                 "what the barrel button does: drag, undo, redo, next_mode, complete, next_alternative, none")
       ->capture_default_str();
   app.add_option("--mode", o.mode, "the mode the session starts in: blobs or contour (next_mode switches)")
       ->check(CLI::IsMember({"blobs", "contour"}))

@@ -12,6 +12,7 @@ std::optional<ButtonAction> parse_button_action(const std::string& s) {
   if (s == "redo") return ButtonAction::redo;
   if (s == "next_mode") return ButtonAction::next_mode;
   if (s == "complete") return ButtonAction::complete;
+  if (s == "next_alternative") return ButtonAction::next_alternative;
   return std::nullopt;
 }
 
@@ -29,6 +30,7 @@ void GestureMapper::feed(const StrokeEvent& e, std::vector<Gesture>& out) {
         case ButtonAction::redo: out.push_back(gesture::Redo{}); break;
         case ButtonAction::next_mode: out.push_back(gesture::NextMode{}); break;
         case ButtonAction::complete: out.push_back(gesture::Complete{}); break;
+        case ButtonAction::next_alternative: out.push_back(gesture::NextAlternative{}); break;
         case ButtonAction::drag:
         case ButtonAction::none: break;
       }

@@ -98,7 +98,7 @@ struct ContourDaemon {
             {replay::synthesize_trace(core::parse_sketch_json(test::read_file("sketches/" + sketch + ".json")))}) {}
   /// The daemon fed `visitors`, `gap` apart (the pen away all that time).
   ContourDaemon(const std::string& name, double complete_after_s, std::vector<host::Recording> visitors,
-                std::chrono::milliseconds gap = std::chrono::milliseconds(100))
+                std::chrono::milliseconds gap = std::chrono::milliseconds(100), const std::string& barrel = "drag")
       : dir(std::filesystem::temp_directory_path() / (name + std::to_string(::getpid()))) {
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
@@ -106,6 +106,7 @@ struct ContourDaemon {
     options.export_dir = (dir / "export").string();
     options.mode = "contour";
     options.complete_after_s = complete_after_s;
+    options.barrel = barrel;
     daemon = std::make_unique<Daemon>(options, [this](LogLevel, const std::string& m) {
       std::lock_guard lock(log_mutex);
       log.push_back(m);
@@ -277,6 +278,24 @@ TEST(Daemon, ThePenDragsAHandleWithTheBarrelHeld) {
   EXPECT_EQ(payload->moves[0].control, h.control);
   EXPECT_LT((payload->moves[0].position - to).norm(), 1.0);                   // the tablet's resolution
   EXPECT_EQ(run.session().find("\"op\": \"translate\""), std::string::npos);  // a handle drag, not a part drag
+}
+
+// A pen button set to next_alternative cycles the selected surface's completions (seed §3.8): the
+// cross is drawn, then the barrel is clicked while hovering (its stroke is a tap: it draws nothing).
+TEST(Daemon, APenButtonCyclesTheAlternatives) {
+  const core::Sketch cross = core::parse_sketch_json(test::read_file("sketches/cross.json"));
+  const core::Sketch tap{cross.canvas, core::Mode::contour, {core::Stroke{{{50, 50}, {51, 50}}}}};
+  replay::SynthOptions barrel;
+  barrel.barrel_strokes = {0};
+  ContourDaemon run("inkshape_next_alt_", 0.3, {replay::synthesize_trace(cross), replay::synthesize_trace(tap, barrel)},
+                    std::chrono::milliseconds(1000), "next_alternative");
+  ASSERT_TRUE(run.started);
+  ASSERT_TRUE(run.wait_for_op("choose_alternative"));
+  run.daemon->shutdown();
+  const core::Session replayed = core::replay_session(core::parse_session_json(run.session()));
+  ASSERT_EQ(replayed.scene().size(), 1u);
+  EXPECT_EQ(replayed.scene().part(replayed.scene().ids().front()).contour()->alternative, 1);
+  EXPECT_EQ(replayed.contour_strokes().size(), 0u);  // the tap drew nothing
 }
 
 // A position that makes the hidden contour cross the outline breaks Rule 4: the viewer is told why,

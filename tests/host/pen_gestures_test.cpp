@@ -143,6 +143,12 @@ TEST(PenGestures, ButtonClicksAndTaps) {
   c.feed(button(PenButton::secondary_barrel, false), out);
   ASSERT_EQ(out.size(), 1u);
   EXPECT_TRUE(std::holds_alternative<gesture::Complete>(out[0]));
+  // ... and cycle the selected surface's completions.
+  out.clear();
+  GestureMapper a({.barrel = ButtonAction::drag, .secondary_barrel = *parse_button_action("next_alternative")});
+  a.feed(button(PenButton::secondary_barrel, true), out);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_TRUE(std::holds_alternative<gesture::NextAlternative>(out[0]));
 }
 
 }  // namespace

@@ -28,12 +28,14 @@ struct DragCancelled {};  // ... or the pen left or was lost before the tip lift
 struct Undo {};
 struct Redo {};
 struct NextMode {};
-struct Complete {};  // contour mode: build the drawing in progress (seed §3.5-3.7)
+struct Complete {};         // contour mode: build the drawing in progress (seed §3.5-3.7)
+struct NextAlternative {};  // contour mode: the selected surface from its next completion (seed §3.8)
 }  // namespace gesture
-using Gesture = std::variant<gesture::Draw, gesture::Erase, gesture::Drag, gesture::DragMove, gesture::DragCancelled,
-                             gesture::Undo, gesture::Redo, gesture::NextMode, gesture::Complete>;
+using Gesture =
+    std::variant<gesture::Draw, gesture::Erase, gesture::Drag, gesture::DragMove, gesture::DragCancelled, gesture::Undo,
+                 gesture::Redo, gesture::NextMode, gesture::Complete, gesture::NextAlternative>;
 
-enum class ButtonAction { none, drag, undo, redo, next_mode, complete };
+enum class ButtonAction { none, drag, undo, redo, next_mode, complete, next_alternative };
 
 /// Which button does what (configurable in the kiosk config file).
 struct GestureConfig {
@@ -43,12 +45,12 @@ struct GestureConfig {
   double min_stroke_px = 6.0;
 };
 
-/// Parses "none|drag|undo|redo|next_mode|complete".
+/// Parses "none|drag|undo|redo|next_mode|complete|next_alternative".
 std::optional<ButtonAction> parse_button_action(const std::string& s);
 
 /// A pure state machine from stroke events to gestures: tip strokes draw, the eraser end erases
 /// what its stroke starts on, a tip stroke with a "drag" button held drags, a click of an
-/// undo/redo/next_mode/complete button hovering does that. A drag says where the tip is as it
+/// undo/redo/next_mode/complete/next_alternative button hovering does that. A drag says where the tip is as it
 /// moves (DragMove) and where it lifted (Drag). No clock, no I/O.
 class GestureMapper {
  public:
