@@ -1,7 +1,7 @@
 # The inference core, one static library per system (docs/architecture.md, "Core"). Each folder
 # sees only its own headers and those of the folders it links, so an include across the
 # dependency rule fails to compile:
-#   sketch <- geometry <- {implicit <- blobs | completion <- contour} <- scene <- io
+#   sketch <- geometry <- {implicit <- blobs | completion <- contour | curves} <- scene <- io
 # inkshape::core is the umbrella that embedders link (find_package(inkshape), pkg-config).
 
 include(GNUInstallDirs)
@@ -29,6 +29,7 @@ add_subdirectory(implicit)
 add_subdirectory(blobs)
 add_subdirectory(completion)
 add_subdirectory(contour)
+add_subdirectory(curves)
 add_subdirectory(scene)
 add_subdirectory(io)
 

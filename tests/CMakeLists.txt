@@ -15,6 +15,7 @@ endfunction()
 
 inkshape_test(core_tests
   core/sketch/errors_test.cpp
+  core/sketch/camera_test.cpp
   core/sketch/sketch_test.cpp
   core/geometry/bezier_test.cpp
   core/geometry/contour_generator_test.cpp
@@ -62,6 +63,11 @@ inkshape_test(core_tests
   core/scene/session_state_test.cpp
   core/scene/session_test.cpp
   core/scene/symmetrize_test.cpp
+  core/curves/bishop_frames_test.cpp
+  core/curves/epipolar_lines_test.cpp
+  core/curves/redraw_test.cpp
+  core/curves/cross_section_test.cpp
+  core/curves/generalized_cylinder_test.cpp
   core/io/scene_export_test.cpp
   core/io/session_json_test.cpp
   core/io/sketch_json_test.cpp)
@@ -85,6 +91,8 @@ inkshape_layering_case(scene_includes_io scene fail inkshape/core/io/scene_expor
 inkshape_layering_case(contour_includes_blobs contour fail inkshape/core/blobs/blob.h)
 inkshape_layering_case(completion_includes_contour completion fail inkshape/core/contour/contour_surface.h)
 inkshape_layering_case(completion_includes_geometry completion pass none)
+inkshape_layering_case(curves_includes_implicit curves fail inkshape/core/implicit/variational_implicit.h)
+inkshape_layering_case(curves_includes_contour curves fail inkshape/core/contour/contour_surface.h)
 
 inkshape_test(device_proto_tests device_proto/firmware_test.cpp)
 target_link_libraries(device_proto_tests PRIVATE inkshape::device_proto inkshape::host)
@@ -154,6 +162,9 @@ if(INKSHAPE_BUILD_BENCHMARKS)
   add_executable(host_bench bench/host_bench.cpp)
   target_link_libraries(host_bench PRIVATE benchmark::benchmark inkshape::host inkshape::replay inkshape_warnings)
   set_target_properties(host_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bench)
+  add_executable(curves_bench bench/curves_bench.cpp)
+  target_link_libraries(curves_bench PRIVATE benchmark::benchmark inkshape::core inkshape_warnings)
+  set_target_properties(curves_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bench)
   add_executable(core_bench bench/core_bench.cpp)
   target_link_libraries(core_bench PRIVATE benchmark::benchmark inkshape::core inkshape_warnings)
   target_compile_definitions(core_bench PRIVATE INKSHAPE_SKETCHES="${INKSHAPE_TEST_DATA}/sketches")

@@ -1,0 +1,173 @@
+#include "inkshape/core/curves/redraw.h"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <tuple>
+
+#include "inkshape/core/sketch/errors.h"
+
+namespace inkshape::core {
+
+namespace {
+
+/// A point of the stroke where an epipolar line crosses it, at arc length s.
+struct Crossing {
+  double s = 0;
+  Eigen::Vector2d at = Eigen::Vector2d::Zero();
+};
+
+std::vector<Eigen::Vector2d> resampled(const std::vector<Eigen::Vector2d>& stroke, double spacing) {
+  std::vector<Eigen::Vector2d> out{stroke.front()};
+  for (std::size_t i = 1; i < stroke.size(); ++i) {
+    const Eigen::Vector2d a = stroke[i - 1], b = stroke[i];
+    const int steps = std::max(1, static_cast<int>(std::ceil((b - a).norm() / spacing)));
+    for (int k = 1; k <= steps; ++k) out.push_back(a + (b - a) * (static_cast<double>(k) / steps));
+  }
+  return out;
+}
+
+/// Where segment [a, b] crosses the line (touching counts), as the fraction along the segment.
+std::optional<double> crossing(const EpipolarLine& l, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  auto side = [&](const Eigen::Vector2d& x) {
+    const Eigen::Vector2d r = x - l.point;
+    return l.direction.x() * r.y() - l.direction.y() * r.x();
+  };
+  const double sa = side(a), sb = side(b);
+  if ((sa > 0 && sb > 0) || (sa < 0 && sb < 0) || sa == sb) return std::nullopt;
+  return sa / (sa - sb);
+}
+
+/// seed §5.1.2: segment i takes the first line from the one after the last match on.
+std::vector<std::optional<Eigen::Vector2d>> seed_matches(const std::vector<EpipolarLine>& lines,
+                                                         const std::vector<Eigen::Vector2d>& stroke) {
+  std::vector<std::optional<Eigen::Vector2d>> match(lines.size());
+  std::size_t next = 0;
+  for (std::size_t i = 0; i + 1 < stroke.size() && next < lines.size(); ++i)
+    for (std::size_t j = next; j < lines.size(); ++j)
+      if (const auto f = crossing(lines[j], stroke[i], stroke[i + 1])) {
+        match[j] = stroke[i] + *f * (stroke[i + 1] - stroke[i]);
+        next = j + 1;
+        break;
+      }
+  return match;
+}
+
+std::vector<std::vector<Crossing>> crossings(const std::vector<EpipolarLine>& lines,
+                                             const std::vector<Eigen::Vector2d>& stroke) {
+  std::vector<double> s{0};
+  for (std::size_t i = 1; i < stroke.size(); ++i) s.push_back(s.back() + (stroke[i] - stroke[i - 1]).norm());
+  std::vector<std::vector<Crossing>> out(lines.size());
+  std::vector<double> side(stroke.size());
+  for (std::size_t j = 0; j < lines.size(); ++j) {
+    const EpipolarLine& l = lines[j];
+    for (std::size_t i = 0; i < stroke.size(); ++i) {
+      const Eigen::Vector2d r = stroke[i] - l.point;
+      side[i] = l.direction.x() * r.y() - l.direction.y() * r.x();
+    }
+    for (std::size_t i = 0; i + 1 < stroke.size(); ++i) {
+      const double a = side[i], b = side[i + 1];
+      if ((a > 0 && b > 0) || (a < 0 && b < 0) || a == b) continue;
+      const double f = a / (a - b);
+      out[j].push_back({s[i] + f * (s[i + 1] - s[i]), stroke[i] + f * (stroke[i + 1] - stroke[i])});
+    }
+  }
+  return out;
+}
+
+/// A chain of matches ending at one candidate: how many points it matched, its unevenness, and
+/// where it came from.
+struct ChainEnd {
+  int count = 0;
+  double cost = 0;
+  int from_point = -1, from_candidate = -1;
+};
+
+bool better(const ChainEnd& a, const ChainEnd& b) { return a.count != b.count ? a.count > b.count : a.cost < b.cost; }
+
+/// The monotone matching (RedrawMatching::monotone) of the candidates, whose arc lengths along the
+/// stroke the points must follow in order, and its score.
+std::vector<std::optional<Eigen::Vector2d>> monotone_matches(const std::vector<std::vector<Crossing>>& cand, int window,
+                                                             ChainEnd& score) {
+  const std::size_t n = cand.size();
+  std::vector<std::vector<ChainEnd>> best(n);
+  ChainEnd top;
+  int top_j = -1, top_c = -1;
+  for (std::size_t j = 0; j < n; ++j) {
+    best[j].resize(cand[j].size(), ChainEnd{1, 0, -1, -1});
+    for (std::size_t c = 0; c < cand[j].size(); ++c) {
+      ChainEnd& here = best[j][c];
+      for (std::size_t k = j > static_cast<std::size_t>(window) ? j - window : 0; k < j; ++k)
+        for (std::size_t d = 0; d < cand[k].size(); ++d) {
+          const double ds = cand[j][c].s - cand[k][d].s;
+          if (ds < 0) continue;
+          const ChainEnd via{best[k][d].count + 1, best[k][d].cost + ds * ds / static_cast<double>(j - k),
+                             static_cast<int>(k), static_cast<int>(d)};
+          if (better(via, here)) here = via;
+        }
+      if (better(here, top)) std::tie(top, top_j, top_c) = std::tuple(here, static_cast<int>(j), static_cast<int>(c));
+    }
+  }
+  std::vector<std::optional<Eigen::Vector2d>> match(n);
+  for (int j = top_j, c = top_c; j >= 0;) {
+    match[static_cast<std::size_t>(j)] = cand[static_cast<std::size_t>(j)][static_cast<std::size_t>(c)].at;
+    const ChainEnd& e = best[static_cast<std::size_t>(j)][static_cast<std::size_t>(c)];
+    std::tie(j, c) = std::pair(e.from_point, e.from_candidate);
+  }
+  score = top;
+  return match;
+}
+
+/// Moves along their sight lines: the matched points to their matches, the others as their
+/// matched neighbours (interpolated by index).
+RedrawnCurve moved(const std::vector<Eigen::Vector3d>& curve, const Camera& previous, const Camera& current,
+                   const std::vector<std::optional<Eigen::Vector2d>>& match) {
+  const std::size_t n = curve.size();
+  std::vector<double> t(n, 0.0);
+  std::vector<std::size_t> known;
+  for (std::size_t j = 0; j < n; ++j)
+    if (match[j]) {
+      t[j] = sight_line_parameter(curve[j], previous, current, *match[j]);
+      known.push_back(j);
+    }
+  if (known.empty()) throw InvalidInput("the new stroke crosses none of the curve's epipolar lines");
+  for (std::size_t j = 0, k = 0; j < n; ++j) {
+    while (k + 1 < known.size() && known[k + 1] <= j) ++k;
+    if (match[j]) continue;
+    if (j < known.front() || k + 1 == known.size()) {
+      t[j] = t[j < known.front() ? known.front() : known.back()];
+    } else {
+      const double u = static_cast<double>(j - known[k]) / static_cast<double>(known[k + 1] - known[k]);
+      t[j] = (1 - u) * t[known[k]] + u * t[known[k + 1]];
+    }
+  }
+  RedrawnCurve out;
+  for (std::size_t j = 0; j < n; ++j) {
+    out.points.push_back(curve[j] + t[j] * previous.sight_line(curve[j]).direction);
+    out.matched.push_back(match[j].has_value());
+  }
+  out.matched_count = known.size();
+  return out;
+}
+
+}  // namespace
+
+// seed §5.1.2 steps 3-4.
+RedrawnCurve redraw_curve(const std::vector<Eigen::Vector3d>& curve, const Camera& previous, const Camera& current,
+                          const std::vector<Eigen::Vector2d>& stroke, const RedrawOptions& o) {
+  if (stroke.size() < 2) throw InvalidInput("a redraw stroke needs at least two points");
+  if (curve.empty()) throw InvalidInput("there is no curve to redraw");
+  const std::vector<EpipolarLine> lines = epipolar_lines(curve, previous, current);
+  const std::vector<Eigen::Vector2d> fine = resampled(stroke, o.stroke_spacing_px);
+  if (o.matching == RedrawMatching::seed) return moved(curve, previous, current, seed_matches(lines, fine));
+  // The stroke may run either way along the curve: both are tried, the one matching more is kept.
+  std::vector<std::vector<Crossing>> cand = crossings(lines, fine);
+  ChainEnd forward_score, backward_score;
+  auto forward = monotone_matches(cand, o.window, forward_score);
+  for (auto& line : cand)
+    for (Crossing& c : line) c.s = -c.s;
+  auto backward = monotone_matches(cand, o.window, backward_score);
+  return moved(curve, previous, current, better(backward_score, forward_score) ? backward : forward);
+}
+
+}  // namespace inkshape::core
