@@ -30,6 +30,7 @@ inkshape_test(core_tests
   core/blobs/inflation_test.cpp
   core/blobs/merge_test.cpp
   core/blobs/oversketch_test.cpp
+  core/blobs/mesh_conversion_test.cpp
   core/completion/completability_test.cpp
   core/completion/completion_energy_test.cpp
   core/completion/contour_junctions_test.cpp
@@ -55,6 +56,8 @@ inkshape_test(core_tests
   core/scene/contour_operations_test.cpp
   core/scene/contour_parts_test.cpp
   core/scene/control_point_drag_test.cpp
+  core/scene/curve_operations_test.cpp
+  core/scene/curve_parts_test.cpp
   core/scene/hierarchy_test.cpp
   core/scene/part_motion_test.cpp
   core/scene/picking_test.cpp
@@ -190,6 +193,11 @@ file(MAKE_DIRECTORY ${CLI_OUT})
 add_test(NAME cli.inflate_animal
   COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:inkshape>;inflate;${SKETCHES}/animal_blobs.json;--mode;blobs;-o;${CLI_OUT}/animal.glb;-o;${CLI_OUT}/animal.obj;--report;${CLI_OUT}/animal.json"
           -DREPORT=${CLI_OUT}/animal.json -DPARTS=7 -DROOTS=1 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_report.cmake)
+# seed ch. 5 through `inkshape run`: a body, a tail drawn, redrawn from the side, sectioned, made a
+# cylinder and merged into the body: one closed part.
+add_test(NAME cli.run_curves_session
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:inkshape>;run;${INKSHAPE_TEST_DATA}/sessions/lizard_tail.json;-o;${CLI_OUT}/lizard.glb;--report;${CLI_OUT}/lizard.json"
+          -DREPORT=${CLI_OUT}/lizard.json -DPARTS=1 -DROOTS=1 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_report.cmake)
 add_test(NAME cli.run_session
   COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:inkshape>;run;${INKSHAPE_TEST_DATA}/sessions/animal_session.json;-o;${CLI_OUT}/session.glb;--report;${CLI_OUT}/session.json"
           -DREPORT=${CLI_OUT}/session.json -DPARTS=10 -DROOTS=1 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_report.cmake)

@@ -272,6 +272,8 @@ struct Daemon::Impl {
     if (auto* d = std::get_if<gesture::Draw>(&g)) {
       if (session_->mode() == core::Mode::contour)
         apply(core::op::ContourStroke{d->stroke});
+      else if (session_->mode() == core::Mode::curves)
+        apply(core::op::CurveStroke{d->stroke});  // a backbone in the view (seed §5.1.2 step 1)
       else
         apply(core::op::StrokeOp{d->stroke});
     } else if (auto* e = std::get_if<gesture::Erase>(&g)) {

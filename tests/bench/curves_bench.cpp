@@ -1,9 +1,10 @@
 // Multi-view curves (seed chapter 5): the redraw of a 200-point curve from a second view (both
-// matchings), and the generalized cylinder's mesh.
+// matchings), the generalized cylinder's mesh, and the cylinder made a blob.
 #include <cmath>
 
 #include <benchmark/benchmark.h>
 
+#include "inkshape/core/blobs/mesh_conversion.h"
 #include "inkshape/core/curves/cross_section.h"
 #include "inkshape/core/curves/generalized_cylinder.h"
 #include "inkshape/core/curves/redraw.h"
@@ -35,6 +36,17 @@ void BM_CylinderMesh(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(generalized_cylinder(backbone, sections));
 }
 BENCHMARK(BM_CylinderMesh)->Unit(benchmark::kMillisecond);
+
+// The cylinder as a blob (seed §4.2's mesh-to-implicit conversion): fit and polygonization.
+void BM_CylinderToBlob(benchmark::State& state) {
+  const std::vector<Eigen::Vector3d> backbone = sampled(cord, 120);
+  const std::vector<CrossSection> sections = sections_along({{0, circle_section(0.3, 48)}}, arc_length_fractions(backbone), {1, 0.3});
+  for (auto _ : state) {
+    const Mesh tube = generalized_cylinder(backbone, sections);
+    benchmark::DoNotOptimize(blob_from_mesh(tube, 0.4, BlobOptions{}));
+  }
+}
+BENCHMARK(BM_CylinderToBlob)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

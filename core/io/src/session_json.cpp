@@ -72,6 +72,40 @@ std::optional<Operation> contour_operation(const std::string& name, const json& 
   return std::nullopt;
 }
 
+/// The curves-mode operations (seed ch. 5), or nothing for another name.
+std::optional<Operation> curve_operation(const std::string& name, const json& o, const std::string& where) {
+  if (name == "curve") return op::CurveStroke{detail::stroke_from_json(o, where)};
+  if (name == "redraw") {
+    op::Redraw r{part_id(o, "part", where, false), detail::stroke_from_json(o, where)};
+    const std::string matching = o.value("matching", std::string("monotone"));
+    if (matching != "monotone" && matching != "seed") throw InvalidInput(where + ".matching: expected monotone or seed");
+    r.matching = matching == "seed" ? RedrawMatching::seed : RedrawMatching::monotone;
+    return r;
+  }
+  if (name == "cross_section") {
+    if (!o.contains("point") || !o["point"].is_number_integer() || o["point"].get<long long>() < 1)
+      throw InvalidInput(where + ".point: expected the curve point's number, from 1");
+    return op::CrossSectionOp{part_id(o, "part", where, false), static_cast<int>(o["point"].get<long long>() - 1),
+                              detail::stroke_from_json(o, where)};
+  }
+  if (name == "cylinder") {
+    op::Cylinder c{part_id(o, "part", where, false)};
+    if (o.contains("radius")) c.radius = finite_number(o["radius"], where + ".radius");
+    if (o.contains("end_scale")) c.end_scale = finite_number(o["end_scale"], where + ".end_scale");
+    return c;
+  }
+  return std::nullopt;
+}
+
+/// A view's projection fields (seed §5.1.2 step 1).
+void read_projection(const json& o, const std::string& where, op::ViewOp& v) {
+  const std::string projection = o.value("projection", std::string("orthographic"));
+  if (projection != "orthographic" && projection != "perspective")
+    throw InvalidInput(where + ".projection: expected orthographic or perspective");
+  v.projection = projection == "perspective" ? Projection::perspective : Projection::orthographic;
+  if (o.contains("eye_distance")) v.eye_distance = finite_number(o["eye_distance"], where + ".eye_distance");
+}
+
 Operation parse_operation(const json& o, const std::string& where) {
   if (!o.is_object() || !o.contains("op") || !o["op"].is_string())
     throw InvalidInput(where + ": expected {\"op\": NAME, ...}");
@@ -93,6 +127,7 @@ Operation parse_operation(const json& o, const std::string& where) {
                                                 .toRotationMatrix();
       v.rotation = world_to_view;
     }
+    read_projection(o, where, v);
     return v;
   }
   if (name == "select") return op::Select{part_id(o, "part", where, false)};
@@ -148,9 +183,37 @@ Operation parse_operation(const json& o, const std::string& where) {
   if (name == "oversketch") return op::Oversketch{part_id(o, "part", where, false), detail::stroke_from_json(o, where)};
   if (name == "delete") return op::Delete{part_id(o, "part", where, false)};
   if (auto c = contour_operation(name, o, where)) return *c;
+  if (auto c = curve_operation(name, o, where)) return *c;
   if (name == "undo") return op::Undo{};
   if (name == "redo") return op::Redo{};
   throw InvalidInput(where + ": unknown operation \"" + name + "\"");
+}
+
+/// The fields of the curves-mode operations (seed ch. 5).
+void curve_fields(const Operation& operation, json& o) {
+  auto stroke_into = [&](const Stroke& s) {
+    const json js = detail::stroke_to_json(s, detail::Precision::exact);
+    for (auto it = js.begin(); it != js.end(); ++it) o[it.key()] = it.value();
+  };
+  auto part_into = [&](PartId p) {
+    if (p != kNoPart) o["part"] = p;
+  };
+  if (auto* c = std::get_if<op::CurveStroke>(&operation)) stroke_into(c->stroke);
+  if (auto* r = std::get_if<op::Redraw>(&operation)) {
+    part_into(r->part);
+    stroke_into(r->stroke);
+    if (r->matching == RedrawMatching::seed) o["matching"] = "seed";
+  }
+  if (auto* c = std::get_if<op::CrossSectionOp>(&operation)) {
+    part_into(c->part);
+    o["point"] = c->point + 1;
+    stroke_into(c->stroke);
+  }
+  if (auto* c = std::get_if<op::Cylinder>(&operation)) {
+    part_into(c->part);
+    o["radius"] = c->radius;
+    o["end_scale"] = c->end_scale;
+  }
 }
 
 json operation_json(const Operation& operation) {
@@ -167,6 +230,10 @@ json operation_json(const Operation& operation) {
     json rows = json::array();
     for (int i = 0; i < 3; ++i) rows.push_back({v->rotation(i, 0), v->rotation(i, 1), v->rotation(i, 2)});
     o["rotation"] = rows;
+    if (v->projection == Projection::perspective) {
+      o["projection"] = "perspective";
+      o["eye_distance"] = v->eye_distance;
+    }
   }
   if (auto* s = std::get_if<op::Select>(&operation)) part_into(s->part);
   if (auto* t = std::get_if<op::Translate>(&operation)) {
@@ -207,6 +274,7 @@ json operation_json(const Operation& operation) {
     o["control"] = c->move.control;
     o["position"] = {c->move.position.x(), c->move.position.y()};
   }
+  curve_fields(operation, o);
   return o;
 }
 

@@ -48,7 +48,6 @@ void rebuild(SessionState& s, PartId id, int alternative, std::vector<ControlPoi
 }  // namespace
 
 void apply_operation(const op::ModeOp& o, SessionState& s, const ContourModelling&, OperationResult& r) {
-  if (o.mode == Mode::curves) throw InvalidOperation("curves mode is not available yet");
   s.mode = o.mode;
   r.message = "mode: " + std::string(mode_name(o.mode));
 }

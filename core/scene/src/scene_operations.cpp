@@ -10,7 +10,11 @@ void apply_operation(const op::ViewOp& o, SessionState& s, OperationResult&) {
   const Eigen::Matrix3d& m = o.rotation;
   if (!m.allFinite() || (m * m.transpose() - Eigen::Matrix3d::Identity()).norm() > 1e-6 || m.determinant() < 0)
     throw InvalidInput("view rotation is not a rotation matrix");
+  if (o.projection == Projection::perspective && !(o.eye_distance > 1))
+    throw InvalidInput("a perspective eye must be more than 1 world unit from the origin");
   s.view.rotation = m;
+  s.projection = o.projection;
+  s.eye_distance = o.eye_distance;
 }
 
 void apply_operation(const op::Select& o, SessionState& s, OperationResult&) {

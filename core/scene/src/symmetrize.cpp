@@ -26,6 +26,14 @@ PartPayload mirrored(const BlobPayload& blob, const Eigen::Matrix3d& reflect) {
 /// which no drawing in the sketching view produces.
 PartPayload mirrored(const ContourPayload& contour, const Eigen::Matrix3d&) { return contour; }
 
+/// A curve's mirror is its points reflected; the view it was drawn in stays (a mirrored camera is
+/// no camera), so a redraw of the mirror starts from the original's sight lines reflected back.
+PartPayload mirrored(const CurvePayload& curve, const Eigen::Matrix3d& reflect) {
+  CurvePayload out = curve;
+  for (Eigen::Vector3d& p : out.points) p = reflect * p;
+  return out;
+}
+
 /// The size below which a child's offset from the plane counts as lying on it: 5 % of a blob's
 /// width, or of the half-extent of another part's mesh.
 double on_plane_tolerance(const Part& part) {

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
 #include "inkshape/core/completion/figural_completion.h"
 #include "inkshape/core/sketch/errors.h"
 
@@ -54,6 +56,40 @@ TEST(SessionJson, ContourOperationsReplayToTheSameScene) {
   EXPECT_EQ(to_session_json(replayed.options().canvas, replayed.log()), text);
 }
 
+// seed ch. 5: a curve drawn, redrawn from a perspective view with the seed's matching, sectioned
+// and made a cylinder; the document round-trips and replays to the same scene.
+TEST(SessionJson, CurveOperationsReplayToTheSameScene) {
+  Session s;
+  s.apply(op::ModeOp{Mode::curves});
+  Stroke backbone;
+  for (int i = 0; i <= 40; ++i) backbone.points.push_back({300.0 + 10 * i, 380.0 + 30 * std::sin(i / 8.0), 0.5, 0});
+  s.apply(op::CurveStroke{backbone});
+  op::ViewOp side;
+  side.rotation = Eigen::AngleAxisd(M_PI / 2.5, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  side.projection = Projection::perspective;
+  side.eye_distance = 18;
+  s.apply(side);
+  Stroke redraw;
+  for (int i = 0; i <= 40; ++i) redraw.points.push_back({470.0 + 3 * i, 300.0 + 4 * i, 0.5, 0});
+  s.apply(op::Redraw{kNoPart, redraw, RedrawMatching::seed});
+  s.apply(op::ViewOp{});
+  Stroke ring;
+  const Eigen::Vector3d start = s.scene().world_transform(1) * s.scene().part(1).curve()->points[20];
+  const Eigen::Vector3d at = Camera{s.view()}.project(start);
+  for (int k = 0; k < 24; ++k) ring.points.push_back({at.x() + 30 * std::cos(k * M_PI / 12), at.y() + 30 * std::sin(k * M_PI / 12), 0, 0});
+  s.apply(side);
+  s.apply(op::CrossSectionOp{1, 20, ring});
+  s.apply(op::Cylinder{1, 0.2, 0.5});
+  const std::string text = to_session_json(s.options().canvas, s.log());
+  EXPECT_NE(text.find("\"perspective\""), std::string::npos);
+  EXPECT_NE(text.find("\"matching\": \"seed\""), std::string::npos);
+  const SessionDocument doc = parse_session_json(text);
+  ASSERT_EQ(doc.operations.size(), s.log().size());
+  const Session replayed = replay_session(doc);
+  EXPECT_EQ(replayed.scene(), s.scene());
+  EXPECT_EQ(to_session_json(replayed.options().canvas, replayed.log()), text);
+}
+
 TEST(SessionJson, ASketchIsASessionOfStrokes) {
   const SessionDocument doc = parse_session_json(test::read_file("sketches/two_blobs.json"));
   EXPECT_EQ(doc.sketch.strokes.size(), 2u);
@@ -91,6 +127,12 @@ TEST(SessionJson, BadDocumentsNameTheOperation) {
       error("{\"inkshape\":\"session/1\",\"operations\":[{\"op\":\"view\",\"rotation\":[[2,0,0],[0,1,0],[0,0,1]]}]}")
           .find("not a rotation"),
       std::string::npos);
+  EXPECT_NE(error("{\"inkshape\":\"session/1\",\"operations\":[{\"op\":\"cross_section\",\"point\":0}]}")
+                .find("operations[0].point: expected the curve point's number, from 1"),
+            std::string::npos);
+  EXPECT_NE(error("{\"inkshape\":\"session/1\",\"operations\":[{\"op\":\"view\",\"projection\":\"fisheye\"}]}")
+                .find("expected orthographic or perspective"),
+            std::string::npos);
   EXPECT_NE(error("[1,2]").find("JSON object"), std::string::npos);
   EXPECT_NE(error("{\"inkshape\":\"other\"}").find("session/1"), std::string::npos);
 }

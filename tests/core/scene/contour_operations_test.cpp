@@ -106,7 +106,9 @@ TEST(ContourOperations, ModesShareTheSceneAndUndoCrossesThem) {
   s.apply(op::Redo{});
   s.apply(op::Redo{});
   EXPECT_EQ(s.scene().size(), 2u);
-  EXPECT_THROW(s.apply(op::ModeOp{Mode::curves}), InvalidOperation);
+  s.apply(op::ModeOp{Mode::curves});  // the third system keeps both
+  EXPECT_EQ(s.mode(), Mode::curves);
+  EXPECT_EQ(s.scene().size(), 2u);
 }
 
 // Dragging a hidden control point (seed §3.8): the bean's hidden contour runs from its tee through

@@ -31,6 +31,7 @@ CrossSection interpolate_sections(const CrossSection& a, const CrossSection& b, 
 struct SectionKey {
   double at = 0;
   CrossSection section;
+  friend bool operator==(const SectionKey&, const SectionKey&) = default;
 };
 
 /// How one section propagates along a curve: scaled linearly from start_scale to end_scale (1 and

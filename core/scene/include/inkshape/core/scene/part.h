@@ -10,8 +10,10 @@
 #include <Eigen/Geometry>
 
 #include "inkshape/core/contour/control_points.h"
+#include "inkshape/core/curves/cross_section.h"
 #include "inkshape/core/geometry/mesh.h"
 #include "inkshape/core/implicit/variational_implicit.h"
+#include "inkshape/core/sketch/camera.h"
 #include "inkshape/core/sketch/stroke.h"
 
 namespace inkshape::core {
@@ -41,7 +43,18 @@ struct ContourPayload {
   friend bool operator==(const ContourPayload&, const ContourPayload&) = default;
 };
 
-using PartPayload = std::variant<BlobPayload, ContourPayload>;
+/// What a multi-view curve part carries (seed chapter 5): its points, the view it was last drawn
+/// or redrawn in (whose sight lines give the next redraw's epipolar lines, §5.1.2 step 4), the
+/// pen's pressure along it and the cross-sections drawn on it, in the part frame.
+struct CurvePayload {
+  std::vector<Eigen::Vector3d> points;
+  std::vector<double> pressure;  // per point, in [0, 1]
+  Camera drawn_in;               // world
+  std::vector<SectionKey> sections;
+  friend bool operator==(const CurvePayload&, const CurvePayload&) = default;
+};
+
+using PartPayload = std::variant<BlobPayload, ContourPayload, CurvePayload>;
 
 /// A part's geometry: its display mesh and its system's payload, in the part frame. Immutable
 /// once made and shared between the scene's undo states: an edit makes a new shape, so an undo
@@ -81,6 +94,8 @@ struct Part {
   const BlobPayload* blob() const { return std::get_if<BlobPayload>(&shape->payload); }
   /// The contour-surface payload, or null for a part of another system.
   const ContourPayload* contour() const { return std::get_if<ContourPayload>(&shape->payload); }
+  /// The curve payload, or null for a part of another system.
+  const CurvePayload* curve() const { return std::get_if<CurvePayload>(&shape->payload); }
 
   friend bool operator==(const Part& a, const Part& b) {
     const bool same_shape = a.shape == b.shape || (a.shape && b.shape && *a.shape == *b.shape);

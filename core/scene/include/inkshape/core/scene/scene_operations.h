@@ -16,6 +16,8 @@ namespace op {
 struct ViewOp {
   static constexpr std::string_view name = "view";
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // world to view
+  Projection projection = Projection::orthographic;        // seed §5.1.2 step 1
+  double eye_distance = 20.0;                               // world units, perspective
 };
 struct Select {
   static constexpr std::string_view name = "select";
@@ -47,7 +49,8 @@ struct Redo {
 };
 }  // namespace op
 
-/// Sets the camera. Throws InvalidInput for a matrix that is not a rotation.
+/// Sets the camera. Throws InvalidInput for a matrix that is not a rotation, or a perspective eye
+/// within 1 world unit of the origin.
 void apply_operation(const op::ViewOp& o, SessionState& s, OperationResult& r);
 /// Selects a part (kNoPart: nothing). Throws InvalidOperation for an unknown part.
 void apply_operation(const op::Select& o, SessionState& s, OperationResult& r);

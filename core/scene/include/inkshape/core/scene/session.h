@@ -7,6 +7,7 @@
 #include "inkshape/core/blobs/blob.h"
 #include "inkshape/core/scene/blob_operations.h"
 #include "inkshape/core/scene/contour_operations.h"
+#include "inkshape/core/scene/curve_operations.h"
 #include "inkshape/core/scene/hierarchy.h"
 #include "inkshape/core/scene/scene.h"
 #include "inkshape/core/scene/scene_operations.h"
@@ -21,7 +22,8 @@ namespace inkshape::core {
 /// by id; ids are assigned in order, so a replay of the same operations names the same parts.
 using Operation = std::variant<op::ViewOp, op::Select, op::Translate, op::Rotate, op::Delete, op::Undo, op::Redo,
                                op::StrokeOp, op::Symmetrize, op::Merge, op::MergeGuided, op::Oversketch, op::ModeOp,
-                               op::ContourStroke, op::Complete, op::ChooseAlternative, op::MoveControlPoint>;
+                               op::ContourStroke, op::Complete, op::ChooseAlternative, op::MoveControlPoint,
+                               op::CurveStroke, op::Redraw, op::CrossSectionOp, op::Cylinder>;
 
 /// The operation's name as the session document spells it.
 std::string operation_name(const Operation& op);

@@ -6,6 +6,7 @@
 
 #include "inkshape/core/scene/hierarchy.h"
 #include "inkshape/core/scene/scene.h"
+#include "inkshape/core/sketch/camera.h"
 #include "inkshape/core/sketch/sketch.h"
 #include "inkshape/core/sketch/stroke.h"
 #include "inkshape/core/sketch/view.h"
@@ -20,6 +21,10 @@ struct SessionState {
   View view;
   PartId selected = kNoPart;
   Mode mode = Mode::blobs;              // what a pen stroke does (seed ch. 3, 4, 5)
+  /// The camera's projection (seed §5.1.2 step 1); the view holds its orientation and canvas.
+  Projection projection = Projection::orthographic;
+  double eye_distance = 20.0;  // world units, perspective
+  Camera camera() const { return {view, projection, eye_distance}; }
   std::vector<Stroke> contour_strokes;  // contour mode: the visible contours drawn since the last completion
 };
 

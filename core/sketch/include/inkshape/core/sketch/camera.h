@@ -36,6 +36,7 @@ struct Camera {
   /// The ray from the eye through world point `p` that the camera sees as one point, as a line
   /// through p (origin p): toward the eye, unit (seed §5.1.1's ray from the optical centre).
   Ray sight_line(const Eigen::Vector3d& p) const;
+  friend bool operator==(const Camera&, const Camera&) = default;
 };
 
 }  // namespace inkshape::core

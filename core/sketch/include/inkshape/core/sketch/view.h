@@ -39,6 +39,7 @@ struct View {
   Eigen::Vector3d canvas_delta_to_world(double dx_px, double dy_px) const {
     return rotation.transpose() * Eigen::Vector3d(dx_px, -dy_px, 0.0) / pixels_per_unit();
   }
+  friend bool operator==(const View&, const View&) = default;
 };
 
 }  // namespace inkshape::core
