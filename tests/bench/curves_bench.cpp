@@ -40,7 +40,8 @@ BENCHMARK(BM_CylinderMesh)->Unit(benchmark::kMillisecond);
 // The cylinder as a blob (seed §4.2's mesh-to-implicit conversion): fit and polygonization.
 void BM_CylinderToBlob(benchmark::State& state) {
   const std::vector<Eigen::Vector3d> backbone = sampled(cord, 120);
-  const std::vector<CrossSection> sections = sections_along({{0, circle_section(0.3, 48)}}, arc_length_fractions(backbone), {1, 0.3});
+  const std::vector<CrossSection> sections =
+      sections_along({{0, circle_section(0.3, 48)}}, arc_length_fractions(backbone), {1, 0.3});
   for (auto _ : state) {
     const Mesh tube = generalized_cylinder(backbone, sections);
     benchmark::DoNotOptimize(blob_from_mesh(tube, 0.4, BlobOptions{}));

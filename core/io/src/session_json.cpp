@@ -78,7 +78,8 @@ std::optional<Operation> curve_operation(const std::string& name, const json& o,
   if (name == "redraw") {
     op::Redraw r{part_id(o, "part", where, false), detail::stroke_from_json(o, where)};
     const std::string matching = o.value("matching", std::string("monotone"));
-    if (matching != "monotone" && matching != "seed") throw InvalidInput(where + ".matching: expected monotone or seed");
+    if (matching != "monotone" && matching != "seed")
+      throw InvalidInput(where + ".matching: expected monotone or seed");
     r.matching = matching == "seed" ? RedrawMatching::seed : RedrawMatching::monotone;
     return r;
   }
@@ -106,30 +107,33 @@ void read_projection(const json& o, const std::string& where, op::ViewOp& v) {
   if (o.contains("eye_distance")) v.eye_distance = finite_number(o["eye_distance"], where + ".eye_distance");
 }
 
+/// {"op": "view", "rotation" | "yaw", "pitch", "projection", "eye_distance"}.
+op::ViewOp view_operation(const json& o, const std::string& where) {
+  op::ViewOp v;
+  if (o.contains("rotation")) {
+    const json& r = o["rotation"];
+    if (!r.is_array() || r.size() != 3) throw InvalidInput(where + ".rotation: expected 3 rows of 3 numbers");
+    for (int i = 0; i < 3; ++i)
+      v.rotation.row(i) = vec3(r[static_cast<std::size_t>(i)], where + ".rotation").transpose();
+  } else {
+    // Orbit angles: yaw about the world's y axis, then pitch about the view's x axis.
+    const double yaw = o.contains("yaw") ? finite_number(o["yaw"], where + ".yaw") : 0.0;
+    const double pitch = o.contains("pitch") ? finite_number(o["pitch"], where + ".pitch") : 0.0;
+    const Eigen::Matrix3d world_to_view = (Eigen::AngleAxisd(pitch * M_PI / 180, Eigen::Vector3d::UnitX()) *
+                                           Eigen::AngleAxisd(yaw * M_PI / 180, Eigen::Vector3d::UnitY()))
+                                              .toRotationMatrix();
+    v.rotation = world_to_view;
+  }
+  read_projection(o, where, v);
+  return v;
+}
+
 Operation parse_operation(const json& o, const std::string& where) {
   if (!o.is_object() || !o.contains("op") || !o["op"].is_string())
     throw InvalidInput(where + ": expected {\"op\": NAME, ...}");
   const std::string name = o["op"].get<std::string>();
   if (name == "stroke") return op::StrokeOp{detail::stroke_from_json(o, where)};
-  if (name == "view") {
-    op::ViewOp v;
-    if (o.contains("rotation")) {
-      const json& r = o["rotation"];
-      if (!r.is_array() || r.size() != 3) throw InvalidInput(where + ".rotation: expected 3 rows of 3 numbers");
-      for (int i = 0; i < 3; ++i)
-        v.rotation.row(i) = vec3(r[static_cast<std::size_t>(i)], where + ".rotation").transpose();
-    } else {
-      // Orbit angles: yaw about the world's y axis, then pitch about the view's x axis.
-      const double yaw = o.contains("yaw") ? finite_number(o["yaw"], where + ".yaw") : 0.0;
-      const double pitch = o.contains("pitch") ? finite_number(o["pitch"], where + ".pitch") : 0.0;
-      const Eigen::Matrix3d world_to_view = (Eigen::AngleAxisd(pitch * M_PI / 180, Eigen::Vector3d::UnitX()) *
-                                             Eigen::AngleAxisd(yaw * M_PI / 180, Eigen::Vector3d::UnitY()))
-                                                .toRotationMatrix();
-      v.rotation = world_to_view;
-    }
-    read_projection(o, where, v);
-    return v;
-  }
+  if (name == "view") return view_operation(o, where);
   if (name == "select") return op::Select{part_id(o, "part", where, false)};
   if (name == "translate") {
     op::Translate t;
@@ -189,28 +193,31 @@ Operation parse_operation(const json& o, const std::string& where) {
   throw InvalidInput(where + ": unknown operation \"" + name + "\"");
 }
 
+/// A stroke's fields into an operation's object, every double as it is.
+void stroke_into(json& o, const Stroke& s) {
+  const json js = detail::stroke_to_json(s, detail::Precision::exact);
+  for (auto it = js.begin(); it != js.end(); ++it) o[it.key()] = it.value();
+}
+
+void part_into(json& o, PartId p) {
+  if (p != kNoPart) o["part"] = p;
+}
+
 /// The fields of the curves-mode operations (seed ch. 5).
 void curve_fields(const Operation& operation, json& o) {
-  auto stroke_into = [&](const Stroke& s) {
-    const json js = detail::stroke_to_json(s, detail::Precision::exact);
-    for (auto it = js.begin(); it != js.end(); ++it) o[it.key()] = it.value();
-  };
-  auto part_into = [&](PartId p) {
-    if (p != kNoPart) o["part"] = p;
-  };
-  if (auto* c = std::get_if<op::CurveStroke>(&operation)) stroke_into(c->stroke);
+  if (auto* c = std::get_if<op::CurveStroke>(&operation)) stroke_into(o, c->stroke);
   if (auto* r = std::get_if<op::Redraw>(&operation)) {
-    part_into(r->part);
-    stroke_into(r->stroke);
+    part_into(o, r->part);
+    stroke_into(o, r->stroke);
     if (r->matching == RedrawMatching::seed) o["matching"] = "seed";
   }
   if (auto* c = std::get_if<op::CrossSectionOp>(&operation)) {
-    part_into(c->part);
+    part_into(o, c->part);
     o["point"] = c->point + 1;
-    stroke_into(c->stroke);
+    stroke_into(o, c->stroke);
   }
   if (auto* c = std::get_if<op::Cylinder>(&operation)) {
-    part_into(c->part);
+    part_into(o, c->part);
     o["radius"] = c->radius;
     o["end_scale"] = c->end_scale;
   }
@@ -218,14 +225,7 @@ void curve_fields(const Operation& operation, json& o) {
 
 json operation_json(const Operation& operation) {
   json o = {{"op", operation_name(operation)}};
-  auto stroke_into = [&](const Stroke& s) {
-    const json js = detail::stroke_to_json(s, detail::Precision::exact);
-    for (auto it = js.begin(); it != js.end(); ++it) o[it.key()] = it.value();
-  };
-  auto part_into = [&](PartId p) {
-    if (p != kNoPart) o["part"] = p;
-  };
-  if (auto* s = std::get_if<op::StrokeOp>(&operation)) stroke_into(s->stroke);
+  if (auto* s = std::get_if<op::StrokeOp>(&operation)) stroke_into(o, s->stroke);
   if (auto* v = std::get_if<op::ViewOp>(&operation)) {
     json rows = json::array();
     for (int i = 0; i < 3; ++i) rows.push_back({v->rotation(i, 0), v->rotation(i, 1), v->rotation(i, 2)});
@@ -235,40 +235,40 @@ json operation_json(const Operation& operation) {
       o["eye_distance"] = v->eye_distance;
     }
   }
-  if (auto* s = std::get_if<op::Select>(&operation)) part_into(s->part);
+  if (auto* s = std::get_if<op::Select>(&operation)) part_into(o, s->part);
   if (auto* t = std::get_if<op::Translate>(&operation)) {
-    part_into(t->part);
+    part_into(o, t->part);
     o["dx"] = t->dx;
     o["dy"] = t->dy;
     o["plane"] = t->ground ? "ground" : "view";
     if (t->ground) o["from"] = {t->from.x(), t->from.y()};
   }
   if (auto* r = std::get_if<op::Rotate>(&operation)) {
-    part_into(r->part);
+    part_into(o, r->part);
     o["axis"] = {r->axis.x(), r->axis.y(), r->axis.z()};
     o["angle"] = r->angle_deg;
     o["pivot"] = r->pivot == Pivot::centre_of_mass ? "centre_of_mass" : "parent_intersection";
   }
-  if (auto* s = std::get_if<op::Symmetrize>(&operation)) part_into(s->part);
+  if (auto* s = std::get_if<op::Symmetrize>(&operation)) part_into(o, s->part);
   if (auto* m = std::get_if<op::Merge>(&operation)) o["parts"] = m->parts;
   if (auto* m = std::get_if<op::MergeGuided>(&operation)) {
     o["parts"] = {m->first, m->second};
-    stroke_into(m->guide);
+    stroke_into(o, m->guide);
   }
   if (auto* s = std::get_if<op::Oversketch>(&operation)) {
-    part_into(s->part);
-    stroke_into(s->target);
+    part_into(o, s->part);
+    stroke_into(o, s->target);
   }
-  if (auto* d = std::get_if<op::Delete>(&operation)) part_into(d->part);
+  if (auto* d = std::get_if<op::Delete>(&operation)) part_into(o, d->part);
   if (auto* m = std::get_if<op::ModeOp>(&operation)) o["mode"] = std::string(mode_name(m->mode));
-  if (auto* c = std::get_if<op::ContourStroke>(&operation)) stroke_into(c->stroke);
+  if (auto* c = std::get_if<op::ContourStroke>(&operation)) stroke_into(o, c->stroke);
   if (auto* c = std::get_if<op::Complete>(&operation)) o["alternative"] = c->alternative + 1;
   if (auto* c = std::get_if<op::ChooseAlternative>(&operation)) {
-    part_into(c->part);
+    part_into(o, c->part);
     o["alternative"] = c->alternative + 1;
   }
   if (auto* c = std::get_if<op::MoveControlPoint>(&operation)) {
-    part_into(c->part);
+    part_into(o, c->part);
     o["hidden"] = c->move.hidden + 1;
     o["piece"] = c->move.piece + 1;
     o["control"] = c->move.control;

@@ -94,7 +94,8 @@ void apply_operation(const op::CrossSectionOp& o, SessionState& s, OperationResu
     const Ray ray = camera.ray(q);
     if (std::abs(ray.direction.dot(f.tangent)) < 0.15)
       throw InvalidInput("the section's plane is seen edge-on from this view: turn the view to look along the curve");
-    const Eigen::Vector3d x = ray.origin + ray.direction * ((centre - ray.origin).dot(f.tangent) / ray.direction.dot(f.tangent));
+    const Eigen::Vector3d x =
+        ray.origin + ray.direction * ((centre - ray.origin).dot(f.tangent) / ray.direction.dot(f.tangent));
     outline.emplace_back((x - centre).dot(f.b1), (x - centre).dot(f.b2));
   }
   const double at = arc_length_fractions(world)[static_cast<std::size_t>(o.point)];

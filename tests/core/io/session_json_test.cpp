@@ -1,8 +1,7 @@
 #include "inkshape/core/io/session_json.h"
 
-#include <gtest/gtest.h>
-
 #include <Eigen/Geometry>
+#include <gtest/gtest.h>
 
 #include "inkshape/core/completion/figural_completion.h"
 #include "inkshape/core/sketch/errors.h"
@@ -76,7 +75,8 @@ TEST(SessionJson, CurveOperationsReplayToTheSameScene) {
   Stroke ring;
   const Eigen::Vector3d start = s.scene().world_transform(1) * s.scene().part(1).curve()->points[20];
   const Eigen::Vector3d at = Camera{s.view()}.project(start);
-  for (int k = 0; k < 24; ++k) ring.points.push_back({at.x() + 30 * std::cos(k * M_PI / 12), at.y() + 30 * std::sin(k * M_PI / 12), 0, 0});
+  for (int k = 0; k < 24; ++k)
+    ring.points.push_back({at.x() + 30 * std::cos(k * M_PI / 12), at.y() + 30 * std::sin(k * M_PI / 12), 0, 0});
   s.apply(side);
   s.apply(op::CrossSectionOp{1, 20, ring});
   s.apply(op::Cylinder{1, 0.2, 0.5});

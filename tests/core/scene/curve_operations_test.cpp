@@ -108,7 +108,8 @@ TEST(CurveOperations, ASectionedCylinderBecomesABlobThatMergesWithTheBody) {
   const Camera c{t.session.view()};
   const Eigen::Vector2d centre = c.project(backbone[0]).head<2>();
   std::vector<Eigen::Vector2d> ring;
-  for (int k = 0; k < 40; ++k) ring.push_back(centre + 45 * Eigen::Vector2d(std::cos(k * M_PI / 20), std::sin(k * M_PI / 20)));
+  for (int k = 0; k < 40; ++k)
+    ring.push_back(centre + 45 * Eigen::Vector2d(std::cos(k * M_PI / 20), std::sin(k * M_PI / 20)));
   t.session.apply(op::CrossSectionOp{t.tail, 0, stroke_of(ring)});
   ASSERT_EQ(t.session.scene().part(t.tail).curve()->sections.size(), 1u);
   t.session.apply(op::Cylinder{t.tail, 0.25, 0.3});  // tapered
@@ -125,8 +126,8 @@ TEST(CurveOperations, ASectionedCylinderBecomesABlobThatMergesWithTheBody) {
   EXPECT_EQ(one.components, 1);
   EXPECT_EQ(one.genus, 0);
 
-  const Session replayed =
-      replay_session(parse_session_json(to_session_json(t.session.options().canvas, t.session.log())), t.session.options());
+  const Session replayed = replay_session(
+      parse_session_json(to_session_json(t.session.options().canvas, t.session.log())), t.session.options());
   ASSERT_EQ(replayed.scene().ids(), t.session.scene().ids());
   EXPECT_EQ(replayed.scene().part(merged).mesh().positions, t.session.scene().part(merged).mesh().positions);
 }

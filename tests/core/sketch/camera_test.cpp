@@ -5,24 +5,18 @@
 
 #include "inkshape/core/sketch/errors.h"
 
+#include "curves/curve_fixtures.h"
+
 namespace inkshape::core {
 namespace {
 
-Camera turned(Projection p, double yaw_deg, double pitch_deg) {
-  Camera c;
-  c.view.canvas = {1024, 768};
-  c.projection = p;
-  c.view.rotation = (Eigen::AngleAxisd(pitch_deg * M_PI / 180, Eigen::Vector3d::UnitX()) *
-                     Eigen::AngleAxisd(yaw_deg * M_PI / 180, Eigen::Vector3d::UnitY()))
-                        .toRotationMatrix();
-  return c;
-}
+using test_fixtures::camera;
 
 // A canvas point's ray holds every world point that projects there, for both projections; the
 // view plane is where they agree with View.
 TEST(Camera, EveryPointOfAPixelsRayProjectsToThatPixel) {
   for (Projection p : {Projection::orthographic, Projection::perspective}) {
-    const Camera c = turned(p, 40, -25);
+    const Camera c = camera(40, -25, p);
     for (const Eigen::Vector2d& px : {Eigen::Vector2d(512, 384), Eigen::Vector2d(100, 700), Eigen::Vector2d(900, 50)}) {
       const Ray r = c.ray(px);
       EXPECT_NEAR(r.direction.norm(), 1.0, 1e-12);
@@ -40,12 +34,12 @@ TEST(Camera, EveryPointOfAPixelsRayProjectsToThatPixel) {
 
 TEST(Camera, ASightLineIsSeenAsOnePointAndPerspectiveShrinksWithDistance) {
   for (Projection p : {Projection::orthographic, Projection::perspective}) {
-    const Camera c = turned(p, -70, 10);
+    const Camera c = camera(-70, 10, p);
     const Eigen::Vector3d point(0.8, -0.4, 1.1);
     const Ray s = c.sight_line(point);
     EXPECT_LT((c.project(point + 3 * s.direction).head<2>() - c.project(point).head<2>()).norm(), 1e-9);
   }
-  const Camera persp = turned(Projection::perspective, 0, 0);
+  const Camera persp = camera(0, 0, Projection::perspective);
   const double near = persp.project({1, 0, 2}).x() - 512, far = persp.project({1, 0, -2}).x() - 512;
   EXPECT_GT(near, far);
   EXPECT_NEAR(near / far, (20.0 + 2) / (20.0 - 2), 1e-9);

@@ -17,7 +17,7 @@ struct ViewOp {
   static constexpr std::string_view name = "view";
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // world to view
   Projection projection = Projection::orthographic;        // seed §5.1.2 step 1
-  double eye_distance = 20.0;                               // world units, perspective
+  double eye_distance = 20.0;                              // world units, perspective
 };
 struct Select {
   static constexpr std::string_view name = "select";

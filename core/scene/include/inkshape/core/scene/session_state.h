@@ -20,7 +20,7 @@ struct SessionState {
   Scene scene;
   View view;
   PartId selected = kNoPart;
-  Mode mode = Mode::blobs;              // what a pen stroke does (seed ch. 3, 4, 5)
+  Mode mode = Mode::blobs;  // what a pen stroke does (seed ch. 3, 4, 5)
   /// The camera's projection (seed §5.1.2 step 1); the view holds its orientation and canvas.
   Projection projection = Projection::orthographic;
   double eye_distance = 20.0;  // world units, perspective
