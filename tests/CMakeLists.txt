@@ -71,6 +71,7 @@ inkshape_test(core_tests
   core/curves/redraw_test.cpp
   core/curves/cross_section_test.cpp
   core/curves/generalized_cylinder_test.cpp
+  core/curves/curve_edits_test.cpp
   core/io/scene_export_test.cpp
   core/io/session_json_test.cpp
   core/io/sketch_json_test.cpp)

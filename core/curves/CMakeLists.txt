@@ -3,5 +3,5 @@
 # scene/ (curves does not see the implicit surfaces).
 inkshape_core_folder(curves
   SOURCES src/bishop_frames.cpp src/epipolar_lines.cpp src/redraw.cpp src/cross_section.cpp
-          src/generalized_cylinder.cpp
+          src/generalized_cylinder.cpp src/curve_edits.cpp
   PUBLIC inkshape::core_geometry)

@@ -72,6 +72,26 @@ std::optional<Operation> contour_operation(const std::string& name, const json& 
   return std::nullopt;
 }
 
+/// A curve point's number (from 1) as its index.
+int curve_point(const json& o, const char* key, const std::string& where) {
+  if (!o.contains(key) || !o[key].is_number_integer() || o[key].get<long long>() < 1 ||
+      o[key].get<long long>() > 1 << 24)
+    throw InvalidInput(where + "." + key + ": expected the curve point's number, from 1");
+  return static_cast<int>(o[key].get<long long>() - 1);
+}
+
+/// {"op": "move_point" | "translate_curve" | "shear", "part", "point", ["last"], "to": [x, y]}.
+Operation curve_edit(const std::string& name, const json& o, const std::string& where) {
+  const PartId part = part_id(o, "part", where, false);
+  const int point = curve_point(o, "point", where);
+  if (!o.contains("to") || !o["to"].is_array() || o["to"].size() != 2)
+    throw InvalidInput(where + ".to: expected [x, y]");
+  const Eigen::Vector2d to(finite_number(o["to"][0], where + ".to"), finite_number(o["to"][1], where + ".to"));
+  if (name == "shear") return op::Shear{part, point, to};
+  if (name == "translate_curve") return op::TranslateCurve{part, point, to};
+  return op::MovePoint{part, point, o.contains("last") ? curve_point(o, "last", where) : -1, to};
+}
+
 /// The curves-mode operations (seed ch. 5), or nothing for another name.
 std::optional<Operation> curve_operation(const std::string& name, const json& o, const std::string& where) {
   if (name == "curve") return op::CurveStroke{detail::stroke_from_json(o, where)};
@@ -83,12 +103,10 @@ std::optional<Operation> curve_operation(const std::string& name, const json& o,
     r.matching = matching == "seed" ? RedrawMatching::seed : RedrawMatching::monotone;
     return r;
   }
-  if (name == "cross_section") {
-    if (!o.contains("point") || !o["point"].is_number_integer() || o["point"].get<long long>() < 1)
-      throw InvalidInput(where + ".point: expected the curve point's number, from 1");
-    return op::CrossSectionOp{part_id(o, "part", where, false), static_cast<int>(o["point"].get<long long>() - 1),
+  if (name == "move_point" || name == "translate_curve" || name == "shear") return curve_edit(name, o, where);
+  if (name == "cross_section")
+    return op::CrossSectionOp{part_id(o, "part", where, false), curve_point(o, "point", where),
                               detail::stroke_from_json(o, where)};
-  }
   if (name == "cylinder") {
     op::Cylinder c{part_id(o, "part", where, false)};
     if (o.contains("radius")) c.radius = finite_number(o["radius"], where + ".radius");
@@ -211,6 +229,17 @@ void curve_fields(const Operation& operation, json& o) {
     stroke_into(o, r->stroke);
     if (r->matching == RedrawMatching::seed) o["matching"] = "seed";
   }
+  auto edit_into = [&](PartId part, int point, const Eigen::Vector2d& to) {
+    part_into(o, part);
+    o["point"] = point + 1;
+    o["to"] = {to.x(), to.y()};
+  };
+  if (auto* m = std::get_if<op::MovePoint>(&operation)) {
+    edit_into(m->part, m->point, m->to);
+    if (m->last >= 0) o["last"] = m->last + 1;
+  }
+  if (auto* t = std::get_if<op::TranslateCurve>(&operation)) edit_into(t->part, t->point, t->to);
+  if (auto* h = std::get_if<op::Shear>(&operation)) edit_into(h->part, h->point, h->to);
   if (auto* c = std::get_if<op::CrossSectionOp>(&operation)) {
     part_into(o, c->part);
     o["point"] = c->point + 1;

@@ -6,6 +6,7 @@
 
 #include "inkshape/core/blobs/mesh_conversion.h"
 #include "inkshape/core/curves/bishop_frames.h"
+#include "inkshape/core/curves/curve_edits.h"
 #include "inkshape/core/curves/generalized_cylinder.h"
 #include "inkshape/core/geometry/polyline.h"
 #include "inkshape/core/scene/curve_parts.h"
@@ -76,6 +77,42 @@ void apply_operation(const op::Redraw& o, SessionState& s, OperationResult& r) {
   r.removed.push_back(id);
   r.message = "redrawn: " + std::to_string(redrawn.matched_count) + " of " + std::to_string(redrawn.points.size()) +
               " points on their epipolar lines";
+}
+
+/// Gives a curve part the points `edit` makes of its world points, in the view it was drawn in.
+template <class Edit>
+void edit_curve(PartId part, SessionState& s, OperationResult& r, Edit edit) {
+  const PartId id = resolve_part(part, s);
+  const Camera drawn_in = curve_of(s, id).drawn_in;
+  set_curve(s.scene, id, edit(world_curve(s.scene, id), drawn_in), drawn_in);
+  r.created.push_back(id);
+  r.removed.push_back(id);
+}
+
+std::size_t index_of(int point) {
+  if (point < 0) throw InvalidInput("curve points are numbered from 1");
+  return static_cast<std::size_t>(point);
+}
+
+// seed §5.1.2, simple editing.
+void apply_operation(const op::MovePoint& o, SessionState& s, OperationResult& r) {
+  edit_curve(o.part, s, r, [&](const std::vector<Eigen::Vector3d>& c, const Camera& drawn_in) {
+    const std::size_t first = index_of(std::min(o.point, o.last < 0 ? o.point : o.last));
+    const std::size_t last = index_of(std::max(o.point, o.last));
+    return move_along_sight_lines(c, drawn_in, s.camera(), first, last, index_of(o.point), o.to);
+  });
+}
+
+void apply_operation(const op::TranslateCurve& o, SessionState& s, OperationResult& r) {
+  edit_curve(o.part, s, r, [&](const std::vector<Eigen::Vector3d>& c, const Camera& drawn_in) {
+    return move_along_sight_lines(c, drawn_in, s.camera(), 0, c.size() - 1, index_of(o.point), o.to);
+  });
+}
+
+void apply_operation(const op::Shear& o, SessionState& s, OperationResult& r) {
+  edit_curve(o.part, s, r, [&](const std::vector<Eigen::Vector3d>& c, const Camera& drawn_in) {
+    return shear_curve(c, drawn_in, s.camera(), index_of(o.point), o.to);
+  });
 }
 
 // seed §5.1.3.

@@ -72,12 +72,15 @@ TEST(SessionJson, CurveOperationsReplayToTheSameScene) {
   for (int i = 0; i <= 40; ++i) redraw.points.push_back({470.0 + 3 * i, 300.0 + 4 * i, 0.5, 0});
   s.apply(op::Redraw{kNoPart, redraw, RedrawMatching::seed});
   s.apply(op::ViewOp{});
+  s.apply(op::MovePoint{1, 5, 8, {400, 350}});
+  s.apply(op::TranslateCurve{1, 3, {320, 380}});
+  s.apply(op::Shear{1, 12, {420, 300}});
+  s.apply(side);
   Stroke ring;
   const Eigen::Vector3d start = s.scene().world_transform(1) * s.scene().part(1).curve()->points[20];
-  const Eigen::Vector3d at = Camera{s.view()}.project(start);
+  const Eigen::Vector3d at = Camera{s.view(), side.projection, side.eye_distance}.project(start);
   for (int k = 0; k < 24; ++k)
     ring.points.push_back({at.x() + 30 * std::cos(k * M_PI / 12), at.y() + 30 * std::sin(k * M_PI / 12), 0, 0});
-  s.apply(side);
   s.apply(op::CrossSectionOp{1, 20, ring});
   s.apply(op::Cylinder{1, 0.2, 0.5});
   const std::string text = to_session_json(s.options().canvas, s.log());

@@ -97,6 +97,35 @@ TEST(CurveOperations, ATailDrawnAndRedrawnComesBackInThreeDimensions) {
   EXPECT_TRUE(topo.closed && topo.manifold);
 }
 
+// seed §5.1.2's simple editing, from a third view: a point, a segment, the whole curve and a shear
+// move along the epipolar lines of the view the curve was last drawn in, which sees it unchanged.
+TEST(CurveOperations, EditsMoveAlongTheEpipolarLinesOfTheLastView) {
+  LizardTail t;
+  t.draw_and_redraw();
+  const Camera drawn_in = t.session.scene().part(t.tail).curve()->drawn_in;
+  const std::vector<Eigen::Vector3d> before = world_curve(t.session.scene(), t.tail);
+  t.session.apply(op::ViewOp{camera(-30, -10).view.rotation});
+  const Camera now{t.session.view()};
+  auto to = [&](int i, double along) {
+    const Eigen::Vector3d p = world_curve(t.session.scene(), t.tail)[static_cast<std::size_t>(i)];
+    return Eigen::Vector2d(now.project(p + along * drawn_in.sight_line(p).direction).head<2>());
+  };
+  t.session.apply(op::MovePoint{t.tail, 10, -1, to(10, 0.2)});
+  t.session.apply(op::MovePoint{t.tail, 20, 25, to(20, -0.1)});
+  t.session.apply(op::TranslateCurve{t.tail, 5, to(5, 0.05)});
+  t.session.apply(op::Shear{t.tail, 15, to(15, 0.3)});
+  const std::vector<Eigen::Vector3d> after = world_curve(t.session.scene(), t.tail);
+  double moved = 0, seen = 0;
+  for (std::size_t i = 0; i < after.size(); ++i) {
+    moved = std::max(moved, (after[i] - before[i]).norm());
+    seen = std::max(seen, (drawn_in.project(after[i]) - drawn_in.project(before[i])).head<2>().norm());
+  }
+  EXPECT_GT(moved, 0.1);
+  EXPECT_LT(seen, 1e-6);
+  EXPECT_LT((now.project(after[15]).head<2>() - to(15, 0)).norm(), 1e-6);  // the shear's point is where it was dragged
+  EXPECT_THROW(t.session.apply(op::Shear{t.tail, 0, to(0, 0.1)}), InvalidInput);
+}
+
 // seed §5.1.3 and §4.2: a section drawn on the plane normal to the tail's start, the cylinder,
 // then a merge with the body: one closed component. The whole session replays to the same meshes.
 TEST(CurveOperations, ASectionedCylinderBecomesABlobThatMergesWithTheBody) {

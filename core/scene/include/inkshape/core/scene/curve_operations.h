@@ -21,6 +21,24 @@ struct Redraw {
   Stroke stroke;  // the curve drawn again from the current view
   RedrawMatching matching = RedrawMatching::monotone;
 };
+struct MovePoint {
+  static constexpr std::string_view name = "move_point";
+  PartId part = kNoPart;
+  int point = 0, last = -1;  // the point dragged, and the last of the segment moved with it (-1: just it)
+  Eigen::Vector2d to = Eigen::Vector2d::Zero();  // where the current view puts the dragged point (canvas px)
+};
+struct TranslateCurve {
+  static constexpr std::string_view name = "translate_curve";
+  PartId part = kNoPart;
+  int point = 0;  // the point dragged; the whole curve follows along its epipolar lines
+  Eigen::Vector2d to = Eigen::Vector2d::Zero();
+};
+struct Shear {
+  static constexpr std::string_view name = "shear";
+  PartId part = kNoPart;
+  int point = 0;  // an interior point dragged along its epipolar line; the ends stay
+  Eigen::Vector2d to = Eigen::Vector2d::Zero();
+};
 struct CrossSectionOp {
   static constexpr std::string_view name = "cross_section";
   PartId part = kNoPart;
@@ -46,6 +64,15 @@ void apply_operation(const op::CurveStroke& o, SessionState& s, OperationResult&
 /// for a part that is not a curve, InvalidInput for a stroke that matches none of its points or a
 /// view too like the one it was drawn in.
 void apply_operation(const op::Redraw& o, SessionState& s, OperationResult& r);
+/// Moves a point of a curve, or the segment from it to `last`, along the epipolar lines of the view
+/// it was drawn in (seed §5.1.2, move_along_sight_lines). Throws InvalidOperation for a part that is
+/// not a curve, InvalidInput for points that do not exist or views too alike.
+void apply_operation(const op::MovePoint& o, SessionState& s, OperationResult& r);
+/// Translates a whole curve along its epipolar lines (seed §5.1.2). Throws as MovePoint.
+void apply_operation(const op::TranslateCurve& o, SessionState& s, OperationResult& r);
+/// The seed's shear (§5.1.2, shear_curve). Throws InvalidOperation for a part that is not a curve,
+/// InvalidInput for an end point, a point that does not exist or a shear without a plane.
+void apply_operation(const op::Shear& o, SessionState& s, OperationResult& r);
 /// Adds a cross-section (seed §5.1.3): the stroke projected from the current view onto the plane
 /// normal to the curve at the point, in that point's Bishop frame; a second section at the same
 /// point replaces the first. Throws InvalidInput for a point that does not exist, a plane seen

@@ -23,7 +23,8 @@ namespace inkshape::core {
 using Operation = std::variant<op::ViewOp, op::Select, op::Translate, op::Rotate, op::Delete, op::Undo, op::Redo,
                                op::StrokeOp, op::Symmetrize, op::Merge, op::MergeGuided, op::Oversketch, op::ModeOp,
                                op::ContourStroke, op::Complete, op::ChooseAlternative, op::MoveControlPoint,
-                               op::CurveStroke, op::Redraw, op::CrossSectionOp, op::Cylinder>;
+                               op::CurveStroke, op::Redraw, op::MovePoint, op::TranslateCurve, op::Shear,
+                               op::CrossSectionOp, op::Cylinder>;
 
 /// The operation's name as the session document spells it.
 std::string operation_name(const Operation& op);
