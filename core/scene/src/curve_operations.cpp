@@ -10,6 +10,7 @@
 #include "inkshape/core/curves/generalized_cylinder.h"
 #include "inkshape/core/geometry/polyline.h"
 #include "inkshape/core/scene/curve_parts.h"
+#include "inkshape/core/scene/hierarchy.h"
 #include "inkshape/core/sketch/errors.h"
 
 namespace inkshape::core {
@@ -48,10 +49,18 @@ std::vector<double> pressure_at(const Stroke& stroke, const std::vector<Eigen::V
   return out;
 }
 
+/// Seed §4.3.2 for a new curve: the part (other than it) its tube overlaps most becomes its parent.
+void attach_by_overlap(SessionState& s, PartId id, const HierarchyOptions& hierarchy, OperationResult& r) {
+  Scene others = s.scene;
+  others.remove(id);
+  r.parent = choose_parent(others, s.scene.world_mesh(id), s.view, hierarchy);
+  if (r.parent.parent != kNoPart) s.scene.reparent(id, r.parent.parent);
+}
+
 }  // namespace
 
 // seed §5.1.2 step 1.
-void apply_operation(const op::CurveStroke& o, SessionState& s, OperationResult& r) {
+void apply_operation(const op::CurveStroke& o, SessionState& s, const BlobModelling& m, OperationResult& r) {
   const std::vector<Eigen::Vector2d> raw = canvas_points(o.stroke);
   if (raw.size() < 2) throw InvalidInput("a curve needs a stroke of at least two distinct points");
   const std::vector<Eigen::Vector2d> canvas = resample_polyline(raw, kCurveSpacingPx);
@@ -59,6 +68,7 @@ void apply_operation(const op::CurveStroke& o, SessionState& s, OperationResult&
   std::vector<Eigen::Vector3d> world;
   for (const Eigen::Vector2d& q : canvas) world.push_back(camera.on_view_plane(q));
   const PartId id = add_curve(s.scene, world, pressure_at(o.stroke, canvas), camera, "curve");
+  attach_by_overlap(s, id, m.hierarchy, r);
   s.selected = id;
   r.created.push_back(id);
   r.message = "curve of " + std::to_string(world.size()) + " points: orbit the view and redraw it";

@@ -34,8 +34,11 @@ TEST(CurveEdits, PointsAndStrokesMoveAlongTheirEpipolarLines) {
     const Eigen::Vector2d off = to + 20 * epipolar_lines({curve[12]}, drawn_in, now)[0].direction.unitOrthogonal();
     const auto nearest = move_along_sight_lines(curve, drawn_in, now, 12, 12, 12, off);
     EXPECT_LT((now.project(nearest[12]).head<2>() - to).norm(), p == Projection::orthographic ? 1e-6 : 2.0);
-    for (std::size_t i = 0; i < curve.size(); ++i)
-      if (i < 10 || i > 15) EXPECT_EQ(segment[i], curve[i]);
+    for (std::size_t i = 0; i < curve.size(); ++i) {
+      if (i < 10 || i > 15) {
+        EXPECT_EQ(segment[i], curve[i]);
+      }
+    }
     const std::vector<Eigen::Vector3d> whole = move_along_sight_lines(curve, drawn_in, now, 0, 40, 20, to);
     EXPECT_LT(moved_in(drawn_in, curve, whole), 1e-6);
     EXPECT_GT((whole[0] - curve[0]).norm(), 0.01);

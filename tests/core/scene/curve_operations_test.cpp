@@ -90,6 +90,7 @@ TEST(CurveOperations, ATailDrawnAndRedrawnComesBackInThreeDimensions) {
   const std::vector<Eigen::Vector3d> got = world_curve(t.session.scene(), t.tail);
   EXPECT_LT(mean_distance(got, t.target) / length(t.target), 0.01);
   EXPECT_EQ(t.session.selected(), t.tail);
+  EXPECT_EQ(t.session.scene().part(t.tail).parent, t.body);  // drawn from the body: its child (seed §4.3.2)
   const CurvePayload* c = t.session.scene().part(t.tail).curve();
   ASSERT_NE(c, nullptr);
   EXPECT_EQ(c->drawn_in.view.rotation, t.session.view().rotation);  // the redraw's view is the last

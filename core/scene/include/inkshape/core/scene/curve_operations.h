@@ -56,9 +56,10 @@ struct Cylinder {
 }  // namespace op
 
 /// Adds a curve drawn in the current view (seed §5.1.2 step 1): the stroke on the plane through
-/// the origin facing the eye, with its pressure; the curve is selected. Throws InvalidInput for a
-/// stroke of fewer than two distinct points.
-void apply_operation(const op::CurveStroke& o, SessionState& s, OperationResult& r);
+/// the origin facing the eye, with its pressure; the curve is selected, and attached to the part
+/// its tube overlaps most (seed §4.3.2's rule, as a blob is), so a tail drawn from a body is the
+/// body's child. Throws InvalidInput for a stroke of fewer than two distinct points.
+void apply_operation(const op::CurveStroke& o, SessionState& s, const BlobModelling& m, OperationResult& r);
 /// Redraws a curve from the current view along its epipolar lines (seed §5.1.2 steps 3-4,
 /// redraw_curve); the current view becomes the one it was last drawn in. Throws InvalidOperation
 /// for a part that is not a curve, InvalidInput for a stroke that matches none of its points or a
