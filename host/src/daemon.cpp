@@ -262,6 +262,11 @@ struct Daemon::Impl {
     return session_->log().size() != before;
   }
 
+  /// What the next_mode button and the viewer's `mode next` switch to.
+  core::Mode next_mode() const {
+    return session_->mode() == core::Mode::blobs ? core::Mode::contour : core::Mode::blobs;
+  }
+
   void switch_mode(core::Mode m) {
     if (session_->mode() != m) apply(core::op::ModeOp{m});
   }
@@ -293,7 +298,7 @@ struct Daemon::Impl {
     else if (std::holds_alternative<gesture::Redo>(g))
       apply(core::op::Redo{});
     else if (std::holds_alternative<gesture::NextMode>(g))
-      switch_mode(session_->mode() == core::Mode::blobs ? core::Mode::contour : core::Mode::blobs);
+      switch_mode(next_mode());
     else if (std::holds_alternative<gesture::Complete>(g))
       complete_drawing();
     else if (std::holds_alternative<gesture::NextAlternative>(g))
@@ -325,9 +330,7 @@ struct Daemon::Impl {
         status("nothing to complete: draw contours in contour mode first");
       complete_drawing();
     } else if (c.kind == K::mode) {
-      const std::optional<core::Mode> m =
-          c.argument == "next" ? (session_->mode() == core::Mode::blobs ? core::Mode::contour : core::Mode::blobs)
-                               : core::parse_mode(c.argument);
+      const std::optional<core::Mode> m = c.argument == "next" ? next_mode() : core::parse_mode(c.argument);
       if (m)
         switch_mode(*m);
       else
@@ -439,7 +442,7 @@ struct Daemon::Impl {
     }
     if (!drag_) return false;
     drag_tried_ = drag_->point().position;
-    log_(LogLevel::debug, "dragging " + describe(drag_->point()));
+    log_(LogLevel::debug, "dragging " + core::describe(drag_->point()));
     return true;
   }
 
@@ -452,17 +455,12 @@ struct Daemon::Impl {
       const core::Mesh mesh = drag_->move_to(to);
       server_->publish_mesh(mesh_frame(session_->scene(), id, mesh));
       published_[id] = 0;  // the viewer shows a preview: the part is sent again when the drag ends
-      status(describe(drag_->point()) + " follows");
+      status(core::describe(drag_->point()) + " follows");
     } catch (const std::exception& e) {
       log_(LogLevel::info, std::string("drag snapped back: ") + e.what());
       say(std::string("snapped back: ") + e.what());
     }
     server_->publish(handles_overlay(drag_->configuration()));
-  }
-
-  static std::string describe(const core::ControlPointMove& m) {
-    return "control point " + std::to_string(m.control) + " of piece " + std::to_string(m.piece + 1) +
-           " of hidden contour " + std::to_string(m.hidden + 1);
   }
 
   /// The drag ends: released, it becomes one MoveControlPoint of the session (one undo takes it

@@ -11,20 +11,15 @@ namespace inkshape::core {
 
 namespace {
 
-std::string which(const ControlPointMove& m) {
-  return "control point " + std::to_string(m.control) + " of piece " + std::to_string(m.piece + 1) +
-         " of hidden contour " + std::to_string(m.hidden + 1);
-}
-
 /// Rules 1-4 on the moved contour, Rule 5 against every other.
 void check_moved(const FiguralCompletion& f, const std::vector<HiddenContour>& hidden, std::size_t moved,
                  const ControlPointMove& m, const HiddenContourOptions& o) {
   const PairRule rule = check_hidden_contour(f.junctions, hidden[moved], o);
   if (rule != PairRule::ok)
-    throw InvalidInput(which(m) + " at " + plane::describe(m.position) + " breaks " + pair_rule_name(rule));
+    throw InvalidInput(describe(m) + " at " + plane::describe(m.position) + " breaks " + pair_rule_name(rule));
   for (std::size_t k = 0; k < hidden.size(); ++k)
     if (k != moved && hidden_contours_cross(hidden[moved], hidden[k], f.junctions, o))
-      throw InvalidInput(which(m) + " at " + plane::describe(m.position) + " breaks " +
+      throw InvalidInput(describe(m) + " at " + plane::describe(m.position) + " breaks " +
                          pair_rule_name(PairRule::rule5_crosses_hidden));
 }
 
@@ -40,7 +35,7 @@ void apply_control_point_moves(FiguralCompletion& f, int alternative, const std:
     if (m.hidden < 0 || static_cast<std::size_t>(m.hidden) >= hidden.size() || m.piece < 0 ||
         static_cast<std::size_t>(m.piece) >= hidden[static_cast<std::size_t>(m.hidden)].pieces.size() ||
         (m.control != 1 && m.control != 2) || !m.position.allFinite())
-      throw InvalidInput(which(m) + " does not exist");
+      throw InvalidInput(describe(m) + " does not exist");
     hidden[static_cast<std::size_t>(m.hidden)]
         .pieces[static_cast<std::size_t>(m.piece)]
         .p[static_cast<std::size_t>(m.control)] = m.position;
@@ -69,6 +64,11 @@ std::vector<ControlPointMove> with_move(const std::vector<ControlPointMove>& mov
     if (k.hidden != move.hidden || k.piece != move.piece || k.control != move.control) out.push_back(k);
   out.push_back(move);
   return out;
+}
+
+std::string describe(const ControlPointMove& m) {
+  return "control point " + std::to_string(m.control) + " of piece " + std::to_string(m.piece + 1) +
+         " of hidden contour " + std::to_string(m.hidden + 1);
 }
 
 }  // namespace inkshape::core

@@ -27,15 +27,21 @@ std::vector<Eigen::Vector2d> resampled(const std::vector<Eigen::Vector2d>& strok
   return out;
 }
 
-/// Where segment [a, b] crosses the line (touching counts), as the fraction along the segment.
-std::optional<double> crossing(const EpipolarLine& l, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  auto side = [&](const Eigen::Vector2d& x) {
-    const Eigen::Vector2d r = x - l.point;
-    return l.direction.x() * r.y() - l.direction.y() * r.x();
-  };
-  const double sa = side(a), sb = side(b);
+/// The signed distance of x from the line (its left positive).
+double side(const EpipolarLine& l, const Eigen::Vector2d& x) {
+  const Eigen::Vector2d r = x - l.point;
+  return l.direction.x() * r.y() - l.direction.y() * r.x();
+}
+
+/// Where a segment whose ends lie at signed distances sa and sb crosses the line (touching
+/// counts), as the fraction along the segment.
+std::optional<double> crossing_fraction(double sa, double sb) {
   if ((sa > 0 && sb > 0) || (sa < 0 && sb < 0) || sa == sb) return std::nullopt;
   return sa / (sa - sb);
+}
+
+std::optional<double> crossing(const EpipolarLine& l, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return crossing_fraction(side(l, a), side(l, b));
 }
 
 /// seed §5.1.2: segment i takes the first line from the one after the last match on.
@@ -58,19 +64,12 @@ std::vector<std::vector<Crossing>> crossings(const std::vector<EpipolarLine>& li
   std::vector<double> s{0};
   for (std::size_t i = 1; i < stroke.size(); ++i) s.push_back(s.back() + (stroke[i] - stroke[i - 1]).norm());
   std::vector<std::vector<Crossing>> out(lines.size());
-  std::vector<double> side(stroke.size());
+  std::vector<double> sides(stroke.size());  // of the stroke's points, from one line at a time
   for (std::size_t j = 0; j < lines.size(); ++j) {
-    const EpipolarLine& l = lines[j];
-    for (std::size_t i = 0; i < stroke.size(); ++i) {
-      const Eigen::Vector2d r = stroke[i] - l.point;
-      side[i] = l.direction.x() * r.y() - l.direction.y() * r.x();
-    }
-    for (std::size_t i = 0; i + 1 < stroke.size(); ++i) {
-      const double a = side[i], b = side[i + 1];
-      if ((a > 0 && b > 0) || (a < 0 && b < 0) || a == b) continue;
-      const double f = a / (a - b);
-      out[j].push_back({s[i] + f * (s[i + 1] - s[i]), stroke[i] + f * (stroke[i + 1] - stroke[i])});
-    }
+    for (std::size_t i = 0; i < stroke.size(); ++i) sides[i] = side(lines[j], stroke[i]);
+    for (std::size_t i = 0; i + 1 < stroke.size(); ++i)
+      if (const auto f = crossing_fraction(sides[i], sides[i + 1]))
+        out[j].push_back({s[i] + *f * (s[i + 1] - s[i]), stroke[i] + *f * (stroke[i + 1] - stroke[i])});
   }
   return out;
 }

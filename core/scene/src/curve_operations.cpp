@@ -20,12 +20,6 @@ namespace {
 constexpr double kCurveSpacingPx = 4.0;  // a backbone's points, this far apart on the canvas
 constexpr int kSectionSamples = 64;
 
-const CurvePayload& curve_of(const SessionState& s, PartId id) {
-  const CurvePayload* c = s.scene.part(id).curve();
-  if (!c) throw InvalidOperation("part " + std::to_string(id) + " is not a curve");
-  return *c;
-}
-
 std::vector<Eigen::Vector2d> canvas_points(const Stroke& stroke) {
   std::vector<Eigen::Vector2d> p;
   for (const StrokePoint& q : stroke.points)
@@ -33,7 +27,8 @@ std::vector<Eigen::Vector2d> canvas_points(const Stroke& stroke) {
   return p;
 }
 
-/// The stroke's pressure at each of `points` (the stroke resampled), by arc length; 1 without any.
+/// The stroke's pressure at each of `points` (the stroke resampled): that of the stroke's nearest
+/// point, searched forward from the last one found; 1 for a stroke without pressure.
 std::vector<double> pressure_at(const Stroke& stroke, const std::vector<Eigen::Vector2d>& points) {
   std::vector<double> out;
   if (!stroke.has_pressure) return std::vector<double>(points.size(), 1.0);
@@ -77,7 +72,7 @@ void apply_operation(const op::CurveStroke& o, SessionState& s, const BlobModell
 // seed §5.1.2 steps 3-4.
 void apply_operation(const op::Redraw& o, SessionState& s, OperationResult& r) {
   const PartId id = resolve_part(o.part, s);
-  const CurvePayload& curve = curve_of(s, id);
+  const CurvePayload& curve = curve_payload(s.scene, id);
   RedrawOptions options;
   options.matching = o.matching;
   const RedrawnCurve redrawn =
@@ -93,7 +88,7 @@ void apply_operation(const op::Redraw& o, SessionState& s, OperationResult& r) {
 template <class Edit>
 void edit_curve(PartId part, SessionState& s, OperationResult& r, Edit edit) {
   const PartId id = resolve_part(part, s);
-  const Camera drawn_in = curve_of(s, id).drawn_in;
+  const Camera drawn_in = curve_payload(s.scene, id).drawn_in;
   set_curve(s.scene, id, edit(world_curve(s.scene, id), drawn_in), drawn_in);
   r.created.push_back(id);
   r.removed.push_back(id);
@@ -128,7 +123,7 @@ void apply_operation(const op::Shear& o, SessionState& s, OperationResult& r) {
 // seed §5.1.3.
 void apply_operation(const op::CrossSectionOp& o, SessionState& s, OperationResult& r) {
   const PartId id = resolve_part(o.part, s);
-  CurvePayload curve = curve_of(s, id);
+  CurvePayload curve = curve_payload(s.scene, id);
   const std::vector<Eigen::Vector3d> world = world_curve(s.scene, id);
   if (o.point < 0 || static_cast<std::size_t>(o.point) >= world.size())
     throw InvalidInput("the curve has no point " + std::to_string(o.point + 1) + " (it has " +
@@ -151,13 +146,13 @@ void apply_operation(const op::CrossSectionOp& o, SessionState& s, OperationResu
   s.scene.edit(id).shape = make_shape(s.scene.part(id).mesh(), std::move(curve));
   r.created.push_back(id);
   r.removed.push_back(id);
-  r.message = std::to_string(curve_of(s, id).sections.size()) + " cross-sections: make the cylinder";
+  r.message = std::to_string(curve_payload(s.scene, id).sections.size()) + " cross-sections: make the cylinder";
 }
 
 // seed §5.1.3 and §4.2.
 void apply_operation(const op::Cylinder& o, SessionState& s, const BlobModelling& m, OperationResult& r) {
   const PartId id = resolve_part(o.part, s);
-  const CurvePayload& curve = curve_of(s, id);
+  const CurvePayload& curve = curve_payload(s.scene, id);
   if (!(o.radius > 0) || !(o.end_scale > 0)) throw InvalidInput("a cylinder's radius and end scale must be positive");
   const std::vector<Eigen::Vector3d> world = world_curve(s.scene, id);
   std::vector<CrossSection> sections;

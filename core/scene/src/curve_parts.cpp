@@ -5,13 +5,13 @@
 
 namespace inkshape::core {
 
-namespace {
-
 const CurvePayload& curve_payload(const Scene& scene, PartId id) {
   const CurvePayload* c = scene.part(id).curve();  // throws for unknown ids
   if (!c) throw InvalidOperation("part " + std::to_string(id) + " is not a curve");
   return *c;
 }
+
+namespace {
 
 Eigen::Vector3d centroid(const std::vector<Eigen::Vector3d>& p) {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();

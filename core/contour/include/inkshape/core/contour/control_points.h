@@ -1,5 +1,6 @@
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -28,6 +29,9 @@ void apply_control_point_moves(FiguralCompletion& completion, int alternative,
 /// and 2 of each Bezier piece of each hidden contour (the end points stay on their junctions). These
 /// are the handles a viewer shows.
 std::vector<ControlPointMove> movable_control_points(const CompletionConfiguration& configuration);
+
+/// The control point as messages name it: "control point 1 of piece 2 of hidden contour 1".
+std::string describe(const ControlPointMove& move);
 
 /// `moves` with `move` appended; an earlier move of the same control point is dropped, so a point
 /// moved again keeps its last position only.

@@ -10,6 +10,9 @@
 
 namespace inkshape::core {
 
+/// A curve part's payload. Throws InvalidOperation for an unknown part or one that is not a curve.
+const CurvePayload& curve_payload(const Scene& scene, PartId id);
+
 /// A curve part's points in world coordinates (seed ch. 5 works in the world). Throws
 /// InvalidOperation for an unknown part or one that is not a curve.
 std::vector<Eigen::Vector3d> world_curve(const Scene& scene, PartId id);
