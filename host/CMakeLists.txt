@@ -35,6 +35,8 @@ target_link_libraries(inkshape_host_hid PUBLIC inkshape::host PRIVATE inkshape_w
 add_library(inkshape_daemon
   src/daemon.cpp
   src/contour_overlay.cpp
+  src/curve_overlay.cpp
+  src/curve_pen.cpp
   src/mesh_server.cpp
   src/scene_frames.cpp
   src/scene_writer.cpp)

@@ -125,6 +125,8 @@ inkshape_test(host_tests
   host/scene_writer_test.cpp
   host/daemon_test.cpp
   host/contour_overlay_test.cpp
+  host/curve_overlay_test.cpp
+  host/curve_pen_test.cpp
   host/uclogic_params_test.cpp
   host/hid_pen_source_test.cpp
   host/mesh_server_test.cpp
@@ -250,6 +252,8 @@ set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "session/1")
 # End to end under Xvfb with Mesa's llvmpipe: trace -> inkshaped -> inkshape-view screenshot.
 add_executable(screenshot_iou e2e/screenshot_iou.cpp)
 target_link_libraries(screenshot_iou PRIVATE inkshape::core PNG::PNG)
+add_executable(screenshot_colours e2e/screenshot_colours.cpp)
+target_link_libraries(screenshot_colours PRIVATE PNG::PNG)
 find_program(XVFB_RUN xvfb-run)
 if(XVFB_RUN)
   add_test(NAME e2e.live_blobs
@@ -260,6 +264,10 @@ if(XVFB_RUN)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/live_contour.sh ${PROJECT_BINARY_DIR} ${SKETCHES}/bean.json
             ${CMAKE_CURRENT_BINARY_DIR}/e2e_live_contour $<TARGET_FILE:screenshot_iou>)
   set_tests_properties(e2e.live_contour PROPERTIES TIMEOUT 180)
+  add_test(NAME e2e.live_curves
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/live_curves.sh ${PROJECT_BINARY_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/e2e_live_curves $<TARGET_FILE:screenshot_colours>)
+  set_tests_properties(e2e.live_curves PROPERTIES TIMEOUT 180)
   add_test(NAME e2e.kiosk_fullscreen
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/fullscreen.sh ${PROJECT_BINARY_DIR} ${SKETCHES}/two_blobs.json
             ${CMAKE_CURRENT_BINARY_DIR}/e2e_fullscreen)

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <thread>
 #include <vector>
@@ -11,7 +12,8 @@ namespace inkshape::test {
 
 /// Kiosk visitors for the daemon: each recording played as fast as the daemon reads it, then
 /// `gap` of silence (timeouts: a visitor walking away); after the last, silence for good (a kiosk
-/// never ends its input). Report times run on across visitors.
+/// never ends its input). Report times run on across visitors. With a negative gap, each visitor
+/// waits for release(): a test interleaves the pen with a viewer's requests.
 class VisitorsSource final : public host::PenSource {
  public:
   using Clock = std::chrono::steady_clock;
@@ -27,7 +29,7 @@ class VisitorsSource final : public host::PenSource {
       std::this_thread::sleep_for(std::chrono::milliseconds(timeout_ms));
       return r;
     }
-    if (Clock::now() < quiet_until_) {
+    if (Clock::now() < quiet_until_ || (gap_.count() < 0 && released_ <= v_)) {
       std::this_thread::sleep_for(std::chrono::milliseconds(std::min(timeout_ms, 20)));
       return r;
     }
@@ -46,12 +48,15 @@ class VisitorsSource final : public host::PenSource {
   }
   /// Every visitor has been played.
   bool done() const { return v_ >= visitors_.size(); }
+  /// With a negative gap: the next visitor may come.
+  void release() { ++released_; }
 
  private:
   std::vector<host::Recording> visitors_;
   std::vector<host::DeviceInfo> devices_;
   std::chrono::milliseconds gap_;
-  std::size_t v_ = 0, i_ = 0;
+  std::atomic<std::size_t> v_ = 0, released_ = 0;
+  std::size_t i_ = 0;
   double t_base_ = 0;
   Clock::time_point quiet_until_{};
 };

@@ -11,15 +11,20 @@
 #include <optional>
 #include <thread>
 
+#include <Eigen/SVD>
+
 #include "inkshape/core/completion/figural_completion.h"
 #include "inkshape/core/contour/control_points.h"
 #include "inkshape/core/io/scene_export.h"
 #include "inkshape/core/io/session_json.h"
 #include "inkshape/core/scene/control_point_drag.h"
+#include "inkshape/core/scene/curve_operations.h"
 #include "inkshape/core/scene/picking.h"
 #include "inkshape/core/scene/session.h"
 #include "inkshape/core/sketch/errors.h"
 #include "inkshape/host/contour_overlay.h"
+#include "inkshape/host/curve_overlay.h"
+#include "inkshape/host/curve_pen.h"
 #include "inkshape/host/mesh_server.h"
 #include "inkshape/host/pen_gestures.h"
 #include "inkshape/host/pen_pipeline.h"
@@ -97,7 +102,7 @@ struct Daemon::Impl {
     if (!b || !sb)
       return make_error("button actions are none, drag, undo, redo, next_mode, complete or next_alternative");
     const std::optional<core::Mode> mode = core::parse_mode(o_.mode);
-    if (!mode || *mode == core::Mode::curves) return make_error("--mode is blobs or contour");
+    if (!mode) return make_error("--mode is blobs, contour or curves");
     if (*mode != core::Mode::blobs) session_->apply(core::op::ModeOp{*mode});
     gc.barrel = *b;
     gc.secondary_barrel = *sb;
@@ -262,9 +267,14 @@ struct Daemon::Impl {
     return session_->log().size() != before;
   }
 
-  /// What the next_mode button and the viewer's `mode next` switch to.
+  /// What the next_mode button and the viewer's `mode next` switch to: blobs, contour, curves, blobs.
   core::Mode next_mode() const {
-    return session_->mode() == core::Mode::blobs ? core::Mode::contour : core::Mode::blobs;
+    switch (session_->mode()) {
+      case core::Mode::blobs: return core::Mode::contour;
+      case core::Mode::contour: return core::Mode::curves;
+      case core::Mode::curves: break;
+    }
+    return core::Mode::blobs;
   }
 
   void switch_mode(core::Mode m) {
@@ -273,23 +283,28 @@ struct Daemon::Impl {
 
   void handle(const Gesture& g) {
     const core::Scene& scene = session_->scene();
+    const core::Mode mode = session_->mode();
+    if (!std::holds_alternative<gesture::DragMove>(g) && !std::holds_alternative<gesture::Tap>(g)) sync_view();
     const core::View& view = session_->view();
     if (auto* d = std::get_if<gesture::Draw>(&g)) {
-      if (session_->mode() == core::Mode::contour)
+      if (mode == core::Mode::contour)
         apply(core::op::ContourStroke{d->stroke});
-      else if (session_->mode() == core::Mode::curves)
-        apply(core::op::CurveStroke{d->stroke});  // a backbone in the view (seed §5.1.2 step 1)
+      else if (mode == core::Mode::curves)
+        draw_curve_stroke(d->stroke);
       else
         apply(core::op::StrokeOp{d->stroke});
     } else if (auto* e = std::get_if<gesture::Erase>(&g)) {
       const core::PartId id = core::part_at(scene, view, e->x, e->y);
       if (id != core::kNoPart) apply(core::op::Delete{id});
+    } else if (auto* t = std::get_if<gesture::Tap>(&g)) {
+      if (mode == core::Mode::curves) pick_section_point({t->x, t->y});
     } else if (auto* m = std::get_if<gesture::DragMove>(&g)) {
       // Contour mode: the barrel held on a handle drags its control point (seed §3.8).
-      if (session_->mode() == core::Mode::contour) drag_handle({m->x0, m->y0}, {m->x, m->y}, DragPhase::moving);
+      if (mode == core::Mode::contour) drag_handle({m->x0, m->y0}, {m->x, m->y}, DragPhase::moving);
     } else if (auto* drag = std::get_if<gesture::Drag>(&g)) {
-      const bool handle = session_->mode() == core::Mode::contour &&
-                          drag_handle({drag->x0, drag->y0}, {drag->x1, drag->y1}, DragPhase::released);
+      const bool handle = (mode == core::Mode::contour &&
+                           drag_handle({drag->x0, drag->y0}, {drag->x1, drag->y1}, DragPhase::released)) ||
+                          (mode == core::Mode::curves && drag_curve({drag->x0, drag->y0}, {drag->x1, drag->y1}));
       const core::PartId id = handle ? core::kNoPart : core::part_at(scene, view, drag->x0, drag->y0);
       if (id != core::kNoPart)
         apply(core::op::Translate{id, drag->x1 - drag->x0, drag->y1 - drag->y0, false, {drag->x0, drag->y0}});
@@ -300,7 +315,7 @@ struct Daemon::Impl {
     else if (std::holds_alternative<gesture::NextMode>(g))
       switch_mode(next_mode());
     else if (std::holds_alternative<gesture::Complete>(g))
-      complete_drawing();
+      mode == core::Mode::contour ? complete_drawing() : complete_part();
     else if (std::holds_alternative<gesture::NextAlternative>(g))
       choose_alternative("next");
     else if (std::holds_alternative<gesture::DragCancelled>(g) && drag_)
@@ -311,6 +326,8 @@ struct Daemon::Impl {
     for (const protocol::ViewerRequest& r : server_->take_requests()) {
       if (const auto* c = std::get_if<protocol::Command>(&r))
         handle_command(*c);
+      else if (const auto* v = std::get_if<protocol::ViewCamera>(&r))
+        viewer_camera(*v);
       else
         handle_drag(std::get<protocol::HandleDrag>(r));
     }
@@ -326,8 +343,10 @@ struct Daemon::Impl {
       export_scene(c.argument);
     else if (c.kind == K::complete) {
       completion_tried_ = static_cast<std::size_t>(-1);  // asked for: try again even if it failed before
-      if (session_->mode() != core::Mode::contour || session_->contour_strokes().empty())
-        status("nothing to complete: draw contours in contour mode first");
+      if (session_->mode() != core::Mode::contour)
+        complete_part();
+      else if (session_->contour_strokes().empty())
+        status("nothing to complete: draw contours first");
       complete_drawing();
     } else if (c.kind == K::mode) {
       const std::optional<core::Mode> m = c.argument == "next" ? next_mode() : core::parse_mode(c.argument);
@@ -337,6 +356,84 @@ struct Daemon::Impl {
         status("no mode \"" + c.argument + "\" (blobs, contour, curves)");
     } else {
       choose_alternative(c.argument);
+    }
+  }
+
+  /// The viewer's camera (protocol version 4): the view the next pen stroke is drawn in. It enters
+  /// the session (a `view` operation) with the first stroke drawn in it, so an orbit alone adds
+  /// nothing to undo; curves mode's overlay follows it at once (the epipolar lines, seed §5.1.1).
+  void viewer_camera(const protocol::ViewCamera& c) {
+    Eigen::Matrix3d r;
+    for (int i = 0; i < 9; ++i) r(i / 3, i % 3) = c.rotation[static_cast<std::size_t>(i)];
+    const Eigen::JacobiSVD<Eigen::Matrix3d> svd(r, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    const Eigen::Matrix3d nearest = svd.matrixU() * svd.matrixV().transpose();  // floats to a rotation
+    if (!((r - nearest).norm() < 1e-3) || nearest.determinant() < 0) {
+      status("camera ignored: its rotation is not a rotation");
+      return;
+    }
+    core::Camera camera = session_->camera();
+    camera.view.rotation = nearest;
+    camera.projection = c.projection == protocol::ViewCamera::Projection::perspective ? core::Projection::perspective
+                                                                                      : core::Projection::orthographic;
+    camera.eye_distance = c.eye_distance;
+    camera_ = camera;
+  }
+
+  /// The camera the user sees: the viewer's, else the session's.
+  core::Camera camera_now() const { return camera_ ? *camera_ : session_->camera(); }
+
+  /// Puts the viewer's camera in the session before an operation that reads the view.
+  void sync_view() {
+    if (!camera_ || session_->mode() == core::Mode::contour || *camera_ == session_->camera()) return;
+    apply(core::op::ViewOp{camera_->view.rotation, camera_->projection, camera_->eye_distance});
+  }
+
+  /// What the next tip stroke does in curves mode, in the view the user sees.
+  NextCurveStroke next_curve() const {
+    return next_curve_stroke(session_->scene(), session_->selected(), camera_now(), section_at_);
+  }
+
+  /// Curves mode's tip stroke (seed §5.1.2-5.1.3): a backbone, a redraw after the view turned, or
+  /// a cross-section after a tap picked its point.
+  void draw_curve_stroke(const core::Stroke& stroke) {
+    const NextCurveStroke next = next_curve();
+    if (next.kind == NextCurveStroke::Kind::cross_section) section_at_.reset();  // one stroke per tap
+    apply(curve_stroke_operation(next, stroke));
+  }
+
+  /// Curves mode's tap: on a curve, picks the point a section is drawn at (its plane shows in the
+  /// overlay, seed §5.1.2); elsewhere, selects what is there (nothing: the next stroke is a new curve).
+  void pick_section_point(const Eigen::Vector2d& at) {
+    const core::Camera camera = camera_now();
+    section_at_ = curve_point_at(session_->scene(), session_->selected(), camera, at);
+    const core::PartId id =
+        section_at_ ? section_at_->part : core::part_at(session_->scene(), camera.view, at.x(), at.y());
+    if (id != session_->selected()) apply(core::op::Select{id});
+    if (section_at_) say("turn the view to face the square, then draw the section");
+  }
+
+  /// Curves mode's barrel drag that began on a curve: an interior point shears it, an end point
+  /// moves (seed §5.1.2). False when it began off every curve.
+  bool drag_curve(const Eigen::Vector2d& from, const Eigen::Vector2d& to) {
+    const std::optional<CurvePoint> p = curve_point_at(session_->scene(), session_->selected(), camera_now(), from);
+    if (!p) return false;
+    apply(curve_drag_operation(*session_, *p, to));
+    return true;
+  }
+
+  /// The complete button and command outside contour mode: the selected curve becomes a cylinder
+  /// (seed §5.1.3), a selected blob merges with its parent (seed §4.4), one step per press.
+  void complete_part() {
+    const core::PartId id = session_->selected();
+    if (id == core::kNoPart || !session_->scene().contains(id)) return status("select a curve or a blob to complete");
+    const core::Part& part = session_->scene().part(id);
+    if (part.curve()) {
+      section_at_.reset();
+      apply(core::op::Cylinder{id});
+    } else if (part.parent != core::kNoPart && !part.contour() && !session_->scene().part(part.parent).curve()) {
+      apply(core::op::Merge{{part.parent, id}});
+    } else {
+      status("nothing to complete: part " + std::to_string(id) + " has no parent to merge with");
     }
   }
 
@@ -383,11 +480,13 @@ struct Daemon::Impl {
   /// on change; a handle drag sends its own as it goes.
   void publish_overlay() {
     if (drag_) return;
+    if (session_->mode() == core::Mode::curves) return publish_curve_overlay();
     const std::vector<core::Stroke>& drawn = session_->contour_strokes();
     const core::ContourPayload* surface = drawn.empty() ? edited_surface() : nullptr;
     const void* shape = surface ? session_->scene().part(session_->selected()).shape.get() : nullptr;
     if (!overlay_stale_ && drawn == overlay_of_ && shape == overlay_shape_) return;
     overlay_stale_ = false;
+    curve_overlay_.reset();
     overlay_of_ = drawn;
     overlay_shape_ = shape;
     protocol::Overlay ov = drawing_overlay(drawn, nullptr);
@@ -402,6 +501,16 @@ struct Daemon::Impl {
     } catch (const std::exception&) {
       // Not completable yet: the status line has said why; only the visible contours show.
     }
+    server_->publish(std::move(ov));
+  }
+
+  /// Curves mode's overlay (docs/protocol.md, overlay): the selected curve, its epipolar lines once
+  /// the view turns, the square a section is drawn on; sent when it changes.
+  void publish_curve_overlay() {
+    protocol::Overlay ov = curve_overlay(session_->scene(), session_->selected(), camera_now(), section_at_);
+    if (curve_overlay_ == ov) return;
+    overlay_stale_ = true;  // contour mode sends its own again when it comes back
+    curve_overlay_ = ov;
     server_->publish(std::move(ov));
   }
 
@@ -473,15 +582,21 @@ struct Daemon::Impl {
     if (done) apply(*done);
   }
 
+  /// The changed parts, scene_end and status to the viewers. Once the input has ended every
+  /// scene_end says so (a viewer's later command changes the scene, not that).
   void publish_changes(bool input_ended) {
+    input_over_ = input_over_ || input_ended;
+    input_ended = input_over_;
     publish_overlay();
     const SceneChanges ch = scene_changes(session_->scene(), published_);
     for (core::PartId id : ch.removed) server_->publish_remove(id);
     for (core::PartId id : ch.changed) server_->publish_mesh(mesh_frame(session_->scene(), id));
     server_->publish(protocol::SceneEnd{static_cast<std::uint32_t>(session_->scene().size()), input_ended});
     const std::size_t drawn = session_->contour_strokes().size();
+    const bool curves = session_->mode() == core::Mode::curves;
     status((said_.empty() ? "" : said_ + "; ") + std::to_string(session_->scene().size()) + " parts" +
-           (drawn > 0 ? "; " + std::to_string(drawn) + " contours drawn" : "") + (input_ended ? "; input ended" : ""));
+           (drawn > 0 ? "; " + std::to_string(drawn) + " contours drawn" : "") +
+           (curves ? "; " + describe(next_curve()) : "") + (input_ended ? "; input ended" : ""));
     said_.clear();
   }
 
@@ -571,7 +686,7 @@ struct Daemon::Impl {
       if (drag_) continue;            // viewers see the drag's previews; the session and its files are unchanged
       if (ended) complete_drawing();  // the input is over: so is the drawing
       publish_changes(ended);
-      export_scene();
+      if (ended || session_->log().size() != before) export_scene();  // an orbit alone writes nothing
       if (ended && o_.once) {
         writer_.flush();  // a --once run is finished when its files are
         finished_ = true;
@@ -601,7 +716,11 @@ struct Daemon::Impl {
   std::optional<core::ControlPointDrag> drag_;                   // a handle being dragged (seed §3.8)
   Eigen::Vector2d drag_tried_ = Eigen::Vector2d::Zero();         // ... the last position it was shown at
   std::optional<Eigen::Vector2d> no_handle_at_;                  // a drag that began here is not a handle's
-  std::string said_;  // what the operations of the work in hand had to say, for the status line
+  std::optional<core::Camera> camera_;                           // the viewer's, since it last orbited
+  std::optional<CurvePoint> section_at_;                         // curves mode: a tap picked it for a section
+  std::optional<protocol::Overlay> curve_overlay_;               // curves mode: the overlay last sent
+  std::string said_;         // what the operations of the work in hand had to say, for the status line
+  bool input_over_ = false;  // the input has ended
   std::atomic<bool> stop_{false}, finished_{false};
   std::thread model_, input_;
 };

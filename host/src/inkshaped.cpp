@@ -186,8 +186,9 @@ int main(int argc, char** argv) {
   app.add_option("--barrel", o.barrel,
                  "what the barrel button does: drag, undo, redo, next_mode, complete, next_alternative, none")
       ->capture_default_str();
-  app.add_option("--mode", o.mode, "the mode the session starts in: blobs or contour (next_mode switches)")
-      ->check(CLI::IsMember({"blobs", "contour"}))
+  app.add_option("--mode", o.mode,
+                 "the mode the session starts in: blobs, contour or curves (next_mode cycles them)")
+      ->check(CLI::IsMember({"blobs", "contour", "curves"}))
       ->capture_default_str();
   app.add_option("--complete-after", o.complete_after_s,
                  "contour mode: complete the drawing once the pen has been away this many seconds (0: only by a "

@@ -137,10 +137,13 @@ std::vector<protocol::ViewerRequest> MeshServer::take_requests() {
 
 void MeshServer::receive(protocol::ViewerRequest request) {
   using D = protocol::HandleDrag;
+  using C = protocol::ViewCamera;
   const D* now = std::get_if<D>(&request);
   const D* pending = requests_.empty() ? nullptr : std::get_if<D>(&requests_.back());
-  if (now && pending && now->state == D::State::moving && pending->state == D::State::moving &&
-      now->x0 == pending->x0 && now->y0 == pending->y0)
+  const bool cameras =
+      std::holds_alternative<C>(request) && !requests_.empty() && std::holds_alternative<C>(requests_.back());
+  if (cameras || (now && pending && now->state == D::State::moving && pending->state == D::State::moving &&
+                  now->x0 == pending->x0 && now->y0 == pending->y0))
     requests_.back() = std::move(request);
   else
     requests_.push_back(std::move(request));
@@ -203,6 +206,8 @@ bool MeshServer::service_read(Client& c) {
       receive(*cmd);
     } else if (auto* drag = std::get_if<protocol::HandleDrag>(&**f)) {
       receive(*drag);
+    } else if (auto* camera = std::get_if<protocol::ViewCamera>(&**f)) {
+      receive(*camera);
     } else if (auto* h = std::get_if<protocol::Hello>(&**f))
       c.name = h->name.empty() ? c.name : h->name;
     else {

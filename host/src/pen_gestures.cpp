@@ -65,8 +65,10 @@ void GestureMapper::feed(const StrokeEvent& e, std::vector<Gesture>& out) {
       double length = 0;
       for (std::size_t i = 1; i < pts.size(); ++i)
         length += std::hypot(pts[i].x - pts[i - 1].x, pts[i].y - pts[i - 1].y);
-      if (length < config_.min_stroke_px) break;  // a tap
-      out.push_back(gesture::Draw{e.stroke});
+      if (length < config_.min_stroke_px)
+        out.push_back(gesture::Tap{pts.front().x, pts.front().y});
+      else
+        out.push_back(gesture::Draw{e.stroke});
       break;
     }
     default: break;

@@ -147,6 +147,12 @@ std::vector<std::uint8_t> encode(const Frame& frame) {
                    for (float v : {d.x0, d.y0, d.x, d.y}) w.f32(v);
                    w.u8(static_cast<std::uint8_t>(d.state));
                  },
+                 [&](const ViewCamera& c) {
+                   w.u16(static_cast<std::uint16_t>(Type::camera));
+                   for (float v : c.rotation) w.f32(v);
+                   w.u8(static_cast<std::uint8_t>(c.projection));
+                   w.f32(c.eye_distance);
+                 },
              },
              frame);
   std::vector<std::uint8_t>& b = w.bytes();
@@ -244,6 +250,20 @@ Expected<Frame> read_handle_drag(Reader& r) {
   return Frame{d};
 }
 
+Expected<Frame> read_camera(Reader& r) {
+  ViewCamera c;
+  for (float& v : c.rotation)
+    if (!r.f32(v)) return r.error("truncated rotation");
+  std::uint8_t projection;
+  if (!r.u8(projection) || !r.f32(c.eye_distance)) return r.error("truncated");
+  if (projection > 1) return r.error("unknown projection " + std::to_string(projection));
+  for (float v : c.rotation)
+    if (!std::isfinite(v)) return r.error("the rotation is not finite");
+  if (!std::isfinite(c.eye_distance)) return r.error("the eye distance is not finite");
+  c.projection = static_cast<ViewCamera::Projection>(projection);
+  return Frame{c};
+}
+
 /// Each frame type's name (for errors) and payload reader (docs/protocol.md).
 struct FrameType {
   Type type;
@@ -260,6 +280,7 @@ constexpr FrameType kFrameTypes[] = {
     {Type::scene_end, "scene_end", read_scene_end},
     {Type::command, "command", read_command},
     {Type::handle_drag, "handle_drag", read_handle_drag},
+    {Type::camera, "camera", read_camera},
 };
 
 }  // namespace

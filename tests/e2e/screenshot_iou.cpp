@@ -9,40 +9,9 @@
 #include <sstream>
 #include <vector>
 
-#include <png.h>
-
 #include "inkshape/core/io/sketch_json.h"
 
-namespace {
-
-bool read_png(const char* path, int& w, int& h, std::vector<unsigned char>& rgb) {
-  FILE* f = std::fopen(path, "rb");
-  if (!f) return false;
-  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-  png_infop info = png_create_info_struct(png);
-  if (setjmp(png_jmpbuf(png))) {
-    png_destroy_read_struct(&png, &info, nullptr);
-    std::fclose(f);
-    return false;
-  }
-  png_init_io(png, f);
-  png_read_info(png, info);
-  w = static_cast<int>(png_get_image_width(png, info));
-  h = static_cast<int>(png_get_image_height(png, info));
-  png_set_strip_16(png);
-  png_set_strip_alpha(png);
-  png_set_palette_to_rgb(png);
-  png_read_update_info(png, info);
-  rgb.resize(static_cast<std::size_t>(w) * h * 3);
-  std::vector<png_bytep> rows(static_cast<std::size_t>(h));
-  for (int y = 0; y < h; ++y) rows[static_cast<std::size_t>(y)] = rgb.data() + static_cast<std::size_t>(y) * w * 3;
-  png_read_image(png, rows.data());
-  png_destroy_read_struct(&png, &info, nullptr);
-  std::fclose(f);
-  return true;
-}
-
-}  // namespace
+#include "png_read.h"
 
 int main(int argc, char** argv) {
   if (argc != 4) {
@@ -51,7 +20,7 @@ int main(int argc, char** argv) {
   }
   int w = 0, h = 0;
   std::vector<unsigned char> rgb;
-  if (!read_png(argv[1], w, h, rgb)) {
+  if (!inkshape::test::read_png(argv[1], w, h, rgb)) {
     std::fprintf(stderr, "cannot read %s\n", argv[1]);
     return 2;
   }

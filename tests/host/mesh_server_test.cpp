@@ -1,5 +1,6 @@
 #include "inkshape/host/mesh_server.h"
 
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -171,6 +172,35 @@ TEST_F(MeshServerTest, HandleDragPositionsCoalesceToTheLatest) {
   EXPECT_TRUE(std::holds_alternative<Command>(got[0]));
   EXPECT_EQ(std::get<HandleDrag>(got[1]), (HandleDrag{100, 50, 120, 50, S::moving}));
   EXPECT_EQ(std::get<HandleDrag>(got[2]).state, S::released);
+  ::close(fd);
+}
+
+// An orbit's cameras coalesce too: the modeller gets the view the viewer shows now, after the
+// command sent before the orbit began.
+TEST_F(MeshServerTest, OrbitCamerasCoalesceToTheLatest) {
+  const int fd = connect_to(path_);
+  std::vector<std::uint8_t> stream = encode(Command{Command::Kind::undo, ""});
+  for (int k = 1; k <= 30; ++k) {
+    ViewCamera c;
+    c.rotation[0] = c.rotation[8] = std::cos(static_cast<float>(k) * 0.05f);
+    c.rotation[2] = std::sin(static_cast<float>(k) * 0.05f);
+    c.rotation[6] = -c.rotation[2];
+    const auto b = encode(c);
+    stream.insert(stream.end(), b.begin(), b.end());
+  }
+  ASSERT_EQ(::send(fd, stream.data(), stream.size(), 0), static_cast<ssize_t>(stream.size()));
+  std::vector<ViewerRequest> got;
+  for (int i = 0; i < 200; ++i) {
+    for (auto& r : server_->take_requests()) got.push_back(std::move(r));
+    if (!got.empty() && std::holds_alternative<ViewCamera>(got.back()) &&
+        std::get<ViewCamera>(got.back()).rotation[2] == std::sin(30 * 0.05f))
+      break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ASSERT_GE(got.size(), 2u);
+  EXPECT_TRUE(std::holds_alternative<Command>(got[0]));
+  EXPECT_LT(got.size(), 31u);  // fewer than were sent: they coalesced
+  EXPECT_EQ(std::get<ViewCamera>(got.back()).rotation[2], std::sin(30 * 0.05f));
   ::close(fd);
 }
 

@@ -125,8 +125,12 @@ TEST(PenGestures, ButtonClicksAndTaps) {
   ASSERT_EQ(out.size(), 1u);
   EXPECT_TRUE(std::holds_alternative<gesture::Undo>(out[0]));
   out.clear();
-  g.feed(ended({{10, 10}, {11, 11}}), out);  // a tap
-  EXPECT_TRUE(out.empty());
+  g.feed(ended({{10, 10}, {11, 11}}), out);  // a tap: where it touched, not a drawing
+  ASSERT_EQ(out.size(), 1u);
+  ASSERT_TRUE(std::holds_alternative<gesture::Tap>(out[0]));
+  EXPECT_EQ(std::get<gesture::Tap>(out[0]).x, 10);
+  EXPECT_EQ(std::get<gesture::Tap>(out[0]).y, 10);
+  out.clear();
   // Configured otherwise: the barrel switches mode, nothing drags.
   GestureMapper k({.barrel = ButtonAction::next_mode, .secondary_barrel = ButtonAction::redo});
   k.feed(button(PenButton::barrel, true), out);

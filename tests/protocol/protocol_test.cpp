@@ -31,7 +31,8 @@ std::vector<Frame> samples() {
           Command{Command::Kind::undo, ""},
           Command{Command::Kind::complete, ""},
           HandleDrag{612.5f, 300.25f, 620, 296, HandleDrag::State::moving},
-          HandleDrag{612.5f, 300.25f, 630, 290, HandleDrag::State::released}};
+          HandleDrag{612.5f, 300.25f, 630, 290, HandleDrag::State::released},
+          ViewCamera{{0, 0, -1, 0, 1, 0, 1, 0, 0}, ViewCamera::Projection::perspective, 12.5f}};
 }
 
 TEST(Protocol, EveryFrameRoundTrips) {
@@ -124,6 +125,19 @@ TEST(Protocol, OversizedUnknownAndInconsistentFramesAreRefused) {
   auto nan = decode(17, std::span(db.data() + 6, db.size() - 6));
   ASSERT_FALSE(nan);
   EXPECT_NE(nan.error().message.find("not finite"), std::string::npos);
+  // A camera with an unknown projection, or a rotation that is not a number.
+  ViewCamera camera;
+  auto cb = encode(camera);
+  cb[6 + 36] = 2;
+  auto bad_projection = decode(18, std::span(cb.data() + 6, cb.size() - 6));
+  ASSERT_FALSE(bad_projection);
+  EXPECT_NE(bad_projection.error().message.find("unknown projection 2"), std::string::npos);
+  camera.rotation[4] = std::numeric_limits<float>::infinity();
+  cb = encode(camera);
+  auto infinite = decode(18, std::span(cb.data() + 6, cb.size() - 6));
+  ASSERT_FALSE(infinite);
+  EXPECT_NE(infinite.error().message.find("camera frame: the rotation is not finite"), std::string::npos);
+  EXPECT_FALSE(decode(18, std::span(cb.data() + 6, cb.size() - 7)));  // truncated
 }
 
 TEST(Protocol, RandomGarbageNeverCrashes) {

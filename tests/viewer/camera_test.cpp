@@ -47,5 +47,21 @@ TEST(Camera, APressReachesTheCanvasPointDrawnUnderIt) {
   EXPECT_LT((Camera{}.canvas_point({200, 100}, {1024, 768}, {1024, 768}) - Eigen::Vector2d(200, 100)).norm(), 1e-9);
 }
 
+// The rotation the daemon is told (protocol camera frame) is the view's own, world to view as the
+// daemon's View: a yaw of 90° puts the eye on -x, looking down +x, the up row y.
+TEST(Camera, TheRotationSentToTheDaemonIsTheViews) {
+  Camera c;
+  c.yaw = 90;
+  const Eigen::Matrix3d r = c.rotation();
+  EXPECT_TRUE(r.isApprox(c.view().topLeftCorner<3, 3>()));
+  EXPECT_TRUE(r.row(2).isApprox(Eigen::RowVector3d(-1, 0, 0)));
+  EXPECT_TRUE(r.row(1).isApprox(Eigen::RowVector3d(0, 1, 0)));
+  c.pitch = 30;
+  c.pan = {1, 2};  // the viewer's own: not the daemon's view
+  c.zoom = 3;
+  EXPECT_TRUE((c.rotation() * c.rotation().transpose()).isIdentity(1e-12));
+  EXPECT_TRUE(c.rotation().isApprox(c.view().topLeftCorner<3, 3>()));
+}
+
 }  // namespace
 }  // namespace inkshape::viewer

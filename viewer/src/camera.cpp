@@ -7,11 +7,15 @@
 
 namespace inkshape::viewer {
 
+Eigen::Matrix3d Camera::rotation() const {
+  return (Eigen::AngleAxisd(pitch * M_PI / 180, Eigen::Vector3d::UnitX()) *
+          Eigen::AngleAxisd(yaw * M_PI / 180, Eigen::Vector3d::UnitY()))
+      .toRotationMatrix();
+}
+
 Eigen::Matrix4d Camera::view() const {
   Eigen::Matrix4d v = Eigen::Matrix4d::Identity();
-  v.topLeftCorner<3, 3>() = (Eigen::AngleAxisd(pitch * M_PI / 180, Eigen::Vector3d::UnitX()) *
-                             Eigen::AngleAxisd(yaw * M_PI / 180, Eigen::Vector3d::UnitY()))
-                                .toRotationMatrix();
+  v.topLeftCorner<3, 3>() = rotation();
   v(0, 3) = -pan.x();
   v(1, 3) = -pan.y();
   return v;

@@ -45,7 +45,20 @@ struct State {
   /// A handle being dragged: where its control point was (canvas px), and the press's offset from it.
   std::optional<Eigen::Vector2d> handle_from;
   Eigen::Vector2d handle_offset = Eigen::Vector2d::Zero();
+  std::optional<Eigen::Matrix3d> sent_rotation;  // the orbit the daemon was last told of
 };
+
+/// Tells a daemon of version 4 or later the orbit when it changed (protocol camera frame), so that
+/// pen strokes land in the view shown; it coalesces an orbit's frames. True when it was sent.
+bool send_camera(State& s) {
+  const Eigen::Matrix3d r = s.camera.rotation();
+  if (s.daemon_version < 4 || s.sent_rotation == r) return false;
+  protocol::ViewCamera c;
+  for (int i = 0; i < 9; ++i) c.rotation[static_cast<std::size_t>(i)] = static_cast<float>(r(i / 3, i % 3));
+  s.client->send(c);
+  s.sent_rotation = r;
+  return true;
+}
 
 int write_screenshot(int w, int h, const std::string& path) {
   viewer::Image img;
@@ -331,9 +344,14 @@ int render_loop(GLFWwindow* window, const ViewerOptions& o, State& state, viewer
     if (!frames.empty()) state.dirty = true;
     for (const auto& f : frames) {
       progress.apply(f, renderer);
-      if (auto* h = std::get_if<protocol::Hello>(&f)) state.daemon_version = h->version;
+      if (auto* h = std::get_if<protocol::Hello>(&f)) {
+        state.daemon_version = h->version;
+        state.sent_rotation.reset();  // a daemon (re)connected: it knows no orbit yet
+      }
       if (auto* ov = std::get_if<protocol::Overlay>(&f)) state.overlay = *ov;
     }
+    // A screenshot shows the scene the daemon sent after it learnt the orbit (its overlay follows it).
+    if (send_camera(state)) progress.final_scene = false;
     if (inbox.take_disconnected()) {
       state.dirty = true;
       if (!progress.final_scene) progress.status = "daemon gone (" + client.last_error() + "); reconnecting";

@@ -16,13 +16,17 @@ namespace inkshape::viewer {
 namespace {
 
 /// Overlay labels (docs/protocol.md): 0 a drawn contour, 1 and 2 hidden contours (dashed, coloured
-/// as `inkshape complete --svg`), 3 a hidden cusp's marker, 4 a control point's handle.
+/// as `inkshape complete --svg`), 3 a hidden cusp's marker, 4 a control point's handle; 5 a curve,
+/// 6 its epipolar lines (dim, under it), 7 the square a section is drawn on.
 std::array<float, 3> overlay_colour(std::uint8_t label) {
   switch (label) {
     case 0: return {0.95f, 0.95f, 0.98f};
     case 1: return {0.3f, 0.5f, 1.0f};
     case 2: return {1.0f, 0.3f, 0.3f};
     case 3: return {1.0f, 0.3f, 1.0f};
+    case 5: return {0.3f, 1.0f, 0.5f};
+    case 6: return {0.4f, 0.5f, 0.65f};
+    case 7: return {0.75f, 0.75f, 0.75f};
     default: return {1.0f, 0.85f, 0.2f};
   }
 }

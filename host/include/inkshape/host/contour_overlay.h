@@ -4,16 +4,10 @@
 
 #include "inkshape/core/completion/figural_completion.h"
 #include "inkshape/core/sketch/stroke.h"
+#include "inkshape/host/overlay_labels.h"
 #include "inkshape/protocol/protocol.h"
 
 namespace inkshape::host {
-
-/// Overlay labels (docs/protocol.md, overlay).
-namespace overlay_label {
-inline constexpr std::uint8_t drawn = 0;        // a visible contour drawn
-inline constexpr std::uint8_t hidden_cusp = 3;  // a diamond around a hidden cusp
-inline constexpr std::uint8_t handle = 4;       // a square around a movable control point
-}  // namespace overlay_label
 
 /// Contour mode's drawing in progress (seed §3.4): the visible contours drawn and, when the
 /// drawing completes, the best configuration's hidden contours (labels 1 and 2, their Huffman

@@ -26,7 +26,7 @@ struct DaemonOptions {
   /// session and scene in the export folder) and the scene cleared; 0 never.
   double idle_reset_s = 0;
   std::size_t archive_keep = 20;  // archived sessions kept; older ones are deleted
-  std::string mode = "blobs";     // the mode a session starts in: blobs or contour
+  std::string mode = "blobs";     // the mode a session starts in: blobs, contour or curves
   /// Contour mode: the drawing in progress is completed into a surface once the pen has been out of
   /// proximity this many seconds (and when the input ends); 0: only by a `complete` button.
   double complete_after_s = 1.5;

@@ -25,6 +25,9 @@ struct DragMove {
   double x0 = 0, y0 = 0, x = 0, y = 0;
 };                        // ... and while it moves: it began at (x0, y0) and is at (x, y) now
 struct DragCancelled {};  // ... or the pen left or was lost before the tip lifted
+struct Tap {
+  double x = 0, y = 0;
+};  // a tip stroke too short to draw (curves mode: picks a curve point for a section, seed §5.1.2)
 struct Undo {};
 struct Redo {};
 struct NextMode {};
@@ -32,8 +35,8 @@ struct Complete {};         // contour mode: build the drawing in progress (seed
 struct NextAlternative {};  // contour mode: the selected surface from its next completion (seed §3.8)
 }  // namespace gesture
 using Gesture =
-    std::variant<gesture::Draw, gesture::Erase, gesture::Drag, gesture::DragMove, gesture::DragCancelled, gesture::Undo,
-                 gesture::Redo, gesture::NextMode, gesture::Complete, gesture::NextAlternative>;
+    std::variant<gesture::Draw, gesture::Erase, gesture::Drag, gesture::DragMove, gesture::DragCancelled, gesture::Tap,
+                 gesture::Undo, gesture::Redo, gesture::NextMode, gesture::Complete, gesture::NextAlternative>;
 
 enum class ButtonAction { none, drag, undo, redo, next_mode, complete, next_alternative };
 
@@ -41,14 +44,14 @@ enum class ButtonAction { none, drag, undo, redo, next_mode, complete, next_alte
 struct GestureConfig {
   ButtonAction barrel = ButtonAction::drag;            // held while drawing: drag the part under the pen
   ButtonAction secondary_barrel = ButtonAction::undo;  // clicked while hovering
-  /// A tip stroke shorter than this (canvas px, whole path) is a tap, not a drawing: ignored.
+  /// A tip stroke shorter than this (canvas px, whole path) is a tap, not a drawing.
   double min_stroke_px = 6.0;
 };
 
 /// Parses "none|drag|undo|redo|next_mode|complete|next_alternative".
 std::optional<ButtonAction> parse_button_action(const std::string& s);
 
-/// A pure state machine from stroke events to gestures: tip strokes draw, the eraser end erases
+/// A pure state machine from stroke events to gestures: tip strokes draw (or tap, when short), the eraser end erases
 /// what its stroke starts on, a tip stroke with a "drag" button held drags, a click of an
 /// undo/redo/next_mode/complete/next_alternative button hovering does that. A drag says where the tip is as it
 /// moves (DragMove) and where it lifted (Drag). No clock, no I/O.

@@ -15,7 +15,7 @@
 ///   frame = u32 length (of what follows) | u16 type | payload
 namespace inkshape::protocol {
 
-inline constexpr std::uint16_t kVersion = 3;  // 2: the complete command; 3: handle_drag (docs/protocol.md)
+inline constexpr std::uint16_t kVersion = 4;  // 2: complete; 3: handle_drag; 4: camera (docs/protocol.md)
 /// Frames longer than this are refused (a mesh of ~1.5 M triangles fits).
 inline constexpr std::uint32_t kDefaultMaxFrame = 64u << 20;
 
@@ -29,6 +29,7 @@ enum class Type : std::uint16_t {
   scene_end = 7,     // every part of the current scene has been sent
   command = 16,      // viewer -> daemon
   handle_drag = 17,  // viewer -> daemon, version 3
+  camera = 18,       // viewer -> daemon, version 4
 };
 
 struct Hello {
@@ -108,14 +109,27 @@ struct HandleDrag {
   friend bool operator==(const HandleDrag&, const HandleDrag&) = default;
 };
 
+/// The view the viewer shows (seed §5.1.2 step 1), sent as the user orbits, so that pen strokes land
+/// in the view the user sees: `rotation` maps world to view (row-major; rows right, up, toward the
+/// eye), orthographic or perspective with the eye `eye_distance` world units from the origin. Pan
+/// and zoom are the viewer's own: they move the drawing and the scene alike.
+struct ViewCamera {
+  enum class Projection : std::uint8_t { orthographic = 0, perspective = 1 };
+  std::array<float, 9> rotation{1, 0, 0, 0, 1, 0, 0, 0, 1};
+  Projection projection = Projection::orthographic;
+  float eye_distance = 20;
+  friend bool operator==(const ViewCamera&, const ViewCamera&) = default;
+};
+
 /// What a viewer asks of the daemon.
-using ViewerRequest = std::variant<Command, HandleDrag>;
+using ViewerRequest = std::variant<Command, HandleDrag, ViewCamera>;
 
 /// Where the daemon listens and viewers connect by default: $XDG_RUNTIME_DIR/inkshape.sock, or
 /// /tmp/inkshape.sock without a runtime folder.
 std::string default_socket_path();
 
-using Frame = std::variant<Hello, Ink, MeshFrame, Remove, Overlay, StatusMessage, SceneEnd, Command, HandleDrag>;
+using Frame =
+    std::variant<Hello, Ink, MeshFrame, Remove, Overlay, StatusMessage, SceneEnd, Command, HandleDrag, ViewCamera>;
 
 /// The frame's bytes on the wire, header included.
 std::vector<std::uint8_t> encode(const Frame& frame);

@@ -10,6 +10,8 @@ struct Camera {
   double yaw = 0, pitch = 0;  // degrees; world-to-view = Rx(pitch) Ry(yaw)
   double zoom = 1;            // > 1 magnifies
   Eigen::Vector2d pan{0, 0};  // world units in the view plane
+  /// World to view, the orbit alone (what the daemon's view is, protocol camera frame).
+  Eigen::Matrix3d rotation() const;
   Eigen::Matrix4d view() const;
   Eigen::Matrix4d projection(int width, int height) const;
 

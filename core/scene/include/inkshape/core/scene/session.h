@@ -20,11 +20,11 @@ namespace inkshape::core {
 /// Every session operation: the scene-wide ones (scene_operations.h) and each modelling
 /// system's (blob_operations.h, contour_operations.h; the curves system adds its own here). Parts are named
 /// by id; ids are assigned in order, so a replay of the same operations names the same parts.
-using Operation = std::variant<op::ViewOp, op::Select, op::Translate, op::Rotate, op::Delete, op::Undo, op::Redo,
-                               op::StrokeOp, op::Symmetrize, op::Merge, op::MergeGuided, op::Oversketch, op::ModeOp,
-                               op::ContourStroke, op::Complete, op::ChooseAlternative, op::MoveControlPoint,
-                               op::CurveStroke, op::Redraw, op::MovePoint, op::TranslateCurve, op::Shear,
-                               op::CrossSectionOp, op::Cylinder>;
+using Operation =
+    std::variant<op::ViewOp, op::Select, op::Translate, op::Rotate, op::Delete, op::Undo, op::Redo, op::StrokeOp,
+                 op::Symmetrize, op::Merge, op::MergeGuided, op::Oversketch, op::ModeOp, op::ContourStroke,
+                 op::Complete, op::ChooseAlternative, op::MoveControlPoint, op::CurveStroke, op::Redraw, op::MovePoint,
+                 op::TranslateCurve, op::Shear, op::CrossSectionOp, op::Cylinder>;
 
 /// The operation's name as the session document spells it.
 std::string operation_name(const Operation& op);
@@ -53,6 +53,8 @@ class Session {
 
   const Scene& scene() const { return state_.scene; }
   const View& view() const { return state_.view; }
+  /// The current view with its projection (seed §5.1.2 step 1).
+  Camera camera() const { return state_.camera(); }
   PartId selected() const { return state_.selected; }
   Mode mode() const { return state_.mode; }
   /// Contour mode: the visible contours drawn since the last completion.
