@@ -2,6 +2,8 @@
 //  - pen-up -> mesh frame received, for one 400 px blob stroke (median over the iterations);
 //  - ink latency: a pen report handed to the daemon -> its ink frame received by the viewer;
 //  - contour mode: pen-up of the bean -> the overlay of its hidden contours received;
+//  - curves mode: pen-up of a 200-point backbone, or of its redraw from a turned view -> the overlay
+//    with the new curve received (seed ch. 5);
 //  - a hidden control point's drag (seed §3.8): one position sent -> the new surface received, and
 //    a burst of positions at the pen's rate -> the surface of the last one received (coalescing).
 // The pen is the device-proto firmware model (inkshape-replay synth) played at its real 200 Hz.
@@ -188,9 +190,9 @@ core::Sketch bundled_sketch(const std::string& name) {
   return core::parse_sketch_json(text.str());
 }
 
-/// inkshaped in contour mode, completing only when told, fed by a QueueSource of `device`.
-struct ContourBenchDaemon {
-  ContourBenchDaemon(const std::string& tag, const host::DeviceInfo& device)
+/// inkshaped in `mode` (contour: completing only when told), fed by a QueueSource of `device`.
+struct BenchDaemon {
+  BenchDaemon(const std::string& tag, const host::DeviceInfo& device, const std::string& mode = "contour")
       : socket(
             (std::filesystem::temp_directory_path() / ("inkshape_bench_" + tag + std::to_string(::getpid()) + ".sock"))
                 .string()) {
@@ -198,7 +200,7 @@ struct ContourBenchDaemon {
     src = source.get();
     host::DaemonOptions o;
     o.socket = socket;
-    o.mode = "contour";
+    o.mode = mode;
     o.complete_after_s = 0;
     daemon = std::make_unique<host::Daemon>(o, [](host::LogLevel, const std::string&) {});
     started = static_cast<bool>(daemon->start(std::move(source)));
@@ -214,7 +216,7 @@ struct ContourBenchDaemon {
 // drawing between iterations.
 void BM_PenUpToContourOverlay(benchmark::State& state) {
   const auto [dev, reports] = played(replay::synthesize_trace(bundled_sketch("bean"), {}));
-  ContourBenchDaemon d("c", dev);
+  BenchDaemon d("c", dev);
   if (!d.started) return state.SkipWithError("daemon did not start");
   QueueSource* src = d.src;
   const int fd = connect_to(d.socket);
@@ -274,15 +276,16 @@ struct BenchViewer {
   template <class Done>
   bool until(Done done) {
     while (true) {
-      std::uint8_t buf[1 << 16];
-      const ssize_t n = ::recv(fd, buf, sizeof buf, 0);
-      if (n <= 0) return false;
-      reader.feed(std::span(buf, static_cast<std::size_t>(n)));
+      // Frames a previous call left in the reader first: they may be all that is coming.
       while (true) {
         auto f = reader.next();
         if (!f || !f->has_value()) break;
         if (done(**f)) return true;
       }
+      std::uint8_t buf[1 << 16];
+      const ssize_t n = ::recv(fd, buf, sizeof buf, 0);
+      if (n <= 0) return false;
+      reader.feed(std::span(buf, static_cast<std::size_t>(n)));
     }
   }
   bool send(const protocol::Frame& f) const {
@@ -310,7 +313,7 @@ bool shows_handle_at(const protocol::Frame& f, const Eigen::Vector2d& p) {
 void BM_HandleDragToSurface(benchmark::State& state) {
   const core::Sketch bean = bundled_sketch("bean");
   const auto [dev, reports] = played(replay::synthesize_trace(bean, {}));
-  ContourBenchDaemon d("d", dev);
+  BenchDaemon d("d", dev);
   if (!d.started) return state.SkipWithError("daemon did not start");
   BenchViewer viewer(connect_to(d.socket));
   d.src->push(reports);
@@ -349,6 +352,71 @@ void BM_HandleDragToSurface(benchmark::State& state) {
   state.counters["drag_to_surface_median_ms"] = ms.empty() ? 0.0 : ms[ms.size() / 2];
 }
 BENCHMARK(BM_HandleDragToSurface)->Arg(1)->Arg(20)->UseManualTime()->Iterations(10)->Unit(benchmark::kMillisecond);
+
+/// The curve (label 5) of a curves-mode overlay, or null.
+const protocol::Overlay::Curve* overlay_curve(const protocol::Frame& f) {
+  const auto* ov = std::get_if<protocol::Overlay>(&f);
+  if (!ov) return nullptr;
+  for (const auto& c : ov->curves)
+    if (c.label == 5) return &c;
+  return nullptr;
+}
+
+// Curves mode (seed ch. 5): pen-up -> the overlay with the new curve received by the viewer.
+// Arg 0: a backbone of about 200 points (a 330 px stroke at the pen's 200 Hz, drawn in 1 s). Arg 1:
+// its redraw after the viewer turned the view 60° (the seed's epipolar matching, the monotone one).
+// An undo from the viewer takes the stroke back between iterations.
+void BM_PenUpToCurveOverlay(benchmark::State& state) {
+  const bool redraw = state.range(0) == 1;
+  core::Sketch tail{{}, core::Mode::curves, {core::Stroke{}}};
+  for (int k = 0; k <= 200; ++k)
+    tail.strokes[0].points.push_back({530 + 330.0 * k / 200, 384 - 30 * std::sin(2 * M_PI * k / 200), 1, k / 200.0});
+  tail.strokes[0].has_time = true;
+  const auto [dev, reports] = played(replay::synthesize_trace(tail, {}));
+  BenchDaemon d(redraw ? "r" : "b", dev, "curves");
+  if (!d.started) return state.SkipWithError("daemon did not start");
+  BenchViewer viewer(connect_to(d.socket));
+  const auto is_status = [](const protocol::Frame& f) { return std::holds_alternative<protocol::StatusMessage>(f); };
+  viewer.until(is_status);  // welcomed: the ink the pen sends from now on reaches this viewer
+  if (redraw) {
+    d.src->push(reports);
+    if (!viewer.until([](const protocol::Frame& f) { return overlay_curve(f) != nullptr; }))
+      return state.SkipWithError("no backbone");
+    protocol::ViewCamera turned;
+    const double c = std::cos(M_PI / 3), s = std::sin(M_PI / 3);
+    turned.rotation = {
+        1, 0, 0, 0, static_cast<float>(c), static_cast<float>(-s), 0, static_cast<float>(s), static_cast<float>(c)};
+    viewer.send(turned);
+    viewer.until([](const protocol::Frame& f) {
+      const auto* st = std::get_if<protocol::StatusMessage>(&f);
+      return st && st->text.find("redraw") != std::string::npos;
+    });
+  }
+  std::vector<double> ms;
+  for (auto _ : state) {
+    d.src->push(reports);
+    if (!viewer.until([](const protocol::Frame& f) {
+          const auto* ink = std::get_if<protocol::Ink>(&f);
+          return ink && ink->state == protocol::Ink::State::ended;
+        }))
+      return state.SkipWithError("connection lost");
+    const Clock::time_point pen_up = d.src->last_before(Clock::now());
+    if (!viewer.until([](const protocol::Frame& f) { return overlay_curve(f) != nullptr; }))
+      return state.SkipWithError("connection lost");
+    const double t = std::chrono::duration<double>(Clock::now() - pen_up).count();
+    state.SetIterationTime(t);
+    ms.push_back(t * 1e3);
+    viewer.send(protocol::Command{protocol::Command::Kind::undo, ""});
+    viewer.until([&](const protocol::Frame& f) {  // the undo's overlay: the backbone's lines, or nothing
+      const auto* ov = std::get_if<protocol::Overlay>(&f);
+      return ov && (redraw ? ov->curves.size() > 1 : ov->curves.empty());
+    });
+  }
+  ::close(viewer.fd);
+  std::sort(ms.begin(), ms.end());
+  state.counters["pen_up_to_curve_overlay_median_ms"] = ms.empty() ? 0.0 : ms[ms.size() / 2];
+}
+BENCHMARK(BM_PenUpToCurveOverlay)->Arg(0)->Arg(1)->UseManualTime()->Iterations(10)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
