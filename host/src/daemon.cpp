@@ -284,7 +284,10 @@ struct Daemon::Impl {
   void handle(const Gesture& g) {
     const core::Scene& scene = session_->scene();
     const core::Mode mode = session_->mode();
-    if (!std::holds_alternative<gesture::DragMove>(g) && !std::holds_alternative<gesture::Tap>(g)) sync_view();
+    // Only before what reads the view: an undo must take back the user's last operation, not a view.
+    if (std::holds_alternative<gesture::Draw>(g) || std::holds_alternative<gesture::Erase>(g) ||
+        std::holds_alternative<gesture::Drag>(g))
+      sync_view();
     const core::View& view = session_->view();
     if (auto* d = std::get_if<gesture::Draw>(&g)) {
       if (mode == core::Mode::contour)
@@ -424,6 +427,7 @@ struct Daemon::Impl {
   /// The complete button and command outside contour mode: the selected curve becomes a cylinder
   /// (seed §5.1.3), a selected blob merges with its parent (seed §4.4), one step per press.
   void complete_part() {
+    sync_view();  // a merge attaches by what the view sees (seed §4.3.2)
     const core::PartId id = session_->selected();
     if (id == core::kNoPart || !session_->scene().contains(id)) return status("select a curve or a blob to complete");
     const core::Part& part = session_->scene().part(id);

@@ -575,5 +575,27 @@ TEST(Daemon, CurvesModeAtThePenMakesATailThatMergesWithTheBody) {
   expect_tail_session(run, ops, {T::body(), T::seen(front), T::seen(side), {tap}, ring}, side, facing, viewer.frames);
 }
 
+// An orbit enters the session only with a stroke drawn in it: the pen's undo after an orbit takes
+// back the curve, not a view.
+TEST(Daemon, ThePensUndoAfterAnOrbitTakesBackTheCurve) {
+  replay::SynthOptions barrel;
+  barrel.barrel_strokes = {0};
+  const core::Sketch tap = one_stroke({{60, 60}, {61, 60}});
+  LiveDaemon run("inkshape_orbit_undo_", 0,
+                 {replay::synthesize_trace(one_stroke(TailAtThePen::seen({}))), replay::synthesize_trace(tap, barrel)},
+                 std::chrono::milliseconds(-1), "undo", "curves");
+  ASSERT_TRUE(run.started);
+  test::TestViewer viewer(run.options.socket);
+  run.source->release();
+  ASSERT_EQ(wait_for_operations(run, 2).size(), 2u);
+  ASSERT_TRUE(viewer.send(camera_frame(turned(40).view.rotation)));
+  ASSERT_TRUE(viewer.read_until([](const auto& f) { return status_says(f, "next stroke: redraw curve 1"); }));
+  run.source->release();  // the barrel clicked: undo
+  const std::vector<core::Operation> ops = wait_for_operations(run, 3);
+  run.daemon->shutdown();
+  EXPECT_EQ(names(ops), (std::vector<std::string>{"mode", "curve", "undo"}));
+  EXPECT_EQ(core::replay_session(core::parse_session_json(run.session())).scene().size(), 0u);
+}
+
 }  // namespace
 }  // namespace inkshape::host
