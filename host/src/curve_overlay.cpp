@@ -69,13 +69,14 @@ void add_section_square(const std::vector<Eigen::Vector3d>& world, std::size_t i
 
 // seed §5.1.1-5.1.2.
 protocol::Overlay curve_overlay(const core::Scene& scene, core::PartId id, const core::Camera& camera,
-                                const std::optional<CurvePoint>& section_at) {
+                                const std::optional<CurvePoint>& section_at,
+                                const std::vector<Eigen::Vector3d>* moved) {
   protocol::Overlay ov;
   if (id == core::kNoPart || !scene.contains(id) || !scene.part(id).curve()) return ov;
   const std::vector<Eigen::Vector3d> world = core::world_curve(scene, id);
   const core::Camera& drawn_in = scene.part(id).curve()->drawn_in;
   if (degrees_between(drawn_in, camera) >= 1) add_epipolar_lines(world, drawn_in, camera, ov);
-  add_projected(world, camera, overlay_label::curve, ov);
+  add_projected(moved ? *moved : world, camera, overlay_label::curve, ov);
   if (section_at && section_at->part == id && section_at->point >= 0 &&
       static_cast<std::size_t>(section_at->point) < world.size())
     add_section_square(world, static_cast<std::size_t>(section_at->point), camera, ov);

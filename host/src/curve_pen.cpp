@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "inkshape/core/curves/curve_edits.h"
 #include "inkshape/core/scene/curve_operations.h"
 #include "inkshape/core/scene/curve_parts.h"
 
@@ -29,6 +30,11 @@ std::pair<int, double> nearest_point(const core::Scene& scene, core::PartId id, 
 
 bool is_curve(const core::Scene& scene, core::PartId id) {
   return id != core::kNoPart && scene.contains(id) && scene.part(id).curve() != nullptr;
+}
+
+/// An end point moves alone; an interior one shears (seed §5.1.2).
+bool is_end(const core::Scene& scene, const CurvePoint& p) {
+  return p.point == 0 || p.point + 1 == static_cast<int>(core::curve_payload(scene, p.part).points.size());
 }
 
 }  // namespace
@@ -83,9 +89,17 @@ core::Operation curve_stroke_operation(const NextCurveStroke& next, core::Stroke
 }
 
 core::Operation curve_drag_operation(const core::Session& session, const CurvePoint& p, const Eigen::Vector2d& to) {
-  const int last = static_cast<int>(core::curve_payload(session.scene(), p.part).points.size()) - 1;
-  if (p.point == 0 || p.point == last) return core::op::MovePoint{p.part, p.point, -1, to};
+  if (is_end(session.scene(), p)) return core::op::MovePoint{p.part, p.point, -1, to};
   return core::op::Shear{p.part, p.point, to};
+}
+
+std::vector<Eigen::Vector3d> dragged_curve(const core::Scene& scene, const CurvePoint& p, const core::Camera& camera,
+                                           const Eigen::Vector2d& to) {
+  const std::vector<Eigen::Vector3d> world = core::world_curve(scene, p.part);
+  const core::Camera& drawn_in = core::curve_payload(scene, p.part).drawn_in;
+  const auto i = static_cast<std::size_t>(p.point);
+  if (is_end(scene, p)) return core::move_along_sight_lines(world, drawn_in, camera, i, i, i, to);
+  return core::shear_curve(world, drawn_in, camera, i, to);
 }
 
 }  // namespace inkshape::host

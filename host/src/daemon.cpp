@@ -302,8 +302,10 @@ struct Daemon::Impl {
     } else if (auto* t = std::get_if<gesture::Tap>(&g)) {
       if (mode == core::Mode::curves) pick_section_point({t->x, t->y});
     } else if (auto* m = std::get_if<gesture::DragMove>(&g)) {
-      // Contour mode: the barrel held on a handle drags its control point (seed §3.8).
+      // Contour mode: the barrel held on a handle drags its control point (seed §3.8); curves mode:
+      // on a curve, its edit shows as the pen moves (seed §5.1.2).
       if (mode == core::Mode::contour) drag_handle({m->x0, m->y0}, {m->x, m->y}, DragPhase::moving);
+      if (mode == core::Mode::curves) preview_curve_drag({m->x0, m->y0}, {m->x, m->y});
     } else if (auto* drag = std::get_if<gesture::Drag>(&g)) {
       const bool handle = (mode == core::Mode::contour &&
                            drag_handle({drag->x0, drag->y0}, {drag->x1, drag->y1}, DragPhase::released)) ||
@@ -323,6 +325,8 @@ struct Daemon::Impl {
       choose_alternative("next");
     else if (std::holds_alternative<gesture::DragCancelled>(g) && drag_)
       end_drag(false);
+    else if (std::holds_alternative<gesture::DragCancelled>(g))
+      end_curve_drag();
   }
 
   void handle_requests() {
@@ -418,10 +422,35 @@ struct Daemon::Impl {
   /// Curves mode's barrel drag that began on a curve: an interior point shears it, an end point
   /// moves (seed §5.1.2). False when it began off every curve.
   bool drag_curve(const Eigen::Vector2d& from, const Eigen::Vector2d& to) {
-    const std::optional<CurvePoint> p = curve_point_at(session_->scene(), session_->selected(), camera_now(), from);
+    const std::optional<CurvePoint> p = curve_drag_ ? curve_drag_->point : curve_at(from);
+    end_curve_drag();
     if (!p) return false;
     apply(curve_drag_operation(*session_, *p, to));
     return true;
+  }
+
+  std::optional<CurvePoint> curve_at(const Eigen::Vector2d& at) const {
+    return curve_point_at(session_->scene(), session_->selected(), camera_now(), at);
+  }
+
+  /// The curve as the barrel drag that began at `from` leaves it with the pen at `to`, in the
+  /// overlay; a position the edit refuses says why. The session changes when the tip lifts.
+  void preview_curve_drag(const Eigen::Vector2d& from, const Eigen::Vector2d& to) {
+    if (!curve_drag_) curve_drag_ = CurveDrag{curve_at(from)};
+    if (!curve_drag_->point) return;  // begun off the curves: a part's drag
+    const CurvePoint p = *curve_drag_->point;
+    try {
+      const std::vector<Eigen::Vector3d> moved = dragged_curve(session_->scene(), p, camera_now(), to);
+      curve_overlay_ = curve_overlay(session_->scene(), p.part, camera_now(), section_at_, &moved);
+      server_->publish(*curve_overlay_);
+    } catch (const std::exception& e) {
+      say(std::string("cannot move the curve so: ") + e.what());
+    }
+  }
+
+  void end_curve_drag() {
+    if (curve_drag_ && curve_drag_->point) curve_overlay_.reset();  // the preview goes
+    curve_drag_.reset();
   }
 
   /// The complete button and command outside contour mode: the selected curve becomes a cylinder
@@ -511,6 +540,7 @@ struct Daemon::Impl {
   /// Curves mode's overlay (docs/protocol.md, overlay): the selected curve, its epipolar lines once
   /// the view turns, the square a section is drawn on; sent when it changes.
   void publish_curve_overlay() {
+    if (curve_drag_ && curve_drag_->point) return;  // its preview shows
     protocol::Overlay ov = curve_overlay(session_->scene(), session_->selected(), camera_now(), section_at_);
     if (curve_overlay_ == ov) return;
     overlay_stale_ = true;  // contour mode sends its own again when it comes back
@@ -722,7 +752,11 @@ struct Daemon::Impl {
   std::optional<Eigen::Vector2d> no_handle_at_;                  // a drag that began here is not a handle's
   std::optional<core::Camera> camera_;                           // the viewer's, since it last orbited
   std::optional<CurvePoint> section_at_;                         // curves mode: a tap picked it for a section
-  std::optional<protocol::Overlay> curve_overlay_;               // curves mode: the overlay last sent
+  struct CurveDrag {
+    std::optional<CurvePoint> point;  // the curve point it began on, if any
+  };
+  std::optional<CurveDrag> curve_drag_;             // curves mode: a barrel drag in progress
+  std::optional<protocol::Overlay> curve_overlay_;  // curves mode: the overlay last sent
   std::string said_;         // what the operations of the work in hand had to say, for the status line
   bool input_over_ = false;  // the input has ended
   std::atomic<bool> stop_{false}, finished_{false};

@@ -96,5 +96,22 @@ TEST(CurveOverlay, ThePickedPointShowsTheSectionSquareNormalToTheCurve) {
   EXPECT_LT((mean - centre).norm(), 0.5);
 }
 
+// A drag's preview: the curve where the drag puts it, over the lines of where it was.
+TEST(CurveOverlay, APreviewShowsTheMovedCurveOverItsOwnLines) {
+  const CordScene s;
+  const core::Camera turned = fx::camera(0, 60);
+  std::vector<Eigen::Vector3d> moved = s.world;
+  for (auto& p : moved) p.z() += 0.3;
+  const protocol::Overlay ov = curve_overlay(s.scene, 1, turned, std::nullopt, &moved);
+  const protocol::Overlay still = curve_overlay(s.scene, 1, turned, std::nullopt);
+  const auto curve = with_label(ov, overlay_label::curve);
+  ASSERT_EQ(curve.size(), 1u);
+  for (std::size_t i = 0; i < moved.size(); ++i)
+    EXPECT_LT((at(curve[0]->points[i]) - turned.project(moved[i]).head<2>()).norm(), 1e-3);
+  EXPECT_EQ(with_label(ov, overlay_label::epipolar_line).size(), s.world.size());
+  for (std::size_t k = 0; k < s.world.size(); ++k)
+    EXPECT_EQ(*with_label(ov, overlay_label::epipolar_line)[k], *with_label(still, overlay_label::epipolar_line)[k]);
+}
+
 }  // namespace
 }  // namespace inkshape::host

@@ -83,5 +83,24 @@ TEST(CurvePen, StrokesAndDragsBecomeTheirOperations) {
   }
 }
 
+// The drag's preview is the edit the release makes (seed §5.1.2): the dragged point goes where the
+// pen is in the turned view, and no point moves in the view the curve was drawn in.
+TEST(CurvePen, ADraggedCurveFollowsThePenAlongItsSightLines) {
+  const core::Scene scene = cord_scene();
+  const std::vector<Eigen::Vector3d> world = core::world_curve(scene, 1);
+  const core::Camera front = fx::camera(0), turned = fx::camera(0, 50);
+  for (int i : {0, 25, static_cast<int>(world.size()) - 1}) {
+    const Eigen::Vector2d to = turned.project(world[static_cast<std::size_t>(i)]).head<2>() + Eigen::Vector2d(0, -30);
+    const std::vector<Eigen::Vector3d> moved = dragged_curve(scene, {1, i}, turned, to);
+    ASSERT_EQ(moved.size(), world.size());
+    EXPECT_LT((turned.project(moved[static_cast<std::size_t>(i)]).head<2>() - to).norm(), 1e-6) << i;
+    double still = 0;
+    for (std::size_t k = 0; k < world.size(); ++k)
+      still = std::max(still, (front.project(moved[k]) - front.project(world[k])).head<2>().norm());
+    EXPECT_LT(still, 1e-6) << i;
+  }
+  EXPECT_THROW(dragged_curve(scene, {1, 25}, front, {500, 300}), std::exception);  // no lines to move along
+}
+
 }  // namespace
 }  // namespace inkshape::host

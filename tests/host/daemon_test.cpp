@@ -597,5 +597,48 @@ TEST(Daemon, ThePensUndoAfterAnOrbitTakesBackTheCurve) {
   EXPECT_EQ(core::replay_session(core::parse_session_json(run.session())).scene().size(), 0u);
 }
 
+// seed §5.1.2's shear at the pen: after the view turned, a barrel drag from the middle of the curve
+// shows the sheared curve as the pen moves, and the lift makes it one shear of the session.
+TEST(Daemon, ABarrelDragShearsTheCurveAndShowsItAsThePenMoves) {
+  const core::Camera front{}, side = turned(40);
+  const std::vector<Eigen::Vector2d> drawn = TailAtThePen::seen(front);
+  const Eigen::Vector2d from = side.project(front.on_view_plane(drawn[20])).head<2>();
+  std::vector<Eigen::Vector2d> drag;
+  for (int k = 0; k <= 10; ++k) drag.push_back(from + Eigen::Vector2d(0, -4.0 * k));
+  replay::SynthOptions barrel;
+  barrel.barrel_strokes = {0};
+  LiveDaemon run("inkshape_shear_", 0,
+                 {replay::synthesize_trace(one_stroke(drawn)), replay::synthesize_trace(one_stroke(drag), barrel)},
+                 std::chrono::milliseconds(-1), "drag", "curves");
+  ASSERT_TRUE(run.started);
+  test::TestViewer viewer(run.options.socket);
+  run.source->release();
+  ASSERT_EQ(wait_for_operations(run, 2).size(), 2u);
+  ASSERT_TRUE(viewer.send(camera_frame(side.view.rotation)));
+  ASSERT_TRUE(viewer.read_until([](const auto& f) { return status_says(f, "next stroke: redraw curve 1"); }));
+  const protocol::Overlay before =
+      std::get<protocol::Overlay>(*std::find_if(viewer.frames.rbegin(), viewer.frames.rend(),
+                                                [](const auto& f) { return overlay_with(f, overlay_label::curve); }));
+  run.source->release();
+  const std::vector<core::Operation> ops = wait_for_operations(run, 4);
+  ASSERT_EQ(names(ops), (std::vector<std::string>{"mode", "curve", "view", "shear"}));
+  ASSERT_TRUE(viewer.read_until(is_scene_end));
+  run.daemon->shutdown();
+  // A preview came before the shear: the curve moved, with the lines it moves along.
+  const auto previews = std::count_if(viewer.frames.begin(), viewer.frames.end(), [&](const protocol::Frame& f) {
+    const protocol::Overlay* ov = overlay_with(f, overlay_label::curve);
+    return ov && !(*ov == before) && count_label(*ov, overlay_label::epipolar_line) > 0;
+  });
+  EXPECT_GE(previews, 1);
+  const auto& shear = std::get<core::op::Shear>(ops[3]);
+  core::Session drawn_curve;
+  for (std::size_t i = 0; i < 3; ++i) drawn_curve.apply(ops[i]);
+  const auto points = core::world_curve(drawn_curve.scene(), 1);
+  ASSERT_LT(static_cast<std::size_t>(shear.point), points.size());
+  // The point the drag began on, and where the pen lifted (the tablet's resolution).
+  EXPECT_LT((side.project(points[static_cast<std::size_t>(shear.point)]).head<2>() - from).norm(), kCurvePickRadius);
+  EXPECT_LT((shear.to - drag.back()).norm(), 1.0);
+}
+
 }  // namespace
 }  // namespace inkshape::host

@@ -17,8 +17,10 @@ inline constexpr double kSectionSquareHalf = 0.35;
 /// (label curve) and, once the view has turned from the one it was last drawn in, each of its
 /// points' epipolar line clipped to the canvas (label epipolar_line): the lines its redraw follows.
 /// With a point picked for a section, the square of the plane normal to the curve there (label
-/// section_plane, seed §5.1.2's gray square). Empty when `id` is not a curve.
+/// section_plane, seed §5.1.2's gray square). With `moved`, the curve shows at those world points
+/// instead (a drag's preview), over the lines it moves along. Empty when `id` is not a curve.
 protocol::Overlay curve_overlay(const core::Scene& scene, core::PartId id, const core::Camera& camera,
-                                const std::optional<CurvePoint>& section_at);
+                                const std::optional<CurvePoint>& section_at,
+                                const std::vector<Eigen::Vector3d>* moved = nullptr);
 
 }  // namespace inkshape::host

@@ -56,4 +56,9 @@ core::Operation curve_stroke_operation(const NextCurveStroke& next, core::Stroke
 /// shears the curve, with its ends fixed; an end point moves alone.
 core::Operation curve_drag_operation(const core::Session& session, const CurvePoint& p, const Eigen::Vector2d& to);
 
+/// The curve's world points as that drag, seen in `camera`, leaves them: the same edit, for the
+/// preview while the pen moves. Throws as the edits do (views too alike, a shear without a plane).
+std::vector<Eigen::Vector3d> dragged_curve(const core::Scene& scene, const CurvePoint& p, const core::Camera& camera,
+                                           const Eigen::Vector2d& to);
+
 }  // namespace inkshape::host
