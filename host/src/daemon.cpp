@@ -235,6 +235,8 @@ struct Daemon::Impl {
   // Applies one operation; a failure is logged and shown, and the daemon goes on. What the
   // operation has to say (a contour drawing's completion) goes to the status line.
   bool apply(const core::Operation& op) {
+    // An undo or redo may take the tapped curve point away, or change what it is.
+    if (std::holds_alternative<core::op::Undo>(op) || std::holds_alternative<core::op::Redo>(op)) section_at_.reset();
     try {
       const core::OperationResult r = session_->apply(op);
       log_(LogLevel::info, r.operation + " (" + std::to_string(static_cast<int>(r.milliseconds)) + " ms)" +
@@ -658,6 +660,8 @@ struct Daemon::Impl {
       if (o_.archive_keep > 0) export_scene({}, archived, {"scene-" + stamp + ".glb"}, true);
     }
     session_ = std::make_unique<core::Session>(session_options_);
+    section_at_.reset();
+    curve_drag_.reset();
     publish_changes(false);
     char idle_s[32];
     std::snprintf(idle_s, sizeof idle_s, "%g", o_.idle_reset_s);
