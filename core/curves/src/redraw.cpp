@@ -157,10 +157,12 @@ RedrawnCurve redraw_curve(const std::vector<Eigen::Vector3d>& curve, const Camer
   if (stroke.size() < 2) throw InvalidInput("a redraw stroke needs at least two points");
   if (curve.empty()) throw InvalidInput("there is no curve to redraw");
   const std::vector<EpipolarLine> lines = epipolar_lines(curve, previous, current);
-  const std::vector<Eigen::Vector2d> fine = resampled(stroke, o.stroke_spacing_px);
-  if (o.matching == RedrawMatching::seed) return moved(curve, previous, current, seed_matches(lines, fine));
-  // The stroke may run either way along the curve: both are tried, the one matching more is kept.
-  std::vector<std::vector<Crossing>> cand = crossings(lines, fine);
+  if (o.matching == RedrawMatching::seed)
+    return moved(curve, previous, current, seed_matches(lines, resampled(stroke, o.stroke_spacing_px)));
+  // A line crosses a straight segment where it crosses its pieces: the monotone matching takes the
+  // stroke as drawn (resampling it would only multiply the work). The stroke may run either way
+  // along the curve: both are tried, the one matching more is kept.
+  std::vector<std::vector<Crossing>> cand = crossings(lines, stroke);
   ChainEnd forward_score, backward_score;
   auto forward = monotone_matches(cand, o.window, forward_score);
   for (auto& line : cand)

@@ -24,7 +24,7 @@ enum class RedrawMatching {
 
 struct RedrawOptions {
   RedrawMatching matching = RedrawMatching::monotone;
-  double stroke_spacing_px = 1.0;  // the stroke is resampled this fine before matching
+  double stroke_spacing_px = 1.0;  // seed matching: the stroke is resampled this fine first
   int window = 64;                 // monotone: a match may follow one this many points back at most
 };
 
