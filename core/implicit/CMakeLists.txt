@@ -2,4 +2,5 @@
 # polygonizer.
 inkshape_core_folder(implicit
   SOURCES src/variational_implicit.cpp src/centre_selection.cpp src/polygonizer.cpp
-  PUBLIC inkshape::core_geometry)
+  PUBLIC inkshape::core_geometry
+  PRIVATE Threads::Threads)

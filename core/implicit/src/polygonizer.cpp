@@ -4,8 +4,10 @@
 #include <cmath>
 #include <cstdint>
 #include <deque>
+#include <thread>
 #include <unordered_map>
 #include <unordered_set>
+#include <vector>
 
 namespace inkshape::core {
 
@@ -28,6 +30,10 @@ struct EdgeKeyHash {
 
 // The six tetrahedra of the Kuhn triangulation of the unit cube: 0 -> e_a -> e_a + e_b -> (1,1,1)
 // for each permutation (a, b, c) of the axes. Corner index = x + 2y + 4z.
+/// A corner exactly on the surface would make the piecewise-linear level set singular: nudge it
+/// outside (docs/implicit_surfaces.md §3, step 3). NaN (far outside the data) counts as outside too.
+double nudged(double v) { return (v == 0.0 || std::isnan(v)) ? 1e-12 : v; }
+
 constexpr std::array<std::array<int, 4>, 6> kTets = {{
     {0, 1, 3, 7},  // x, y, z
     {0, 1, 5, 7},  // x, z, y
@@ -52,6 +58,7 @@ class Polygonizer {
       queue_.pop_front();
       polygonize_cube(c);
     }
+    refine_vertices();
     out_.cells_visited = visited_.size();
     return std::move(out_);
   }
@@ -64,10 +71,7 @@ class Polygonizer {
 
   double eval(const Eigen::Vector3d& p) {
     ++out_.field_evaluations;
-    const double v = f_.value(p);
-    // A corner exactly on the surface would make the piecewise-linear level set singular: nudge it
-    // outside (docs/implicit_surfaces.md §3, step 3). NaN (far outside the data) counts as outside too.
-    return (v == 0.0 || std::isnan(v)) ? 1e-12 : v;
+    return nudged(f_.value(p));
   }
 
   double corner(std::int64_t i, std::int64_t j, std::int64_t k) {
@@ -150,18 +154,53 @@ class Polygonizer {
     const auto key = std::make_pair(ka, kb);
     auto it = edges_.find(key);
     if (it != edges_.end()) return it->second;
-    // Illinois regula falsi on [pa, pb], the root bracketed by the signs of va and vb; it stops
-    // when the distance to the root, estimated from the local slope, is below the tolerance.
+    // Placed on the surface by refine_vertices once the walk is done: the walk needs only the
+    // corners' signs, and the vertices' roots are independent of each other.
+    const auto index = static_cast<std::uint32_t>(out_.mesh.positions.size());
+    out_.mesh.positions.push_back(pa);
+    out_.mesh.normals.push_back(Eigen::Vector3d::UnitZ());
+    edges_on_.push_back({pa, pb, va, vb});
+    edges_.emplace(key, index);
+    return index;
+  }
+
+  /// Each vertex's root on its lattice edge, and its normal, split over threads in contiguous
+  /// runs: every vertex is computed alone, so the mesh is the same whatever the thread count.
+  void refine_vertices() {
+    const std::size_t n = edges_on_.size();
+    const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
+    const unsigned threads =
+        n < 4096 ? 1u : std::min<unsigned>(o_.threads > 0 ? static_cast<unsigned>(o_.threads) : hardware, 8u);
+    std::vector<std::size_t> evaluations(threads, 0);
+    auto run = [&](unsigned t) {
+      for (std::size_t i = n * t / threads; i < n * (t + 1) / threads; ++i) evaluations[t] += refine_vertex(i);
+    };
+    std::vector<std::thread> pool;
+    for (unsigned t = 1; t < threads; ++t) pool.emplace_back(run, t);
+    run(0);
+    for (std::thread& t : pool) t.join();
+    for (std::size_t e : evaluations) out_.field_evaluations += e;
+  }
+
+  /// Illinois regula falsi on the vertex's edge [pa, pb], the root bracketed by the signs of va and
+  /// vb; it stops when the distance to the root, estimated from the local slope, is below the
+  /// tolerance. The normal is the gradient's direction there. Returns the field evaluations made.
+  std::size_t refine_vertex(std::size_t index) {
+    const auto& [pa, pb, va, vb] = edges_on_[index];
     const double len = (pb - pa).norm();
     const double tol = o_.tolerance * o_.cell_size;
     double ta = 0.0, tb = 1.0, fa = va, fb = vb;
     double t = fa / (fa - fb);
     int side = 0;
-    for (int step = 0; step < o_.refine_steps; ++step) {
+    std::size_t evaluations = 1;
+    for (int step = 0; step < o_.refine_steps; ++step, ++evaluations) {
       t = (ta * fb - tb * fa) / (fb - fa);
-      const double ft = eval(pa + t * (pb - pa));
+      const double ft = nudged(f_.value(pa + t * (pb - pa)));
       const double slope = std::abs(fb - fa) / ((tb - ta) * len);
-      if (std::abs(ft) <= tol * slope) break;
+      if (std::abs(ft) <= tol * slope) {
+        ++evaluations;
+        break;
+      }
       if ((ft < 0) == (fa < 0)) {
         ta = t;
         fa = ft;
@@ -176,15 +215,12 @@ class Polygonizer {
     }
     const Eigen::Vector3d p = pa + t * (pb - pa);
     Eigen::Vector3d g;
-    ++out_.field_evaluations;
     f_.value_and_gradient(p, g);
     const double gn = g.norm();
-    const auto index = static_cast<std::uint32_t>(out_.mesh.positions.size());
-    out_.mesh.positions.push_back(p);
-    out_.mesh.normals.push_back(gn > 0 ? Eigen::Vector3d(g / gn)
-                                       : Eigen::Vector3d((pb - pa).normalized() * (vb > va ? 1 : -1)));
-    edges_.emplace(key, index);
-    return index;
+    out_.mesh.positions[index] = p;
+    out_.mesh.normals[index] =
+        gn > 0 ? Eigen::Vector3d(g / gn) : Eigen::Vector3d((pb - pa).normalized() * (vb > va ? 1 : -1));
+    return evaluations;
   }
 
   void polygonize_cube(const std::array<std::int64_t, 3>& c) {
@@ -253,6 +289,11 @@ class Polygonizer {
   std::unordered_map<Key, double> values_;
   std::unordered_map<std::pair<Key, Key>, std::uint32_t, EdgeKeyHash> edges_;
   std::unordered_set<Key> visited_;
+  struct EdgeOfVertex {
+    Eigen::Vector3d pa, pb;
+    double va, vb;
+  };
+  std::vector<EdgeOfVertex> edges_on_;  // per vertex, the lattice edge its root lies on
   std::deque<std::array<std::int64_t, 3>> queue_;
   Polygonization out_;
 };

@@ -102,5 +102,27 @@ TEST(Polygonizer, BoundsStopARunawaySurface) {
   EXPECT_FALSE(mesh_topology(p.mesh).closed);
 }
 
+// The vertices are placed on the surface by several threads: the mesh is the same, bit for bit,
+// whatever their number, and every vertex lies on the surface.
+TEST(Polygonizer, TheMeshDoesNotDependOnTheThreadCount) {
+  const Eigen::Vector3d seed(1.0, 0.0, 0.0);
+  PolygonizeOptions o;
+  o.cell_size = 0.04;  // enough vertices to be split
+  o.threads = 1;
+  const Polygonization one = polygonize(sphere_field({0, 0, 0}, 1.0), std::span(&seed, 1), o);
+  ASSERT_GT(one.mesh.positions.size(), 8000u);
+  for (int threads : {2, 3, 8}) {
+    o.threads = threads;
+    const Polygonization many = polygonize(sphere_field({0, 0, 0}, 1.0), std::span(&seed, 1), o);
+    EXPECT_EQ(many.mesh.positions, one.mesh.positions) << threads;
+    EXPECT_EQ(many.mesh.normals, one.mesh.normals) << threads;
+    EXPECT_EQ(many.mesh.triangles, one.mesh.triangles) << threads;
+    EXPECT_EQ(many.field_evaluations, one.field_evaluations) << threads;
+  }
+  double worst = 0;
+  for (const Eigen::Vector3d& p : one.mesh.positions) worst = std::max(worst, std::abs(p.norm() - 1.0));
+  EXPECT_LT(worst, 1e-3 * o.cell_size * 2);
+}
+
 }  // namespace
 }  // namespace inkshape::core

@@ -10,16 +10,20 @@
 
 namespace inkshape::core {
 
-/// A scalar field with its gradient, negative inside.
+/// A scalar field with its gradient, negative inside. polygonize calls it from several threads at
+/// once: it must be a pure function of its argument.
 struct ScalarField {
   std::function<double(const Eigen::Vector3d&)> value;
   std::function<double(const Eigen::Vector3d&, Eigen::Vector3d&)> value_and_gradient;
 };
 
 struct PolygonizeOptions {
-  double cell_size = 0.1;             // lattice spacing, world units
-  int refine_steps = 12;              // at most this many root refinements along a lattice edge
-  double tolerance = 1e-3;            // ... stopping within this fraction of a cell of the surface
+  double cell_size = 0.1;   // lattice spacing, world units
+  int refine_steps = 12;    // at most this many root refinements along a lattice edge
+  double tolerance = 1e-3;  // ... stopping within this fraction of a cell of the surface
+  /// Threads that place the vertices on the surface (0: one per core, at most 8); the mesh does not
+  /// depend on it. The field is then called from several threads at once.
+  int threads = 0;
   std::size_t max_cells = 4'000'000;  // guard against runaway surfaces
   /// Cells are not visited outside this box (world units); empty box = no limit but max_cells.
   Eigen::Vector3d bounds_min = Eigen::Vector3d::Constant(-1e9);
