@@ -4,10 +4,11 @@
 #include <cmath>
 #include <cstdint>
 #include <deque>
-#include <thread>
 #include <unordered_map>
 #include <unordered_set>
 #include <vector>
+
+#include "parallel_runs.h"
 
 namespace inkshape::core {
 
@@ -168,17 +169,11 @@ class Polygonizer {
   /// runs: every vertex is computed alone, so the mesh is the same whatever the thread count.
   void refine_vertices() {
     const std::size_t n = edges_on_.size();
-    const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
-    const unsigned threads =
-        n < 4096 ? 1u : std::min<unsigned>(o_.threads > 0 ? static_cast<unsigned>(o_.threads) : hardware, 8u);
-    std::vector<std::size_t> evaluations(threads, 0);
-    auto run = [&](unsigned t) {
-      for (std::size_t i = n * t / threads; i < n * (t + 1) / threads; ++i) evaluations[t] += refine_vertex(i);
-    };
-    std::vector<std::thread> pool;
-    for (unsigned t = 1; t < threads; ++t) pool.emplace_back(run, t);
-    run(0);
-    for (std::thread& t : pool) t.join();
+    const unsigned threads = n < 4096 ? 1u : static_cast<unsigned>(std::max(0, o_.threads));
+    std::vector<std::size_t> evaluations(8, 0);
+    parallel_runs(n, threads, [&](unsigned t, std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) evaluations[t] += refine_vertex(i);
+    });
     for (std::size_t e : evaluations) out_.field_evaluations += e;
   }
 

@@ -67,11 +67,13 @@ VariationalImplicit VariationalImplicit::fit(const std::vector<Constraint>& cons
         "the constraints lie in one plane (or on a line): the thin-plate system is singular; "
         "inflation needs points off the drawing plane");
 
-  // P = Q [R; 0]. With lambda = Q2 y (so P^T lambda = 0): (Q2^T A Q2) y = Q2^T f, and R c = Q1^T (f - A lambda).
+  // P = Q [R; 0]. With lambda = Q [0; y] (so P^T lambda = 0), Q^T f = (Q^T A Q) [0; y] + [R c; 0]:
+  // the lower rows give (Q2^T A Q2) y = Q2^T f, the upper four R c = Q1^T f - (Q1^T A Q2) y.
   Eigen::HouseholderQR<Eigen::MatrixXd> qr(p);
-  // Q^T A Q in place (no n x n temporaries: at a few thousand centres the copies, not the
-  // arithmetic, dominated), then an in-place Cholesky of its lower-right block.
-  Eigen::MatrixXd qtaq = a;
+  // Q^T A Q in place of A (no n x n copies: at a few thousand centres the copies and their page
+  // faults, not the arithmetic, dominated), then an in-place Cholesky of its lower-right block;
+  // the upper-right block, which the Cholesky leaves alone, gives c.
+  Eigen::MatrixXd& qtaq = a;
   qtaq.applyOnTheLeft(qr.householderQ().transpose());
   qtaq.applyOnTheRight(qr.householderQ());
   Eigen::VectorXd qtf = f;
@@ -82,12 +84,12 @@ VariationalImplicit VariationalImplicit::fit(const std::vector<Constraint>& cons
   if (llt.info() != Eigen::Success)
     throw NumericalFailure(
         "the thin-plate system is not positive definite on the constraint space (coincident constraints?)");
+  const Eigen::VectorXd y = llt.solve(qtf.tail(m));
   Eigen::VectorXd lambda = Eigen::VectorXd::Zero(n);
-  lambda.tail(m) = llt.solve(qtf.tail(m));
+  lambda.tail(m) = y;
   lambda.applyOnTheLeft(qr.householderQ());
-  Eigen::VectorXd rhs = f - a * lambda;
-  rhs.applyOnTheLeft(qr.householderQ().transpose());
-  const Eigen::Vector4d c = qr.matrixQR().topLeftCorner(4, 4).triangularView<Eigen::Upper>().solve(rhs.head(4));
+  const Eigen::Vector4d rhs = qtf.head(4) - qtaq.topRightCorner(4, m) * y;
+  const Eigen::Vector4d c = qr.matrixQR().topLeftCorner(4, 4).triangularView<Eigen::Upper>().solve(rhs);
   if (!lambda.allFinite() || !c.allFinite()) throw NumericalFailure("the thin-plate solve produced non-finite weights");
 
   // Back to world coordinates: |q - q_j|^3 = |x - c_j|^3 / s^3 and c'.q = (c'/s).x - (c'/s).m.
@@ -102,7 +104,17 @@ VariationalImplicit VariationalImplicit::fit(const std::vector<Constraint>& cons
   return out;
 }
 
-double VariationalImplicit::value(const Eigen::Vector3d& x) const {
+// The field's two hot loops are built twice on x86-64 (GCC function multiversioning), for AVX2 and
+// for the baseline, and the loader picks the one the CPU runs: four lanes instead of two, about a
+// third off a polygonization. The clones sum in different orders, so two CPUs may differ in the
+// last bits; one machine always gives the same result.
+#if defined(__x86_64__) && defined(__GNUC__)
+#define INKSHAPE_FIELD_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define INKSHAPE_FIELD_CLONES
+#endif
+
+INKSHAPE_FIELD_CLONES double VariationalImplicit::value(const Eigen::Vector3d& x) const {
   const double px = x.x(), py = x.y(), pz = x.z();
   const std::size_t n = weights_.size();
   const double* cx = cx_.data();
@@ -121,7 +133,8 @@ double VariationalImplicit::value(const Eigen::Vector3d& x) const {
   return sum + a_.dot(x) + b_;
 }
 
-double VariationalImplicit::value_and_gradient(const Eigen::Vector3d& x, Eigen::Vector3d& gradient) const {
+INKSHAPE_FIELD_CLONES double VariationalImplicit::value_and_gradient(const Eigen::Vector3d& x,
+                                                                     Eigen::Vector3d& gradient) const {
   const double px = x.x(), py = x.y(), pz = x.z();
   const std::size_t n = weights_.size();
   double sum = 0.0, gx = 0.0, gy = 0.0, gz = 0.0;

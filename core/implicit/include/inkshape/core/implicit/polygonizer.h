@@ -21,7 +21,7 @@ struct PolygonizeOptions {
   double cell_size = 0.1;   // lattice spacing, world units
   int refine_steps = 12;    // at most this many root refinements along a lattice edge
   double tolerance = 1e-3;  // ... stopping within this fraction of a cell of the surface
-  /// Threads that place the vertices on the surface (0: one per core, at most 8); the mesh does not
+  /// Threads that place the vertices on the surface (0: one per core; at most 8); the mesh does not
   /// depend on it. The field is then called from several threads at once.
   int threads = 0;
   std::size_t max_cells = 4'000'000;  // guard against runaway surfaces
