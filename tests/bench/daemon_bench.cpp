@@ -334,7 +334,8 @@ void BM_HandleDragToSurface(benchmark::State& state) {
     Clock::time_point sent;
     for (int b = 0; b < burst; ++b, ++k) {
       if (b > 0) std::this_thread::sleep_for(std::chrono::milliseconds(5));
-      last = h.position + Eigen::Vector2d(1 + k % 6, -(k % 4));
+      // Unique to each send: an overlay of an earlier one, still unread, is not taken for it.
+      last = h.position + Eigen::Vector2d(1 + k % 6 + 0.01 * k, -(k % 4));
       sent = Clock::now();
       viewer.send(protocol::HandleDrag{static_cast<float>(h.position.x()), static_cast<float>(h.position.y()),
                                        static_cast<float>(last.x()), static_cast<float>(last.y()),
