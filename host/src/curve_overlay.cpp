@@ -75,7 +75,7 @@ protocol::Overlay curve_overlay(const core::Scene& scene, core::PartId id, const
   if (id == core::kNoPart || !scene.contains(id) || !scene.part(id).curve()) return ov;
   const std::vector<Eigen::Vector3d> world = core::world_curve(scene, id);
   const core::Camera& drawn_in = scene.part(id).curve()->drawn_in;
-  if (degrees_between(drawn_in, camera) >= 1) add_epipolar_lines(world, drawn_in, camera, ov);
+  if (degrees_between(drawn_in, camera) >= kLinesMinDegrees) add_epipolar_lines(world, drawn_in, camera, ov);
   add_projected(moved ? *moved : world, camera, overlay_label::curve, ov);
   if (section_at && section_at->part == id && section_at->point >= 0 &&
       static_cast<std::size_t>(section_at->point) < world.size())

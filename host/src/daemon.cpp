@@ -413,10 +413,9 @@ struct Daemon::Impl {
   /// Curves mode's tap: on a curve, picks the point a section is drawn at (its plane shows in the
   /// overlay, seed §5.1.2); elsewhere, selects what is there (nothing: the next stroke is a new curve).
   void pick_section_point(const Eigen::Vector2d& at) {
-    const core::Camera camera = camera_now();
-    section_at_ = curve_point_at(session_->scene(), session_->selected(), camera, at);
+    section_at_ = curve_at(at);
     const core::PartId id =
-        section_at_ ? section_at_->part : core::part_at(session_->scene(), camera.view, at.x(), at.y());
+        section_at_ ? section_at_->part : core::part_at(session_->scene(), camera_now().view, at.x(), at.y());
     if (id != session_->selected()) apply(core::op::Select{id});
     if (section_at_) say("turn the view to face the square, then draw the section");
   }

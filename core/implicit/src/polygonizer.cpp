@@ -29,12 +29,12 @@ struct EdgeKeyHash {
   }
 };
 
-// The six tetrahedra of the Kuhn triangulation of the unit cube: 0 -> e_a -> e_a + e_b -> (1,1,1)
-// for each permutation (a, b, c) of the axes. Corner index = x + 2y + 4z.
 /// A corner exactly on the surface would make the piecewise-linear level set singular: nudge it
 /// outside (docs/implicit_surfaces.md §3, step 3). NaN (far outside the data) counts as outside too.
 double nudged(double v) { return (v == 0.0 || std::isnan(v)) ? 1e-12 : v; }
 
+// The six tetrahedra of the Kuhn triangulation of the unit cube: 0 -> e_a -> e_a + e_b -> (1,1,1)
+// for each permutation (a, b, c) of the axes. Corner index = x + 2y + 4z.
 constexpr std::array<std::array<int, 4>, 6> kTets = {{
     {0, 1, 3, 7},  // x, y, z
     {0, 1, 5, 7},  // x, z, y
@@ -170,7 +170,7 @@ class Polygonizer {
   void refine_vertices() {
     const std::size_t n = edges_on_.size();
     const unsigned threads = n < 4096 ? 1u : static_cast<unsigned>(std::max(0, o_.threads));
-    std::vector<std::size_t> evaluations(8, 0);
+    std::vector<std::size_t> evaluations(kMaxRunThreads, 0);
     parallel_runs(n, threads, [&](unsigned t, std::size_t begin, std::size_t end) {
       for (std::size_t i = begin; i < end; ++i) evaluations[t] += refine_vertex(i);
     });
