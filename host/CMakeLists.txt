@@ -17,11 +17,17 @@ add_library(inkshape_host
   src/multi_pen_source.cpp
   src/hid_recording.cpp
   src/usbhid_dump.cpp
+  src/evdev_device.cpp
+  src/evdev_pen_state.cpp
+  src/evdev_reports.cpp
+  src/evdev_recording.cpp
   src/trace_pen_source.cpp
   src/device_access.cpp)
 add_library(inkshape::host ALIAS inkshape_host)
 target_include_directories(inkshape_host PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(inkshape_host PUBLIC inkshape::core_sketch inkshape::util PRIVATE inkshape_warnings)
+# libevdev for its event names (evdev recordings); the node itself is read in inkshape_host_evdev.
+target_link_libraries(inkshape_host PUBLIC inkshape::core_sketch inkshape::util PRIVATE inkshape_warnings
+  PkgConfig::LIBEVDEV)
 target_compile_definitions(inkshape_host PRIVATE INKSHAPE_QUIRKS_SOURCE_DIR="${INKSHAPE_SOURCE_DATA_DIR}/quirks")
 
 # The device side: hidapi (only hid_pen_source.cpp includes hidapi.h) and libusb control transfers.

@@ -3,6 +3,7 @@
 #include <map>
 #include <sstream>
 
+#include "inkshape/host/evdev_recording.h"
 #include "inkshape/host/recording.h"
 
 #include "text_lines.h"
@@ -136,6 +137,7 @@ TraceFormat detect_trace_format(std::string_view text_in) {
     if (line.starts_with("# EVEMU")) return TraceFormat::evemu;
     if (line.front() == '#') continue;
     ++checked;
+    if (line.starts_with("/dev/input/event")) return TraceFormat::evdev_dump;
     if (line.find(":STREAM") != std::string_view::npos || line.find(":DESCRIPTOR") != std::string_view::npos)
       return TraceFormat::usbhid_dump;
     if (line.starts_with("B:") || line.starts_with("A:")) return TraceFormat::evemu;
@@ -158,18 +160,30 @@ TraceFormat detect_trace_format(std::string_view text_in) {
   return checked == 0 ? TraceFormat::hid_recorder : TraceFormat::unknown;
 }
 
+namespace {
+
+/// A kernel event recording as the HID trace of its digitizer, its missing ranges guessed.
+Expected<Recording> evdev_trace(Expected<EvdevRecording> rec, const std::string& format) {
+  if (!rec) return make_error(format + " recording: " + rec.error().message);
+  guess_missing_axes(*rec);
+  if (!rec->device.x || !rec->device.y)
+    return make_error("the node of this " + format + " recording sends no ABS_X and ABS_Y: not a pen");
+  return evdev_to_hid_recording(*rec);
+}
+
+}  // namespace
+
 Expected<Recording> parse_trace(std::string_view text) {
   switch (detect_trace_format(text)) {
     case TraceFormat::hid_recorder: return parse_hid_recording(text);
     case TraceFormat::usbhid_dump: return parse_usbhid_dump(text);
-    case TraceFormat::evemu:
-      return make_error(
-          "this is an evemu recording of kernel input events, not of HID reports; record the tablet with hid-recorder "
-          "or usbhid-dump");
+    case TraceFormat::evemu: return evdev_trace(parse_evemu(text), "evemu");
+    case TraceFormat::evdev_dump: return evdev_trace(parse_evdev_dump(text), "evdev-dump");
     case TraceFormat::unknown: break;
   }
   return make_error(
-      "unknown trace format: expected hid-recorder (R:/N:/I:/E: lines) or usbhid-dump (IFACE:STREAM blocks)");
+      "unknown trace format: expected hid-recorder (R:/N:/I:/E: lines), usbhid-dump (IFACE:STREAM blocks), evemu "
+      "(E: <time> <type> <code> <value>) or evdev-dump (/dev/input/eventN <time> EV_... lines)");
 }
 
 }  // namespace inkshape::host

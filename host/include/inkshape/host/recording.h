@@ -34,6 +34,8 @@ struct RecordedEvent {
 struct Recording {
   std::vector<RecordedDevice> devices;
   std::vector<RecordedEvent> events;
+  /// What the reader had to guess (an evdev axis without a range), for the caller to show.
+  std::vector<std::string> notes;
   double duration_s() const;
 };
 
@@ -52,10 +54,12 @@ std::string write_hid_recording(const Recording& recording);
 Expected<Recording> parse_usbhid_dump(std::string_view text);
 
 /// Which text format a trace is in, sniffed from its lines.
-enum class TraceFormat { hid_recorder, usbhid_dump, evemu, unknown };
+enum class TraceFormat { hid_recorder, usbhid_dump, evemu, evdev_dump, unknown };
 TraceFormat detect_trace_format(std::string_view text);
 
-/// Parses a trace of either supported format; evemu and unknown formats are a clear error.
+/// Parses a trace of any supported format. Kernel input event recordings (evemu, DIGImend's
+/// evdev-dump) become the HID trace of the digitizer they are presented as (evdev_recording.h);
+/// an unknown format is a clear error.
 Expected<Recording> parse_trace(std::string_view text);
 
 /// What replaces a recorded device's own identity when it is played or decoded.
