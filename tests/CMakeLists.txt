@@ -138,6 +138,10 @@ inkshape_test(host_tests
   host/evdev_pen_state_test.cpp
   host/evdev_reports_test.cpp
   host/evdev_recording_test.cpp
+  host/evdev_nodes_test.cpp
+  host/evdev_node_test.cpp
+  host/evdev_pen_source_test.cpp
+  host/tablet_nodes_test.cpp
   host/trace_pen_source_test.cpp)
 target_link_libraries(host_tests PRIVATE inkshape::host inkshape::host_hid inkshape::daemon inkshape::replay inkshape::core inkshape::device_proto)
 

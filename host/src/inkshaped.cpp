@@ -11,10 +11,14 @@
 #include <CLI/CLI.hpp>
 
 #include "inkshape/host/daemon.h"
+#include "inkshape/host/evdev_nodes.h"
+#include "inkshape/host/evdev_pen_source.h"
 #include "inkshape/host/hid_pen_source.h"
 #include "inkshape/host/multi_pen_source.h"
+#include "inkshape/host/pen_pipeline.h"
 #include "inkshape/host/quirks.h"
 #include "inkshape/host/recording.h"
+#include "inkshape/host/tablet_nodes.h"
 #include "inkshape/host/trace_pen_source.h"
 #include "inkshape/protocol/protocol.h"
 #include "inkshape/util/config_lines.h"
@@ -31,6 +35,8 @@ struct Options : host::DaemonOptions {
   std::string config;
   std::string log_level = "info";
   std::string device;
+  bool evdev = false;      // --evdev: read tablets through their evdev nodes only
+  std::string evdev_path;  // --evdev PATH: that node only
 };
 
 LogLevel g_level_for_parse(const std::string& s) {
@@ -121,13 +127,42 @@ class Log {
   mutable std::mutex mutex_;
 };
 
-// The trace (--replay) or the tablet.
+// The hidraw pen nodes, each marked with whether its reports decode (its descriptor or a quirk).
+std::vector<host::TabletNode> hidraw_nodes(const std::vector<host::Quirk>& quirks) {
+  std::vector<host::TabletNode> nodes;
+  auto pens = host::enumerate_pen_devices();
+  if (!pens) return nodes;
+  for (const auto& e : *pens) {
+    host::TabletNode n{e.path, e.name, e.vendor_id, e.product_id, e.interface, true};
+    if (auto bytes = host::read_sysfs_report_descriptor(e.path)) {
+      host::DeviceInfo info;
+      info.vendor_id = e.vendor_id;
+      info.product_id = e.product_id;
+      info.interface = e.interface;
+      info.report_descriptor = std::move(*bytes);
+      n.decodable = host::resolve_device(info, quirks, {}).has_value();
+    }
+    nodes.push_back(std::move(n));
+  }
+  return nodes;
+}
+
+std::vector<host::TabletNode> evdev_nodes() {
+  std::vector<host::TabletNode> nodes;
+  for (const host::EvdevDevice& d : host::enumerate_evdev_pens())
+    nodes.push_back({d.path, d.name, d.vendor_id, d.product_id, -1, true});
+  return nodes;
+}
+
+// The trace (--replay) or the tablets: a named node (hidraw or evdev), or every tablet now and as
+// they are plugged in (hidraw where its reports decode, evdev for the others; --evdev: evdev only).
 Expected<std::unique_ptr<host::PenSource>> open_source(const Options& o, const host::LogSink& log) {
   if (!o.replay.empty()) {
     auto text = util::read_text_file(o.replay);
     if (!text) return text.error();
     auto rec = host::parse_trace(*text);
     if (!rec) return make_error(o.replay + ": " + rec.error().message);
+    for (const std::string& note : rec->notes) log(LogLevel::warning, o.replay + ": " + note);
     host::PlaybackOptions po;
     po.speed = o.speed;
     return std::unique_ptr<host::PenSource>(std::make_unique<host::TracePenSource>(std::move(*rec), po));
@@ -135,6 +170,13 @@ Expected<std::unique_ptr<host::PenSource>> open_source(const Options& o, const h
   auto quirks = host::load_quirks_dir(o.quirks_dir.empty() ? host::default_quirks_dir() : o.quirks_dir);
   std::vector<host::Quirk> q = quirks ? std::move(*quirks) : std::vector<host::Quirk>{};
   auto open_path = [q, log](const std::string& path) -> Expected<std::unique_ptr<host::PenSource>> {
+    if (host::is_evdev_path(path)) {
+      host::EvdevOpenOptions eo;
+      eo.path = path;
+      auto src = host::EvdevPenSource::open(eo);
+      if (!src) return src.error();
+      return std::unique_ptr<host::PenSource>(std::move(*src));
+    }
     host::HidOpenOptions ho;
     ho.path = path;
     ho.quirks = q;
@@ -144,22 +186,17 @@ Expected<std::unique_ptr<host::PenSource>> open_source(const Options& o, const h
     return std::unique_ptr<host::PenSource>(std::move(*src));
   };
   if (!o.device.empty()) return open_path(o.device);
-  // Every pen tablet, now and as they are plugged in.
+  if (!o.evdev_path.empty()) return open_path(o.evdev_path);
   host::PenBackend backend;
-  backend.enumerate = [] {
-    std::vector<host::PenBackend::Found> found;
-    if (auto pens = host::enumerate_pen_devices()) {
-      for (const auto& e : *pens) {
-        char key[40];
-        std::snprintf(key, sizeof key, "%04x:%04x:%d", e.vendor_id, e.product_id, e.interface);
-        found.push_back({key, e.path});
-      }
-    }
-    return found;
+  const bool evdev_only = o.evdev;
+  backend.enumerate = [q, evdev_only] {
+    return host::choose_tablet_nodes(evdev_only ? std::vector<host::TabletNode>{} : hidraw_nodes(q), evdev_nodes());
   };
   backend.open = open_path;
   auto multi = std::make_unique<host::MultiPenSource>(backend);
-  log(LogLevel::info, "reading every pen tablet; tablets plugged in later are picked up (or use --replay TRACE)");
+  log(LogLevel::info, evdev_only ? "reading every pen tablet through evdev; tablets plugged in later are picked up"
+                                 : "reading every pen tablet (hidraw, or evdev where only the kernel decodes it); "
+                                   "tablets plugged in later are picked up (or use --replay TRACE)");
   return std::unique_ptr<host::PenSource>(std::move(multi));
 }
 
@@ -169,11 +206,18 @@ int main(int argc, char** argv) {
   CLI::App app{"inkshaped: pens in, a modelling session, meshes out to viewers (Unix socket) and an export folder"};
   Options o;
   o.socket = protocol::default_socket_path();
-  app.add_option("--replay", o.replay, "play a hid-recorder or usbhid-dump trace instead of reading tablets");
+  app.add_option("--replay", o.replay,
+                 "play a trace instead of reading tablets: hid-recorder, usbhid-dump, evemu or evdev-dump");
   app.add_option("--speed", o.speed, "replay speed: 1 real time, 2 twice as fast, 0 as fast as possible")
       ->capture_default_str();
   app.add_flag("--once", o.once, "exit when the replayed trace ends (after writing the scene)");
-  app.add_option("--device", o.device, "the tablet's hidraw node (default: the first pen tablet found)");
+  app.add_option("--device", o.device,
+                 "the tablet's node, /dev/hidrawN or /dev/input/eventN (default: every pen tablet, as plugged in)");
+  auto* evdev_opt = app.add_option("--evdev", o.evdev_path,
+                                   "read tablets through their evdev nodes (the kernel's decoding), every one or the "
+                                   "node PATH; by default evdev is used only for tablets whose hidraw reports have no "
+                                   "decodable pen")
+                        ->expected(0, 1);
   app.add_option("--socket", o.socket, "Unix socket viewers connect to (mode 0600)")->capture_default_str();
   app.add_option("--export", o.export_dir,
                  "folder where scene.glb, scene.obj and session.json are written after each change");
@@ -186,8 +230,7 @@ int main(int argc, char** argv) {
   app.add_option("--barrel", o.barrel,
                  "what the barrel button does: drag, undo, redo, next_mode, complete, next_alternative, none")
       ->capture_default_str();
-  app.add_option("--mode", o.mode,
-                 "the mode the session starts in: blobs, contour or curves (next_mode cycles them)")
+  app.add_option("--mode", o.mode, "the mode the session starts in: blobs, contour or curves (next_mode cycles them)")
       ->check(CLI::IsMember({"blobs", "contour", "curves"}))
       ->capture_default_str();
   app.add_option("--complete-after", o.complete_after_s,
@@ -213,6 +256,7 @@ int main(int argc, char** argv) {
       }
     }
   CLI11_PARSE(app, argc, argv);
+  o.evdev = evdev_opt->count() > 0;
   // Signals are taken by the main thread only (sigtimedwait); a viewer that vanishes must not
   // kill us with SIGPIPE.
   sigset_t set;

@@ -9,8 +9,11 @@
 #include "inkshape/core/io/sketch_json.h"
 #include "inkshape/core/sketch/errors.h"
 #include "inkshape/host/device_access.h"
+#include "inkshape/host/evdev_nodes.h"
+#include "inkshape/host/evdev_pen_source.h"
 #include "inkshape/host/hid_pen_source.h"
 #include "inkshape/host/recording.h"
+#include "inkshape/host/tablet_nodes.h"
 #include "inkshape/replay/synth.h"
 #include "inkshape/replay/trace_decode.h"
 #include "inkshape/util/text_file.h"
@@ -46,7 +49,7 @@ struct CommonOptions {
 };
 
 void add_common(CLI::App* app, CommonOptions& o) {
-  app->add_option("TRACE", o.trace, "hid-recorder or usbhid-dump trace")->required();
+  app->add_option("TRACE", o.trace, "trace: hid-recorder, usbhid-dump, evemu or evdev-dump")->required();
   app->add_option("--descriptor", o.descriptor_file,
                   "report descriptor to use instead of the trace's (hex bytes, or usbhid-dump DESCRIPTOR output)");
   app->add_option("--vid-pid", o.vid_pid, "VVVV:PPPP to assume where the trace has none (usbhid-dump), for quirks");
@@ -99,6 +102,7 @@ Expected<host::Recording> load_recording(const std::string& path) {
   if (!text) return text.error();
   auto rec = host::parse_trace(*text);
   if (!rec) return make_error(path + ": " + rec.error().message);
+  for (const std::string& note : rec->notes) std::fprintf(stderr, "note: %s: %s\n", path.c_str(), note.c_str());
   return rec;
 }
 
@@ -275,55 +279,92 @@ int cmd_synth(const std::string& sketch_path, const std::string& out, unsigned r
   return 0;
 }
 
+/// One node of `devices`: where it is, what it is and whether this user may open it.
+struct ListedNode {
+  std::string path, name, kind;
+  std::uint16_t vendor_id = 0, product_id = 0;
+  int interface = -1;
+  std::uint16_t usage_page = 0;
+};
+
+std::vector<ListedNode> listed_nodes(const std::vector<host::HidDeviceEntry>& hid) {
+  std::vector<ListedNode> nodes;
+  for (const auto& d : hid)
+    nodes.push_back({d.path, d.name, "hidraw", d.vendor_id, d.product_id, d.interface, d.usage_page});
+  for (const auto& d : host::enumerate_evdev_pens())
+    nodes.push_back({d.path, d.name, "evdev", d.vendor_id, d.product_id, -1, 0});
+  return nodes;
+}
+
 int cmd_devices(bool as_json) {
-  auto devices = host::enumerate_pen_devices();
-  if (!devices) return fail(devices.error().message);
+  auto hid = host::enumerate_pen_devices();
+  if (!hid) return fail(hid.error().message);
+  const std::vector<ListedNode> nodes = listed_nodes(*hid);
   if (as_json) {
     json arr = json::array();
-    for (const auto& d : *devices) {
+    for (const auto& d : nodes) {
       char vp[16];
       std::snprintf(vp, sizeof vp, "%04x:%04x", d.vendor_id, d.product_id);
       const host::DeviceAccess access = host::device_access(d.path);
       json entry = {{"path", d.path},
                     {"name", d.name},
+                    {"kind", d.kind},
                     {"vid_pid", vp},
-                    {"interface", d.interface},
-                    {"usage_page", d.usage_page},
                     {"access", access.ok ? "ok" : "denied"}};
+      if (d.kind == "hidraw") entry["interface"] = d.interface, entry["usage_page"] = d.usage_page;
       if (!access.ok) entry["fix"] = access.fix;
       arr.push_back(entry);
     }
     std::cout << arr.dump(2) << "\n";
     return 0;
   }
-  if (devices->empty()) {
-    std::printf("no pen tablet found (no HID device with a Digitizers-page collection is connected or readable)\n");
+  if (nodes.empty()) {
+    std::printf(
+        "no pen tablet found (no HID device with a Digitizers-page collection, and no evdev node with a pen)\n");
     return 0;
   }
-  for (const auto& d : *devices) {
+  for (const auto& d : nodes) {
     const host::DeviceAccess access = host::device_access(d.path);
-    std::printf("%s  %04x:%04x  interface %d  usage page 0x%04x  %s  [%s]\n", d.path.c_str(), d.vendor_id, d.product_id,
-                d.interface, d.usage_page, d.name.c_str(), access.ok ? "access ok" : "no access");
+    if (d.kind == "hidraw")
+      std::printf("%s  %04x:%04x  interface %d  usage page 0x%04x  %s  [%s]\n", d.path.c_str(), d.vendor_id,
+                  d.product_id, d.interface, d.usage_page, d.name.c_str(), access.ok ? "access ok" : "no access");
+    else
+      std::printf("%s  %04x:%04x  evdev pen  %s  [%s]\n", d.path.c_str(), d.vendor_id, d.product_id, d.name.c_str(),
+                  access.ok ? "access ok" : "no access");
     if (!access.ok) std::printf("  %s\n  fix: %s\n", access.problem.c_str(), access.fix.c_str());
   }
   return 0;
 }
 
-int cmd_record(const std::string& device, const std::string& vid_pid, const std::string& out, double seconds) {
+/// The tablet to record: an evdev node as the digitizer it is presented as, or a hidraw node.
+Expected<std::unique_ptr<host::PenSource>> open_recorded(const std::string& device, const std::string& vid_pid) {
+  if (host::is_evdev_path(device)) {
+    host::EvdevOpenOptions eo;
+    eo.path = device;
+    auto src = host::EvdevPenSource::open(eo);
+    if (!src) return src.error();
+    return std::unique_ptr<host::PenSource>(std::move(*src));
+  }
   host::HidOpenOptions oo;
   if (!device.empty()) oo.path = device;
   if (!vid_pid.empty()) {
     unsigned v = 0, p = 0;
     if (std::sscanf(vid_pid.c_str(), "%x:%x", &v, &p) != 2 || v > 0xFFFF || p > 0xFFFF)
-      return fail("--vid-pid needs VVVV:PPPP in hex");
+      return make_error("--vid-pid needs VVVV:PPPP in hex");
     oo.vendor_id = static_cast<std::uint16_t>(v);
     oo.product_id = static_cast<std::uint16_t>(p);
   }
   // The bundled quirks let open() switch UC-Logic tablets to native mode, as the daemon does.
   if (auto quirks = host::load_quirks_dir(host::default_quirks_dir())) oo.quirks = std::move(*quirks);
   auto src = host::HidPenSource::open(oo);
-  if (!src) return fail(src.error().message);
+  if (!src) return src.error();
   if (!(*src)->init_warning().empty()) std::fprintf(stderr, "warning: %s\n", (*src)->init_warning().c_str());
+  return std::unique_ptr<host::PenSource>(std::move(*src));
+}
+
+int cmd_record(const std::string& device, const std::string& vid_pid, const std::string& out, double seconds) {
+  auto src = open_recorded(device, vid_pid);
+  if (!src) return fail(src.error().message);
   host::Recording rec;
   for (const auto& d : (*src)->devices()) {
     host::RecordedDevice rd;
@@ -382,15 +423,18 @@ int main(int argc, char** argv) {
 
   std::string rec_device, rec_vidpid, rec_out;
   double rec_seconds = 0;
-  auto* record = app.add_subcommand("record", "capture a real tablet through hidapi into a hid-recorder trace");
-  auto* dev_opt = record->add_option("--device", rec_device, "hidraw path, e.g. /dev/hidraw3");
+  auto* record = app.add_subcommand(
+      "record", "capture a real tablet into a hid-recorder trace (an evdev node as the digitizer it is read as)");
+  auto* dev_opt =
+      record->add_option("--device", rec_device, "hidraw or evdev path, e.g. /dev/hidraw3, /dev/input/event5");
   auto* vp_opt = record->add_option("--vid-pid", rec_vidpid, "VVVV:PPPP");
   dev_opt->excludes(vp_opt);
   record->add_option("-o,--output", rec_out, "trace to write")->required();
   record->add_option("--seconds", rec_seconds, "stop after this long (default: until interrupted)");
 
   bool devices_json = false;
-  auto* devices = app.add_subcommand("devices", "list connected pen tablets");
+  auto* devices = app.add_subcommand(
+      "devices", "list connected pen tablets (hidraw and evdev nodes) and whether you may open them");
   devices->add_flag("--json", devices_json, "machine-readable output");
 
   CLI11_PARSE(app, argc, argv);

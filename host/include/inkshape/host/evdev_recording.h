@@ -18,13 +18,13 @@ struct EvdevRecording {
   std::vector<std::string> notes;
 };
 
-/// Reads evemu-record text (docs/trace_formats.md §5): `N:`, `I:`, `P:`, `B:` and `A:` header
+/// Reads evemu-record text (docs/trace_formats.md §2): `N:`, `I:`, `P:`, `B:` and `A:` header
 /// lines, `E: <sec>.<usec> <type> <code> <value>` events. A recording shortened to its `#`
 /// description (evemu writes the device's codes and ranges there too, as on the linuxwacom wiki)
 /// is read from that description. Errors name the line.
 Expected<EvdevRecording> parse_evemu(std::string_view text);
 
-/// Reads DIGImend's evdev-dump text (docs/trace_formats.md §4): `<node> <sec>.<usec> <EV_TYPE>
+/// Reads DIGImend's evdev-dump text (docs/trace_formats.md §2): `<node> <sec>.<usec> <EV_TYPE>
 /// <CODE> <0xVALUE>` lines with libevdev's names. The format has no header, so the node's keys
 /// are the ones its events use.
 Expected<EvdevRecording> parse_evdev_dump(std::string_view text);

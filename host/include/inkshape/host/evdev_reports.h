@@ -10,7 +10,7 @@
 namespace inkshape::host {
 
 /// An evdev pen is presented to the rest of the host as the HID digitizer it would be if it
-/// spoke the standard protocol (docs/trace_formats.md §5): a report descriptor made from the
+/// spoke the standard protocol (docs/trace_formats.md §2): a report descriptor made from the
 /// node's axes, and one input report per frame. So the kernel's decoding of a vendor protocol
 /// (Wacom, hid-uclogic) meets the same pipeline, recordings, `info` and daemon as a hidraw pen,
 /// with no second path to keep in step.
