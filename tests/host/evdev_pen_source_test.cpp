@@ -8,7 +8,9 @@
 #include <gtest/gtest.h>
 
 #include "inkshape/host/evdev_reports.h"
+#include "inkshape/host/multi_pen_source.h"
 #include "inkshape/host/pen_pipeline.h"
+#include "inkshape/host/tablet_nodes.h"
 
 #include "fake_sysfs.h"
 
@@ -166,6 +168,54 @@ TEST(EvdevPenSource, AnUnpluggedTabletIsFoundAgainWhenReplugged) {
   f.in_range = true;
   f.x = 2;
   EXPECT_EQ(back.reports[0].bytes, evdev_report(intuos(""), f));
+}
+
+// Hot-plug as the daemon composes it: every evdev pen sysfs lists, read by a MultiPenSource that
+// rescans; a tablet plugged in later is announced and read.
+TEST(EvdevPenSource, ATabletPluggedInLaterIsPickedUpByTheDaemonsSource) {
+  test::FakeSysfs sys;
+  sys.add("event5", "Wacom Intuos Pro M Pen", test::kPenKeys, test::kPenAbs);
+  EvdevOpener opener = [](const std::string& path) -> Expected<std::unique_ptr<EvdevNode>> {
+    const int x = path == "/dev/input/event5" ? 5 : 9;
+    std::deque<std::vector<EvdevEvent>> batches = {with_key(BTN_TOOL_PEN, 1, pen_frame(x, 0, 0))};
+    return std::unique_ptr<EvdevNode>(std::make_unique<FakeNode>(intuos(path), batches, false));
+  };
+  PenBackend backend;
+  backend.enumerate = [&] {
+    std::vector<TabletNode> nodes;
+    for (const EvdevDevice& d : enumerate_evdev_pens(sys.options()))
+      nodes.push_back({d.path, d.name, d.vendor_id, d.product_id, -1, true});
+    return choose_tablet_nodes({}, nodes);
+  };
+  backend.open = [&](const std::string& path) -> Expected<std::unique_ptr<PenSource>> {
+    EvdevOpenOptions o;
+    o.path = path;
+    o.scan = sys.options();
+    o.opener = opener;
+    auto src = EvdevPenSource::open(o);
+    if (!src) return src.error();
+    return std::unique_ptr<PenSource>(std::move(*src));
+  };
+  MultiPenSource multi(backend, 10);
+  auto read_one = [&](std::size_t& added) {
+    for (int i = 0; i < 200; ++i) {
+      const ReadResult r = multi.read(10);
+      if (r.status == ReadResult::Kind::device_added) ++added;
+      if (r.status == ReadResult::Kind::report) return r.report;
+    }
+    return RawReport{};
+  };
+  std::size_t added = 0;
+  const RawReport first = read_one(added);
+  ASSERT_FALSE(first.bytes.empty());
+  // A second tablet of another model arrives.
+  sys.add("event9", "Wacom Cintiq Pro 16 Pen", test::kPenKeys, test::kPenAbs, "2", "056a", "0350");
+  const RawReport second = read_one(added);
+  ASSERT_FALSE(second.bytes.empty());
+  EXPECT_NE(first.device, second.device);
+  EXPECT_EQ(added, 2u);
+  ASSERT_EQ(multi.devices().size(), 2u);
+  EXPECT_EQ(multi.devices()[second.device].path, "/dev/input/event9");
 }
 
 }  // namespace
