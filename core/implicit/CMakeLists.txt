@@ -1,6 +1,6 @@
 # Variational implicit surfaces (seed §4.2): the thin-plate fit, greedy centre selection, and the
-# polygonizer.
+# polygonizer, and the remeshing of its output on the implicit (OpenMesh, in implicit_remeshing.cpp only).
 inkshape_core_folder(implicit
-  SOURCES src/variational_implicit.cpp src/centre_selection.cpp src/polygonizer.cpp
+  SOURCES src/variational_implicit.cpp src/centre_selection.cpp src/polygonizer.cpp src/implicit_remeshing.cpp
   PUBLIC inkshape::core_geometry
-  PRIVATE Threads::Threads)
+  PRIVATE Threads::Threads OpenMeshCore)

@@ -11,6 +11,16 @@ double blob_cell_size(double width, const BlobOptions& o) {
   return std::clamp(width / o.cells_per_width, o.min_cell, o.max_cell);
 }
 
+ImplicitRemeshOptions blob_remesh_options(double width, const BlobMeshOptions& m) {
+  ImplicitRemeshOptions r;
+  r.max_edge = std::max(m.max_edge_widths * width, m.min_edge_px * m.pixel);
+  r.min_edge = m.min_edge_px * m.pixel;
+  r.max_error = m.chord_error_px * m.pixel;
+  r.max_offset = m.max_offset_px * m.pixel;
+  r.iterations = m.iterations;
+  return r;
+}
+
 Blob polygonize_blob(VariationalImplicit surface, double width, const BlobOptions& o) {
   std::vector<Eigen::Vector3d> seeds;
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = Eigen::Vector3d::Constant(-1e300);
@@ -23,7 +33,9 @@ Blob polygonize_blob(VariationalImplicit surface, double width, const BlobOption
   // that does not.
   const Eigen::Vector3d margin = Eigen::Vector3d::Constant(0.5 * (hi - lo).maxCoeff() + width);
   PolygonizeOptions po;
-  po.cell_size = blob_cell_size(width, o);
+  po.cell_size = o.mesh.remesh ? std::clamp(width / o.mesh.polygonize_cells_per_width, o.min_cell,
+                                            std::max(o.min_cell, o.mesh.polygonize_max_cell))
+                               : blob_cell_size(width, o);
   po.bounds_min = lo - margin;
   po.bounds_max = hi + margin;
   const VariationalImplicit& f = surface;
@@ -40,6 +52,11 @@ Blob polygonize_blob(VariationalImplicit surface, double width, const BlobOption
     throw NumericalFailure("the implicit surface is not bounded near its constraints (polygonizer left the box)");
   b.mesh = std::move(b.stats.mesh);
   b.stats.mesh = {};
+  if (o.mesh.remesh) {
+    ImplicitRemeshing r = remesh_on_implicit(b.mesh, field, blob_remesh_options(width, o.mesh));
+    if (r.remeshed) b.mesh = std::move(r.mesh);
+    b.stats.field_evaluations += r.field_evaluations;
+  }
   b.surface = std::move(surface);
   b.width = width;
   b.polygonize_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

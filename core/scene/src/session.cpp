@@ -11,7 +11,11 @@ std::string operation_name(const Operation& op) {
   return std::visit([](const auto& o) { return std::string(std::decay_t<decltype(o)>::name); }, op);
 }
 
-Session::Session(SessionOptions options) : options_(std::move(options)) { state_.view.canvas = options_.canvas; }
+Session::Session(SessionOptions options) : options_(std::move(options)) {
+  state_.view.canvas = options_.canvas;
+  // Blob meshes are sized in pixels of this canvas (BlobMeshOptions::pixel).
+  if (options_.canvas.width > 0) options_.blobs.mesh.pixel = kCanvasWorldWidth / options_.canvas.width;
+}
 
 OperationResult Session::run(const Operation& operation, SessionState& s) const {
   OperationResult r;

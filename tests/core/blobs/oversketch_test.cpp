@@ -45,7 +45,11 @@ double distance_to(const std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>
 TEST(Oversketch, TheSilhouetteMovesToTheStrokeAndFarPointsStay) {
   const View view{};
   Scene scene;
-  const PartId id = add_blob(scene, inflate_stroke(ellipse_stroke(512, 400, 260, 110), view, {}), view, "cushion");
+  // Half-pixel movements are measured on meshes whose chords err much less than that.
+  BlobOptions fine;
+  fine.mesh.chord_error_px = 0.05;
+  fine.mesh.min_edge_px = 0.25;
+  const PartId id = add_blob(scene, inflate_stroke(ellipse_stroke(512, 400, 260, 110), view, fine), view, "cushion");
   const auto before = silhouette_segments(scene.world_mesh(id), view);
   // A bump 30 px above the top edge (y = 290) between x = 440 and 584.
   Stroke target;
@@ -54,7 +58,7 @@ TEST(Oversketch, TheSilhouetteMovesToTheStrokeAndFarPointsStay) {
     const double yt = 400 - 110 * std::sqrt(std::max(0.0, 1 - std::pow((x - 512) / 260, 2)));
     target.points.push_back({x, yt - 30 * std::pow(std::sin(M_PI * i / 40), 2)});
   }
-  const OversketchReport r = oversketch_part(scene, id, target, view, {}, {});
+  const OversketchReport r = oversketch_part(scene, id, target, view, fine, {});
   EXPECT_GT(r.removed_constraints, 0u);
   const Mesh after_mesh = scene.world_mesh(id);
   EXPECT_TRUE(mesh_topology(after_mesh).closed);

@@ -32,9 +32,12 @@ TEST(BlobParts, WorldBlobFollowsThePartsFrame) {
   EXPECT_EQ(world.width, original.width);
   ASSERT_EQ(world.mesh.positions.size(), original.mesh.positions.size());
   for (std::size_t i = 0; i < world.mesh.positions.size(); i += 97) {
-    // The world mesh is the part mesh moved; the world surface vanishes on it.
+    // The world mesh is the part mesh moved; its vertices are within the display mesh's bound
+    // (BlobMeshOptions::max_offset_px, 0.25 px) of the world surface.
     EXPECT_TRUE(world.mesh.positions[i].isApprox(scene.world_transform(id) * p.mesh().positions[i], 1e-9));
-    EXPECT_NEAR(world.surface.value(world.mesh.positions[i]), 0.0, 1e-3);
+    Eigen::Vector3d g;
+    const double f = world.surface.value_and_gradient(world.mesh.positions[i], g);
+    EXPECT_LT(std::abs(f) / g.norm(), 0.25 / view.pixels_per_unit());
   }
 }
 

@@ -45,8 +45,11 @@ TEST(Symmetrize, DoublesTheLegsMirroredAboutTheParentsPlane) {
     const MeshTopology t = mesh_topology(b);
     EXPECT_TRUE(t.closed && t.oriented);
     EXPECT_GT(mesh_volume(b), 0.0);
+    // Its vertices are within the display mesh's 0.25 px of the mirrored implicit.
     const VariationalImplicit f = world_blob(scene, copies[i]).surface;
-    EXPECT_NEAR(f.value(b.positions[0]), 0.0, 1e-3);
+    Eigen::Vector3d g;
+    const double fv = f.value_and_gradient(b.positions[0], g);
+    EXPECT_LT(std::abs(fv) / g.norm(), 0.25 / View{}.pixels_per_unit());
     // Its rotation is a rotation (det +1), as the seed's rule gives.
     EXPECT_NEAR(scene.part(copies[i]).local.linear().determinant(), 1.0, 1e-12);
   }

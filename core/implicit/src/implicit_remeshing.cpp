@@ -1,0 +1,340 @@
+#include "inkshape/core/implicit/implicit_remeshing.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+
+#include "parallel_runs.h"
+
+namespace inkshape::core {
+
+namespace {
+
+// OpenMesh is the half-edge structure the edge operations need; it stays in this file.
+struct Traits : OpenMesh::DefaultTraits {
+  using Point = OpenMesh::Vec3d;
+  using Normal = OpenMesh::Vec3d;
+  VertexAttributes(OpenMesh::Attributes::Status | OpenMesh::Attributes::Normal);
+  EdgeAttributes(OpenMesh::Attributes::Status);
+  FaceAttributes(OpenMesh::Attributes::Status);
+  HalfedgeAttributes(OpenMesh::Attributes::Status | OpenMesh::Attributes::PrevHalfedge);
+};
+using OMesh = OpenMesh::TriMesh_ArrayKernelT<Traits>;
+using VH = OMesh::VertexHandle;
+using HH = OMesh::HalfedgeHandle;
+using EH = OMesh::EdgeHandle;
+
+Eigen::Vector3d eig(const OMesh::Point& p) { return {p[0], p[1], p[2]}; }
+OMesh::Point om(const Eigen::Vector3d& p) { return {p.x(), p.y(), p.z()}; }
+
+class Remesher {
+ public:
+  Remesher(const ScalarField& field, const ImplicitRemeshOptions& o) : field_(field), o_(o) {
+    m_.add_property(target_);
+  }
+  bool load(const Mesh& mesh);
+  void run();
+  Mesh result();
+  std::size_t evaluations() const { return evaluations_.load(); }
+
+ private:
+  void project(VH v, int steps);
+  void project_all(int steps);
+  void compute_sizing();
+  double edge_target(HH h) const {
+    return 0.5 * (m_.property(target_, m_.from_vertex_handle(h)) + m_.property(target_, m_.to_vertex_handle(h)));
+  }
+  double length(HH h) const { return (m_.point(m_.to_vertex_handle(h)) - m_.point(m_.from_vertex_handle(h))).norm(); }
+  void split_long_edges();
+  bool link_condition(HH h) const;
+  bool collapse_ok(HH h);
+  bool flip_ok(EH e) const;
+  void collapse_short_edges();
+  void flip_edges();
+  bool flip_folds(EH e) const;
+  void relax();
+  void compensate_chords();
+
+  const ScalarField& field_;
+  ImplicitRemeshOptions o_;
+  OMesh m_;
+  OpenMesh::VPropHandleT<double> target_;
+  std::atomic<std::size_t> evaluations_{0};
+};
+
+bool Remesher::load(const Mesh& mesh) {
+  std::vector<VH> v;
+  v.reserve(mesh.positions.size());
+  // Room for the splits of the first iterations, which would otherwise grow every property array.
+  const std::size_t nv = 4 * mesh.positions.size() + 1024;
+  m_.reserve(nv, 3 * nv, 2 * nv);
+  for (const Eigen::Vector3d& p : mesh.positions) v.push_back(m_.add_vertex(om(p)));
+  for (const auto& t : mesh.triangles)
+    if (!m_.add_face(v[t[0]], v[t[1]], v[t[2]]).is_valid()) return false;
+  for (VH x : m_.vertices())
+    if (m_.is_boundary(x) || m_.is_isolated(x)) return false;
+  // The polygonizer's vertices are on the surface with the gradient as normal; others are put there.
+  if (mesh.normals.size() == mesh.positions.size()) {
+    for (std::size_t i = 0; i < v.size(); ++i) m_.set_normal(v[i], om(mesh.normals[i]));
+  } else {
+    project_all(4);
+  }
+  return !mesh.triangles.empty();
+}
+
+/// Newton steps along the gradient onto the zero set; the normal becomes the gradient's direction.
+void Remesher::project(VH v, int steps) {
+  Eigen::Vector3d x = eig(m_.point(v)), g;
+  for (int i = 0; i < steps; ++i) {
+    const double f = field_.value_and_gradient(x, g);
+    const double gg = g.squaredNorm();
+    if (!(gg > 1e-24) || !std::isfinite(f)) break;
+    const Eigen::Vector3d step = f * g / gg;
+    x -= step;
+    if (step.norm() < 1e-7 * o_.min_edge) break;
+  }
+  field_.value_and_gradient(x, g);
+  evaluations_ += static_cast<std::size_t>(steps) + 1;
+  m_.set_point(v, om(x));
+  if (g.squaredNorm() > 0) m_.set_normal(v, om(g.normalized()));
+}
+
+void Remesher::project_all(int steps) {
+  const std::size_t n = m_.n_vertices();
+  parallel_runs(n, static_cast<unsigned>(std::max(0, o_.threads)), [&](unsigned, std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i) {
+      const VH v(static_cast<int>(i));
+      if (!m_.status(v).deleted()) project(v, steps);
+    }
+  });
+}
+
+/// The target edge length at each vertex from the largest normal curvature along its edges,
+/// |n_i - n_j| / |p_i - p_j| with the field's normals, averaged once over the ring.
+void Remesher::compute_sizing() {
+  std::vector<double> k(m_.n_vertices(), 0.0);
+  for (VH v : m_.vertices())
+    for (VH w : m_.vv_range(v)) {
+      const double d = (m_.point(w) - m_.point(v)).norm();
+      if (d > 0)
+        k[static_cast<std::size_t>(v.idx())] =
+            std::max(k[static_cast<std::size_t>(v.idx())], (m_.normal(w) - m_.normal(v)).norm() / d);
+    }
+  const double e = o_.max_error;
+  for (VH v : m_.vertices()) {
+    double sum = k[static_cast<std::size_t>(v.idx())];
+    int count = 1;
+    for (VH w : m_.vv_range(v)) sum += k[static_cast<std::size_t>(w.idx())], ++count;
+    const double kv = sum / count;
+    double l = o_.max_edge;
+    if (kv > 0) {
+      const double s = 6.0 * e / kv - 3.0 * e * e;
+      l = s > 0 ? std::sqrt(s) : o_.min_edge;
+    }
+    m_.property(target_, v) = std::clamp(l, o_.min_edge, o_.max_edge);
+  }
+}
+
+void Remesher::split_long_edges() {
+  for (int pass = 0; pass < 10; ++pass) {
+    bool any = false;
+    for (EH e : m_.edges()) {
+      const HH h = m_.halfedge_handle(e, 0);
+      const double t = edge_target(h);
+      if (length(h) <= 4.0 / 3.0 * t) continue;
+      const OMesh::Point mid = 0.5 * (m_.point(m_.from_vertex_handle(h)) + m_.point(m_.to_vertex_handle(h)));
+      const OMesh::Normal n = (m_.normal(m_.from_vertex_handle(h)) + m_.normal(m_.to_vertex_handle(h))).normalized();
+      const VH v = m_.split(e, mid);
+      m_.set_normal(v, n);
+      m_.property(target_, v) = t;
+      project(v, 1);
+      any = true;
+    }
+    if (!any) break;
+  }
+}
+
+/// Collapsing h (its from-vertex into its to-vertex) keeps the mesh a manifold, makes no edge
+/// longer than 4/3 of its target and turns no face over.
+/// The link condition of a closed triangle mesh (Dey et al.): the two ends of the edge share no
+/// neighbour but the corners opposite it, so the collapse leaves a manifold. Written out because
+/// OpenMesh's is_collapse_ok looks its status property up by name on every call.
+bool Remesher::link_condition(HH h) const {
+  const VH from = m_.from_vertex_handle(h), to = m_.to_vertex_handle(h);
+  const VH left = m_.to_vertex_handle(m_.next_halfedge_handle(h));
+  const VH right = m_.to_vertex_handle(m_.next_halfedge_handle(m_.opposite_halfedge_handle(h)));
+  if (left == right || m_.valence(left) <= 3 || m_.valence(right) <= 3) return false;
+  VH ring[64];
+  std::size_t n = 0;
+  for (VH w : m_.vv_range(from)) {
+    if (n == 64) return false;
+    ring[n++] = w;
+  }
+  for (VH w : m_.vv_range(to)) {
+    if (w == left || w == right) continue;
+    if (std::find(ring, ring + n, w) != ring + n) return false;
+  }
+  return true;
+}
+
+bool Remesher::collapse_ok(HH h) {
+  if (!link_condition(h)) return false;
+  const VH from = m_.from_vertex_handle(h), to = m_.to_vertex_handle(h);
+  const OMesh::Point q = m_.point(to);
+  const double limit = 4.0 / 3.0 * m_.property(target_, to);
+  for (VH w : m_.vv_range(from))
+    if (w != to && (m_.point(w) - q).norm() > limit) return false;
+  for (HH fh : m_.voh_range(from)) {
+    if (m_.is_boundary(fh)) continue;
+    const VH b = m_.to_vertex_handle(fh), c = m_.to_vertex_handle(m_.next_halfedge_handle(fh));
+    if (b == to || c == to) continue;  // the two faces the collapse removes
+    const OMesh::Point before = (m_.point(b) - m_.point(from)) % (m_.point(c) - m_.point(from));
+    const OMesh::Point after = (m_.point(b) - q) % (m_.point(c) - q);
+    if ((before | after) <= 0.0) return false;
+  }
+  return true;
+}
+
+void Remesher::collapse_short_edges() {
+  for (EH e : m_.edges()) {
+    if (m_.status(e).deleted()) continue;
+    HH h = m_.halfedge_handle(e, 0);
+    if (length(h) >= 4.0 / 5.0 * edge_target(h)) continue;
+    // Collapse the vertex of higher valence away first, which keeps valences near 6.
+    if (m_.valence(m_.from_vertex_handle(h)) < m_.valence(m_.to_vertex_handle(h))) h = m_.opposite_halfedge_handle(h);
+    if (collapse_ok(h))
+      m_.collapse(h);
+    else if (collapse_ok(m_.opposite_halfedge_handle(h)))
+      m_.collapse(m_.opposite_halfedge_handle(h));
+  }
+}
+
+/// A flip of e makes an edge that does not exist yet between two corners of valence above 3
+/// (OpenMesh's is_flip_ok, without its property lookups).
+bool Remesher::flip_ok(EH e) const {
+  const HH h = m_.halfedge_handle(e, 0), o = m_.halfedge_handle(e, 1);
+  const VH c = m_.to_vertex_handle(m_.next_halfedge_handle(h)), d = m_.to_vertex_handle(m_.next_halfedge_handle(o));
+  if (c == d || m_.valence(m_.to_vertex_handle(h)) <= 3 || m_.valence(m_.to_vertex_handle(o)) <= 3) return false;
+  for (VH w : m_.vv_range(c))
+    if (w == d) return false;
+  return true;
+}
+
+/// A flip of e would make a face turn against the surface's normals at its corners.
+bool Remesher::flip_folds(EH e) const {
+  const HH h = m_.halfedge_handle(e, 0), o = m_.halfedge_handle(e, 1);
+  const VH a = m_.to_vertex_handle(h), b = m_.to_vertex_handle(o);
+  const VH c = m_.to_vertex_handle(m_.next_halfedge_handle(h)), d = m_.to_vertex_handle(m_.next_halfedge_handle(o));
+  // After the flip the faces are (c, d, b) ... as oriented: (a, c, d) and (b, d, c).
+  const OMesh::Point n1 = (m_.point(c) - m_.point(a)) % (m_.point(d) - m_.point(a));
+  const OMesh::Point n2 = (m_.point(d) - m_.point(b)) % (m_.point(c) - m_.point(b));
+  const OMesh::Normal n = m_.normal(a) + m_.normal(b) + m_.normal(c) + m_.normal(d);
+  return (n1 | n) <= 0.0 || (n2 | n) <= 0.0;
+}
+
+void Remesher::flip_edges() {
+  std::vector<int> valence(m_.n_vertices(), 0);
+  for (auto h : m_.halfedges()) ++valence[static_cast<std::size_t>(m_.to_vertex_handle(h).idx())];
+  auto val = [&](VH v) -> int& { return valence[static_cast<std::size_t>(v.idx())]; };
+  auto deviation = [&](VH v, int change) { return std::abs(val(v) + change - 6); };
+  for (EH e : m_.edges()) {
+    if (m_.status(e).deleted() || !flip_ok(e)) continue;
+    const HH h = m_.halfedge_handle(e, 0), o = m_.halfedge_handle(e, 1);
+    const VH a = m_.to_vertex_handle(h), b = m_.to_vertex_handle(o);
+    const VH c = m_.to_vertex_handle(m_.next_halfedge_handle(h)), d = m_.to_vertex_handle(m_.next_halfedge_handle(o));
+    const int before = deviation(a, 0) + deviation(b, 0) + deviation(c, 0) + deviation(d, 0);
+    const int after = deviation(a, -1) + deviation(b, -1) + deviation(c, 1) + deviation(d, 1);
+    if (after >= before || flip_folds(e)) continue;
+    m_.flip(e);
+    --val(a), --val(b), ++val(c), ++val(d);
+  }
+}
+
+/// One step of tangential relaxation: each vertex toward the centroid of its ring, in its tangent
+/// plane (the projection then puts it back on the surface).
+void Remesher::relax() {
+  std::vector<OMesh::Point> update(m_.n_vertices(), OMesh::Point(0, 0, 0));
+  for (VH v : m_.vertices()) {
+    OMesh::Point c(0, 0, 0);
+    double w = 0;
+    for (VH x : m_.vv_range(v)) {
+      const double wx = m_.property(target_, x);
+      c += wx * m_.point(x);
+      w += wx;
+    }
+    if (w <= 0) continue;
+    OMesh::Point u = c / w - m_.point(v);
+    const OMesh::Normal& n = m_.normal(v);
+    u -= n * (u | n);
+    update[static_cast<std::size_t>(v.idx())] = u;
+  }
+  for (VH v : m_.vertices()) m_.set_point(v, m_.point(v) + update[static_cast<std::size_t>(v.idx())]);
+}
+
+void Remesher::run() {
+  for (int i = 0; i < o_.iterations; ++i) {
+    compute_sizing();
+    split_long_edges();
+    collapse_short_edges();
+    flip_edges();
+    relax();
+    project_all(i + 1 == o_.iterations ? 6 : 2);
+  }
+  m_.garbage_collection();
+  if (o_.max_offset > 0) compensate_chords();
+}
+
+/// Moves each vertex out along its normal by two thirds of the mean sagitta of its edges' chords
+/// (L * angle / 8 between the normals at their ends), at most max_offset: a triangle lies inside
+/// a convex surface by up to its chords' sagitta, so vertices exactly on the surface make a mesh
+/// that is too small by two thirds of it on average (a parabola's mean), which is what a
+/// silhouette shows. The offset makes the mesh's mean deviation from the surface about zero.
+void Remesher::compensate_chords() {
+  std::vector<double> sum(m_.n_vertices(), 0.0);
+  std::vector<int> count(m_.n_vertices(), 0);
+  for (EH e : m_.edges()) {
+    const HH h = m_.halfedge_handle(e, 0);
+    const VH a = m_.from_vertex_handle(h), b = m_.to_vertex_handle(h);
+    const double angle = std::acos(std::clamp(m_.normal(a) | m_.normal(b), -1.0, 1.0));
+    const double sagitta = length(h) * angle / 8.0;
+    for (VH v : {a, b}) sum[static_cast<std::size_t>(v.idx())] += sagitta, ++count[static_cast<std::size_t>(v.idx())];
+  }
+  for (VH v : m_.vertices()) {
+    const std::size_t i = static_cast<std::size_t>(v.idx());
+    if (count[i] == 0) continue;
+    const double offset = std::min(o_.max_offset, 2.0 / 3.0 * sum[i] / count[i]);
+    m_.set_point(v, m_.point(v) + offset * m_.normal(v));
+  }
+}
+
+Mesh Remesher::result() {
+  m_.garbage_collection();
+  Mesh out;
+  out.positions.reserve(m_.n_vertices());
+  out.normals.reserve(m_.n_vertices());
+  for (VH v : m_.vertices()) {
+    out.positions.push_back(eig(m_.point(v)));
+    out.normals.push_back(eig(m_.normal(v)));
+  }
+  out.triangles.reserve(m_.n_faces());
+  for (auto f : m_.faces()) {
+    std::array<std::uint32_t, 3> t{};
+    std::size_t k = 0;
+    for (VH v : m_.fv_range(f)) t[k++] = static_cast<std::uint32_t>(v.idx());
+    out.triangles.push_back(t);
+  }
+  return out;
+}
+
+}  // namespace
+
+ImplicitRemeshing remesh_on_implicit(const Mesh& mesh, const ScalarField& field, const ImplicitRemeshOptions& o) {
+  Remesher r(field, o);
+  if (!r.load(mesh)) return {mesh, false, 0};
+  r.run();
+  return {r.result(), true, r.evaluations()};
+}
+
+}  // namespace inkshape::core
