@@ -53,13 +53,17 @@ Blob polygonize_blob(VariationalImplicit surface, double width, const BlobOption
   b.mesh = std::move(b.stats.mesh);
   b.stats.mesh = {};
   if (o.mesh.remesh) {
+    const auto t1 = std::chrono::steady_clock::now();
+    b.polygonize_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
     ImplicitRemeshing r = remesh_on_implicit(b.mesh, field, blob_remesh_options(width, o.mesh));
     if (r.remeshed) b.mesh = std::move(r.mesh);
     b.stats.field_evaluations += r.field_evaluations;
+    b.remesh_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
   }
   b.surface = std::move(surface);
   b.width = width;
-  b.polygonize_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  if (!o.mesh.remesh)
+    b.polygonize_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return b;
 }
 

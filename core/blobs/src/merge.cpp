@@ -40,7 +40,12 @@ MergedBlob fit_merged_blob(const std::vector<Constraint>& candidates, const std:
   merged.candidates = fit.candidates;
   merged.centres = fit.surface.centre_count();
   merged.max_error = fit.max_error;
-  merged.blob = polygonize_blob(std::move(fit.surface), width, options);
+  // A merged surface has necks and tails far thinner than its width, which a polygonization as
+  // coarse as a single blob's can miss (it would split the part in two): the remesher starts from
+  // the polygonizer's own resolution.
+  BlobOptions fine = options;
+  fine.mesh.polygonize_cells_per_width = std::max(options.mesh.polygonize_cells_per_width, options.cells_per_width);
+  merged.blob = polygonize_blob(std::move(fit.surface), width, fine);
   return merged;
 }
 

@@ -16,13 +16,13 @@ struct BlobMeshOptions {
   /// World units per canvas pixel: the bounds below are in pixels, the one scale at which a mesh is
   /// seen (the session sets it from its canvas; the default is the default 1024 px canvas's).
   double pixel = kCanvasWorldWidth / 1024.0;
-  double polygonize_cells_per_width = 6.0;  // the coarse polygonization the remesher starts from
+  double polygonize_cells_per_width = 3.0;  // the coarse polygonization the remesher starts from
   double polygonize_max_cell = 0.4;         // world units
   double chord_error_px = 0.6;              // the curvature sizing's chord error
   double min_edge_px = 0.75;                // the shortest edges, at the tightest curvature
   double max_edge_widths = 0.25;            // the longest edges, on flat parts, as a fraction of the width
   double max_offset_px = 0.2;               // the outward chord compensation's bound
-  int iterations = 2;
+  int iterations = 1;
 };
 
 struct BlobOptions {
@@ -48,7 +48,8 @@ struct Blob {
   Mesh mesh;
   Polygonization stats;        // mesh is moved out; counts remain
   double fit_ms = 0.0;         // constraints and thin-plate solve
-  double polygonize_ms = 0.0;  // polygonization and remeshing
+  double polygonize_ms = 0.0;
+  double remesh_ms = 0.0;
 };
 
 /// The remesher's settings for a blob of this width (edge bounds and errors in world units).
