@@ -24,6 +24,7 @@ inkshape_test(core_tests
   core/geometry/polyline_test.cpp
   core/implicit/centre_selection_test.cpp
   core/implicit/polygonizer_test.cpp
+  core/implicit/implicit_remeshing_test.cpp
   core/implicit/variational_implicit_test.cpp
   core/blobs/blob_test.cpp
   core/blobs/guided_merge_test.cpp

@@ -200,12 +200,8 @@ Expected<std::unique_ptr<host::PenSource>> open_source(const Options& o, const h
   return std::unique_ptr<host::PenSource>(std::move(multi));
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App app{"inkshaped: pens in, a modelling session, meshes out to viewers (Unix socket) and an export folder"};
-  Options o;
-  o.socket = protocol::default_socket_path();
+/// Where the pen comes from: a trace, a named node, or every tablet (--evdev: through evdev).
+CLI::Option* add_input_options(CLI::App& app, Options& o) {
   app.add_option("--replay", o.replay,
                  "play a trace instead of reading tablets: hid-recorder, usbhid-dump, evemu or evdev-dump");
   app.add_option("--speed", o.speed, "replay speed: 1 real time, 2 twice as fast, 0 as fast as possible")
@@ -213,11 +209,20 @@ int main(int argc, char** argv) {
   app.add_flag("--once", o.once, "exit when the replayed trace ends (after writing the scene)");
   app.add_option("--device", o.device,
                  "the tablet's node, /dev/hidrawN or /dev/input/eventN (default: every pen tablet, as plugged in)");
-  auto* evdev_opt = app.add_option("--evdev", o.evdev_path,
-                                   "read tablets through their evdev nodes (the kernel's decoding), every one or the "
-                                   "node PATH; by default evdev is used only for tablets whose hidraw reports have no "
-                                   "decodable pen")
-                        ->expected(0, 1);
+  return app
+      .add_option("--evdev", o.evdev_path,
+                  "read tablets through their evdev nodes (the kernel's decoding), every one or the node PATH; by "
+                  "default evdev is used only for tablets whose hidraw reports have no decodable pen")
+      ->expected(0, 1);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"inkshaped: pens in, a modelling session, meshes out to viewers (Unix socket) and an export folder"};
+  Options o;
+  o.socket = protocol::default_socket_path();
+  CLI::Option* evdev_opt = add_input_options(app, o);
   app.add_option("--socket", o.socket, "Unix socket viewers connect to (mode 0600)")->capture_default_str();
   app.add_option("--export", o.export_dir,
                  "folder where scene.glb, scene.obj and session.json are written after each change");

@@ -1,5 +1,5 @@
 // Benchmarks of the modelling hot paths: blobs (seed chapter 4): stroke -> mesh, thin-plate fits of
-// 500/1000/2000 constraints, polygonizing, merging two blobs.
+// 500/1000/2000 constraints, polygonizing and remeshing, 300 small strokes, merging two blobs.
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -54,6 +54,42 @@ void BM_AnimalSketch(benchmark::State& state) {
     for (const Stroke& s : sk.strokes) benchmark::DoNotOptimize(inflate_stroke(s, view, {}));
 }
 BENCHMARK(BM_AnimalSketch)->Unit(benchmark::kMillisecond);
+
+// The stress drawing: 300 closed strokes 16-80 px across, none overlapping.
+void BM_ManySmallStrokes(benchmark::State& state) {
+  const View view{};
+  std::size_t tris = 0;
+  for (auto _ : state) {
+    tris = 0;
+    for (int i = 0; i < 300; ++i) {
+      const double d = 16 + (i * 37 % 65);
+      tris +=
+          inflate_stroke(circle(50 + (i % 20) * 48.0, 40 + (i / 20) * 46.0, d / 2, 32), view, {}).mesh.triangles.size();
+    }
+  }
+  state.counters["triangles"] = static_cast<double>(tris);
+}
+BENCHMARK(BM_ManySmallStrokes)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// The display mesh alone: polygonization at the seed's resolution, then the same at the coarse one
+// the remesher starts from, then that remeshed (docs/implicit_surfaces.md §4).
+void BM_BlobMeshStages(benchmark::State& state) {
+  const Sketch sk = load("circle");
+  const View view{sk.canvas};
+  BlobOptions o;
+  o.mesh.remesh = state.range(0) == 2;
+  if (state.range(0) == 1)
+    o.cells_per_width = o.mesh.polygonize_cells_per_width, o.max_cell = o.mesh.polygonize_max_cell;
+  const Blob fitted = inflate_stroke(sk.strokes[0], view, o);
+  std::size_t tris = 0;
+  for (auto _ : state) {
+    Blob b = polygonize_blob(fitted.surface, fitted.width, o);
+    tris = b.mesh.triangles.size();
+    benchmark::DoNotOptimize(b);
+  }
+  state.counters["triangles"] = static_cast<double>(tris);
+}
+BENCHMARK(BM_BlobMeshStages)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 // Zero and plus points on a sphere: n constraints.
 std::vector<Constraint> sphere_constraints(int n) {

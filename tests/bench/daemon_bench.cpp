@@ -102,6 +102,34 @@ std::pair<host::DeviceInfo, std::vector<std::pair<double, std::vector<std::uint8
   return {host::recorded_device_info(rec, 0), std::move(reports)};
 }
 
+double median_of(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
+double p99_of(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, v.size() * 99 / 100)];
+}
+
+/// Undoes the last operation from the viewer's socket and waits until the daemon removes its part.
+bool undo_and_wait_for_removal(int fd, protocol::FrameReader& reader) {
+  const std::vector<std::uint8_t> undo = protocol::encode(protocol::Command{protocol::Command::Kind::undo, ""});
+  if (::send(fd, undo.data(), undo.size(), MSG_NOSIGNAL) != static_cast<ssize_t>(undo.size())) return false;
+  for (;;) {
+    std::uint8_t buf[1 << 16];
+    const ssize_t n = ::recv(fd, buf, sizeof buf, 0);
+    if (n <= 0) return false;
+    reader.feed(std::span(buf, static_cast<std::size_t>(n)));
+    while (auto f = reader.next()) {
+      if (!f->has_value()) break;
+      if (std::holds_alternative<protocol::Remove>(**f)) return true;
+    }
+  }
+}
+
 void BM_PenUpToMeshFrame(benchmark::State& state) {
   core::Sketch sk;
   core::Stroke s;
@@ -164,24 +192,19 @@ void BM_PenUpToMeshFrame(benchmark::State& state) {
     }
     mesh_ms.push_back(1e3 * s_up);
     state.SetIterationTime(s_up);
+    // Arg 0: every stroke on an empty scene; 1: the strokes pile up, each attached to the last.
+    if (state.range(0) == 0) {
+      if (!undo_and_wait_for_removal(fd, reader)) break;
+      parts_seen = 0;
+    }
   }
   ::close(fd);
-  auto median = [](std::vector<double> v) {
-    if (v.empty()) return 0.0;
-    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
-    return v[v.size() / 2];
-  };
-  auto p99 = [](std::vector<double> v) {
-    if (v.empty()) return 0.0;
-    std::sort(v.begin(), v.end());
-    return v[std::min(v.size() - 1, v.size() * 99 / 100)];
-  };
-  state.counters["pen_up_to_mesh_median_ms"] = median(mesh_ms);
-  state.counters["ink_latency_median_ms"] = median(ink_ms);
-  state.counters["ink_latency_p99_ms"] = p99(ink_ms);
+  state.counters["pen_up_to_mesh_median_ms"] = median_of(mesh_ms);
+  state.counters["ink_latency_median_ms"] = median_of(ink_ms);
+  state.counters["ink_latency_p99_ms"] = p99_of(ink_ms);
   state.counters["ink_frames"] = static_cast<double>(ink_ms.size());
 }
-BENCHMARK(BM_PenUpToMeshFrame)->UseManualTime()->Iterations(10)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PenUpToMeshFrame)->Arg(0)->Arg(1)->UseManualTime()->Iterations(10)->Unit(benchmark::kMillisecond);
 
 core::Sketch bundled_sketch(const std::string& name) {
   std::ifstream in(std::string(INKSHAPE_SKETCHES) + "/" + name + ".json");

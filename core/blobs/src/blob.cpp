@@ -50,6 +50,8 @@ Blob polygonize_blob(VariationalImplicit surface, double width, const BlobOption
   }
   if (b.stats.reached_bounds)
     throw NumericalFailure("the implicit surface is not bounded near its constraints (polygonizer left the box)");
+  if (b.stats.mesh.triangles.empty())
+    throw NumericalFailure("the implicit surface is thinner than the finest polygonizer cell: no mesh");
   b.mesh = std::move(b.stats.mesh);
   b.stats.mesh = {};
   if (o.mesh.remesh) {

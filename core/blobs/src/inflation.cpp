@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <optional>
 #include <string>
 
@@ -72,6 +73,22 @@ std::vector<double> curvatures(const std::vector<Eigen::Vector2d>& c) {
 
 }  // namespace
 
+/// Refuses a stroke too small to make a blob, naming its size and the smallest that works.
+void check_size(const Stroke& stroke, const InflationOptions& options) {
+  if (stroke.points.empty()) return;
+  double x0 = stroke.points[0].x, x1 = x0, y0 = stroke.points[0].y, y1 = y0;
+  for (const StrokePoint& p : stroke.points) {
+    x0 = std::min(x0, p.x), x1 = std::max(x1, p.x);
+    y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
+  }
+  const double across = std::max(x1 - x0, y1 - y0);
+  if (across >= options.min_size_px) return;
+  char what[160];
+  std::snprintf(what, sizeof what, "stroke is %.1f px across; a blob needs a stroke at least %.0f px across", across,
+                options.min_size_px);
+  throw InvalidInput(what);
+}
+
 InflationInput prepare_inflation(const Stroke& stroke, const View& view, const InflationOptions& options) {
   // View-plane coordinates, y up, world units.
   std::vector<Eigen::Vector2d> raw;
@@ -84,6 +101,7 @@ InflationInput prepare_inflation(const Stroke& stroke, const View& view, const I
   const double spacing = std::min(options.resample_px * s, stroke_length / 16.0);
   std::vector<Eigen::Vector2d> c = resample_polyline(raw, spacing);
   if (c.size() < 3 || !(stroke_length > 0.0)) throw InvalidInput("stroke has fewer than 3 distinct points");
+  check_size(stroke, options);
   trim_overshoot(c);
   const double gap = (c.front() - c.back()).norm();
   if (gap > std::max(options.close_gap_px * s, options.close_gap_fraction * stroke_length))

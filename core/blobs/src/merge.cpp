@@ -44,7 +44,7 @@ MergedBlob fit_merged_blob(const std::vector<Constraint>& candidates, const std:
   // coarse as a single blob's can miss (it would split the part in two): the remesher starts from
   // the polygonizer's own resolution.
   BlobOptions fine = options;
-  fine.mesh.polygonize_cells_per_width = std::max(options.mesh.polygonize_cells_per_width, options.cells_per_width);
+  fine.mesh.polygonize_cells_per_width = std::max(options.mesh.polygonize_cells_per_width, 6.0);
   merged.blob = polygonize_blob(std::move(fit.surface), width, fine);
   return merged;
 }

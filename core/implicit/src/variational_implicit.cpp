@@ -122,7 +122,7 @@ INKSHAPE_FIELD_CLONES double VariationalImplicit::value(const Eigen::Vector3d& x
   const double* cz = cz_.data();
   const double* w = weights_.data();
   double sum = 0.0;
-  // The hot loop of polygonizing (docs/implicit_surfaces.md §4): vectorized (the reduction order may change,
+  // The hot loop of polygonizing (docs/implicit_surfaces.md §5): vectorized (the reduction order may change,
   // which moves the result by rounding only).
 #pragma omp simd reduction(+ : sum)
   for (std::size_t j = 0; j < n; ++j) {

@@ -7,6 +7,7 @@
 #include "inkshape/core/io/sketch_json.h"
 #include "inkshape/core/sketch/errors.h"
 
+#include "core/mesh_angles.h"
 #include "test_data.h"
 
 namespace inkshape::core {
@@ -145,6 +146,70 @@ TEST(Blob, BadStrokesAreRejectedWithTheirReason) {
             std::string::npos);
   // A zig-zag that goes back over itself encloses nothing.
   EXPECT_NE(reason(polyline({{100, 100}, {300, 100}, {100.5, 100}})).find("area"), std::string::npos);
+}
+
+// The display mesh (docs/implicit_surfaces.md §4) on every blob sketch: a closed genus-0 manifold
+// of well-shaped triangles, each vertex within 0.25 px of the implicit, whose silhouette is the
+// drawing's to 0.995, in at most the triangle budget.
+TEST_P(SingleBlob, TheDisplayMeshIsLightWellShapedAndTrueToTheSurface) {
+  const Sketch sk = sketch(GetParam());
+  const View view{sk.canvas};
+  std::size_t triangles = 0;
+  for (const Stroke& stroke : sk.strokes) {
+    const Blob b = inflate_stroke(stroke, view, {});
+    const MeshTopology t = mesh_topology(b.mesh);
+    EXPECT_TRUE(t.closed && t.manifold && t.oriented);
+    EXPECT_EQ(t.genus, 0);
+    EXPECT_LE(test_fixtures::share_with_angle_under(b.mesh, 20), 0.01);
+    EXPECT_EQ(test_fixtures::share_with_angle_under(b.mesh, 5), 0.0);
+    double worst = 0;
+    for (const Eigen::Vector3d& p : b.mesh.positions) {
+      Eigen::Vector3d g;
+      worst = std::max(worst, std::abs(b.surface.value_and_gradient(p, g)) / g.norm());
+    }
+    EXPECT_LE(worst * view.pixels_per_unit(), 0.25);
+    EXPECT_GE(intersection_over_union(rasterize_silhouette(b.mesh, view), fill_stroke(stroke, sk.canvas)), 0.995);
+    triangles += b.mesh.triangles.size();
+  }
+  if (GetParam() == "circle") {
+    EXPECT_LE(triangles, 3000u);
+  } else if (GetParam() == "animal_blobs") {
+    EXPECT_LE(triangles, 25000u);
+  }
+  RecordProperty("triangles", std::to_string(triangles));
+}
+
+// 300 closed strokes 16-80 px across, on a grid so that none overlaps: at most 1,000 triangles
+// each on average (the polygonization alone gave 7,600).
+TEST(Blob, ManySmallStrokesStayLight) {
+  const View view{};
+  std::size_t triangles = 0;
+  for (int i = 0; i < 300; ++i) {
+    const double d = 16 + (i * 37 % 65);  // 16..80 px
+    const double cx = 50 + (i % 20) * 48.0, cy = 40 + (i / 20) * 46.0;
+    const Blob b = i % 2 ? inflate_stroke(circle_stroke(cx, cy, d / 2, 32), view, {})
+                         : inflate_stroke(polyline({{cx - d / 2, cy - d / 4},
+                                                    {cx + d / 2, cy - d / 4},
+                                                    {cx + d / 2, cy + d / 4},
+                                                    {cx - d / 2, cy + d / 4},
+                                                    {cx - d / 2, cy - d / 4}}),
+                                          view, {});
+    EXPECT_TRUE(mesh_topology(b.mesh).closed) << i;
+    triangles += b.mesh.triangles.size();
+  }
+  EXPECT_LE(triangles, 300000u);
+  RecordProperty("triangles", std::to_string(triangles));
+}
+
+TEST(Blob, AStrokeTooSmallForABlobIsRefusedWithBothSizes) {
+  const View view{};
+  try {
+    inflate_stroke(circle_stroke(300, 300, 1.0, 16), view, {});
+    ADD_FAILURE() << "a 2 px stroke was inflated";
+  } catch (const InvalidInput& e) {
+    EXPECT_STREQ(e.what(), "stroke is 2.0 px across; a blob needs a stroke at least 4 px across");
+  }
+  EXPECT_FALSE(inflate_stroke(circle_stroke(300, 300, 2.0, 16), view, {}).mesh.triangles.empty());
 }
 
 TEST(Blob, SmallGapsCloseAndOvershootsAreTrimmed) {

@@ -52,6 +52,7 @@ TEST(Session, AFailingOperationChangesNothing) {
   const Scene before = s.scene();
   const std::size_t log = s.log().size();
   EXPECT_THROW(s.apply(op::StrokeOp{line_stroke({{10, 10}, {500, 10}})}), InvalidInput);
+  EXPECT_THROW(s.apply(op::StrokeOp{circle_stroke(300, 300, 1.0, 16)}), InvalidInput);  // 2 px: no part
   EXPECT_THROW(s.apply(op::Merge{{1, 1}}), InvalidOperation);
   EXPECT_THROW(s.apply(op::Delete{42}), InvalidOperation);
   EXPECT_THROW(s.apply(op::Oversketch{1, line_stroke({{1000, 10}, {1010, 20}})}), InvalidOperation);

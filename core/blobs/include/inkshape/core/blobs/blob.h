@@ -46,8 +46,8 @@ struct Blob {
   VariationalImplicit surface;
   double width = 0.0;  // world units; sets the polygonizer cell
   Mesh mesh;
-  Polygonization stats;        // mesh is moved out; counts remain
-  double fit_ms = 0.0;         // constraints and thin-plate solve
+  Polygonization stats;  // mesh is moved out; counts remain
+  double fit_ms = 0.0;   // constraints and thin-plate solve
   double polygonize_ms = 0.0;
   double remesh_ms = 0.0;
 };

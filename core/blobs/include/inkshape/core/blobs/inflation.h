@@ -29,6 +29,9 @@ struct InflationOptions {
   /// fraction of its length; farther apart it is an error.
   double close_gap_px = 60.0;
   double close_gap_fraction = 0.2;
+  /// The smallest stroke (its bounding box's longer side, canvas px) that makes a blob: at 3 px the
+  /// polygonizer's finest cell leaves a few dozen triangles, below it none.
+  double min_size_px = 4.0;
 };
 
 /// A closed stroke made ready for inflation.
@@ -38,9 +41,10 @@ struct InflationInput {
   Eigen::Vector2d centroid = Eigen::Vector2d::Zero();  // area centroid, view plane
 };
 
-/// Resamples, closes and orients a stroke drawn in `view`. Throws InvalidInput for a stroke with
-/// fewer than 3 distinct points, one that encloses no area, one whose ends are too far apart to
-/// close, or one that crosses itself (an overshoot where the ends cross is trimmed, not an error).
+/// Resamples, closes and orients a stroke drawn in `view`. Throws InvalidInput for a stroke
+/// smaller than min_size_px (naming both sizes), one with fewer than 3 distinct points, one that encloses no area, one
+/// whose ends are too far apart to close, or one that crosses itself (an overshoot where the ends cross is trimmed, not
+/// an error).
 InflationInput prepare_inflation(const Stroke& stroke, const View& view, const InflationOptions& options);
 
 /// The zero and plus constraints of seed §4.3.1 for a prepared stroke, in world coordinates: the

@@ -26,7 +26,7 @@ class VariationalImplicit {
   /// coordinates centred and scaled to unit size, on the null space of the affine block with a
   /// Cholesky factorization (r^3 is conditionally positive definite of order 2, so the projected
   /// matrix is positive definite for distinct points). Throws NumericalFailure when the system is
-  /// singular: fewer than 4 constraints, all of them in one plane (docs/implicit_surfaces.md §4), or
+  /// singular: fewer than 4 constraints, all of them in one plane (docs/implicit_surfaces.md §5), or
   /// coincident points.
   static VariationalImplicit fit(const std::vector<Constraint>& constraints);
 
