@@ -213,6 +213,9 @@ add_test(NAME cli.run_curves_session
 add_test(NAME cli.run_session
   COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:inkshape>;run;${INKSHAPE_TEST_DATA}/sessions/animal_session.json;-o;${CLI_OUT}/session.glb;--report;${CLI_OUT}/session.json"
           -DREPORT=${CLI_OUT}/session.json -DPARTS=10 -DROOTS=1 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_report.cmake)
+add_test(NAME cli.inflate_pressure_depth
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:inkshape>;inflate;${SKETCHES}/animal_blobs.json;--mode;blobs;--pressure-depth;-o;${CLI_OUT}/animal_pressure.obj;--report;${CLI_OUT}/animal_pressure.json"
+          -DREPORT=${CLI_OUT}/animal_pressure.json -DPARTS=7 -DROOTS=1 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_report.cmake)
 add_test(NAME cli.inflate_open_stroke_is_refused
   COMMAND inkshape inflate ${SKETCHES}/open_segment.json --mode blobs -o ${CLI_OUT}/open.glb)
 set_tests_properties(cli.inflate_open_stroke_is_refused PROPERTIES PASS_REGULAR_EXPRESSION "strokes\\[0\\] \\(stroke\\): stroke is open")

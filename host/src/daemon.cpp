@@ -96,6 +96,7 @@ struct Daemon::Impl {
     if (std::sscanf(o_.canvas.c_str(), "%dx%d", &w, &h) != 2 || w < 16 || h < 16)
       return make_error("--canvas needs WxH");
     session_options_.canvas = {w, h};
+    session_options_.blobs.inflation.pressure_depth = o_.pressure_depth;
     session_ = std::make_unique<core::Session>(session_options_);
     GestureConfig gc;
     auto b = parse_button_action(o_.barrel), sb = parse_button_action(o_.secondary_barrel);

@@ -98,6 +98,10 @@ Expected<void> apply_config(const std::string& path, Options& o) {
         std::find_if(std::begin(strings), std::end(strings), [&](const auto& e) { return line.key == e.first; });
     if (text_key != std::end(strings)) {
       o.*(text_key->second) = line.value;
+    } else if (line.key == "pressure-depth") {
+      const auto on = util::parse_config_bool(line.value);
+      if (!on) return make_error(where + "pressure-depth needs on or off (or true, false)");
+      o.pressure_depth = *on;
     } else if (line.key == "fullscreen") {
       // The viewer's key (inkshape-view --config reads it); checked here so a typo is an error.
       if (!util::parse_config_bool(line.value)) return make_error(where + "fullscreen needs true or false");
@@ -228,7 +232,7 @@ int main(int argc, char** argv) {
                  "folder where scene.glb, scene.obj and session.json are written after each change");
   app.add_option("--config", o.config,
                  "kiosk config file (key = value: canvas, active-area, pressure-curve, export, socket, log-level, "
-                 "quirks, device, barrel, secondary-barrel, idle-reset, archive-keep, mode, complete-after)");
+                 "quirks, device, barrel, secondary-barrel, idle-reset, archive-keep, mode, complete-after, pressure-depth)");
   app.add_option("--log-level", o.log_level, "error, warning, info or debug")->capture_default_str();
   app.add_option("--canvas", o.canvas, "canvas size WxH in pixels")->capture_default_str();
   app.add_option("--quirks", o.quirks_dir, "folder of .quirks files (default: the bundled ones)");
@@ -249,6 +253,8 @@ int main(int argc, char** argv) {
                  "the scene (0: never)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  app.add_flag("--pressure-depth", o.pressure_depth,
+               "blobs: the stroke's mean pressure sets the blob's depth, 0.4 to 1.6 of the seed's (off: the seed's)");
   app.add_option("--archive-keep", o.archive_keep,
                  "archived sessions kept in the export folder; older ones are deleted")
       ->capture_default_str();

@@ -10,36 +10,18 @@
 
 #include <gtest/gtest.h>
 
+#include "as_nobody.h"
+
 namespace inkshape::host {
 namespace {
 
-/// device_access() of `node` as the unprivileged user 65534 (nobody): root passes every
-/// permission check, so the check runs in a child that gives root up. "ok" or the problem and
-/// the fix, one per line.
+/// device_access() of `node` as the unprivileged user nobody: "ok" or the problem and the fix,
+/// one per line.
 std::string access_as_nobody(const std::string& node) {
-  int fds[2];
-  if (::pipe(fds) != 0) return "pipe failed";
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    ::close(fds[0]);
-    std::string out;
-    if (::setgid(65534) != 0 || ::setuid(65534) != 0) {
-      out = "setuid failed";
-    } else {
-      const DeviceAccess a = device_access(node);
-      out = a.ok ? "ok" : a.problem + "\n" + a.fix;
-    }
-    (void)!::write(fds[1], out.data(), out.size());
-    ::_exit(0);
-  }
-  ::close(fds[1]);
-  std::string out;
-  char buf[512];
-  for (ssize_t n; (n = ::read(fds[0], buf, sizeof buf)) > 0;) out.append(buf, static_cast<std::size_t>(n));
-  ::close(fds[0]);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  return out;
+  return test::as_nobody([&] {
+    const DeviceAccess a = device_access(node);
+    return a.ok ? std::string("ok") : a.problem + "\n" + a.fix;
+  });
 }
 
 class DeviceAccessTest : public ::testing::Test {

@@ -2,10 +2,11 @@
 
 #include <filesystem>
 #include <fstream>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
+
+#include "as_nobody.h"
 
 namespace inkshape::host {
 namespace {
@@ -46,25 +47,10 @@ TEST_F(EvdevNodeTest, AFileThatIsNotAnEvdevNodeIsSaidToBeSo) {
 TEST_F(EvdevNodeTest, AnUnreadableNodeNamesTheNodeThePermissionAndTheFix) {
   if (::geteuid() != 0) GTEST_SKIP() << "needs root to give up privileges in a child";
   std::filesystem::permissions(node_, std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);
-  int fds[2];
-  ASSERT_EQ(::pipe(fds), 0);
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    ::close(fds[0]);
-    std::string out = "setuid failed";
-    if (::setgid(65534) == 0 && ::setuid(65534) == 0) {
-      auto n = open_evdev_node(node_);
-      out = n ? "opened" : n.error().message;
-    }
-    (void)!::write(fds[1], out.data(), out.size());
-    ::_exit(0);
-  }
-  ::close(fds[1]);
-  std::string out;
-  char buf[512];
-  for (ssize_t k; (k = ::read(fds[0], buf, sizeof buf)) > 0;) out.append(buf, static_cast<std::size_t>(k));
-  ::close(fds[0]);
-  ::waitpid(pid, nullptr, 0);
+  const std::string out = test::as_nobody([&] {
+    auto n = open_evdev_node(node_);
+    return n ? std::string("opened") : n.error().message;
+  });
   EXPECT_NE(out.find("cannot open " + node_), std::string::npos) << out;
   EXPECT_NE(out.find("lacks read and write permission"), std::string::npos) << out;
   EXPECT_NE(out.find("fix: install inkshape's udev rule"), std::string::npos) << out;

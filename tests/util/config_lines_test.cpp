@@ -51,6 +51,8 @@ TEST(ConfigLines, YesNoValues) {
   EXPECT_EQ(parse_config_bool("1"), true);
   EXPECT_EQ(parse_config_bool("false"), false);
   EXPECT_EQ(parse_config_bool("0"), false);
+  EXPECT_EQ(parse_config_bool("on"), true);
+  EXPECT_EQ(parse_config_bool("off"), false);
   EXPECT_FALSE(parse_config_bool("yes"));
   EXPECT_FALSE(parse_config_bool("True"));
   EXPECT_FALSE(parse_config_bool(""));

@@ -9,8 +9,8 @@ std::string_view trim(std::string_view s) {
 }
 
 std::optional<bool> parse_config_bool(std::string_view value) {
-  if (value == "true" || value == "1") return true;
-  if (value == "false" || value == "0") return false;
+  if (value == "true" || value == "on" || value == "1") return true;
+  if (value == "false" || value == "off" || value == "0") return false;
   return std::nullopt;
 }
 

@@ -89,6 +89,13 @@ void check_size(const Stroke& stroke, const InflationOptions& options) {
   throw InvalidInput(what);
 }
 
+double pressure_depth_scale(const Stroke& stroke) {
+  if (stroke.points.empty()) return 1.0;
+  double sum = 0;
+  for (const StrokePoint& p : stroke.points) sum += std::clamp(p.pressure, 0.0, 1.0);
+  return 0.4 + 1.2 * sum / static_cast<double>(stroke.points.size());
+}
+
 InflationInput prepare_inflation(const Stroke& stroke, const View& view, const InflationOptions& options) {
   // View-plane coordinates, y up, world units.
   std::vector<Eigen::Vector2d> raw;
@@ -117,6 +124,7 @@ InflationInput prepare_inflation(const Stroke& stroke, const View& view, const I
   InflationInput in;
   in.contour = std::move(c);
   in.width = contour_width(in.contour);
+  if (options.pressure_depth) in.depth_scale = pressure_depth_scale(stroke);
   Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
   double a2 = 0.0;
   for (std::size_t i = 0; i < in.contour.size(); ++i) {
@@ -151,15 +159,15 @@ std::vector<Constraint> inflation_constraints(const InflationInput& in, const Vi
   }
   switch (o.depth) {
     case DepthMethod::centroid:
-      out.push_back({world(in.centroid, o.depth_constant), 1.0});
-      out.push_back({world(in.centroid, -o.depth_constant), 1.0});
+      out.push_back({world(in.centroid, in.depth_scale * o.depth_constant), 1.0});
+      out.push_back({world(in.centroid, -in.depth_scale * o.depth_constant), 1.0});
       break;
     case DepthMethod::width:
-      out.push_back({world(in.centroid, o.depth_constant * in.width), 1.0});
-      out.push_back({world(in.centroid, -o.depth_constant * in.width), 1.0});
+      out.push_back({world(in.centroid, in.depth_scale * o.depth_constant * in.width), 1.0});
+      out.push_back({world(in.centroid, -in.depth_scale * o.depth_constant * in.width), 1.0});
       break;
     case DepthMethod::contour_copies: {
-      const double h = o.copies_factor * in.width;
+      const double h = in.depth_scale * o.copies_factor * in.width;
       for (std::size_t i = 0; i < n; ++i) {
         out.push_back({world(c[i], h), 1.0});
         out.push_back({world(c[i], -h), 1.0});
@@ -175,7 +183,7 @@ std::vector<Constraint> inflation_constraints(const InflationInput& in, const Vi
       // These are zero points, each with a plus point outward along the 3D normal of the shape
       // there (tilted by the slope of the copy) so the surface keeps its orientation.
       const double f = std::min(o.copies_factor, 0.95);
-      const double h = f * in.width;
+      const double h = in.depth_scale * f * in.width;
       const double gain = (1.0 - std::sqrt(1.0 - f * f)) * in.width * in.width;
       const std::vector<double> k = curvatures(c);
       for (std::size_t i = 0; i < n; ++i) {
@@ -194,8 +202,8 @@ std::vector<Constraint> inflation_constraints(const InflationInput& in, const Vi
       }
       // The copies leave the caps free; method (2)'s plus points above and below the centroid
       // close them at about the width.
-      out.push_back({world(in.centroid, o.depth_constant * in.width), 1.0});
-      out.push_back({world(in.centroid, -o.depth_constant * in.width), 1.0});
+      out.push_back({world(in.centroid, in.depth_scale * o.depth_constant * in.width), 1.0});
+      out.push_back({world(in.centroid, -in.depth_scale * o.depth_constant * in.width), 1.0});
       break;
     }
   }

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "inkshape/core/blobs/blob.h"
+#include "inkshape/core/geometry/silhouette.h"
 #include "inkshape/core/sketch/errors.h"
 
 #include "blob_fixtures.h"
@@ -40,6 +42,46 @@ TEST(Inflation, ClockwiseStrokesAreTurnedAround) {
   }
   EXPECT_GT(area_a, 0.0);
   EXPECT_NEAR(a.width, b.width, 1e-3);
+}
+
+}  // namespace
+}  // namespace inkshape::core
+
+namespace inkshape::core {
+namespace {
+
+Stroke pressed(Stroke s, double pressure) {
+  for (StrokePoint& p : s.points) p.pressure = pressure;
+  return s;
+}
+
+TEST(PressureDepth, TheMeanPressureMapsToTheDepthLinearly) {
+  const Stroke s = test_fixtures::circle_stroke(400, 300, 100);
+  EXPECT_DOUBLE_EQ(pressure_depth_scale(pressed(s, 0.5)), 1.0);
+  EXPECT_DOUBLE_EQ(pressure_depth_scale(pressed(s, 0.0)), 0.4);
+  EXPECT_DOUBLE_EQ(pressure_depth_scale(pressed(s, 1.0)), 1.6);
+  EXPECT_DOUBLE_EQ(pressure_depth_scale(pressed(s, 7.0)), 1.6);  // clamped
+  EXPECT_DOUBLE_EQ(pressure_depth_scale(Stroke{}), 1.0);
+}
+
+// A light and a firm copy of one stroke: flatter and rounder, with one silhouette.
+TEST(PressureDepth, ALightStrokeIsFlatterAndAFirmOneRounderWithTheSameSilhouette) {
+  const View view{};
+  const Stroke s = test_fixtures::ellipse_stroke(500, 380, 180, 110);
+  BlobOptions on;
+  on.inflation.pressure_depth = true;
+  const Blob light = inflate_stroke(pressed(s, 0.15), view, on);
+  const Blob firm = inflate_stroke(pressed(s, 0.9), view, on);
+  const Blob seed = inflate_stroke(pressed(s, 0.15), view, {});  // off: pressure changes nothing
+  auto depth = [](const Blob& b) {
+    const auto [lo, hi] = b.mesh.bounds();
+    return (hi - lo).z();
+  };
+  EXPECT_GT(depth(firm), 1.3 * depth(light)) << depth(firm) << " " << depth(light);
+  EXPECT_GT(depth(seed), depth(light));
+  EXPECT_LT(depth(seed), depth(firm));
+  EXPECT_GE(intersection_over_union(rasterize_silhouette(light.mesh, view), rasterize_silhouette(firm.mesh, view)),
+            0.99);
 }
 
 }  // namespace

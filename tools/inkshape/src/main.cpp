@@ -199,7 +199,8 @@ int cmd_inflate_contour(const std::string& path, const core::Sketch& sketch, con
   return finish(scene, out, contour_report(surface, path, flags), ms);
 }
 
-int cmd_inflate(const std::string& path, const std::string& mode, const ContourFlags& contour, const Outputs& out) {
+int cmd_inflate(const std::string& path, const std::string& mode, const ContourFlags& contour, bool pressure_depth,
+                const Outputs& out) {
   auto loaded = load_document(path, core::parse_sketch_json);
   if (!loaded) return fail(loaded.error().message);
   const core::Sketch& sketch = *loaded;
@@ -211,6 +212,7 @@ int cmd_inflate(const std::string& path, const std::string& mode, const ContourF
     return fail("mode \"" + m + "\" is not available yet (curves mode is its own issue); use --mode blobs or contour");
   core::SessionOptions options;
   options.canvas = sketch.canvas;
+  options.blobs.inflation.pressure_depth = pressure_depth;
   core::Session session(options);
   std::vector<std::pair<std::string, core::Operation>> ops;
   for (std::size_t i = 0; i < sketch.strokes.size(); ++i)
@@ -223,12 +225,13 @@ int cmd_inflate(const std::string& path, const std::string& mode, const ContourF
   return finish(session.scene(), out, {{"input", path}, {"mode", "blobs"}, {"operations", log}}, ms);
 }
 
-int cmd_run(const std::string& path, const Outputs& out, const std::string& save) {
+int cmd_run(const std::string& path, const Outputs& out, const std::string& save, bool pressure_depth) {
   auto loaded = load_document(path, core::parse_session_json);
   if (!loaded) return fail(loaded.error().message);
   const core::SessionDocument& doc = *loaded;
   core::SessionOptions options;
   options.canvas = doc.sketch.canvas;
+  options.blobs.inflation.pressure_depth = pressure_depth;
   core::Session session(options);
   std::vector<std::pair<std::string, core::Operation>> ops;
   for (std::size_t i = 0; i < doc.sketch.strokes.size(); ++i)
@@ -420,6 +423,10 @@ int main(int argc, char** argv) {
       inflate->add_flag("--remesh", contour.remesh,
                         "contour mode: remesh the surface isotropically, contours kept (seed §3.7.1; slower, "
                         "even triangles)");
+  bool pressure_depth = false;
+  const std::string pressure_help =
+      "blobs: the stroke's mean pressure sets the blob's depth, 0.4 to 1.6 of the seed's (docs/implicit_surfaces.md §6)";
+  inflate->add_flag("--pressure-depth", pressure_depth, pressure_help);
   inflate->add_option("-o,--output", inflate_out.meshes, "mesh file(s) to write: .obj, .ply, .stl or .glb")->required();
   inflate->add_option("--report", inflate_out.report,
                       "JSON report: per part vertex/face counts, closed, manifold, genus, parent; timings; in contour "
@@ -434,6 +441,7 @@ int main(int argc, char** argv) {
   run->add_option("-o,--output", run_out.meshes, "mesh file(s) to write: .obj, .ply, .stl or .glb")->required();
   run->add_option("--report", run_out.report, "JSON report (as for inflate)");
   run->add_option("--save", save, "write the session as replayed (session/1) to this file");
+  run->add_flag("--pressure-depth", pressure_depth, pressure_help);
 
   std::string complete_path, svg;
   bool as_json = false;
@@ -464,8 +472,8 @@ int main(int argc, char** argv) {
       }
     }
   contour.given = alternative->count() + inflation->count() + remesh->count() > 0;
-  if (*inflate) return cmd_inflate(sketch_path, mode, contour, inflate_out);
-  if (*run) return cmd_run(session_path, run_out, save);
+  if (*inflate) return cmd_inflate(sketch_path, mode, contour, pressure_depth, inflate_out);
+  if (*run) return cmd_run(session_path, run_out, save, pressure_depth);
   if (*complete) return cmd_complete(complete_path, as_json, svg, alternatives, beam);
   return 0;
 }

@@ -30,6 +30,8 @@ struct DaemonOptions {
   /// Contour mode: the drawing in progress is completed into a surface once the pen has been out of
   /// proximity this many seconds (and when the input ends); 0: only by a `complete` button.
   double complete_after_s = 1.5;
+  /// Blobs: the stroke's mean pressure sets the blob's depth (docs/implicit_surfaces.md §6).
+  bool pressure_depth = false;
 };
 
 /// The live-sketching engine of inkshaped, without its command line and signals: a pen source in,

@@ -28,7 +28,7 @@ struct ConfigSyntax {
   bool trailing_comments = false;  // `#` starts a comment anywhere, not only at a line's start
 };
 
-/// A kiosk config's yes/no value: `true` or `1`, `false` or `0`; nothing for anything else.
+/// A kiosk config's yes/no value: `true`, `on` or `1`; `false`, `off` or `0`; nothing for anything else.
 std::optional<bool> parse_config_bool(std::string_view value);
 
 /// Splits `key = value` text (kiosk configs, quirks files) into its headers and entries; blank

@@ -32,6 +32,10 @@ struct InflationOptions {
   /// The smallest stroke (its bounding box's longer side, canvas px) that makes a blob: at 3 px the
   /// polygonizer's finest cell leaves a few dozen triangles, below it none.
   double min_size_px = 4.0;
+  /// Pressure shapes blobs (opt-in; off is the seed's behaviour): the depth constraints of every
+  /// method are scaled by pressure_depth_scale(stroke), so a stroke drawn lightly makes a flatter
+  /// blob and one drawn hard a rounder one, with the same silhouette.
+  bool pressure_depth = false;
 };
 
 /// A closed stroke made ready for inflation.
@@ -39,7 +43,15 @@ struct InflationInput {
   std::vector<Eigen::Vector2d> contour;                // view-plane coordinates (world units, y up), counter-clockwise
   double width = 0.0;                                  // the seed's width measure, world units
   Eigen::Vector2d centroid = Eigen::Vector2d::Zero();  // area centroid, view plane
+  double depth_scale = 1.0;                            // InflationOptions::pressure_depth
 };
+
+/// The depth factor of a stroke's mean pressure p (each point's clamped to [0, 1]): 0.4 + 1.2 p,
+/// so the middle of the range, 0.5, is the seed's depth, a feather-light stroke 0.4 of it and
+/// the hardest 1.6 (docs/implicit_surfaces.md §6). Linear, so that equal steps of pressure are equal
+/// steps of depth; the bounds keep a light blob a blob, not a coin, and a hard one no taller than
+/// the seed's roundest method.
+double pressure_depth_scale(const Stroke& stroke);
 
 /// Resamples, closes and orients a stroke drawn in `view`. Throws InvalidInput for a stroke
 /// smaller than min_size_px (naming both sizes), one with fewer than 3 distinct points, one that encloses no area, one
