@@ -230,9 +230,10 @@ int main(int argc, char** argv) {
   app.add_option("--socket", o.socket, "Unix socket viewers connect to (mode 0600)")->capture_default_str();
   app.add_option("--export", o.export_dir,
                  "folder where scene.glb, scene.obj and session.json are written after each change");
-  app.add_option("--config", o.config,
-                 "kiosk config file (key = value: canvas, active-area, pressure-curve, export, socket, log-level, "
-                 "quirks, device, barrel, secondary-barrel, idle-reset, archive-keep, mode, complete-after, pressure-depth)");
+  app.add_option(
+      "--config", o.config,
+      "kiosk config file (key = value: canvas, active-area, pressure-curve, export, socket, log-level, "
+      "quirks, device, barrel, secondary-barrel, idle-reset, archive-keep, mode, complete-after, pressure-depth)");
   app.add_option("--log-level", o.log_level, "error, warning, info or debug")->capture_default_str();
   app.add_option("--canvas", o.canvas, "canvas size WxH in pixels")->capture_default_str();
   app.add_option("--quirks", o.quirks_dir, "folder of .quirks files (default: the bundled ones)");

@@ -45,6 +45,8 @@ MergedBlob fit_merged_blob(const std::vector<Constraint>& candidates, const std:
   // the polygonizer's own resolution.
   BlobOptions fine = options;
   fine.mesh.polygonize_cells_per_width = std::max(options.mesh.polygonize_cells_per_width, 6.0);
+  // From that finer start one iteration leaves a few slivers where many collapses met; two do not.
+  fine.mesh.iterations = std::max(options.mesh.iterations, 2);
   merged.blob = polygonize_blob(std::move(fit.surface), width, fine);
   return merged;
 }

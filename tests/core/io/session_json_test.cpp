@@ -4,9 +4,12 @@
 #include <gtest/gtest.h>
 
 #include "inkshape/core/completion/figural_completion.h"
+#include "inkshape/core/geometry/mesh_topology.h"
+#include "inkshape/core/scene/blob_parts.h"
 #include "inkshape/core/sketch/errors.h"
 
 #include "blob_fixtures.h"
+#include "core/mesh_angles.h"
 
 namespace inkshape::core {
 namespace {
@@ -28,6 +31,33 @@ TEST(SessionJson, SaveLoadReplayGivesTheSameMeshes) {
   EXPECT_EQ(replayed.scene(), s.scene());
   // And writing the replay's log again gives the same document.
   EXPECT_EQ(to_session_json(replayed.options().canvas, replayed.log()), text);
+}
+
+// The bundled sessions replay to blob meshes that pass the display mesh's checks
+// (docs/implicit_surfaces.md §4): closed manifolds of well-shaped triangles within 0.25 px of
+// their implicit surfaces.
+TEST(SessionJson, BundledSessionsReplayToWellShapedMeshesOnTheirSurfaces) {
+  for (const char* name : {"sessions/animal_session.json", "sessions/lizard_tail.json"}) {
+    const Session s = replay_session(parse_session_json(test::read_file(name)));
+    const double px = 1.0 / s.view().pixels_per_unit();
+    std::size_t blobs = 0;
+    for (const PartId id : s.scene().ids()) {
+      if (!s.scene().part(id).blob()) continue;
+      ++blobs;
+      const Blob b = world_blob(s.scene(), id);
+      const MeshTopology t = mesh_topology(b.mesh);
+      EXPECT_TRUE(t.closed && t.manifold && t.oriented) << name << " part " << id;
+      EXPECT_LE(share_with_angle_under(b.mesh, 20), 0.01) << name << " part " << id;
+      EXPECT_EQ(share_with_angle_under(b.mesh, 5), 0.0) << name << " part " << id;
+      double worst = 0;
+      for (const Eigen::Vector3d& p : b.mesh.positions) {
+        Eigen::Vector3d g;
+        worst = std::max(worst, std::abs(b.surface.value_and_gradient(p, g)) / g.norm());
+      }
+      EXPECT_LE(worst, 0.25 * px) << name << " part " << id;
+    }
+    EXPECT_GT(blobs, 0u) << name;
+  }
 }
 
 // Contour mode in a session (seed ch. 3): the mode switch, the drawing's strokes, the completion and

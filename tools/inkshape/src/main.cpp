@@ -425,7 +425,8 @@ int main(int argc, char** argv) {
                         "even triangles)");
   bool pressure_depth = false;
   const std::string pressure_help =
-      "blobs: the stroke's mean pressure sets the blob's depth, 0.4 to 1.6 of the seed's (docs/implicit_surfaces.md §6)";
+      "blobs: the stroke's mean pressure sets the blob's depth, 0.4 to 1.6 of the seed's (docs/implicit_surfaces.md "
+      "§6)";
   inflate->add_flag("--pressure-depth", pressure_depth, pressure_help);
   inflate->add_option("-o,--output", inflate_out.meshes, "mesh file(s) to write: .obj, .ply, .stl or .glb")->required();
   inflate->add_option("--report", inflate_out.report,
