@@ -4,7 +4,11 @@ add_library(inkshape_device_proto STATIC
   src/report_descriptor.cpp
   src/pen_report.cpp
   src/capabilities_report.cpp
-  src/firmware.cpp)
+  src/firmware.cpp
+  src/tablet_app.cpp
+  src/pen_script.cpp
+  src/serial_frame.cpp
+  src/serial_requests.cpp)
 add_library(inkshape::device_proto ALIAS inkshape_device_proto)
 target_include_directories(inkshape_device_proto PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

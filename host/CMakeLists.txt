@@ -26,11 +26,13 @@ add_library(inkshape_host
   src/evdev_pen_source.cpp
   src/tablet_nodes.cpp
   src/trace_pen_source.cpp
+  src/serial_port.cpp
+  src/serial_pen_source.cpp
   src/device_access.cpp)
 add_library(inkshape::host ALIAS inkshape_host)
 target_include_directories(inkshape_host PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 # libevdev reads evdev nodes (only evdev_node.cpp and, for event names, evdev_recording.cpp include it).
-target_link_libraries(inkshape_host PUBLIC inkshape::core_sketch inkshape::util PRIVATE inkshape_warnings
+target_link_libraries(inkshape_host PUBLIC inkshape::core_sketch inkshape::util inkshape::device_proto PRIVATE inkshape_warnings
   PkgConfig::LIBEVDEV)
 target_compile_definitions(inkshape_host PRIVATE INKSHAPE_QUIRKS_SOURCE_DIR="${INKSHAPE_SOURCE_DATA_DIR}/quirks")
 

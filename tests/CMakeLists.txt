@@ -99,15 +99,23 @@ inkshape_layering_case(completion_includes_geometry completion pass none)
 inkshape_layering_case(curves_includes_implicit curves fail inkshape/core/implicit/variational_implicit.h)
 inkshape_layering_case(curves_includes_contour curves fail inkshape/core/contour/contour_surface.h)
 
-inkshape_test(device_proto_tests device_proto/firmware_test.cpp)
+inkshape_test(device_proto_tests
+  device_proto/firmware_test.cpp
+  device_proto/pen_script_test.cpp
+  device_proto/serial_frame_test.cpp
+  device_proto/serial_requests_test.cpp
+  device_proto/tablet_app_test.cpp)
 target_link_libraries(device_proto_tests PRIVATE inkshape::device_proto inkshape::host)
-# The firmware side builds for a Cortex-M4 with the bare-metal toolchain (scripts/bootstrap
-# --firmware installs it; without it this test is not defined).
-find_program(ARM_NONE_EABI_GXX arm-none-eabi-g++)
-if(ARM_NONE_EABI_GXX)
-  file(GLOB DEVICE_PROTO_SOURCES ${PROJECT_SOURCE_DIR}/device-proto/src/*.cpp)
-  add_test(NAME device_proto.cortex_m4_build
-    COMMAND sh -c "for f in \"$@\"; do ${ARM_NONE_EABI_GXX} -std=c++20 -Os -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16 -ffreestanding -fno-exceptions -fno-rtti -Wall -Wextra -Werror -I${PROJECT_SOURCE_DIR}/device-proto/include -c \"$f\" -o /dev/null || exit 1; done" sh ${DEVICE_PROTO_SOURCES})
+# The firmware image (device-proto/board) booted under qemu-system-arm; without the toolchain or
+# qemu its tests skip, saying which is missing (scripts/bootstrap installs both).
+inkshape_test(firmware_tests device_proto/mps2_an386_firmware_test.cpp)
+target_link_libraries(firmware_tests PRIVATE inkshape::device_proto inkshape::host inkshape::util)
+target_include_directories(firmware_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(firmware_tests PRIVATE INKSHAPE_FIRMWARE_ELF="${INKSHAPE_FIRMWARE_ELF}"
+  INKSHAPE_REPLAY="$<TARGET_FILE:inkshape-replay>")
+add_dependencies(firmware_tests inkshape-replay)
+if(TARGET inkshape_firmware)
+  add_dependencies(firmware_tests inkshape_firmware)
 endif()
 add_test(NAME device_proto.freestanding
   COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DLIB=$<TARGET_FILE:inkshape_device_proto>
@@ -128,6 +136,8 @@ inkshape_test(host_tests
   host/contour_overlay_test.cpp
   host/curve_overlay_test.cpp
   host/curve_pen_test.cpp
+  host/serial_port_test.cpp
+  host/serial_pen_source_test.cpp
   host/uclogic_params_test.cpp
   host/hid_pen_source_test.cpp
   host/mesh_server_test.cpp

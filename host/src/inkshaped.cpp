@@ -18,6 +18,7 @@
 #include "inkshape/host/pen_pipeline.h"
 #include "inkshape/host/quirks.h"
 #include "inkshape/host/recording.h"
+#include "inkshape/host/serial_pen_source.h"
 #include "inkshape/host/tablet_nodes.h"
 #include "inkshape/host/trace_pen_source.h"
 #include "inkshape/protocol/protocol.h"
@@ -35,8 +36,10 @@ struct Options : host::DaemonOptions {
   std::string config;
   std::string log_level = "info";
   std::string device;
-  bool evdev = false;      // --evdev: read tablets through their evdev nodes only
-  std::string evdev_path;  // --evdev PATH: that node only
+  bool evdev = false;                // --evdev: read tablets through their evdev nodes only
+  std::string evdev_path;            // --evdev PATH: that node only
+  std::string serial;                // --serial PATH: a tablet on a serial link (docs/serial_link.md)
+  std::uint16_t serial_rate_hz = 0;  // --serial-rate: its report rate (0: the tablet's own)
 };
 
 LogLevel g_level_for_parse(const std::string& s) {
@@ -189,6 +192,15 @@ Expected<std::unique_ptr<host::PenSource>> open_source(const Options& o, const h
     if (!(*src)->init_warning().empty()) log(LogLevel::warning, (*src)->init_warning());
     return std::unique_ptr<host::PenSource>(std::move(*src));
   };
+  if (!o.serial.empty()) {
+    host::SerialOpenOptions so;
+    so.path = o.serial;
+    if (o.serial_rate_hz) so.report_rate_hz = o.serial_rate_hz;
+    auto src = host::SerialPenSource::open(so);
+    if (!src) return src.error();
+    log(LogLevel::info, "reading " + (*src)->devices().front().name + " on " + o.serial);
+    return std::unique_ptr<host::PenSource>(std::move(*src));
+  }
   if (!o.device.empty()) return open_path(o.device);
   if (!o.evdev_path.empty()) return open_path(o.evdev_path);
   host::PenBackend backend;
@@ -213,6 +225,11 @@ CLI::Option* add_input_options(CLI::App& app, Options& o) {
   app.add_flag("--once", o.once, "exit when the replayed trace ends (after writing the scene)");
   app.add_option("--device", o.device,
                  "the tablet's node, /dev/hidrawN or /dev/input/eventN (default: every pen tablet, as plugged in)");
+  app.add_option("--serial", o.serial,
+                 "a tablet whose firmware speaks inkshape's serial link: a serial device, a pty or a Unix socket "
+                 "(qemu's -serial chardev), e.g. /dev/ttyACM0");
+  app.add_option("--serial-rate", o.serial_rate_hz, "with --serial: set the tablet's report rate, 50-1000 Hz")
+      ->check(CLI::Range(50, 1000));
   return app
       .add_option("--evdev", o.evdev_path,
                   "read tablets through their evdev nodes (the kernel's decoding), every one or the node PATH; by "

@@ -13,6 +13,7 @@
 #include "inkshape/host/evdev_pen_source.h"
 #include "inkshape/host/hid_pen_source.h"
 #include "inkshape/host/recording.h"
+#include "inkshape/host/serial_pen_source.h"
 #include "inkshape/host/tablet_nodes.h"
 #include "inkshape/replay/synth.h"
 #include "inkshape/replay/trace_decode.h"
@@ -336,8 +337,25 @@ int cmd_devices(bool as_json) {
   return 0;
 }
 
-/// The tablet to record: an evdev node as the digitizer it is presented as, or a hidraw node.
-Expected<std::unique_ptr<host::PenSource>> open_recorded(const std::string& device, const std::string& vid_pid) {
+struct RecordOptions {
+  std::string device, vid_pid, serial, output;
+  std::uint16_t serial_rate_hz = 0;  // 0: the tablet's own
+  double seconds = 0;                // 0: until interrupted
+};
+
+/// The tablet to record: a serial link's tablet, an evdev node as the digitizer it is presented
+/// as, or a hidraw node.
+Expected<std::unique_ptr<host::PenSource>> open_recorded(const RecordOptions& o) {
+  const std::string& device = o.device;
+  const std::string& vid_pid = o.vid_pid;
+  if (!o.serial.empty()) {
+    host::SerialOpenOptions so;
+    so.path = o.serial;
+    if (o.serial_rate_hz) so.report_rate_hz = o.serial_rate_hz;
+    auto src = host::SerialPenSource::open(so);
+    if (!src) return src.error();
+    return std::unique_ptr<host::PenSource>(std::move(*src));
+  }
   if (host::is_evdev_path(device)) {
     host::EvdevOpenOptions eo;
     eo.path = device;
@@ -362,8 +380,10 @@ Expected<std::unique_ptr<host::PenSource>> open_recorded(const std::string& devi
   return std::unique_ptr<host::PenSource>(std::move(*src));
 }
 
-int cmd_record(const std::string& device, const std::string& vid_pid, const std::string& out, double seconds) {
-  auto src = open_recorded(device, vid_pid);
+int cmd_record(const RecordOptions& o) {
+  const std::string& out = o.output;
+  const double seconds = o.seconds;
+  auto src = open_recorded(o);
   if (!src) return fail(src.error().message);
   host::Recording rec;
   for (const auto& d : (*src)->devices()) {
@@ -384,6 +404,9 @@ int cmd_record(const std::string& device, const std::string& vid_pid, const std:
       rec.events.push_back({r.report.device, static_cast<std::int64_t>(r.report.t * 1e6), r.report.bytes, 0});
       // Written as it goes so that an interrupted recording is not lost.
       if (rec.events.size() % 200 == 0) (void)util::write_file_atomic(out, host::write_hid_recording(rec));
+    } else if (r.status == host::ReadResult::Kind::device_lost && !o.serial.empty()) {
+      std::fprintf(stderr, "%s; the recording ends (%zu reports)\n", r.message.c_str(), rec.events.size());
+      break;  // a serial link closes when its emulator exits or its adapter is unplugged
     } else if (r.status == host::ReadResult::Kind::device_lost) {
       std::fprintf(stderr, "device lost: %s; waiting for it to come back\n", r.message.c_str());
     }
@@ -421,16 +444,21 @@ int main(int argc, char** argv) {
   std::vector<std::size_t> synth_barrel;
   synth->add_option("--barrel", synth_barrel, "strokes (1 the first) drawn with the barrel button held: drags");
 
-  std::string rec_device, rec_vidpid, rec_out;
-  double rec_seconds = 0;
+  RecordOptions rec;
   auto* record = app.add_subcommand(
       "record", "capture a real tablet into a hid-recorder trace (an evdev node as the digitizer it is read as)");
   auto* dev_opt =
-      record->add_option("--device", rec_device, "hidraw or evdev path, e.g. /dev/hidraw3, /dev/input/event5");
-  auto* vp_opt = record->add_option("--vid-pid", rec_vidpid, "VVVV:PPPP");
+      record->add_option("--device", rec.device, "hidraw or evdev path, e.g. /dev/hidraw3, /dev/input/event5");
+  auto* vp_opt = record->add_option("--vid-pid", rec.vid_pid, "VVVV:PPPP");
+  auto* serial_opt = record->add_option(
+      "--serial", rec.serial,
+      "a tablet on inkshape's serial link: a serial device, a pty or qemu's Unix-socket chardev (ends when it closes)");
+  record->add_option("--serial-rate", rec.serial_rate_hz, "with --serial: set the report rate, 50-1000 Hz")
+      ->check(CLI::Range(50, 1000));
   dev_opt->excludes(vp_opt);
-  record->add_option("-o,--output", rec_out, "trace to write")->required();
-  record->add_option("--seconds", rec_seconds, "stop after this long (default: until interrupted)");
+  serial_opt->excludes(dev_opt)->excludes(vp_opt);
+  record->add_option("-o,--output", rec.output, "trace to write")->required();
+  record->add_option("--seconds", rec.seconds, "stop after this long (default: until interrupted)");
 
   bool devices_json = false;
   auto* devices = app.add_subcommand(
@@ -443,8 +471,9 @@ int main(int argc, char** argv) {
     if (strokes->parsed()) return cmd_strokes(strokes_opts, strokes_out, strokes_png);
     if (synth->parsed()) return cmd_synth(synth_in, synth_out, synth_rate, synth_barrel);
     if (record->parsed()) {
-      if (rec_device.empty() && rec_vidpid.empty()) return fail("record needs --device PATH or --vid-pid VID:PID");
-      return cmd_record(rec_device, rec_vidpid, rec_out, rec_seconds);
+      if (rec.device.empty() && rec.vid_pid.empty() && rec.serial.empty())
+        return fail("record needs --device PATH, --vid-pid VID:PID or --serial PATH");
+      return cmd_record(rec);
     }
     if (devices->parsed()) return cmd_devices(devices_json);
   } catch (const std::exception& e) {

@@ -69,6 +69,9 @@ class Firmware {
   /// The capabilities feature report contents.
   Capabilities capabilities() const;
 
+  /// Changes the report rate (the host's SET_FEATURE); 0 is taken as 1 Hz.
+  void set_report_rate(std::uint16_t hz) { config_.report_rate_hz = hz ? hz : 1; }
+
  private:
   FirmwareConfig config_;
   Debouncer in_range_;

@@ -9,6 +9,7 @@ enum class Status {
   wrong_report_id,
   wrong_length,
   value_out_of_range,
+  unknown_request,
 };
 
 /// A short constant name for a status, for logs and test messages.
@@ -19,6 +20,7 @@ constexpr const char* to_string(Status s) {
     case Status::wrong_report_id: return "wrong report id";
     case Status::wrong_length: return "wrong length";
     case Status::value_out_of_range: return "value out of range";
+    case Status::unknown_request: return "unknown request";
   }
   return "unknown";
 }
