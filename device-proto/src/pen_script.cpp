@@ -69,9 +69,21 @@ PenState script_pen_at(std::span<const ScriptSegment> script, std::uint32_t t_us
   return pen_in(script.back(), 1);
 }
 
+void ScriptedPen::restart(std::uint32_t period_us) {
+  period_us_ = period_us;
+  t_us_ = 0;
+  segment_ = 0;
+  segment_start_us_ = 0;
+}
+
 bool ScriptedPen::scan(PenState& out) {
-  if (t_us_ >= script_duration_us(script_)) return false;
-  out = script_pen_at(script_, t_us_);
+  if (t_us_ >= duration_us_) return false;
+  while (t_us_ >= segment_start_us_ + script_[segment_].duration_ms * 1000u) {
+    segment_start_us_ += script_[segment_].duration_ms * 1000u;
+    ++segment_;
+  }
+  const float length = static_cast<float>(script_[segment_].duration_ms * 1000u);
+  out = pen_in(script_[segment_], static_cast<float>(t_us_ - segment_start_us_) / length);
   t_us_ += period_us_;
   return true;
 }

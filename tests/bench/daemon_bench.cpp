@@ -6,7 +6,10 @@
 //    with the new curve received (seed ch. 5);
 //  - a hidden control point's drag (seed §3.8): one position sent -> the new surface received, and
 //    a burst of positions at the pen's rate -> the surface of the last one received (coalescing).
-// The pen is the device-proto firmware model (inkshape-replay synth) played at its real 200 Hz.
+// The pen is the device-proto firmware model (inkshape-replay synth) played at its real 200 Hz,
+// except for
+//  - the serial tablet: the firmware image booted under qemu-system-arm at 1 kHz, read through
+//    SerialPenSource: a report arriving from the emulated board -> its ink frame received.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -19,6 +22,7 @@
 #include <filesystem>
 #include <fstream>
 #include <mutex>
+#include <poll.h>
 #include <sstream>
 #include <sys/socket.h>
 #include <sys/un.h>
@@ -32,8 +36,11 @@
 #include "inkshape/core/io/sketch_json.h"
 #include "inkshape/host/daemon.h"
 #include "inkshape/host/recording.h"
+#include "inkshape/host/serial_pen_source.h"
 #include "inkshape/protocol/protocol.h"
 #include "inkshape/replay/synth.h"
+
+#include "qemu_tablet.h"
 
 namespace {
 
@@ -205,6 +212,90 @@ void BM_PenUpToMeshFrame(benchmark::State& state) {
   state.counters["ink_frames"] = static_cast<double>(ink_ms.size());
 }
 BENCHMARK(BM_PenUpToMeshFrame)->Arg(0)->Arg(1)->UseManualTime()->Iterations(10)->Unit(benchmark::kMillisecond);
+
+// A source whose reports are timestamped as they are handed to the daemon.
+class StampedSource final : public host::PenSource {
+ public:
+  explicit StampedSource(std::unique_ptr<host::PenSource> inner) : inner_(std::move(inner)) {}
+  const std::vector<host::DeviceInfo>& devices() const override { return inner_->devices(); }
+  host::ReadResult read(int timeout_ms) override {
+    host::ReadResult r = inner_->read(timeout_ms);
+    if (r.status == host::ReadResult::Kind::report) {
+      std::lock_guard l(m_);
+      handed_.push_back(Clock::now());
+    }
+    return r;
+  }
+  Clock::time_point last_before(Clock::time_point t) {
+    std::lock_guard l(m_);
+    auto it = std::upper_bound(handed_.begin(), handed_.end(), t);
+    return it == handed_.begin() ? t : *(it - 1);
+  }
+  std::size_t handed() {
+    std::lock_guard l(m_);
+    return handed_.size();
+  }
+
+ private:
+  std::unique_ptr<host::PenSource> inner_;
+  std::mutex m_;
+  std::vector<Clock::time_point> handed_;
+};
+
+/// The emulated tablet's whole script through the daemon: each ink frame's latency behind the
+/// latest report the serial link delivered before it.
+void BM_SerialReportToInkFrame(benchmark::State& state) {
+  if (auto why = test::qemu_tablet_unavailable(INKSHAPE_FIRMWARE_ELF)) {
+    state.SkipWithError(why->c_str());
+    return;
+  }
+  std::vector<double> ink_ms;
+  std::size_t reports = 0;
+  for (auto _ : state) {
+    test::QemuTablet qemu(INKSHAPE_FIRMWARE_ELF, "pty");
+    auto serial = host::SerialPenSource::open({.path = qemu.wait_for_pty(), .report_rate_hz = 1000});
+    if (!serial) {
+      state.SkipWithError(serial.error().message.c_str());
+      return;
+    }
+    auto source = std::make_unique<StampedSource>(std::move(*serial));
+    StampedSource* src = source.get();
+    const std::string sock =
+        (std::filesystem::temp_directory_path() / ("inkshape_bench_serial_" + std::to_string(::getpid()) + ".sock"))
+            .string();
+    host::DaemonOptions o;
+    o.socket = sock;
+    host::Daemon daemon(o, [](host::LogLevel, const std::string&) {});
+    if (!daemon.start(std::move(source))) {
+      state.SkipWithError("daemon did not start");
+      return;
+    }
+    const int fd = connect_to(sock);
+    protocol::FrameReader reader;
+    const Clock::time_point end = Clock::now() + std::chrono::seconds(8);
+    while (Clock::now() < end && qemu.wait(0) < 0) {
+      pollfd p{fd, POLLIN, 0};
+      if (::poll(&p, 1, 100) <= 0) continue;
+      std::uint8_t buf[1 << 16];
+      const ssize_t n = ::recv(fd, buf, sizeof buf, 0);
+      if (n <= 0) break;
+      const Clock::time_point now = Clock::now();
+      reader.feed(std::span(buf, static_cast<std::size_t>(n)));
+      while (auto f = reader.next()) {
+        if (!f->has_value()) break;
+        if (auto* ink = std::get_if<protocol::Ink>(&**f); ink && ink->state == protocol::Ink::State::drawing)
+          ink_ms.push_back(std::chrono::duration<double, std::milli>(now - src->last_before(now)).count());
+      }
+    }
+    reports = src->handed();
+    ::close(fd);
+  }
+  state.counters["reports"] = static_cast<double>(reports);
+  state.counters["ink_frames"] = static_cast<double>(ink_ms.size());
+  state.counters["report_to_ink_median_ms"] = median_of(ink_ms);
+  state.counters["report_to_ink_p99_ms"] = p99_of(ink_ms);
+}
+BENCHMARK(BM_SerialReportToInkFrame)->Iterations(1)->Unit(benchmark::kSecond);
 
 core::Sketch bundled_sketch(const std::string& name) {
   std::ifstream in(std::string(INKSHAPE_SKETCHES) + "/" + name + ".json");

@@ -1,5 +1,6 @@
 #include "inkshape/host/serial_pen_source.h"
 
+#include <memory>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
@@ -136,6 +137,22 @@ TEST(SerialPenSource, TabletStatsMidStreamLoseNoReport) {
   ASSERT_TRUE(stats) << stats.error().message;
   const Readout rest = read_all(**source);
   EXPECT_EQ(before + rest.reports, tablet.reports_sent());
+}
+
+TEST(SerialPenSource, ALinkThatClosesIsOpenedAgainWhenTheTabletIsBack) {
+  const std::string path = socket_path("replug");
+  auto first = std::make_unique<test::FakeSerialTablet>(path, kShort);
+  auto source = SerialPenSource::open({.path = path, .reopen_poll_ms = 20});
+  ASSERT_TRUE(source) << source.error().message;
+  EXPECT_TRUE(read_all(**source).lost);
+  first.reset();
+  EXPECT_EQ((*source)->read(50).status, ReadResult::Kind::timeout);  // nobody there yet
+  test::FakeSerialTablet second(path, kShort);
+  ReadResult r;
+  for (int i = 0; i < 100 && r.status != ReadResult::Kind::device_added; ++i) r = (*source)->read(50);
+  ASSERT_EQ(r.status, ReadResult::Kind::device_added);
+  EXPECT_EQ(r.message, path);
+  expect_script(read_all(**source), 1000);
 }
 
 TEST(SerialPenSource, ASilentTabletIsAClearError) {

@@ -61,7 +61,12 @@ void answer(const device_proto::Frame& request, const device_proto::FrameDecoder
 }  // namespace
 
 extern "C" void uart0_rx_handler() { uart.on_rx_interrupt(); }
-extern "C" void uart0_tx_handler() { uart.on_tx_interrupt(); }
+// Sending a report's bytes is part of its cost: the transmit interrupt's time is counted too.
+extern "C" void uart0_tx_handler() {
+  const std::uint32_t t0 = reg(kSystCvr);
+  uart.on_tx_interrupt();
+  stats.work_ticks += (t0 - reg(kSystCvr)) & 0xFFFFFFu;
+}
 
 extern "C" void timer0_handler() {
   reg(kTimer0 + kTimerIntClear) = 1;

@@ -20,10 +20,16 @@ void timer0_handler();
   for (;;) inkshape::board::wait_for_interrupt();
 }
 
-// The few memory routines GCC may call for copies and clears even with -nostdlib.
+// The few memory routines GCC may call for copies and clears even with -nostdlib, a word at a
+// time where both sides are aligned (the firmware clears and copies small structs per report).
+using Word = std::uint32_t __attribute__((may_alias));
+
 void* memcpy(void* dst, const void* src, std::size_t n) {
   auto* d = static_cast<unsigned char*>(dst);
   const auto* s = static_cast<const unsigned char*>(src);
+  if (((reinterpret_cast<std::uintptr_t>(d) | reinterpret_cast<std::uintptr_t>(s)) & 3) == 0) {
+    for (; n >= 4; n -= 4, d += 4, s += 4) *reinterpret_cast<Word*>(d) = *reinterpret_cast<const Word*>(s);
+  }
   while (n--) *d++ = *s++;
   return dst;
 }
@@ -41,7 +47,10 @@ void* memmove(void* dst, const void* src, std::size_t n) {
 
 void* memset(void* dst, int value, std::size_t n) {
   auto* d = static_cast<unsigned char*>(dst);
-  while (n--) *d++ = static_cast<unsigned char>(value);
+  const auto byte = static_cast<unsigned char>(value);
+  for (; n > 0 && (reinterpret_cast<std::uintptr_t>(d) & 3); --n) *d++ = byte;
+  for (; n >= 4; n -= 4, d += 4) *reinterpret_cast<Word*>(d) = byte * 0x01010101u;
+  while (n--) *d++ = byte;
   return dst;
 }
 

@@ -14,7 +14,7 @@ void Uart::init(std::uint32_t baud) {
 bool Uart::write(std::span<const std::uint8_t> bytes) {
   const IrqLock lock;  // the main loop and the timer interrupt both send
   if (tx_.free() < bytes.size()) return false;
-  for (const std::uint8_t b : bytes) tx_.put(b);
+  tx_.put(bytes);
   if (!tx_busy_) send_next();
   return true;
 }
@@ -25,13 +25,13 @@ bool Uart::read(std::uint8_t& b) {
   return true;
 }
 
+// Feeds the transmitter while it takes bytes: one per interrupt on the CMSDK UART, whose buffer
+// holds one byte, more on a UART with a FIFO (and in qemu, which sends at once).
 void Uart::send_next() {
-  if (tx_.empty() || (reg(kUart0 + kUartState) & kUartStateTxFull)) {
-    tx_busy_ = !tx_.empty();
-    return;
+  while (!tx_.empty() && !(reg(kUart0 + kUartState) & kUartStateTxFull)) {
+    tx_busy_ = true;
+    reg(kUart0 + kUartData) = tx_.take();
   }
-  tx_busy_ = true;
-  reg(kUart0 + kUartData) = tx_.take();
 }
 
 void Uart::on_rx_interrupt() {

@@ -21,6 +21,12 @@ class ByteRing {
     data_[head_ % N] = b;
     head_ = head_ + 1;
   }
+  /// Puts all of `bytes` (the caller checked free()), publishing them at once.
+  void put(std::span<const std::uint8_t> bytes) {
+    std::uint32_t h = head_;
+    for (const std::uint8_t b : bytes) data_[h++ % N] = b;
+    head_ = h;
+  }
   std::uint8_t take() {
     const std::uint8_t b = data_[tail_ % N];
     tail_ = tail_ + 1;

@@ -35,13 +35,11 @@ std::uint32_t script_duration_us(std::span<const ScriptSegment> script);
 /// the script, one reading per report period, from when it is restarted.
 class ScriptedPen {
  public:
-  explicit ScriptedPen(std::span<const ScriptSegment> script = demo_script()) : script_(script) {}
+  explicit ScriptedPen(std::span<const ScriptSegment> script = demo_script())
+      : script_(script), duration_us_(script_duration_us(script)) {}
 
   /// Starts the script over, read every `period_us` from now on.
-  void restart(std::uint32_t period_us) {
-    period_us_ = period_us;
-    t_us_ = 0;
-  }
+  void restart(std::uint32_t period_us);
   /// Changes the period without restarting (the host set a new report rate).
   void set_period(std::uint32_t period_us) { period_us_ = period_us; }
   /// The next reading; false once the script is over.
@@ -51,6 +49,9 @@ class ScriptedPen {
   std::span<const ScriptSegment> script_;
   std::uint32_t period_us_ = 5000;
   std::uint32_t t_us_ = 0;
+  std::uint32_t duration_us_ = 0;
+  std::size_t segment_ = 0;  // the segment t_us_ is in: time only moves forward
+  std::uint32_t segment_start_us_ = 0;
 };
 
 }  // namespace inkshape::device_proto

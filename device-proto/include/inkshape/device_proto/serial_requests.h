@@ -16,13 +16,13 @@ inline constexpr std::size_t kDescriptorChunk = 48;
 
 /// The tablet's own account of its link and its work, for the host's get_stats request.
 struct LinkStats {
-  std::uint32_t reports = 0;        // input reports framed and queued
-  std::uint32_t dropped = 0;        // reports lost to a full transmit buffer
-  std::uint32_t rx_garbage = 0;     // host bytes outside frames
-  std::uint32_t rx_crc_errors = 0;  // host frames with a bad CRC or length
-  std::uint32_t work_ticks = 0;     // report work (scan, sample, frame), summed, in clock ticks
-  std::uint32_t work_ticks_max = 0;
-  std::uint32_t clock_hz = 0;  // the clock work_ticks counts
+  std::uint32_t reports = 0;         // input reports framed and queued
+  std::uint32_t dropped = 0;         // reports lost to a full transmit buffer
+  std::uint32_t rx_garbage = 0;      // host bytes outside frames
+  std::uint32_t rx_crc_errors = 0;   // host frames with a bad CRC or length
+  std::uint32_t work_ticks = 0;      // report work (scan, sample, frame, send), summed, in clock ticks
+  std::uint32_t work_ticks_max = 0;  // the longest report-rate timer handler
+  std::uint32_t clock_hz = 0;        // the clock work_ticks counts
 };
 inline constexpr std::size_t kLinkStatsSize = 7 * 4;
 
