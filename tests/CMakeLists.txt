@@ -109,11 +109,22 @@ target_link_libraries(device_proto_tests PRIVATE inkshape::device_proto inkshape
 # The firmware image (device-proto/board) booted under qemu-system-arm; without the toolchain or
 # qemu its tests skip, saying which is missing (scripts/bootstrap installs both).
 inkshape_test(firmware_tests device_proto/mps2_an386_firmware_test.cpp)
-target_link_libraries(firmware_tests PRIVATE inkshape::device_proto inkshape::host inkshape::util)
+target_link_libraries(firmware_tests PRIVATE inkshape::device_proto inkshape::host inkshape::daemon inkshape::util)
 target_include_directories(firmware_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(firmware_tests PRIVATE INKSHAPE_FIRMWARE_ELF="${INKSHAPE_FIRMWARE_ELF}"
   INKSHAPE_REPLAY="$<TARGET_FILE:inkshape-replay>")
 add_dependencies(firmware_tests inkshape-replay)
+if(TARGET inkshape_firmware)
+  # The image's budget is enforced: the size check passes on it and fails on a smaller budget.
+  set(FIRMWARE_SIZE_CHECK -DSIZE=arm-none-eabi-size -DELF=${INKSHAPE_FIRMWARE_ELF}
+      -P ${PROJECT_SOURCE_DIR}/device-proto/board/firmware_size.cmake)
+  add_test(NAME firmware.size_within_budget
+    COMMAND ${CMAKE_COMMAND} -DFLASH_LIMIT=16384 -DRAM_LIMIT=4096 ${FIRMWARE_SIZE_CHECK})
+  add_test(NAME firmware.size_over_budget_fails
+    COMMAND ${CMAKE_COMMAND} -DFLASH_LIMIT=2048 -DRAM_LIMIT=4096 ${FIRMWARE_SIZE_CHECK})
+  set_tests_properties(firmware.size_over_budget_fails PROPERTIES PASS_REGULAR_EXPRESSION "the firmware image is over its budget")
+  set_tests_properties(firmware.size_within_budget PROPERTIES PASS_REGULAR_EXPRESSION "flash [0-9]+ of 16384 bytes, RAM [0-9]+ of 4096 bytes")
+endif()
 if(TARGET inkshape_firmware)
   add_dependencies(firmware_tests inkshape_firmware)
 endif()

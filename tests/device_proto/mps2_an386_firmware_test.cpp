@@ -1,12 +1,18 @@
 // The firmware image booted under qemu-system-arm, read by the host through SerialPenSource and
 // the same pipeline a USB tablet goes through: the strokes that come out are the script's.
 
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <sstream>
+#include <thread>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
 
 #include "inkshape/device_proto/pen_script.h"
 #include "inkshape/device_proto/report_descriptor.h"
+#include "inkshape/host/daemon.h"
 #include "inkshape/host/pen_pipeline.h"
 #include "inkshape/host/recording.h"
 #include "inkshape/host/serial_pen_source.h"
@@ -113,6 +119,57 @@ TEST(Mps2An386Firmware, RecordsIntoATraceThatReplaysToTheScript) {
   for (const auto& e : rec->events) feed(pipeline, e.bytes, d);
   expect_the_script(d);
   std::remove(trace.c_str());
+}
+
+std::string read_file(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::size_t count_of(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+// The daemon on the emulated tablet, as `inkshaped --serial` runs it: of the script's strokes the
+// closed square loop makes a blob; the open arcs are refused and the eraser finds nothing to
+// erase, and the daemon goes on.
+TEST(Mps2An386Firmware, DrivesTheDaemonToABlob) {
+  if (auto why = test::qemu_tablet_unavailable(INKSHAPE_FIRMWARE_ELF)) GTEST_SKIP() << *why;
+  const auto dir = std::filesystem::temp_directory_path() / ("inkshape-qemu-daemon-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  test::QemuTablet qemu(INKSHAPE_FIRMWARE_ELF, "pty");
+  auto source = host::SerialPenSource::open({.path = qemu.wait_for_pty(), .report_rate_hz = 1000});
+  ASSERT_TRUE(source) << source.error().message;
+  host::DaemonOptions o;
+  o.socket = (dir / "s.sock").string();
+  o.export_dir = (dir / "export").string();
+  std::vector<std::string> log;
+  std::mutex log_mutex;
+  {
+    host::Daemon daemon(o, [&](host::LogLevel, const std::string& m) {
+      std::lock_guard lock(log_mutex);
+      log.push_back(m);
+    });
+    ASSERT_TRUE(daemon.start(std::move(*source)));
+    EXPECT_EQ(qemu.wait(20000), 0) << qemu.output();
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    while (std::chrono::steady_clock::now() < deadline &&
+           count_of(read_file(dir / "export" / "session.json"), "\"op\": \"stroke\"") == 0)
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  const std::string session = read_file(dir / "export" / "session.json");
+  EXPECT_EQ(count_of(session, "\"op\": \"stroke\""), 1u) << session;
+  EXPECT_GT(std::filesystem::file_size(dir / "export" / "scene.obj"), 1000u);
+  std::lock_guard lock(log_mutex);
+  std::string all;
+  for (const std::string& m : log) all += m + "\n";
+  EXPECT_NE(all.find("stroke is open"), std::string::npos) << all;
+  std::filesystem::remove_all(dir);
 }
 
 /// The strokes of `reports` with the reports each one spans.
