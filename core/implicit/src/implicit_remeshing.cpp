@@ -282,7 +282,6 @@ void Remesher::run() {
     relax();
     project_all(i + 1 == o_.iterations ? 6 : 2);
   }
-  m_.garbage_collection();
   if (o_.max_offset > 0) compensate_chords();
 }
 
@@ -309,12 +308,15 @@ void Remesher::compensate_chords() {
   }
 }
 
+/// The live vertices and faces, renumbered: collapsed elements are skipped here rather than
+/// removed with OpenMesh's garbage collection, which cost a sixth of the whole remeshing.
 Mesh Remesher::result() {
-  m_.garbage_collection();
   Mesh out;
+  std::vector<std::uint32_t> index(m_.n_vertices(), 0);
   out.positions.reserve(m_.n_vertices());
   out.normals.reserve(m_.n_vertices());
-  for (VH v : m_.vertices()) {
+  for (VH v : m_.vertices()) {  // OpenMesh's ranges skip deleted elements
+    index[static_cast<std::size_t>(v.idx())] = static_cast<std::uint32_t>(out.positions.size());
     out.positions.push_back(eig(m_.point(v)));
     out.normals.push_back(eig(m_.normal(v)));
   }
@@ -322,7 +324,7 @@ Mesh Remesher::result() {
   for (auto f : m_.faces()) {
     std::array<std::uint32_t, 3> t{};
     std::size_t k = 0;
-    for (VH v : m_.fv_range(f)) t[k++] = static_cast<std::uint32_t>(v.idx());
+    for (VH v : m_.fv_range(f)) t[k++] = index[static_cast<std::size_t>(v.idx())];
     out.triangles.push_back(t);
   }
   return out;
