@@ -48,9 +48,11 @@ class Remesher {
   }
   double length(HH h) const { return (m_.point(m_.to_vertex_handle(h)) - m_.point(m_.from_vertex_handle(h))).norm(); }
   void split_long_edges();
-  bool link_condition(HH h) const;
+  void count_valences();
+  int& valence(VH v) { return valence_[static_cast<std::size_t>(v.idx())]; }
+  bool link_condition(HH h);
   bool collapse_ok(HH h);
-  bool flip_ok(EH e) const;
+  bool flip_ok(EH e);
   void collapse_short_edges();
   void flip_edges();
   bool flip_folds(EH e) const;
@@ -61,6 +63,7 @@ class Remesher {
   ImplicitRemeshOptions o_;
   OMesh m_;
   OpenMesh::VPropHandleT<double> target_;
+  std::vector<int> valence_;  // kept up to date through collapses and flips (OpenMesh walks the ring)
   std::atomic<std::size_t> evaluations_{0};
 };
 
@@ -161,11 +164,11 @@ void Remesher::split_long_edges() {
 /// The link condition of a closed triangle mesh (Dey et al.): the two ends of the edge share no
 /// neighbour but the corners opposite it, so the collapse leaves a manifold. Written out because
 /// OpenMesh's is_collapse_ok looks its status property up by name on every call.
-bool Remesher::link_condition(HH h) const {
+bool Remesher::link_condition(HH h) {
   const VH from = m_.from_vertex_handle(h), to = m_.to_vertex_handle(h);
   const VH left = m_.to_vertex_handle(m_.next_halfedge_handle(h));
   const VH right = m_.to_vertex_handle(m_.next_halfedge_handle(m_.opposite_halfedge_handle(h)));
-  if (left == right || m_.valence(left) <= 3 || m_.valence(right) <= 3) return false;
+  if (left == right || valence(left) <= 3 || valence(right) <= 3) return false;
   VH ring[64];
   std::size_t n = 0;
   for (VH w : m_.vv_range(from)) {
@@ -180,12 +183,12 @@ bool Remesher::link_condition(HH h) const {
 }
 
 bool Remesher::collapse_ok(HH h) {
-  if (!link_condition(h)) return false;
   const VH from = m_.from_vertex_handle(h), to = m_.to_vertex_handle(h);
   const OMesh::Point q = m_.point(to);
   const double limit = 4.0 / 3.0 * m_.property(target_, to);
-  for (VH w : m_.vv_range(from))
-    if (w != to && (m_.point(w) - q).norm() > limit) return false;
+  for (VH w : m_.vv_range(from))  // the cheapest test first: most refusals are for length
+    if (w != to && (m_.point(w) - q).sqrnorm() > limit * limit) return false;
+  if (!link_condition(h)) return false;
   for (HH fh : m_.voh_range(from)) {
     if (m_.is_boundary(fh)) continue;
     const VH b = m_.to_vertex_handle(fh), c = m_.to_vertex_handle(m_.next_halfedge_handle(fh));
@@ -197,26 +200,41 @@ bool Remesher::collapse_ok(HH h) {
   return true;
 }
 
+void Remesher::count_valences() {
+  valence_.assign(m_.n_vertices(), 0);
+  for (auto h : m_.halfedges()) ++valence(m_.to_vertex_handle(h));
+}
+
 void Remesher::collapse_short_edges() {
+  count_valences();
+  auto collapse = [&](HH h) {
+    const VH from = m_.from_vertex_handle(h), to = m_.to_vertex_handle(h);
+    const VH left = m_.to_vertex_handle(m_.next_halfedge_handle(h));
+    const VH right = m_.to_vertex_handle(m_.next_halfedge_handle(m_.opposite_halfedge_handle(h)));
+    valence(to) += valence(from) - 4;
+    --valence(left), --valence(right);
+    valence(from) = 0;
+    m_.collapse(h);
+  };
   for (EH e : m_.edges()) {
     if (m_.status(e).deleted()) continue;
     HH h = m_.halfedge_handle(e, 0);
     if (length(h) >= 4.0 / 5.0 * edge_target(h)) continue;
     // Collapse the vertex of higher valence away first, which keeps valences near 6.
-    if (m_.valence(m_.from_vertex_handle(h)) < m_.valence(m_.to_vertex_handle(h))) h = m_.opposite_halfedge_handle(h);
+    if (valence(m_.from_vertex_handle(h)) < valence(m_.to_vertex_handle(h))) h = m_.opposite_halfedge_handle(h);
     if (collapse_ok(h))
-      m_.collapse(h);
+      collapse(h);
     else if (collapse_ok(m_.opposite_halfedge_handle(h)))
-      m_.collapse(m_.opposite_halfedge_handle(h));
+      collapse(m_.opposite_halfedge_handle(h));
   }
 }
 
 /// A flip of e makes an edge that does not exist yet between two corners of valence above 3
 /// (OpenMesh's is_flip_ok, without its property lookups).
-bool Remesher::flip_ok(EH e) const {
+bool Remesher::flip_ok(EH e) {
   const HH h = m_.halfedge_handle(e, 0), o = m_.halfedge_handle(e, 1);
   const VH c = m_.to_vertex_handle(m_.next_halfedge_handle(h)), d = m_.to_vertex_handle(m_.next_halfedge_handle(o));
-  if (c == d || m_.valence(m_.to_vertex_handle(h)) <= 3 || m_.valence(m_.to_vertex_handle(o)) <= 3) return false;
+  if (c == d || valence(m_.to_vertex_handle(h)) <= 3 || valence(m_.to_vertex_handle(o)) <= 3) return false;
   for (VH w : m_.vv_range(c))
     if (w == d) return false;
   return true;
@@ -235,9 +253,8 @@ bool Remesher::flip_folds(EH e) const {
 }
 
 void Remesher::flip_edges() {
-  std::vector<int> valence(m_.n_vertices(), 0);
-  for (auto h : m_.halfedges()) ++valence[static_cast<std::size_t>(m_.to_vertex_handle(h).idx())];
-  auto val = [&](VH v) -> int& { return valence[static_cast<std::size_t>(v.idx())]; };
+  count_valences();
+  auto val = [&](VH v) -> int& { return valence(v); };
   auto deviation = [&](VH v, int change) { return std::abs(val(v) + change - 6); };
   for (EH e : m_.edges()) {
     if (m_.status(e).deleted() || !flip_ok(e)) continue;
