@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <vector>
 
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 
@@ -35,6 +36,7 @@ class Remesher {
     m_.add_property(target_);
   }
   bool load(const Mesh& mesh);
+  bool build(const Mesh& mesh, const std::vector<VH>& v);
   void run();
   Mesh result();
   std::size_t evaluations() const { return evaluations_.load(); }
@@ -74,10 +76,7 @@ bool Remesher::load(const Mesh& mesh) {
   const std::size_t nv = 4 * mesh.positions.size() + 1024;
   m_.reserve(nv, 3 * nv, 2 * nv);
   for (const Eigen::Vector3d& p : mesh.positions) v.push_back(m_.add_vertex(om(p)));
-  for (const auto& t : mesh.triangles)
-    if (!m_.add_face(v[t[0]], v[t[1]], v[t[2]]).is_valid()) return false;
-  for (VH x : m_.vertices())
-    if (m_.is_boundary(x) || m_.is_isolated(x)) return false;
+  if (!build(mesh, v)) return false;
   // The polygonizer's vertices are on the surface with the gradient as normal; others are put there.
   if (mesh.normals.size() == mesh.positions.size()) {
     for (std::size_t i = 0; i < v.size(); ++i) m_.set_normal(v[i], om(mesh.normals[i]));
@@ -85,6 +84,58 @@ bool Remesher::load(const Mesh& mesh) {
     project_all(4);
   }
   return !mesh.triangles.empty();
+}
+
+/// Builds the half-edge structure of a closed triangle mesh directly: the directed edges, sorted
+/// by their undirected key, pair up into edges, and the elements are allocated at once. OpenMesh's
+/// add_face, made for open and non-manifold fans, cost a sixth of the remeshing. False unless the
+/// mesh is a closed, oriented 2-manifold.
+bool Remesher::build(const Mesh& mesh, const std::vector<VH>& v) {
+  const std::size_t nf = mesh.triangles.size();
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> corners;  // (min << 32 | max, 3 f + i)
+  corners.reserve(3 * nf);
+  for (std::size_t f = 0; f < nf; ++f)
+    for (std::size_t i = 0; i < 3; ++i) {
+      const std::uint64_t a = mesh.triangles[f][i], b = mesh.triangles[f][(i + 1) % 3];
+      if (a == b || a >= v.size() || b >= v.size()) return false;
+      corners.emplace_back(std::min(a, b) << 32 | std::max(a, b), static_cast<std::uint32_t>(3 * f + i));
+    }
+  if (corners.size() % 2 != 0) return false;  // a closed mesh has two faces on every edge
+  std::sort(corners.begin(), corners.end());
+  const std::size_t ne = corners.size() / 2;
+  std::vector<HH> h(corners.size());
+  m_.resize(v.size(), ne, nf);
+  for (std::size_t e = 0; e < ne; ++e) {
+    const auto& [k0, c0] = corners[2 * e];
+    const auto& [k1, c1] = corners[2 * e + 1];
+    if (k0 != k1 || (2 * e + 2 < corners.size() && corners[2 * e + 2].first == k0)) return false;  // open or fan
+    const std::uint32_t lo = static_cast<std::uint32_t>(k0 >> 32), hi = static_cast<std::uint32_t>(k0);
+    const bool up0 = mesh.triangles[c0 / 3][c0 % 3] == lo;            // corner c0's edge runs lo -> hi
+    if (up0 == (mesh.triangles[c1 / 3][c1 % 3] == lo)) return false;  // both faces one way: not oriented
+    const OpenMesh::EdgeHandle eh(static_cast<int>(e));
+    m_.set_vertex_handle(m_.halfedge_handle(eh, 0), v[hi]);  // half-edge 0 runs lo -> hi
+    m_.set_vertex_handle(m_.halfedge_handle(eh, 1), v[lo]);
+    h[c0] = m_.halfedge_handle(eh, up0 ? 0 : 1);
+    h[c1] = m_.halfedge_handle(eh, up0 ? 1 : 0);
+  }
+  for (std::size_t f = 0; f < nf; ++f) {
+    const OpenMesh::FaceHandle fh(static_cast<int>(f));
+    m_.set_halfedge_handle(fh, h[3 * f]);
+    for (std::size_t i = 0; i < 3; ++i) {
+      m_.set_face_handle(h[3 * f + i], fh);
+      m_.set_next_halfedge_handle(h[3 * f + i], h[3 * f + (i + 1) % 3]);
+      m_.set_halfedge_handle(m_.from_vertex_handle(h[3 * f + i]), h[3 * f + i]);
+    }
+  }
+  std::vector<int> outgoing(v.size(), 0);
+  for (const auto& c : corners) ++outgoing[mesh.triangles[c.second / 3][c.second % 3]];
+  for (std::size_t i = 0; i < v.size(); ++i) {  // each vertex's faces make one fan, not two
+    int fan = 0;
+    if (outgoing[i] > 0)
+      for (VH w : m_.vv_range(v[i])) fan += w.is_valid() ? 1 : 0;
+    if (fan == 0 || fan != outgoing[i]) return false;
+  }
+  return true;
 }
 
 /// Newton steps along the gradient onto the zero set; the normal becomes the gradient's direction.

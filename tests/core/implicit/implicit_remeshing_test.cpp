@@ -149,5 +149,25 @@ TEST(ImplicitRemeshing, AnOpenInputIsReturnedAsItIs) {
   EXPECT_EQ(r.mesh.triangles.size(), open.triangles.size());
 }
 
+// Closed but not a manifold, or not oriented: refused as well, never half-built.
+TEST(ImplicitRemeshing, AFlippedFaceOrAPinchedVertexIsReturnedAsItIs) {
+  const ScalarField f = ellipsoid(1.0, 1.0, 1.0);
+  Mesh flipped = polygonized(f, {1, 0, 0}, 0.2);
+  std::swap(flipped.triangles[3][0], flipped.triangles[3][1]);
+  EXPECT_FALSE(remesh_on_implicit(flipped, f, {}).remeshed);
+
+  // Two spheres sharing one vertex: closed, every edge on two faces, but the vertex has two fans.
+  Mesh a = polygonized(f, {1, 0, 0}, 0.3);
+  Mesh pinched = a;
+  const std::uint32_t shift = static_cast<std::uint32_t>(a.positions.size());
+  for (std::size_t i = 1; i < a.positions.size(); ++i) pinched.positions.push_back(a.positions[i] + a.positions[0]);
+  for (auto t : a.triangles) {
+    for (auto& i : t) i = i == 0 ? 0 : i + shift - 1;  // the copy's vertex 0 is the original's
+    pinched.triangles.push_back(t);
+  }
+  pinched.normals.clear();
+  EXPECT_FALSE(remesh_on_implicit(pinched, f, {}).remeshed);
+}
+
 }  // namespace
 }  // namespace inkshape::core
