@@ -54,6 +54,9 @@ class Remesher {
   int& valence(VH v) { return valence_[static_cast<std::size_t>(v.idx())]; }
   bool link_condition(HH h);
   bool collapse_ok(HH h);
+  void collapse(HH h);
+  void remove_edge(HH h);
+  void remove_loop(HH h0);
   bool flip_ok(EH e);
   void collapse_short_edges();
   void flip_edges();
@@ -251,6 +254,55 @@ bool Remesher::collapse_ok(HH h) {
   return true;
 }
 
+/// Collapses h's from-vertex into its to-vertex, OpenMesh's collapse for a closed triangle mesh:
+/// without a boundary there is no outgoing half-edge to adjust, which was most of its cost.
+void Remesher::collapse(HH h) {
+  const HH h1 = m_.next_halfedge_handle(h);
+  const HH o1 = m_.next_halfedge_handle(m_.opposite_halfedge_handle(h));
+  remove_edge(h);
+  if (m_.next_halfedge_handle(m_.next_halfedge_handle(h1)) == h1) remove_loop(m_.next_halfedge_handle(h1));
+  if (m_.next_halfedge_handle(m_.next_halfedge_handle(o1)) == o1) remove_loop(o1);
+}
+
+/// Removes h's edge: its from-vertex's half-edges now point at its to-vertex, and the two faces
+/// beside it become two-sided loops.
+void Remesher::remove_edge(HH h) {
+  const HH hn = m_.next_halfedge_handle(h), hp = m_.prev_halfedge_handle(h);
+  const HH o = m_.opposite_halfedge_handle(h);
+  const HH on = m_.next_halfedge_handle(o), op = m_.prev_halfedge_handle(o);
+  const VH vh = m_.to_vertex_handle(h), vo = m_.to_vertex_handle(o);
+  for (HH in : m_.vih_range(vo)) m_.set_vertex_handle(in, vh);
+  m_.set_next_halfedge_handle(hp, hn);
+  m_.set_next_halfedge_handle(op, on);
+  m_.set_halfedge_handle(m_.face_handle(h), hn);
+  m_.set_halfedge_handle(m_.face_handle(o), on);
+  if (m_.halfedge_handle(vh) == o) m_.set_halfedge_handle(vh, hn);
+  m_.set_halfedge_handle(vo, HH());
+  m_.status(m_.edge_handle(h)).set_deleted(true);
+  m_.status(vo).set_deleted(true);
+  m_.status(h).set_deleted(true);
+  m_.status(o).set_deleted(true);
+}
+
+/// Removes the two-sided face of h and h's next, merging their edges into one.
+void Remesher::remove_loop(HH h0) {
+  const HH h1 = m_.next_halfedge_handle(h0);
+  const HH o0 = m_.opposite_halfedge_handle(h0), o1 = m_.opposite_halfedge_handle(h1);
+  const VH v0 = m_.to_vertex_handle(h0), v1 = m_.to_vertex_handle(h1);
+  const auto fh = m_.face_handle(h0), fo = m_.face_handle(o0);
+  m_.set_next_halfedge_handle(h1, m_.next_halfedge_handle(o0));
+  m_.set_next_halfedge_handle(m_.prev_halfedge_handle(o0), h1);
+  m_.set_face_handle(h1, fo);
+  m_.set_halfedge_handle(v0, h1);
+  m_.set_halfedge_handle(v1, o1);
+  if (m_.halfedge_handle(fo) == o0) m_.set_halfedge_handle(fo, h1);
+  m_.set_halfedge_handle(fh, HH());
+  m_.status(fh).set_deleted(true);
+  m_.status(m_.edge_handle(h0)).set_deleted(true);
+  m_.status(h0).set_deleted(true);
+  m_.status(o0).set_deleted(true);
+}
+
 void Remesher::count_valences() {
   valence_.assign(m_.n_vertices(), 0);
   for (auto h : m_.halfedges()) ++valence(m_.to_vertex_handle(h));
@@ -265,7 +317,7 @@ void Remesher::collapse_short_edges() {
     valence(to) += valence(from) - 4;
     --valence(left), --valence(right);
     valence(from) = 0;
-    m_.collapse(h);
+    this->collapse(h);
   };
   for (EH e : m_.edges()) {
     if (m_.status(e).deleted()) continue;
