@@ -46,9 +46,11 @@ constexpr std::array<std::array<int, 4>, 6> kTets = {{
 
 class Polygonizer {
  public:
+  // The tables start small and grow: a coarse lattice (the remesher's start) has a few thousand
+  // corners, and clearing and freeing room for 65536 cost more than its whole surface.
   Polygonizer(const ScalarField& f, const PolygonizeOptions& o) : f_(f), o_(o) {
-    values_.reserve(1 << 16);
-    edges_.reserve(1 << 16);
+    values_.reserve(1 << 12);
+    edges_.reserve(1 << 12);
   }
 
   Polygonization run(std::span<const Eigen::Vector3d> seeds) {
