@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
@@ -89,37 +90,57 @@ bool Remesher::load(const Mesh& mesh) {
   return !mesh.triangles.empty();
 }
 
-/// Builds the half-edge structure of a closed triangle mesh directly: the directed edges, sorted
-/// by their undirected key, pair up into edges, and the elements are allocated at once. OpenMesh's
-/// add_face, made for open and non-manifold fans, cost a sixth of the remeshing. False unless the
-/// mesh is a closed, oriented 2-manifold.
+/// Pairs the directed edges of a triangle mesh into edges: each corner's edge is bucketed under
+/// its lower vertex (a counting sort), and the few in a bucket are matched by their higher one.
+/// Gives (corner, twin corner) per edge, or nothing when an edge has other than two faces.
+std::optional<std::vector<std::array<std::uint32_t, 2>>> pair_edges(const Mesh& mesh) {
+  const std::size_t nc = 3 * mesh.triangles.size(), nv = mesh.positions.size();
+  auto ends = [&](std::size_t c) {
+    const std::uint32_t a = mesh.triangles[c / 3][c % 3], b = mesh.triangles[c / 3][(c + 1) % 3];
+    return std::pair{std::min(a, b), std::max(a, b)};
+  };
+  std::vector<std::uint32_t> first(nv + 1, 0);
+  for (std::size_t c = 0; c < nc; ++c) ++first[ends(c).first + 1];
+  for (std::size_t i = 0; i < nv; ++i) first[i + 1] += first[i];
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> bucket(nc);  // (higher vertex, corner)
+  std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
+  for (std::size_t c = 0; c < nc; ++c) bucket[fill[ends(c).first]++] = {ends(c).second, static_cast<std::uint32_t>(c)};
+  std::vector<std::array<std::uint32_t, 2>> edges;
+  edges.reserve(nc / 2);
+  for (std::size_t i = 0; i < nv; ++i) {
+    const auto b = bucket.begin() + first[i], e = bucket.begin() + first[i + 1];
+    std::sort(b, e);
+    for (auto it = b; it != e; it += 2) {
+      if (it + 1 == e || (it + 1)->first != it->first || (it + 2 != e && (it + 2)->first == it->first))
+        return std::nullopt;  // an edge with one face, or with three or more
+      edges.push_back({it->second, (it + 1)->second});
+    }
+  }
+  return edges;
+}
+
+/// Builds the half-edge structure of a closed triangle mesh directly from its paired edges, the
+/// elements allocated at once: OpenMesh's add_face, made for open and non-manifold fans, cost a
+/// sixth of the remeshing. False unless the mesh is a closed, oriented 2-manifold.
 bool Remesher::build(const Mesh& mesh, const std::vector<VH>& v) {
   const std::size_t nf = mesh.triangles.size();
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> corners;  // (min << 32 | max, 3 f + i)
-  corners.reserve(3 * nf);
-  for (std::size_t f = 0; f < nf; ++f)
-    for (std::size_t i = 0; i < 3; ++i) {
-      const std::uint64_t a = mesh.triangles[f][i], b = mesh.triangles[f][(i + 1) % 3];
-      if (a == b || a >= v.size() || b >= v.size()) return false;
-      corners.emplace_back(std::min(a, b) << 32 | std::max(a, b), static_cast<std::uint32_t>(3 * f + i));
-    }
-  if (corners.size() % 2 != 0) return false;  // a closed mesh has two faces on every edge
-  std::sort(corners.begin(), corners.end());
-  const std::size_t ne = corners.size() / 2;
-  std::vector<HH> h(corners.size());
-  m_.resize(v.size(), ne, nf);
-  for (std::size_t e = 0; e < ne; ++e) {
-    const auto& [k0, c0] = corners[2 * e];
-    const auto& [k1, c1] = corners[2 * e + 1];
-    if (k0 != k1 || (2 * e + 2 < corners.size() && corners[2 * e + 2].first == k0)) return false;  // open or fan
-    const std::uint32_t lo = static_cast<std::uint32_t>(k0 >> 32), hi = static_cast<std::uint32_t>(k0);
-    const bool up0 = mesh.triangles[c0 / 3][c0 % 3] == lo;            // corner c0's edge runs lo -> hi
-    if (up0 == (mesh.triangles[c1 / 3][c1 % 3] == lo)) return false;  // both faces one way: not oriented
+  for (const auto& t : mesh.triangles)
+    for (std::size_t i = 0; i < 3; ++i)
+      if (t[i] >= v.size() || t[i] == t[(i + 1) % 3]) return false;
+  const auto edges = pair_edges(mesh);
+  if (!edges) return false;
+  std::vector<HH> h(3 * nf);
+  m_.resize(v.size(), edges->size(), nf);
+  auto start = [&](std::uint32_t c) { return mesh.triangles[c / 3][c % 3]; };
+  auto end = [&](std::uint32_t c) { return mesh.triangles[c / 3][(c + 1) % 3]; };
+  for (std::size_t e = 0; e < edges->size(); ++e) {
+    const auto [c0, c1] = (*edges)[e];
+    if (start(c0) != end(c1)) return false;  // both faces run the edge one way: not oriented
     const OpenMesh::EdgeHandle eh(static_cast<int>(e));
-    m_.set_vertex_handle(m_.halfedge_handle(eh, 0), v[hi]);  // half-edge 0 runs lo -> hi
-    m_.set_vertex_handle(m_.halfedge_handle(eh, 1), v[lo]);
-    h[c0] = m_.halfedge_handle(eh, up0 ? 0 : 1);
-    h[c1] = m_.halfedge_handle(eh, up0 ? 1 : 0);
+    m_.set_vertex_handle(m_.halfedge_handle(eh, 0), v[end(c0)]);  // half-edge 0 is corner c0's
+    m_.set_vertex_handle(m_.halfedge_handle(eh, 1), v[start(c0)]);
+    h[c0] = m_.halfedge_handle(eh, 0);
+    h[c1] = m_.halfedge_handle(eh, 1);
   }
   for (std::size_t f = 0; f < nf; ++f) {
     const OpenMesh::FaceHandle fh(static_cast<int>(f));
@@ -131,7 +152,7 @@ bool Remesher::build(const Mesh& mesh, const std::vector<VH>& v) {
     }
   }
   std::vector<int> outgoing(v.size(), 0);
-  for (const auto& c : corners) ++outgoing[mesh.triangles[c.second / 3][c.second % 3]];
+  for (std::size_t c = 0; c < 3 * nf; ++c) ++outgoing[start(static_cast<std::uint32_t>(c))];
   for (std::size_t i = 0; i < v.size(); ++i) {  // each vertex's faces make one fan, not two
     int fan = 0;
     if (outgoing[i] > 0)
