@@ -7,8 +7,11 @@
 #include <benchmark/benchmark.h>
 
 #include "inkshape/core/blobs/blob.h"
+#include "inkshape/core/geometry/silhouette.h"
+#include "inkshape/core/io/scene_export.h"
 #include "inkshape/core/io/sketch_json.h"
 #include "inkshape/core/scene/blob_parts.h"
+#include "inkshape/protocol/protocol.h"
 
 namespace {
 
@@ -154,6 +157,73 @@ void BM_MergeBodyAndTail(benchmark::State& state) {
   run_merges(state, base, view);
 }
 BENCHMARK(BM_MergeBodyAndTail)->Unit(benchmark::kMillisecond);
+
+// What comes after the meshes, with the seed's meshes (Arg 0: polygonized at its resolution) and
+// the display meshes (Arg 1: remeshed, docs/implicit_surfaces.md §4), for the animal's 7 blobs:
+// the hierarchy's rasterizer over every part (seed §4.3.2), the exports, and the mesh frames the
+// daemon's mesh server encodes for a viewer.
+Scene animal_scene(bool display_meshes, const View& view) {
+  const Sketch sk = load("animal_blobs");
+  BlobOptions o;
+  o.mesh.remesh = display_meshes;
+  Scene scene;
+  for (std::size_t i = 0; i < sk.strokes.size(); ++i)
+    add_blob(scene, inflate_stroke(sk.strokes[i], view, o), view, "part" + std::to_string(i));
+  return scene;
+}
+
+std::size_t scene_triangles(const Scene& scene) {
+  std::size_t n = 0;
+  for (PartId id : scene.ids()) n += scene.part(id).mesh().triangles.size();
+  return n;
+}
+
+void BM_AnimalRasterize(benchmark::State& state) {
+  const Sketch sk = load("animal_blobs");
+  const View view{sk.canvas};
+  const Scene scene = animal_scene(state.range(0) == 1, view);
+  for (auto _ : state)
+    for (PartId id : scene.ids()) benchmark::DoNotOptimize(rasterize_silhouette(scene.world_mesh(id), view));
+  state.counters["triangles"] = static_cast<double>(scene_triangles(scene));
+}
+BENCHMARK(BM_AnimalRasterize)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+void BM_AnimalExport(benchmark::State& state) {
+  const Sketch sk = load("animal_blobs");
+  const View view{sk.canvas};
+  const Scene scene = animal_scene(state.range(0) == 1, view);
+  const MeshFormat format = state.range(1) == 0 ? MeshFormat::glb : MeshFormat::obj;
+  std::size_t bytes = 0;
+  for (auto _ : state) bytes = export_scene(scene, format).size();
+  state.counters["triangles"] = static_cast<double>(scene_triangles(scene));
+  state.counters["bytes"] = static_cast<double>(bytes);
+}
+BENCHMARK(BM_AnimalExport)->Args({0, 0})->Args({1, 0})->Args({0, 1})->Args({1, 1})->Unit(benchmark::kMillisecond);
+
+void BM_AnimalMeshFrames(benchmark::State& state) {
+  const Sketch sk = load("animal_blobs");
+  const View view{sk.canvas};
+  const Scene scene = animal_scene(state.range(0) == 1, view);
+  std::size_t bytes = 0;
+  for (auto _ : state) {
+    bytes = 0;
+    for (PartId id : scene.ids()) {
+      const Mesh& m = scene.part(id).mesh();
+      inkshape::protocol::MeshFrame f;
+      f.part = id;
+      for (std::size_t v = 0; v < m.positions.size(); ++v)
+        for (int k = 0; k < 3; ++k) {
+          f.positions.push_back(static_cast<float>(m.positions[v][k]));
+          f.normals.push_back(static_cast<float>(m.normals.empty() ? 0.0 : m.normals[v][k]));
+        }
+      for (const auto& t : m.triangles) f.indices.insert(f.indices.end(), t.begin(), t.end());
+      bytes += inkshape::protocol::encode(inkshape::protocol::Frame{std::move(f)}).size();
+    }
+  }
+  state.counters["triangles"] = static_cast<double>(scene_triangles(scene));
+  state.counters["bytes"] = static_cast<double>(bytes);
+}
+BENCHMARK(BM_AnimalMeshFrames)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
