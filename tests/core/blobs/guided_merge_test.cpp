@@ -5,6 +5,7 @@
 #include "inkshape/core/sketch/errors.h"
 
 #include "blob_fixtures.h"
+#include "mesh_angles.h"
 
 namespace inkshape::core {
 namespace {
@@ -27,6 +28,10 @@ TEST(GuidedMerge, JoinsSeparatedBlobsIntoOneComponent) {
   const MeshTopology t = mesh_topology(m);
   EXPECT_TRUE(t.closed && t.manifold && t.oriented);
   EXPECT_EQ(t.components, 1);
+  // Its display mesh is remeshed like every blob's (docs/implicit_surfaces.md §4).
+  EXPECT_LE(share_with_angle_under(m, 20), 0.01);
+  EXPECT_EQ(share_with_angle_under(m, 5), 0.0);
+  EXPECT_LT(m.triangles.size(), 12000u);
   // The bridge passes near the guidance stroke's middle point.
   const Eigen::Vector3d mid = view.canvas_to_world(500, 360);
   double nearest = 1e9;
