@@ -18,6 +18,7 @@ ImplicitRemeshOptions blob_remesh_options(double width, const BlobMeshOptions& m
   r.max_error = m.chord_error_px * m.pixel;
   r.max_offset = m.max_offset_px * m.pixel;
   r.iterations = m.iterations;
+  r.max_triangles = m.max_triangles;
   return r;
 }
 
@@ -59,6 +60,7 @@ Blob polygonize_blob(VariationalImplicit surface, double width, const BlobOption
     b.polygonize_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
     ImplicitRemeshing r = remesh_on_implicit(b.mesh, field, blob_remesh_options(width, o.mesh));
     if (r.remeshed) b.mesh = std::move(r.mesh);
+    b.remesh_capped = r.capped;
     b.stats.field_evaluations += r.field_evaluations;
     b.remesh_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
   }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "inkshape/core/geometry/mesh_topology.h"
 #include "inkshape/core/sketch/errors.h"
 
 namespace inkshape::core {
@@ -40,13 +41,26 @@ MergedBlob fit_merged_blob(const std::vector<Constraint>& candidates, const std:
   merged.candidates = fit.candidates;
   merged.centres = fit.surface.centre_count();
   merged.max_error = fit.max_error;
-  // A merged surface has necks and tails far thinner than its width, which a polygonization as
-  // coarse as a single blob's can miss (it would split the part in two): the remesher starts from
-  // the polygonizer's own resolution.
+  // A merged surface can have necks and tails far thinner than its width, which a polygonization
+  // as coarse as a single blob's can miss: it splits the part in two, joins two sheets by a
+  // handle, or closes a small handle the surface has. The coarse start is kept when it is one
+  // genus-0 piece that the remesher refines within coarse_start_max_triangles (a missed handle
+  // makes the sizing ask for ever smaller edges); otherwise the remesher starts from twice the
+  // resolution. Either way it iterates twice: where a merge's crease made many collapses meet, one
+  // iteration leaves a few slivers.
   BlobOptions fine = options;
-  fine.mesh.polygonize_cells_per_width = std::max(options.mesh.polygonize_cells_per_width, 6.0);
-  // From that finer start one iteration leaves a few slivers where many collapses met; two do not.
   fine.mesh.iterations = std::max(options.mesh.iterations, 2);
+  if (options.mesh.remesh) {
+    BlobOptions coarse = fine;
+    coarse.mesh.max_triangles = std::min(options.mesh.max_triangles, o.coarse_start_max_triangles);
+    Blob b = polygonize_blob(fit.surface, width, coarse);
+    const MeshTopology t = mesh_topology(b.mesh);
+    if (t.components == 1 && t.genus == 0 && !b.remesh_capped) {
+      merged.blob = std::move(b);
+      return merged;
+    }
+  }
+  fine.mesh.polygonize_cells_per_width = std::max(options.mesh.polygonize_cells_per_width, 6.0);
   merged.blob = polygonize_blob(std::move(fit.surface), width, fine);
   return merged;
 }

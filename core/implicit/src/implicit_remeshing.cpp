@@ -41,6 +41,7 @@ class Remesher {
   void run();
   Mesh result();
   std::size_t evaluations() const { return evaluations_.load(); }
+  bool capped() const { return capped_; }
 
  private:
   void project(VH v, int steps);
@@ -69,6 +70,7 @@ class Remesher {
   ImplicitRemeshOptions o_;
   OMesh m_;
   OpenMesh::VPropHandleT<double> target_;
+  bool capped_ = false;
   std::vector<int> valence_;  // kept up to date through collapses and flips (OpenMesh walks the ring)
   std::atomic<std::size_t> evaluations_{0};
 };
@@ -219,6 +221,10 @@ void Remesher::split_long_edges() {
   for (int pass = 0; pass < 10; ++pass) {
     bool any = false;
     for (EH e : m_.edges()) {
+      if (m_.n_faces() >= o_.max_triangles) {  // faces of collapses are not counted off yet
+        capped_ = true;
+        return;
+      }
       const HH h = m_.halfedge_handle(e, 0);
       const double t = edge_target(h);
       if (length(h) <= 4.0 / 3.0 * t) continue;
@@ -475,9 +481,9 @@ Mesh Remesher::result() {
 
 ImplicitRemeshing remesh_on_implicit(const Mesh& mesh, const ScalarField& field, const ImplicitRemeshOptions& o) {
   Remesher r(field, o);
-  if (!r.load(mesh)) return {mesh, false, 0};
+  if (!r.load(mesh)) return {mesh, false, false, 0};
   r.run();
-  return {r.result(), true, r.evaluations()};
+  return {r.result(), true, r.capped(), r.evaluations()};
 }
 
 }  // namespace inkshape::core

@@ -31,6 +31,22 @@ TEST(Merge, TwoOverlappingBlobsBecomeOneClosedManifold) {
   EXPECT_NEAR(hi.x(), (690 - 512) * 6.0 / 1024, 0.05);
 }
 
+// A big blob and a small one that barely overlap: the merged surface's neck is far thinner than
+// its width, where a coarse lattice splits it, and the merge still makes one closed piece of a
+// bounded size. (The fitted surface itself has a small handle at the neck: genus 1.)
+TEST(Merge, AThinNeckStaysOnePiece) {
+  const View view{};
+  Scene scene;
+  const PartId a = add_blob(scene, inflate_stroke(circle_stroke(400, 400, 150), view, {}), view, "a");
+  const PartId b = add_blob(scene, inflate_stroke(circle_stroke(580, 400, 34), view, {}), view, "b");
+  const MergeReport r = merge_parts(scene, {a, b}, {}, {}, view, {});
+  const Mesh m = scene.world_mesh(r.merged);
+  const MeshTopology t = mesh_topology(m);
+  EXPECT_TRUE(t.closed && t.manifold && t.oriented);
+  EXPECT_EQ(t.components, 1);
+  EXPECT_LE(m.triangles.size(), ImplicitRemeshOptions{}.max_triangles);
+}
+
 TEST(Merge, TakesTheFirstsPlaceAndAdoptsTheSecondsChildren) {
   Session s = session_of("animal_blobs");
   Scene scene = s.scene();

@@ -149,6 +149,21 @@ TEST(ImplicitRemeshing, AnOpenInputIsReturnedAsItIs) {
   EXPECT_EQ(r.mesh.triangles.size(), open.triangles.size());
 }
 
+// A sizing that asks for more triangles than the budget stops splitting there, and says so.
+TEST(ImplicitRemeshing, SplittingStopsAtTheTriangleBudget) {
+  const ScalarField f = ellipsoid(1.0, 1.0, 1.0);
+  const Mesh coarse = polygonized(f, {1, 0, 0}, 0.5);
+  ImplicitRemeshOptions o;
+  o.min_edge = o.max_edge = 0.01;  // about 100,000 triangles' worth on the unit sphere
+  o.iterations = 1;
+  o.max_triangles = 5000;
+  const ImplicitRemeshing r = remesh_on_implicit(coarse, f, o);
+  ASSERT_TRUE(r.remeshed);
+  EXPECT_TRUE(r.capped);
+  EXPECT_LE(r.mesh.triangles.size(), 5000u + 2);
+  EXPECT_FALSE(remesh_on_implicit(coarse, f, {}).capped);
+}
+
 // Closed but not a manifold, or not oriented: refused as well, never half-built.
 TEST(ImplicitRemeshing, AFlippedFaceOrAPinchedVertexIsReturnedAsItIs) {
   const ScalarField f = ellipsoid(1.0, 1.0, 1.0);

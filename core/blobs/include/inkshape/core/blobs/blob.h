@@ -18,6 +18,7 @@ struct BlobMeshOptions {
   double pixel = kCanvasWorldWidth / 1024.0;
   double polygonize_cells_per_width = 3.0;  // the coarse polygonization the remesher starts from
   double polygonize_max_cell = 0.4;         // world units
+  std::size_t max_triangles = 400'000;      // the remesher stops splitting there (a fit gone wrong)
   double chord_error_px = 0.6;              // the curvature sizing's chord error
   double min_edge_px = 0.75;                // the shortest edges, at the tightest curvature
   double max_edge_widths = 0.25;            // the longest edges, on flat parts, as a fraction of the width
@@ -50,6 +51,7 @@ struct Blob {
   double fit_ms = 0.0;   // constraints and thin-plate solve
   double polygonize_ms = 0.0;
   double remesh_ms = 0.0;
+  bool remesh_capped = false;  // the remesher reached max_triangles
 };
 
 /// The remesher's settings for a blob of this width (edge bounds and errors in world units).

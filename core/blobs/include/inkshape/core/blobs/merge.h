@@ -18,6 +18,10 @@ struct MergeOptions {
   /// keeps this many cells across its width (the seed's "details of the small one may disappear",
   /// §4.5, without paying the small part's cell over the whole merged surface).
   double min_cells_small = 3.0;
+  /// The remesher starts from the coarse polygonization when that has the merged surface's
+  /// topology, and gives it up past this many triangles: a sizing that asks for more there has
+  /// met what the coarse lattice missed.
+  std::size_t coarse_start_max_triangles = 60'000;
 };
 
 /// The width whose polygonizer cell a merge of blobs of these widths uses (see min_cells_small).

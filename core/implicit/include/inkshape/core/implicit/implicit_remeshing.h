@@ -22,11 +22,15 @@ struct ImplicitRemeshOptions {
   /// Threads that project vertices onto the surface (0: one per core); the mesh does not depend
   /// on it. The field is then called from several threads at once.
   int threads = 0;
+  /// Splitting stops once the mesh has this many triangles: a surface whose curvature the sizing
+  /// misreads everywhere (a fit gone wrong) must not take minutes and gigabytes.
+  std::size_t max_triangles = 400'000;
 };
 
 struct ImplicitRemeshing {
   Mesh mesh;
   bool remeshed = false;  // false: the input could not be remeshed (not a closed manifold) and is returned
+  bool capped = false;    // splitting stopped at max_triangles: the sizing asked for more
   std::size_t field_evaluations = 0;
 };
 
