@@ -222,6 +222,14 @@ if(INKSHAPE_BUILD_BENCHMARKS)
   if(TARGET inkshape_firmware)
     add_dependencies(firmware_bench inkshape_firmware)
   endif()
+  # Not a Google Benchmark, and not built by default (CGAL's remesher is a heavy header): the
+  # display-mesh options side by side (docs/implicit_surfaces.md §4).
+  find_package(CGAL REQUIRED)
+  add_executable(mesh_options_compare EXCLUDE_FROM_ALL bench/mesh_options_compare.cpp)
+  target_link_libraries(mesh_options_compare PRIVATE inkshape::core CGAL::CGAL inkshape_warnings)
+  target_include_directories(mesh_options_compare PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core)
+  target_compile_definitions(mesh_options_compare PRIVATE INKSHAPE_SKETCHES="${INKSHAPE_TEST_DATA}/sketches")
+  set_target_properties(mesh_options_compare PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bench)
   # Not a Google Benchmark: an hour of kiosk visitors through the daemon, memory and export folder.
   add_executable(kiosk_soak bench/kiosk_soak.cpp)
   target_link_libraries(kiosk_soak PRIVATE inkshape::daemon inkshape::replay inkshape_warnings)
