@@ -87,7 +87,7 @@ Status answer_request(const Frame& request, TabletApp& app, const LinkStats& sta
     const std::uint8_t error[2] = {request.kind, static_cast<std::uint8_t>(s)};
     return encode_frame(static_cast<std::uint8_t>(FrameKind::error), error, out, written);
   }
-  return encode_frame(static_cast<std::uint8_t>(request.kind | 0x80), {data, n}, out, written);
+  return encode_frame(answer_kind(static_cast<FrameKind>(request.kind)), {data, n}, out, written);
 }
 
 }  // namespace inkshape::device_proto
