@@ -5,12 +5,10 @@
 
 #include <atomic>
 #include <chrono>
-#include <cstring>
 #include <poll.h>
 #include <span>
 #include <string>
 #include <sys/socket.h>
-#include <sys/un.h>
 #include <thread>
 #include <unistd.h>
 #include <vector>
@@ -19,6 +17,8 @@
 #include "inkshape/device_proto/serial_frame.h"
 #include "inkshape/device_proto/serial_requests.h"
 #include "inkshape/device_proto/tablet_app.h"
+
+#include "unix_socket.h"
 
 namespace inkshape::test {
 
@@ -33,13 +33,7 @@ class FakeSerialTablet {
  public:
   FakeSerialTablet(std::string path, std::span<const device_proto::ScriptSegment> script, FakeTabletFaults faults = {})
       : path_(std::move(path)), sensor_(script), faults_(faults) {
-    ::unlink(path_.c_str());
-    listen_fd_ = ::socket(AF_UNIX, SOCK_STREAM, 0);
-    sockaddr_un a{};
-    a.sun_family = AF_UNIX;
-    std::strncpy(a.sun_path, path_.c_str(), sizeof(a.sun_path) - 1);
-    (void)::bind(listen_fd_, reinterpret_cast<sockaddr*>(&a), sizeof a);
-    (void)::listen(listen_fd_, 1);
+    listen_fd_ = listen_unix(path_);
     thread_ = std::thread([this] { run(); });
   }
   ~FakeSerialTablet() {

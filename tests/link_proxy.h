@@ -7,17 +7,17 @@
 
 #include <atomic>
 #include <chrono>
-#include <cstring>
 #include <poll.h>
 #include <random>
 #include <string>
 #include <sys/socket.h>
-#include <sys/un.h>
 #include <thread>
 #include <unistd.h>
 #include <vector>
 
 #include "inkshape/device_proto/serial_frame.h"
+
+#include "unix_socket.h"
 
 namespace inkshape::test {
 
@@ -37,11 +37,7 @@ class LinkProxy {
  public:
   LinkProxy(std::string device_socket, std::string host_socket, LinkDamage damage)
       : device_path_(std::move(device_socket)), host_path_(std::move(host_socket)), damage_(damage), rng_(damage.seed) {
-    ::unlink(host_path_.c_str());
-    listen_ = ::socket(AF_UNIX, SOCK_STREAM, 0);
-    sockaddr_un a = address(host_path_);
-    (void)::bind(listen_, reinterpret_cast<sockaddr*>(&a), sizeof a);
-    (void)::listen(listen_, 1);
+    listen_ = listen_unix(host_path_);
     thread_ = std::thread([this] { run(); });
   }
   ~LinkProxy() {
@@ -57,19 +53,9 @@ class LinkProxy {
   }
 
  private:
-  static sockaddr_un address(const std::string& path) {
-    sockaddr_un a{};
-    a.sun_family = AF_UNIX;
-    std::strncpy(a.sun_path, path.c_str(), sizeof(a.sun_path) - 1);
-    return a;
-  }
-
-  int connect_device() {
+  int connect_device() {  // qemu creates its socket some time after it starts
     for (int i = 0; i < 200 && !stop_; ++i) {
-      const int fd = ::socket(AF_UNIX, SOCK_STREAM, 0);
-      sockaddr_un a = address(device_path_);
-      if (::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0) return fd;
-      ::close(fd);
+      if (const int fd = connect_unix(device_path_); fd >= 0) return fd;
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
     return -1;

@@ -13,19 +13,9 @@
 
 #include "inkshape/protocol/protocol.h"
 
-namespace inkshape::test {
+#include "unix_socket.h"
 
-inline int connect_unix(const std::string& path) {
-  const int fd = ::socket(AF_UNIX, SOCK_STREAM, 0);
-  sockaddr_un a{};
-  a.sun_family = AF_UNIX;
-  std::strncpy(a.sun_path, path.c_str(), sizeof(a.sun_path) - 1);
-  if (::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) {
-    ::close(fd);
-    return -1;
-  }
-  return fd;
-}
+namespace inkshape::test {
 
 /// Reads frames from `fd` into `frames` until `pred` holds for one read now (true), or the
 /// timeout or the end of the stream (false); `reader` keeps a partial frame for the next call.

@@ -47,6 +47,29 @@ namespace {
 using namespace inkshape;
 using Clock = std::chrono::steady_clock;
 
+// When a source handed its reports to the daemon, for the latencies measured from them.
+class HandOuts {
+ public:
+  void stamp() {
+    std::lock_guard l(m_);
+    times_.push_back(Clock::now());
+  }
+  // The latest hand-out at or before `t`.
+  Clock::time_point last_before(Clock::time_point t) {
+    std::lock_guard l(m_);
+    auto it = std::upper_bound(times_.begin(), times_.end(), t);
+    return it == times_.begin() ? t : *(it - 1);
+  }
+  std::size_t count() {
+    std::lock_guard l(m_);
+    return times_.size();
+  }
+
+ private:
+  std::mutex m_;
+  std::vector<Clock::time_point> times_;
+};
+
 // Reports pushed by the benchmark, handed out at their due times; each hand-out is timestamped.
 class QueueSource final : public host::PenSource {
  public:
@@ -71,23 +94,17 @@ class QueueSource final : public host::PenSource {
     r.status = host::ReadResult::Kind::report;
     r.report.bytes = std::move(bytes);
     r.report.t = std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
-    std::lock_guard l2(log_m_);
-    handed_.push_back(Clock::now());
+    handed_.stamp();
     return r;
   }
-  // The latest hand-out at or before `t`.
-  Clock::time_point last_before(Clock::time_point t) {
-    std::lock_guard l(log_m_);
-    auto it = std::upper_bound(handed_.begin(), handed_.end(), t);
-    return it == handed_.begin() ? t : *(it - 1);
-  }
+  Clock::time_point last_before(Clock::time_point t) { return handed_.last_before(t); }
 
  private:
   std::vector<host::DeviceInfo> devices_;
-  std::mutex m_, log_m_;
+  std::mutex m_;
   std::condition_variable cv_;
   std::deque<std::pair<Clock::time_point, std::vector<std::uint8_t>>> q_;
-  std::vector<Clock::time_point> handed_;
+  HandOuts handed_;
 };
 
 int connect_to(const std::string& path) {
@@ -220,26 +237,15 @@ class StampedSource final : public host::PenSource {
   const std::vector<host::DeviceInfo>& devices() const override { return inner_->devices(); }
   host::ReadResult read(int timeout_ms) override {
     host::ReadResult r = inner_->read(timeout_ms);
-    if (r.status == host::ReadResult::Kind::report) {
-      std::lock_guard l(m_);
-      handed_.push_back(Clock::now());
-    }
+    if (r.status == host::ReadResult::Kind::report) handed_.stamp();
     return r;
   }
-  Clock::time_point last_before(Clock::time_point t) {
-    std::lock_guard l(m_);
-    auto it = std::upper_bound(handed_.begin(), handed_.end(), t);
-    return it == handed_.begin() ? t : *(it - 1);
-  }
-  std::size_t handed() {
-    std::lock_guard l(m_);
-    return handed_.size();
-  }
+  Clock::time_point last_before(Clock::time_point t) { return handed_.last_before(t); }
+  std::size_t handed() { return handed_.count(); }
 
  private:
   std::unique_ptr<host::PenSource> inner_;
-  std::mutex m_;
-  std::vector<Clock::time_point> handed_;
+  HandOuts handed_;
 };
 
 /// The emulated tablet's whole script through the daemon: each ink frame's latency behind the

@@ -21,6 +21,7 @@
 #include "inkshape/core/io/sketch_json.h"
 
 #include "mesh_angles.h"
+#include "stroke_fill.h"
 
 namespace {
 
@@ -28,31 +29,13 @@ using namespace inkshape::core;
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using SurfaceMesh = CGAL::Surface_mesh<K::Point_3>;
 using Clock = std::chrono::steady_clock;
+using test_fixtures::fill_stroke;
 
 Sketch load(const std::string& name) {
   std::ifstream in(std::string(INKSHAPE_SKETCHES) + "/" + name + ".json");
   std::stringstream ss;
   ss << in.rdbuf();
   return parse_sketch_json(ss.str());
-}
-
-Silhouette fill_stroke(const Stroke& s, const Canvas& canvas) {
-  Silhouette m;
-  m.width = canvas.width;
-  m.height = canvas.height;
-  m.covered.assign(static_cast<std::size_t>(m.width) * m.height, 0);
-  m.x0 = 0, m.y0 = 0, m.x1 = m.width - 1, m.y1 = m.height - 1;
-  const auto& p = s.points;
-  for (int y = 0; y < m.height; ++y)
-    for (int x = 0; x < m.width; ++x) {
-      const double qx = x + 0.5, qy = y + 0.5;
-      bool in = false;
-      for (std::size_t i = 0, j = p.size() - 1; i < p.size(); j = i++)
-        if ((p[i].y > qy) != (p[j].y > qy) && qx < (p[j].x - p[i].x) * (qy - p[i].y) / (p[j].y - p[i].y) + p[i].x)
-          in = !in;
-      m.covered[static_cast<std::size_t>(y) * m.width + x] = in;
-    }
-  return m;
 }
 
 Eigen::Vector3d onto(const VariationalImplicit& f, Eigen::Vector3d x) {

@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include "unix_socket.h"
+
 namespace inkshape::host {
 namespace {
 
@@ -48,13 +50,8 @@ TEST(SerialPort, APtyIsSetRawAndCarriesBytesBothWays) {
 
 TEST(SerialPort, ASocketIsConnectedAndItsHangUpSeen) {
   const std::string path = "/tmp/inkshape-serial-port-" + std::to_string(::getpid()) + ".sock";
-  ::unlink(path.c_str());
-  const int listener = ::socket(AF_UNIX, SOCK_STREAM, 0);
-  sockaddr_un a{};
-  a.sun_family = AF_UNIX;
-  std::strncpy(a.sun_path, path.c_str(), sizeof(a.sun_path) - 1);
-  ASSERT_EQ(::bind(listener, reinterpret_cast<sockaddr*>(&a), sizeof a), 0);
-  ASSERT_EQ(::listen(listener, 1), 0);
+  const int listener = test::listen_unix(path);
+  ASSERT_GE(listener, 0);
   auto port = SerialPort::open(path);
   ASSERT_TRUE(port) << port.error().message;
   const int peer = ::accept(listener, nullptr, nullptr);
@@ -81,10 +78,8 @@ TEST(SerialPort, ErrorsNameThePathAndTheCause) {
   const std::string stale = "/tmp/inkshape-stale-" + std::to_string(::getpid()) + ".sock";
   ::unlink(stale.c_str());
   const int s = ::socket(AF_UNIX, SOCK_STREAM, 0);
-  sockaddr_un a{};
-  a.sun_family = AF_UNIX;
-  std::strncpy(a.sun_path, stale.c_str(), sizeof(a.sun_path) - 1);
-  ASSERT_EQ(::bind(s, reinterpret_cast<sockaddr*>(&a), sizeof a), 0);
+  const sockaddr_un a = test::unix_address(stale);
+  ASSERT_EQ(::bind(s, reinterpret_cast<const sockaddr*>(&a), sizeof a), 0);
   ::close(s);  // bound, never listened: what a crashed emulator leaves
   auto refused = SerialPort::open(stale);
   ASSERT_FALSE(refused);
