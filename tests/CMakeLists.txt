@@ -32,6 +32,7 @@ inkshape_test(core_tests
   core/blobs/merge_test.cpp
   core/blobs/oversketch_test.cpp
   core/blobs/mesh_conversion_test.cpp
+  core/completion/clean_stroke_test.cpp
   core/completion/completability_test.cpp
   core/completion/completion_energy_test.cpp
   core/completion/contour_junctions_test.cpp
@@ -41,6 +42,10 @@ inkshape_test(core_tests
   core/completion/huffman_validator_test.cpp
   core/completion/labeled_drawing_test.cpp
   core/completion/pairing_search_test.cpp
+  core/completion/stroke_cleanup_test.cpp
+  core/completion/stroke_joins_test.cpp
+  core/completion/stroke_smoothing_test.cpp
+  core/completion/tee_snapping_test.cpp
   core/contour/contour_surface_test.cpp
   core/contour/control_points_test.cpp
   core/contour/embedding_test.cpp

@@ -165,13 +165,12 @@ void check_completable(const ContourJunctions& j, const CompletabilityOptions& o
   }
   for (const auto& e : j.endpoints) {
     if (e.kind != EndpointKind::tee) continue;
-    const auto& stem = j.chains[static_cast<std::size_t>(e.chain)].points;
     const auto& q = j.chains[static_cast<std::size_t>(e.touched_chain)].points;
     const Eigen::Vector2d along = q[(e.touched_segment + 1) % q.size()] - q[e.touched_segment];
-    // The stem's last segment crosses the occluding contour from its right (Rule 1's other half).
+    // The stem arrives at the occluding contour from its right (Rule 1's other half), along its
+    // tangent at the end (a chord, not its last segment, which a snapped end may have made tiny).
     // A stem within a few degrees of tangent is not decided by it: drawing noise turns either way.
-    const Eigen::Vector2d inner = e.at_start ? stem[1] : stem[stem.size() - 2];
-    const Eigen::Vector2d arriving = (e.position - inner).normalized();
+    const Eigen::Vector2d arriving = e.direction;
     if (plane::user_left(along).dot(arriving) < -std::sin(kTangentTeeRadians))
       throw UncompletableDrawing(
           Reason::tee_from_surface_side,

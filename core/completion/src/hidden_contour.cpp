@@ -1,6 +1,7 @@
 #include "inkshape/core/completion/hidden_contour.h"
 
 #include <cmath>
+#include <optional>
 
 #include "inkshape/core/geometry/plane.h"
 #include "inkshape/core/sketch/errors.h"
@@ -74,6 +75,70 @@ bool near_any(const Eigen::Vector2d& x, std::initializer_list<Eigen::Vector2d> p
   return false;
 }
 
+/// The hidden contour from `from` to `to`, leaving and arriving along the given directions: one
+/// curve, or two through the table's hidden cusp for a tee and a cusp (Figure 3.13), that cusp moved
+/// the fraction `pull` of the way to the pair's midpoint.
+HiddenContour shaped_contour(const ContourEndpoint& from, const Eigen::Vector2d& from_dir, const ContourEndpoint& to,
+                             const Eigen::Vector2d& to_dir, const HiddenCuspTable& table, const HiddenContourOptions& o,
+                             double pull = 0) {
+  HiddenContour h;
+  const bool tee_from = from.kind == EndpointKind::tee, tee_to = to.kind == EndpointKind::tee;
+  if (tee_from == tee_to) {
+    h.pieces = {completion_curve(from.position, from_dir, to.position, to_dir)};
+    h.labels = {tee_from ? 2 : 1};
+    h.energy = completion_energy(from.position, from_dir, to.position, to_dir, o.energy);
+    return h;
+  }
+  // Figure 3.13: through a hidden cusp where the walks from both ends meet with the same heading.
+  const ContourEndpoint& tee = tee_from ? from : to;
+  const ContourEndpoint& cusp = tee_from ? to : from;
+  const Eigen::Vector2d& tee_dir = tee_from ? from_dir : to_dir;
+  const Eigen::Vector2d& cusp_dir = tee_from ? to_dir : from_dir;
+  // Rule 2 puts the hidden branch on the surface side: the left of a chain that starts at the cusp.
+  HiddenCusp hc = table.locate(tee.position, tee_dir, cusp.position, cusp_dir,
+                               cusp.at_start ? BranchSide::left : BranchSide::right);
+  hc.position += pull * (0.5 * (tee.position + cusp.position) - hc.position);
+  h.hidden_cusp = hc;
+  // Both branches arrive at the hidden cusp heading hc.direction; the contour reverses there.
+  h.pieces = {completion_curve(from.position, from_dir, hc.position, -hc.direction),
+              completion_curve(hc.position, -hc.direction, to.position, to_dir)};
+  h.labels = tee_from ? std::vector<int>{2, 1} : std::vector<int>{1, 2};
+  // E_curve of the union (§3.4.3) without the cusp's reversal, which is not a bend.
+  CurveMeasure m1 = measure_curve(h.pieces[0].sample(o.energy.samples), o.energy);
+  CurveMeasure m2 = measure_curve(h.pieces[1].sample(o.energy.samples), o.energy);
+  h.energy = std::exp(m1.length + m2.length) * (m1.turning + m2.turning) +
+             endpoint_energy(from_dir, -hc.direction, o.energy) + endpoint_energy(-hc.direction, to_dir, o.energy);
+  return h;
+}
+
+Eigen::Vector2d rotated(const Eigen::Vector2d& d, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  return {c * d.x() - s * d.y(), s * d.x() + c * d.y()};
+}
+
+/// The least-energy contour that passes the rules with each end's direction turned by up to
+/// `direction_tolerance`, and a hidden cusp pulled up to 30 % of the way to the pair's midpoint
+/// (docs/contour_labels.md §3.4), if there is one.
+std::optional<HiddenContour> tolerant_contour(const ContourJunctions& j, int a, int b, const HiddenCuspTable& table,
+                                              const HiddenContourOptions& o) {
+  const ContourEndpoint& from = j.endpoints[static_cast<std::size_t>(a)];
+  const ContourEndpoint& to = j.endpoints[static_cast<std::size_t>(b)];
+  std::optional<HiddenContour> best;
+  const double t = o.direction_tolerance;
+  const bool through_cusp = (from.kind == EndpointKind::tee) != (to.kind == EndpointKind::tee);
+  for (double pull : {0.0, 0.15, 0.3})
+    for (double da : {0.0, -t / 2, t / 2, -t, t})
+      for (double db : {0.0, -t / 2, t / 2, -t, t}) {
+        if ((da == 0 && db == 0 && pull == 0) || (pull > 0 && !through_cusp)) continue;
+        HiddenContour h =
+            shaped_contour(from, rotated(from.direction, da), to, rotated(to.direction, db), table, o, pull);
+        h.from = a;
+        h.to = b;
+        if (check_hidden_contour(j, h, o) == PairRule::ok && (!best || h.energy < best->energy)) best = std::move(h);
+      }
+  return best;
+}
+
 }  // namespace
 
 // seed §3.4.3: pairwise completion and its consistency checks.
@@ -87,38 +152,23 @@ PairCompletion complete_pair(const ContourJunctions& j, int a, int b, const Hidd
   if (j.endpoints[static_cast<std::size_t>(a)].at_start) std::swap(a, b);
   const ContourEndpoint& from = j.endpoints[static_cast<std::size_t>(a)];
   const ContourEndpoint& to = j.endpoints[static_cast<std::size_t>(b)];
-  HiddenContour& h = out.contour;
-  h.from = a;
-  h.to = b;
+  out.contour.from = a;
+  out.contour.to = b;
   if (from.at_start || !to.at_start) {
     out.rule = PairRule::orientation;
     return out;
   }
-  const bool tee_from = from.kind == EndpointKind::tee, tee_to = to.kind == EndpointKind::tee;
-  if (tee_from == tee_to) {
-    h.pieces = {completion_curve(from.position, from.direction, to.position, to.direction)};
-    h.labels = {tee_from ? 2 : 1};
-    h.energy = completion_energy(from.position, from.direction, to.position, to.direction, o.energy);
-  } else {
-    // Figure 3.13: through a hidden cusp where the walks from both ends meet with the same heading.
-    const ContourEndpoint& tee = tee_from ? from : to;
-    const ContourEndpoint& cusp = tee_from ? to : from;
-    // Rule 2 puts the hidden branch on the surface side: the left of a chain that starts at the cusp.
-    const HiddenCusp hc = table.locate(tee.position, tee.direction, cusp.position, cusp.direction,
-                                       cusp.at_start ? BranchSide::left : BranchSide::right);
-    h.hidden_cusp = hc;
-    // Both branches arrive at the hidden cusp heading hc.direction; the contour reverses there.
-    h.pieces = {completion_curve(from.position, from.direction, hc.position, -hc.direction),
-                completion_curve(hc.position, -hc.direction, to.position, to.direction)};
-    h.labels = tee_from ? std::vector<int>{2, 1} : std::vector<int>{1, 2};
-    // E_curve of the union (§3.4.3) without the cusp's reversal, which is not a bend.
-    CurveMeasure m1 = measure_curve(h.pieces[0].sample(o.energy.samples), o.energy);
-    CurveMeasure m2 = measure_curve(h.pieces[1].sample(o.energy.samples), o.energy);
-    h.energy = std::exp(m1.length + m2.length) * (m1.turning + m2.turning) +
-               endpoint_energy(from.direction, -hc.direction, o.energy) +
-               endpoint_energy(-hc.direction, to.direction, o.energy);
-  }
-  out.rule = check_hidden_contour(j, h, o);
+  out.contour = shaped_contour(from, from.direction, to, to.direction, table, o);
+  out.contour.from = a;
+  out.contour.to = b;
+  out.rule = check_hidden_contour(j, out.contour, o);
+  const bool shape_rule = out.rule == PairRule::rule2_cusp_side || out.rule == PairRule::rule3_cusp_direction ||
+                          out.rule == PairRule::rule4_crosses_visible;
+  if (shape_rule && o.direction_tolerance > 0)
+    if (auto h = tolerant_contour(j, a, b, table, o)) {
+      out.contour = std::move(*h);
+      out.rule = PairRule::ok;
+    }
   return out;
 }
 

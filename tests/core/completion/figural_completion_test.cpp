@@ -7,6 +7,8 @@
 #include "inkshape/core/sketch/errors.h"
 
 #include "blob_fixtures.h"
+#include "contour_drawings.h"
+#include "hand_drawn.h"
 #include "visible_contours.h"
 
 namespace inkshape::core {
@@ -76,11 +78,14 @@ TEST(FiguralCompletion, ImpossibleDrawingsAreRejectedWithTheirReason) {
   EXPECT_EQ(reason_of(cusp_out), UncompletableDrawing::Reason::cusp_in_outer_region);
   // A bean drawn with its cusp 10 px from the body reads as two tees, and no hidden contour between
   // them passes behind its occluder: the error says how many endpoints there were and which rule
-  // turned their pairings down.
+  // turned their pairings down. (Taken as drawn: its ends are 13 px apart, and the cleanup, which
+  // reads a hand that nearly closed a loop there, closes it.)
   const OracleDrawing near_event =
       visible_contours({transformed(bean(1.5, 0.5, 1.2), rotation_x(60) * rotation_y(45), {0, 0, 0})});
+  FiguralCompletionOptions as_drawn;
+  as_drawn.cleanup.enabled = false;
   try {
-    (void)complete_figure(near_event.sketch);
+    (void)complete_figure(near_event.sketch, as_drawn);
     ADD_FAILURE() << "completed";
   } catch (const UncompletableDrawing& e) {
     EXPECT_EQ(e.reason(), UncompletableDrawing::Reason::no_valid_pairing);
@@ -232,6 +237,44 @@ TEST(FiguralCompletion, HiddenCuspsLieNearTheSurfacesOwn) {
   ASSERT_GE(n, 10);
   EXPECT_LT(total / n, 0.7);
   EXPECT_LT(worst, 1.25);
+}
+
+// Drawings as a hand draws them (tests/core/hand_drawn.h: wobble, jitter, uneven spacing, tee ends
+// short or past, loops that miss or overlap, contours in pieces) complete as the exact drawing does:
+// the same tees and cusps, and the same hidden cusps in the best configuration.
+TEST(FiguralCompletion, HandDrawnVariantsCompleteAsTheExactDrawing) {
+  for (const ContourDrawing& d : named_contour_drawings()) {
+    const FiguralCompletion exact = complete_figure(d.sketch);
+    for (unsigned seed = 1; seed <= 10; ++seed) {
+      SCOPED_TRACE(d.name + " seed " + std::to_string(seed));
+      try {
+        const FiguralCompletion f = complete_figure(test_hand::hand_drawn(d.sketch, seed));
+        EXPECT_EQ(f.junctions.tees(), exact.junctions.tees());
+        EXPECT_EQ(f.junctions.cusps(), exact.junctions.cusps());
+        EXPECT_EQ(f.junctions.chains.size(), exact.junctions.chains.size());
+        EXPECT_EQ(hidden_cusps(f.configurations.at(0)), hidden_cusps(exact.configurations.at(0)));
+      } catch (const std::exception& e) {
+        ADD_FAILURE() << e.what();
+      }
+    }
+  }
+}
+
+// What the cleanup did is kept, and messages name the strokes as drawn: an open segment drawn in
+// two pieces is one segment, "strokes 0+1".
+TEST(FiguralCompletion, MessagesNameTheStrokesAsDrawn) {
+  Sketch s;
+  s.strokes = {line_stroke({{300, 300}, {400, 300}, {500, 302}}), line_stroke({{504, 302}, {600, 305}, {700, 300}})};
+  try {
+    (void)complete_figure(s);
+    ADD_FAILURE() << "completed";
+  } catch (const UncompletableDrawing& e) {
+    EXPECT_EQ(e.reason(), UncompletableDrawing::Reason::open_segment);
+    EXPECT_THAT(e.what(), testing::HasSubstr("open segment: strokes 0+1 from (300, 300)"));
+  }
+  const FiguralCompletion f = complete_figure(test_hand::hand_drawn(sketch("circle"), 2));
+  EXPECT_TRUE(f.cleanup.changed());
+  EXPECT_THAT(describe(f.cleanup), testing::HasSubstr("closed stroke"));
 }
 
 }  // namespace

@@ -1,5 +1,8 @@
 #include "inkshape/core/completion/hidden_contour.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 namespace inkshape::core {
@@ -113,6 +116,31 @@ TEST(HiddenContour, Rule2FollowsACurvedBranch) {
   // A margin asks for that much clearance.
   EXPECT_EQ(cusp_branch_rule(cusp, direction, BranchSide::right, V(400, 385), branch_abreast, 6.0),
             PairRule::rule2_cusp_side);
+}
+
+// docs/contour_labels.md §3.4: a visible stroke that reaches 1.5 px into the hidden contour, 20 px
+// above the tee it leaves, breaks Rule 4 as drawn; with the ends' directions as uncertain as a
+// hand's (8 degrees) the contour is shaped again to pass beside it, its ends turned by no more.
+TEST(HiddenContour, ADirectionToleranceShapesTheContourAroundAMarginalCrossing) {
+  ContourJunctions j = two_tees(true);
+  const HiddenCuspTable table = HiddenCuspTable::bundled();
+  double wall_x = 0, best = 1e9;  // where the contour rises through y = 280, near its start
+  for (const V& p : complete_pair(j, 0, 1, table).contour.polyline(256))
+    if (p.x() < 400 && std::abs(p.y() - 280) < best) best = std::abs(p.y() - 280), wall_x = p.x();
+  j.chains.push_back({{V(300, 280), V(wall_x + 1.5, 280)}, false, {3}});
+  EXPECT_EQ(complete_pair(j, 0, 1, table).rule, PairRule::rule4_crosses_visible);
+  HiddenContourOptions o;
+  o.direction_tolerance = 8 * M_PI / 180;
+  const PairCompletion c = complete_pair(j, 0, 1, table, o);
+  ASSERT_EQ(c.rule, PairRule::ok) << pair_rule_name(c.rule);
+  const CubicBezier& b = c.contour.pieces.front();
+  const V leaving = (b.p[1] - b.p[0]).normalized(), arriving = (b.p[3] - b.p[2]).normalized();
+  EXPECT_LE(std::acos(std::clamp(leaving.dot(j.endpoints[0].direction), -1.0, 1.0)), o.direction_tolerance + 1e-9);
+  // It arrives heading into the stem that starts there, against that endpoint's outward direction.
+  EXPECT_LE(std::acos(std::clamp(-arriving.dot(j.endpoints[1].direction), -1.0, 1.0)), o.direction_tolerance + 1e-9);
+  // A crossing far inside the arc is no hand's error: the stroke still turns the pair down.
+  j.chains.back().points.back().x() = wall_x + 25;
+  EXPECT_EQ(complete_pair(j, 0, 1, table, o).rule, PairRule::rule4_crosses_visible);
 }
 
 }  // namespace

@@ -12,6 +12,8 @@
 #include "inkshape/core/sketch/errors.h"
 
 #include "blob_fixtures.h"
+#include "contour_drawings.h"
+#include "hand_drawn.h"
 #include "mesh_angles.h"
 #include "visible_contours.h"
 
@@ -295,6 +297,30 @@ TEST(ContourSurface, OracleSweepsOfViews) {
     }
   }
   EXPECT_GE(generic, 10);
+}
+
+// Drawings as a hand draws them (tests/core/hand_drawn.h) become the surface the exact drawing
+// becomes: closed, oriented, manifold, of its genus and components, ordered, free of
+// self-intersections (CGAL), and seen from the front within IoU 0.95 of the exact drawing's surface.
+TEST(ContourSurface, HandDrawnVariantsBecomeTheExactDrawingsSurface) {
+  for (const ContourDrawing& d : named_contour_drawings()) {
+    const Silhouette exact = rasterize_silhouette(build_contour_surface(d.sketch).mesh, View{});
+    for (unsigned seed = 1; seed <= 5; ++seed) {
+      SCOPED_TRACE(d.name + " seed " + std::to_string(seed));
+      try {
+        const ContourSurface s = build_contour_surface(test_hand::hand_drawn(d.sketch, seed));
+        const MeshTopology top = mesh_topology(s.mesh);
+        EXPECT_TRUE(top.closed && top.manifold && top.oriented);
+        EXPECT_EQ(top.genus, d.genus);
+        EXPECT_EQ(top.components, d.components);
+        EXPECT_EQ(s.order_violations, 0u);
+        EXPECT_EQ(count_self_intersections(s.mesh), 0u);
+        EXPECT_GE(intersection_over_union(exact, rasterize_silhouette(s.mesh, View{})), 0.95);
+      } catch (const std::exception& e) {
+        ADD_FAILURE() << e.what();
+      }
+    }
+  }
 }
 
 }  // namespace

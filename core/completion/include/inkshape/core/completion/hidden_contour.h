@@ -46,6 +46,10 @@ struct HiddenContourOptions {
   /// visible branch).
   double endpoint_clearance_px = 6.0;
   int samples_per_piece = 32;
+  /// Ours (docs/contour_labels.md §3.4): a pair whose contour breaks Rule 2, 3 or 4 is completed
+  /// again with each end's direction turned by up to this (radians; 0: not at all), as far as a hand
+  /// may have turned the stroke's end, and the least-energy contour that passes is kept.
+  double direction_tolerance = 0;
 };
 
 /// The candidate hidden contour for two endpoints and the first rule it breaks (`ok` when none):
@@ -53,6 +57,7 @@ struct HiddenContourOptions {
 /// tee and a cusp the hidden cusp comes from `table` (rotated, translated and scaled, §3.4.3) and the
 /// energy is E_curve of the union of the two pieces plus each piece's endpoint term; otherwise it is
 /// completion_energy(). Labels: tee-tee 2, cusp-cusp 1, tee-hidden cusp 2, cusp-hidden cusp 1 (§3.4.4).
+/// With a direction_tolerance, a contour that breaks Rule 2, 3 or 4 is shaped again within it.
 struct PairCompletion {
   HiddenContour contour;
   PairRule rule = PairRule::ok;
