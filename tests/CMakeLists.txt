@@ -55,6 +55,7 @@ inkshape_test(core_tests
   core/contour/panels_test.cpp
   core/contour/planar_triangulation_test.cpp
   core/contour/self_intersections_test.cpp
+  core/contour/sheet_crossings_test.cpp
   core/contour/stack_order_test.cpp
   core/contour/surface_remeshing_test.cpp
   core/scene/blob_operations_test.cpp
@@ -190,7 +191,7 @@ target_link_libraries(cusp_table_tests PRIVATE inkshape::cusp_table)
 target_include_directories(core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/core)
 target_include_directories(device_proto_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # quirk_values_test.cpp tests a private header of host/src.
-target_include_directories(host_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/host/src)
+target_include_directories(host_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/core ${PROJECT_SOURCE_DIR}/host/src)
 # The daemon's exported sessions are replayed by the inkshape command, as a user would.
 target_compile_definitions(host_tests PRIVATE INKSHAPE_CLI="$<TARGET_FILE:inkshape>")
 add_dependencies(host_tests inkshape)
@@ -308,6 +309,8 @@ set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "session/1")
 # End to end under Xvfb with Mesa's llvmpipe: trace -> inkshaped -> inkshape-view screenshot.
 add_executable(screenshot_iou e2e/screenshot_iou.cpp)
 target_link_libraries(screenshot_iou PRIVATE inkshape::core PNG::PNG)
+add_executable(hand_drawn_sketch e2e/hand_drawn_sketch.cpp)
+target_link_libraries(hand_drawn_sketch PRIVATE inkshape::core inkshape::util inkshape_warnings)
 add_executable(screenshot_colours e2e/screenshot_colours.cpp)
 target_link_libraries(screenshot_colours PRIVATE PNG::PNG)
 find_program(XVFB_RUN xvfb-run)
@@ -320,6 +323,12 @@ if(XVFB_RUN)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/live_contour.sh ${PROJECT_BINARY_DIR} ${SKETCHES}/bean.json
             ${CMAKE_CURRENT_BINARY_DIR}/e2e_live_contour $<TARGET_FILE:screenshot_iou>)
   set_tests_properties(e2e.live_contour PROPERTIES TIMEOUT 180)
+  # The same, drawn by hand (tests/core/hand_drawn.h, a seed that draws the bean in pieces): the
+  # daemon joins the pieces and says so, and the surface is the exact drawing's.
+  add_test(NAME e2e.live_contour_hand_drawn
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/live_contour.sh ${PROJECT_BINARY_DIR} ${SKETCHES}/bean.json
+            ${CMAKE_CURRENT_BINARY_DIR}/e2e_live_contour_hand $<TARGET_FILE:screenshot_iou> $<TARGET_FILE:hand_drawn_sketch> 4)
+  set_tests_properties(e2e.live_contour_hand_drawn PROPERTIES TIMEOUT 180)
   add_test(NAME e2e.live_curves
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/live_curves.sh ${PROJECT_BINARY_DIR}
             ${CMAKE_CURRENT_BINARY_DIR}/e2e_live_curves $<TARGET_FILE:screenshot_colours>)

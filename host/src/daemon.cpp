@@ -527,7 +527,14 @@ struct Daemon::Impl {
     protocol::Overlay ov = drawing_overlay(drawn, nullptr);
     try {
       if (!drawn.empty()) {
-        ov = drawing_overlay(drawn, &completed(drawn).configurations.front().drawing);
+        // Where the cleanup closed, joined or snapped strokes, the overlay shows them so.
+        try {
+          const core::FiguralCompletion f = completed(drawn);
+          ov = drawing_overlay(f.cleanup.changed() ? f.cleanup.sketch.strokes : drawn,
+                               &f.configurations.front().drawing);
+        } catch (const core::UncompletableDrawing&) {
+          ov = drawing_overlay(cleaned(drawn), nullptr);
+        }
       } else if (surface) {
         core::FiguralCompletion f = completed(surface->strokes);
         core::apply_control_point_moves(f, surface->alternative, surface->moves);
@@ -548,6 +555,13 @@ struct Daemon::Impl {
     overlay_stale_ = true;  // contour mode sends its own again when it comes back
     curve_overlay_ = ov;
     server_->publish(std::move(ov));
+  }
+
+  /// The drawing as the cleanup leaves it, or as drawn when the cleanup changed nothing.
+  std::vector<core::Stroke> cleaned(const std::vector<core::Stroke>& strokes) const {
+    const core::Sketch sketch{session_->options().canvas, core::Mode::contour, strokes};
+    const core::StrokeCleanup c = core::clean_contour_strokes(sketch, session_->options().contour.completion.cleanup);
+    return c.changed() ? c.sketch.strokes : strokes;
   }
 
   core::FiguralCompletion completed(const std::vector<core::Stroke>& strokes) const {

@@ -4,16 +4,27 @@
 # viewer's screenshot of the final scene, stop the daemon; then the rendered surface must cover
 # the drawing (IoU >= 0.9), and the exported session, replayed by `inkshape run`, must give one
 # closed genus-0 part with no self-intersection.
-#   live_contour.sh BUILD_DIR SKETCH WORK_DIR IOU_TOOL
+# With HAND_TOOL and SEED the pen draws a hand-drawn variant of the sketch instead
+# (tests/core/hand_drawn.h): when it comes in pieces, the daemon must say it joined them, and the
+# surface must still cover the exact drawing.
+#   live_contour.sh BUILD_DIR SKETCH WORK_DIR IOU_TOOL [HAND_TOOL SEED]
 set -euo pipefail
-build="$1"; sketch="$2"; work="$3"; iou="$4"
+build="$1"; sketch="$2"; work="$3"; iou="$4"; hand="${5:-}"; seed="${6:-}"
 rm -rf "$work"; mkdir -p "$work"
-"$build/tools/replay/inkshape-replay" synth "$sketch" -o "$work/trace.hid.txt"
+drawn="$sketch"
+if [ -n "$hand" ]; then
+  drawn="$work/hand.json"
+  "$hand" "$sketch" "$seed" "$drawn"
+fi
+"$build/tools/replay/inkshape-replay" synth "$drawn" -o "$work/trace.hid.txt"
 sock="$work/inkshape.sock"
 source "$(dirname "$0")/replay_and_shoot.sh"
 screen=1280x1024x24; viewer_args=(--socket "$sock" --no-grid)
 replay_and_shoot --mode contour --socket "$sock" --export "$work/export" --log-level info
 grep -q "contour_stroke.*1 tees, 1 cusps" "$work/daemon.log" || { echo "no completion on pen-up:"; cat "$work/daemon.log"; exit 1; }
+if [ -n "$hand" ] && [ "$(python3 -c "import json,sys; print(len(json.load(open(sys.argv[1]))['strokes']))" "$drawn")" -gt 1 ]; then
+  grep -q "contour_stroke.*continues stroke" "$work/daemon.log" || { echo "pieces not joined:"; cat "$work/daemon.log"; exit 1; }
+fi
 parts=$(grep -c '^g ' "$work/export/scene.obj")
 echo "exported parts: $parts"
 test "$parts" -eq 1

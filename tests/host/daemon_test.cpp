@@ -25,6 +25,7 @@
 #include "inkshape/replay/synth.h"
 
 #include "socket_client.h"
+#include "hand_drawn.h"
 #include "test_data.h"
 #include "visitors_source.h"
 
@@ -186,6 +187,25 @@ TEST(Daemon, ContourModeSendsTheHiddenContoursAsTheOverlay) {
   ASSERT_TRUE(run.wait_for_op("contour_stroke"));
   EXPECT_EQ(run.overlay_labels([](const protocol::Overlay&) { return true; }),
             (std::map<int, int>{{0, 1}, {1, 1}, {2, 1}, {3, 1}}));
+}
+
+// Drawn by hand in three pieces (tests/core/hand_drawn.h), the bean's contour is one stroke once
+// cleaned: the overlay shows that one (label 0) with the completion, and the pieces say they joined.
+TEST(Daemon, AContourDrawnInPiecesShowsAsOneCleanedStroke) {
+  const core::Sketch hand =
+      core::test_hand::hand_drawn(core::parse_sketch_json(test::read_file("sketches/bean.json")), 4);
+  ASSERT_EQ(hand.strokes.size(), 3u);
+  LiveDaemon run("inkshape_pieces_", 0, {replay::synthesize_trace(hand)});
+  ASSERT_TRUE(run.started);
+  const auto by_label = run.overlay_labels([](const protocol::Overlay& ov) {
+    return std::any_of(ov.curves.begin(), ov.curves.end(), [](const auto& c) { return c.label == 3; });
+  });
+  EXPECT_EQ(by_label, (std::map<int, int>{{0, 1}, {1, 1}, {2, 1}, {3, 1}}));
+  run.daemon->shutdown();
+  std::lock_guard lock(run.log_mutex);
+  EXPECT_TRUE(std::any_of(run.log.begin(), run.log.end(), [](const std::string& m) {
+    return m.find("stroke 2 continues strokes 0+1") != std::string::npos;
+  }));
 }
 
 /// The last mesh frame of `part` among a viewer's frames.

@@ -1,5 +1,6 @@
 #include "inkshape/core/completion/stroke_cleanup.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "inkshape/core/sketch/errors.h"
@@ -44,15 +45,27 @@ std::vector<CleanStroke> read_strokes(const Sketch& sketch, const StrokeCleanupO
   return out;
 }
 
+/// A snap the user can see: an end moved by a pixel or more (an exact drawing's tee lands a fraction
+/// of a pixel off its contour).
+bool visible(const TeeSnap& s) { return s.trimmed_px >= 1 || s.extended_px >= 1; }
+
+bool involves(const std::vector<int>& sources, int stroke) {
+  return stroke < 0 || std::find(sources.begin(), sources.end(), stroke) != sources.end();
+}
+
 }  // namespace
 
-std::string describe(const StrokeCleanup& c) {
+bool StrokeCleanup::changed() const { return !joins.empty() || std::any_of(snaps.begin(), snaps.end(), visible); }
+
+std::string describe(const StrokeCleanup& c, int stroke) {
   std::string s;
   auto add = [&](const std::string& part) { s += (s.empty() ? "" : "; ") + part; };
   for (const StrokeJoin& j : c.joins)
-    add(j.closed ? "closed " + stroke_names(j.from) : stroke_names(j.to) + " continues " + stroke_names(j.from));
-  if (!c.snaps.empty())
-    add(std::to_string(c.snaps.size()) + (c.snaps.size() == 1 ? " end" : " ends") + " snapped onto the contour met");
+    if (involves(j.from, stroke) || involves(j.to, stroke))
+      add(j.closed ? "closed " + stroke_names(j.from) : stroke_names(j.to) + " continues " + stroke_names(j.from));
+  const auto n = std::count_if(c.snaps.begin(), c.snaps.end(),
+                               [&](const TeeSnap& t) { return visible(t) && involves(t.stroke, stroke); });
+  if (n > 0) add(std::to_string(n) + (n == 1 ? " end" : " ends") + " snapped onto the contour met");
   return s;
 }
 

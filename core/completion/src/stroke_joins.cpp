@@ -138,7 +138,12 @@ std::vector<StrokeJoin> join_strokes(std::vector<CleanStroke>& strokes, const St
     for (std::size_t a = 0; a < strokes.size(); ++a)
       for (std::size_t b = 0; b < strokes.size(); ++b) {
         if (strokes[a].closed || strokes[b].closed) continue;
-        if (const auto c = candidate(strokes, a, b, o); c && (!best || c->cost < best->cost)) best = c;
+        auto c = candidate(strokes, a, b, o);
+        if (!c) continue;
+        // Pieces join in the order they were drawn: a later stroke's end meeting an earlier one's
+        // start (the last gap of a loop in pieces) waits unless it is much the closer.
+        if (a != b && strokes[a].sources.front() > strokes[b].sources.front()) c->cost += o.piece_gap_px;
+        if (!best || c->cost < best->cost) best = c;
       }
     if (!best) return joins;
     joins.push_back(carry_out(strokes, *best));

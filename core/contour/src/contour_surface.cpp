@@ -1,10 +1,15 @@
 #include "inkshape/core/contour/contour_surface.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include "inkshape/core/contour/paneling.h"
 #include "inkshape/core/contour/panels.h"
+#include "inkshape/core/contour/sheet_crossings.h"
+#include "inkshape/core/geometry/mesh_topology.h"
 #include "inkshape/core/contour/stack_order.h"
 #include "inkshape/core/sketch/errors.h"
 
@@ -40,10 +45,37 @@ Mesh world_mesh(const PlanarTriangulation& t, const Paneling& p, const std::vect
   return m;
 }
 
-}  // namespace
+/// A surface that failed is an error, never a result (docs/contour_surfaces.md §5, "No silent
+/// garbage"): depths that are not finite or run away, sheets out of order, sheets that cross, a
+/// glued complex that is not a closed oriented manifold.
+void check_inflated(const std::vector<double>& z, const ContourSurface& s, double diagonal_px) {
+  double deepest = 0;
+  for (double v : z) {
+    if (!std::isfinite(v)) throw NumericalFailure("the inflation left a depth that is not a finite number");
+    deepest = std::max(deepest, std::abs(v));
+  }
+  if (deepest > 20 * diagonal_px)
+    throw NumericalFailure("the inflation ran away: a depth of " + std::to_string(std::lround(deepest)) +
+                           " px under a drawing " + std::to_string(std::lround(diagonal_px)) + " px across");
+  if (s.order_violations > 0)
+    throw NumericalFailure("after inflation " + std::to_string(s.order_violations) +
+                           " pairs of sheets are out of order: the surface would pass through itself");
+  if (const std::size_t n = count_sheet_crossings(s.mesh); n > 0)
+    throw NumericalFailure("after inflation the sheets cross " + std::to_string(n) + " times");
+  const MeshTopology top = mesh_topology(s.mesh);
+  if (!top.closed || !top.manifold || !top.oriented || top.degenerate_triangles > 0)
+    throw NumericalFailure(std::string("the glued sheets are not a closed surface (") +
+                           (!top.closed ? "open" : !top.manifold ? "not manifold" : !top.oriented ? "not oriented" : "degenerate triangles") + ")");
+}
 
-ContourSurface surface_from_labeled_drawing(const LabeledDrawing& drawing, const Canvas& canvas,
-                                            const ContourSurfaceOptions& o) {
+double diagonal(const PlanarTriangulation& t) {
+  Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
+  for (const Eigen::Vector2d& p : t.points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  return t.points.empty() ? 0.0 : (hi - lo).norm();
+}
+
+/// The stages after completion (see surface_from_labeled_drawing).
+ContourSurface surface_stages(const LabeledDrawing& drawing, const Canvas& canvas, const ContourSurfaceOptions& o) {
   ContourSurface out;
   StageClock clock;
   const PlanarTriangulation t = triangulate_drawing(drawing, o.triangulation);
@@ -60,6 +92,7 @@ ContourSurface surface_from_labeled_drawing(const LabeledDrawing& drawing, const
   out.times.inflation = clock.lap();
   out.order_violations = stack_order_violations(p, z);
   out.mesh = world_mesh(t, p, z, canvas);
+  check_inflated(z, out, diagonal(t));
   out.times.mesh = clock.lap();
   if (o.remesh) {
     SurfaceRemeshing r = remesh_surface(out.mesh, p.folds, o.remeshing);
@@ -71,6 +104,18 @@ ContourSurface surface_from_labeled_drawing(const LabeledDrawing& drawing, const
   for (const auto& c : p.vertex_clusters) out.clusters += c.size();
   out.surface_vertices = p.vertex_count();
   return out;
+}
+
+}  // namespace
+
+ContourSurface surface_from_labeled_drawing(const LabeledDrawing& drawing, const Canvas& canvas,
+                                            const ContourSurfaceOptions& o) {
+  try {
+    return surface_stages(drawing, canvas, o);
+  } catch (const std::out_of_range& e) {
+    // A lookup past the end: the drawing's vertices, edges and labels do not fit together.
+    throw InvalidInput(std::string("the labeled drawing is inconsistent (") + e.what() + ")");
+  }
 }
 
 // seed §3.4-3.7.

@@ -1,8 +1,10 @@
 #include "inkshape/core/contour/embedding.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
+#include <string>
 
 #include <Eigen/Dense>
 #include <Eigen/Sparse>
@@ -53,8 +55,21 @@ SpringSystem spring_system(const LabeledDrawing& d, const Paneling& p, const Emb
   return s;
 }
 
-/// Minimizes sum k/2 (z_a - z_b)^2 + sum C e^(1 - d) [d < 1], d = z_front - z_back (the potential
-/// of the seed's forces), plus a tiny pull to 0 that fixes the free translation.
+/// The spring system's energy: sum k/2 (z_a - z_b)^2 + sum C e^(max(0, 1 - d)), d = z_front - z_back
+/// (the potential of the seed's forces, the ordering force C e^(1 - d) acting while d < 1), plus a
+/// tiny pull to 0 that fixes the free translation. It is convex, with a kink where an ordering
+/// spring lets go at d = 1.
+double spring_energy(const SpringSystem& s, const EmbeddingOptions& o, const Eigen::VectorXd& z) {
+  double e = 0.5e-6 * z.squaredNorm();
+  for (const auto& [a, b, k] : s.pull) e += 0.5 * k * (z[a] - z[b]) * (z[a] - z[b]);
+  for (const auto& [a, b] : s.order) e += o.order_force * std::exp(std::max(0.0, 1 - (z[a] - z[b])));
+  return e;
+}
+
+/// The minimum of spring_energy by Newton's method with a backtracking line search: the minimum
+/// often sits on the kink (an ordering spring just letting go), where plain Newton steps jump back
+/// and forth across it for ever. Throws NumericalFailure when it has not converged within
+/// max_newton_steps.
 Eigen::VectorXd relax(const SpringSystem& s, const EmbeddingOptions& o) {
   const int n = static_cast<int>(s.nodes.size());
   Eigen::VectorXd z = Eigen::VectorXd::Zero(n);
@@ -74,13 +89,18 @@ Eigen::VectorXd relax(const SpringSystem& s, const EmbeddingOptions& o) {
       h(a, a) += f, h(b, b) += f, h(a, b) -= f, h(b, a) -= f;
     }
     const Eigen::VectorXd dz = h.ldlt().solve(-g);
-    // Backtracking is not needed for this convex energy from a start below the minimum's
-    // ordering, but a step is capped so the exponential cannot overflow.
-    const double scale = std::min(1.0, 0.5 / std::max(1e-12, dz.cwiseAbs().maxCoeff()));
-    z += scale * dz;
-    if (dz.cwiseAbs().maxCoeff() < 1e-9) break;
+    // The first try is capped so that the exponential cannot overflow; Armijo's condition then
+    // halves it until the energy falls.
+    double t = std::min(1.0, 0.5 / std::max(1e-12, dz.cwiseAbs().maxCoeff()));
+    const double e0 = spring_energy(s, o, z), slope = g.dot(dz);
+    while (t > 1e-12 && spring_energy(s, o, z + t * dz) > e0 + 1e-4 * t * slope) t /= 2;
+    if (t <= 1e-12 || !(slope < 0)) return z;  // no step lowers the energy: this is its minimum
+    z += t * dz;
+    if (!z.allFinite()) throw NumericalFailure("embed_paneling: Newton's method left the finite numbers");
+    if (t * dz.cwiseAbs().maxCoeff() < 1e-9) return z;
   }
-  return z;
+  throw NumericalFailure("embed_paneling: Newton's method did not converge in " + std::to_string(o.max_newton_steps) +
+                         " steps");
 }
 
 /// Depth along every edge copy, linear by arc length between its clusters.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <string>
 
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
@@ -89,6 +90,13 @@ std::vector<double> inflate_mass_spring(const PlanarTriangulation& t, const Pane
     zv = next;
     if (change < 1e-4 * height) break;
   }
+  // The step is implicit and its system positive definite, so the relaxation cannot grow; a
+  // solve that lost that in floating point is an error, not a surface.
+  if (!zv.allFinite()) throw NumericalFailure("inflate_mass_spring: the relaxation diverged (a depth is not finite)");
+  if (zv.cwiseAbs().maxCoeff() > 50 * height)
+    throw NumericalFailure("inflate_mass_spring: the relaxation diverged (depths reached " +
+                           std::to_string(std::lround(zv.cwiseAbs().maxCoeff())) + " px over a drawing " +
+                           std::to_string(std::lround(height)) + " px thick)");
   StackOrderOptions order;
   order.min_gap = gap;
   return enforce_stack_order(p, {zv.data(), zv.data() + n}, order);

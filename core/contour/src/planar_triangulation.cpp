@@ -40,6 +40,39 @@ double drawing_diagonal(const LabeledDrawing& d) {
   return lo.x() <= hi.x() ? (hi - lo).norm() : 0.0;
 }
 
+/// A labeled drawing as surface_from_labeled_drawing may be handed one: every point finite, every
+/// edge between vertices that exist and with at least two points. Throws InvalidInput.
+void check_drawing(const LabeledDrawing& d) {
+  if (d.edges.empty()) throw InvalidInput("triangulate_drawing: the drawing has no contours");
+  for (std::size_t v = 0; v < d.vertices.size(); ++v)
+    if (!d.vertices[v].position.allFinite())
+      throw InvalidInput("triangulate_drawing: vertex " + std::to_string(v) + " is not at a finite position");
+  const int n = static_cast<int>(d.vertices.size()), edges = static_cast<int>(d.edges.size());
+  for (std::size_t i = 0; i < d.edges.size(); ++i) {
+    const DrawingEdge& e = d.edges[i];
+    const std::string name = "triangulate_drawing: edge " + std::to_string(i);
+    if (e.from < 0 || e.from >= n || e.to < 0 || e.to >= n || e.next < -1 || e.next >= edges)
+      throw InvalidInput(name + " names a vertex or an edge that does not exist");
+    if (e.points.size() < 2) throw InvalidInput(name + " has fewer than 2 points");
+    if (e.label < 0) throw InvalidInput(name + " has a negative label");
+    for (const Eigen::Vector2d& p : e.points)
+      if (!p.allFinite()) throw InvalidInput(name + " has a point that is not finite");
+  }
+}
+
+/// The contour sampling and triangle size: 1/60 of the drawing's diagonal in [3, 12] px, and no
+/// finer than keeps the triangles over the drawing's bounding box to about max_triangles (a
+/// drawing 100,000 px across would otherwise make 10^8 of them).
+double default_spacing(const LabeledDrawing& d, const PlanarTriangulationOptions& o) {
+  Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
+  for (const DrawingEdge& e : d.edges)
+    for (const Eigen::Vector2d& p : e.points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  const Eigen::Vector2d size = (hi - lo).cwiseMax(Eigen::Vector2d::Zero());
+  // The mesher's triangles are about (1.25 spacing)^2 / 2 in area.
+  const double bounded = 1.25 * std::sqrt(2 * size.x() * size.y() / static_cast<double>(o.max_triangles));
+  return std::max(std::clamp(drawing_diagonal(d) / 60.0, 3.0, 12.0), bounded);
+}
+
 /// The edge's polyline in plane coordinates, its ends exactly on its vertices, resampled to equal
 /// arc-length steps close to `spacing` (at least 2 segments, 3 for a loop).
 std::vector<Eigen::Vector2d> resampled_edge(const LabeledDrawing& d, const DrawingEdge& e, double spacing) {
@@ -215,9 +248,8 @@ Eigen::Vector2d to_plane(const Eigen::Vector2d& canvas_px) { return {canvas_px.x
 
 // seed §3.5.2.
 PlanarTriangulation triangulate_drawing(const LabeledDrawing& d, const PlanarTriangulationOptions& options) {
-  if (d.edges.empty()) throw InvalidInput("triangulate_drawing: the drawing has no contours");
-  const double spacing =
-      options.spacing_px > 0 ? options.spacing_px : std::clamp(drawing_diagonal(d) / 60.0, 3.0, 12.0);
+  check_drawing(d);
+  const double spacing = options.spacing_px > 0 ? options.spacing_px : default_spacing(d, options);
   CdtPlus cdt;
   std::vector<CdtPlus::Vertex_handle> vertex_handles;
   for (const DrawingVertex& v : d.vertices) {
@@ -240,6 +272,9 @@ PlanarTriangulation triangulate_drawing(const LabeledDrawing& d, const PlanarTri
   // constructed on a constraint in floating point falls beside it and leaves a sliver).
   CGAL::refine_Delaunay_mesh_2_without_edge_refinement(cdt, Criteria(s * s, 1.25 * spacing));
   add_fold_rows(cdt, d, lines, spacing, options.fold_rows);
+  // A chord left after 4 rounds (between contours a pixel apart, or outside the drawing) is
+  // harmless unless its two ends are glued into one vertex on two sheets; the surface's own check
+  // catches that (contour_surface.h).
   for (int pass = 0; pass < 4 && split_chords(cdt) > 0; ++pass) {}
   PlanarTriangulation out = collect(cdt, constraints, vertex_handles);
   out.spacing_px = spacing;

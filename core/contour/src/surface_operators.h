@@ -18,9 +18,14 @@ inline const Eigen::Vector2d& position(const PlanarTriangulation& t, const Panel
   return t.points[static_cast<std::size_t>(p.point[static_cast<std::size_t>(v)])];
 }
 
+/// The largest cotangent weight: an angle under 0.006 degrees (three contour points nearly in a
+/// line, a hidden branch hugging its visible one) would otherwise give weights of 1e14, whose rows
+/// no longer sum to zero in floating point and whose relaxation diverges (docs/contour_surfaces.md §5).
+inline constexpr double kMaxCotangent = 1e4;
+
 /// fn(face, i, j, corner_of_j, w) for both ends of every triangle's edges: w is half the
 /// cotangent of the opposite angle, clamped at 0 so that the Laplacian is an M-matrix (a maximum
-/// principle: Poisson heights stay >= 0).
+/// principle: Poisson heights stay >= 0), and at kMaxCotangent.
 template <class Fn>
 void for_each_cotangent(const PlanarTriangulation& t, const Paneling& p, Fn fn) {
   for (std::size_t f = 0; f < p.triangles.size(); ++f) {
@@ -32,7 +37,7 @@ void for_each_cotangent(const PlanarTriangulation& t, const Paneling& p, Fn fn) 
       const Eigen::Vector2d u = position(t, p, i) - pc, w = position(t, p, j) - pc;
       const double area2 = std::abs(u.x() * w.y() - u.y() * w.x());
       if (area2 <= 0) continue;
-      const double cot = std::max(0.0, 0.5 * u.dot(w) / area2);
+      const double cot = std::clamp(0.5 * u.dot(w) / area2, 0.0, kMaxCotangent);
       fn(f, i, j, cj, cot);
       fn(f, j, i, ci, cot);
     }

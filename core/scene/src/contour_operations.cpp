@@ -55,11 +55,19 @@ void apply_operation(const op::ModeOp& o, SessionState& s, const ContourModellin
 // seed §3.4.
 void apply_operation(const op::ContourStroke& o, SessionState& s, const ContourModelling& m, OperationResult& r) {
   s.contour_strokes.push_back(o.stroke);
+  const int newest = static_cast<int>(s.contour_strokes.size()) - 1;
+  const Sketch d = drawing(s.contour_strokes, m.canvas);
+  // What the cleanup made of this stroke (a loop closed, a piece joined) comes first.
+  std::string cleaned;
   try {
-    r.message = summary(complete_figure(drawing(s.contour_strokes, m.canvas), m.contour.completion));
+    const FiguralCompletion f = complete_figure(d, m.contour.completion);
+    cleaned = describe(f.cleanup, newest);
+    r.message = summary(f);
   } catch (const UncompletableDrawing& e) {
+    cleaned = describe(clean_contour_strokes(d, m.contour.completion.cleanup), newest);
     r.message = "not completable yet: " + std::string(e.what());
   }
+  if (!cleaned.empty()) r.message = cleaned + "; " + r.message;
 }
 
 // seed §3.5-3.7.

@@ -1,7 +1,11 @@
 #include "inkshape/core/contour/contour_surface.h"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <map>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "inkshape/core/completion/huffman_validator.h"
@@ -321,6 +325,62 @@ TEST(ContourSurface, HandDrawnVariantsBecomeTheExactDrawingsSurface) {
       }
     }
   }
+}
+
+// A surface that failed is an error naming its reason, never a result (docs/contour_surfaces.md §5):
+// sheets left out of order (an inflation told to allow it), a relaxation that diverged, an
+// embedding that did not converge.
+TEST(ContourSurface, AFailedSurfaceIsAnErrorThatNamesItsReason) {
+  ContourSurfaceOptions unordered;
+  unordered.energy.layer_step = -1;
+  unordered.energy.min_gap = -0.5;
+  EXPECT_THAT([&] { build_contour_surface(sketch("bean"), unordered); },
+              testing::ThrowsMessage<NumericalFailure>(testing::HasSubstr("pairs of sheets are out of order")));
+  ContourSurfaceOptions diverging;
+  diverging.inflation = ContourInflation::mass_spring;
+  diverging.mass_spring.pressure = std::nan("");
+  EXPECT_THAT([&] { build_contour_surface(sketch("bean"), diverging); },
+              testing::ThrowsMessage<NumericalFailure>(testing::HasSubstr("the relaxation diverged")));
+  ContourSurfaceOptions unconverged;
+  unconverged.embedding.max_newton_steps = 2;
+  EXPECT_THAT([&] { build_contour_surface(visible_contours({transformed(torus(1.5, 0.55), rotation_x(66), {0, 0, 0})}).sketch, unconverged); },
+              testing::ThrowsMessage<NumericalFailure>(testing::HasSubstr("Newton's method did not converge")));
+}
+
+// The labeled drawing's entry point checks what it is handed: a point that is not a number, a
+// vertex that does not exist.
+TEST(ContourSurface, AnInconsistentLabeledDrawingIsInvalidInput) {
+  LabeledDrawing d = complete_figure(sketch("bean")).configurations.at(0).drawing;
+  LabeledDrawing nan = d;
+  nan.edges[0].points[1].x() = std::nan("");
+  EXPECT_THAT([&] { surface_from_labeled_drawing(nan, Canvas{}); },
+              testing::ThrowsMessage<InvalidInput>(testing::HasSubstr("edge 0 has a point that is not finite")));
+  LabeledDrawing missing = d;
+  missing.edges[1].to = 99;
+  EXPECT_THAT([&] { surface_from_labeled_drawing(missing, Canvas{}); },
+              testing::ThrowsMessage<InvalidInput>(testing::HasSubstr("edge 1 names a vertex or an edge that does not exist")));
+  LabeledDrawing moved = d;
+  moved.vertices[0].position.y() = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(surface_from_labeled_drawing(moved, Canvas{}), InvalidInput);
+}
+
+// A drawing 100,000 px across is refused before anything is built; one of 10^6 points on the
+// canvas is resampled and becomes its surface; a labeled drawing 100,000 px across (past the
+// cleanup) gets a coarser triangulation, not 10^8 triangles.
+TEST(ContourSurface, HugeDrawingsAreRefusedOrBounded) {
+  Sketch huge;
+  huge.strokes = {circle_stroke(50000, 50000, 50000, 720)};
+  std::reverse(huge.strokes[0].points.begin(), huge.strokes[0].points.end());
+  EXPECT_THAT([&] { build_contour_surface(huge); },
+              testing::ThrowsMessage<InvalidInput>(testing::HasSubstr("px can be completed")));
+  Sketch dense;
+  dense.strokes = {circle_stroke(512, 384, 200, 1000000)};
+  std::reverse(dense.strokes[0].points.begin(), dense.strokes[0].points.end());
+  const ContourSurface s = build_contour_surface(dense);
+  EXPECT_LT(s.mesh.triangles.size(), 100000u);
+  const LabeledDrawing big = label_drawing(find_junctions(huge), {});  // one loop, nothing to complete
+  const PlanarTriangulation t = triangulate_drawing(big);
+  EXPECT_LT(t.triangles.size(), 400000u);
 }
 
 }  // namespace

@@ -1,8 +1,10 @@
 #include "inkshape/core/contour/embedding.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "inkshape/core/contour/stack_order.h"
+#include "inkshape/core/sketch/errors.h"
 
 #include "contour_fixtures.h"
 
@@ -40,6 +42,20 @@ TEST(Embedding, ASimpleOutlineIsFlat) {
   const Paneled p = paneled(labeled("circle"));
   const std::vector<double> z = embed_paneling(p.drawing, p.triangulation, p.paneling);
   for (double v : z) EXPECT_NEAR(v, z[0], 1e-9);
+}
+
+// The ordering springs let go at d = 1, so the minimum sits on a kink of the energy; a line search
+// reaches it (plain Newton steps jumped across it for ever and stopped wherever the last left them).
+// A solve that does not converge is an error.
+TEST(Embedding, NewtonConvergesOnTheKinkOrSaysItDidNot) {
+  for (const LabeledDrawing& d : {labeled("bean"), tilted_torus()}) {
+    const Paneled p = paneled(d);
+    EXPECT_NO_THROW(embed_paneling(p.drawing, p.triangulation, p.paneling));
+    EmbeddingOptions o;
+    o.max_newton_steps = 1;
+    EXPECT_THAT([&] { embed_paneling(p.drawing, p.triangulation, p.paneling, o); },
+                testing::ThrowsMessage<NumericalFailure>(testing::HasSubstr("did not converge in 1 steps")));
+  }
 }
 
 }  // namespace

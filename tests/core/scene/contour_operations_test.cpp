@@ -1,5 +1,6 @@
 #include "inkshape/core/scene/contour_operations.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "inkshape/core/completion/figural_completion.h"
@@ -148,6 +149,38 @@ TEST(ContourOperations, AControlPointThatBreaksARuleSnapsBack) {
   }
   EXPECT_EQ(s.scene(), before);
   EXPECT_THROW(s.apply(op::MoveControlPoint{id, {3, 0, 1, {600, 300}}}), InvalidInput);  // no such contour
+}
+
+// A surface that fails its checks (here: sheets left out of order by an inflation told to allow
+// it) is refused with the reason; the scene, the drawing in progress and the log stay as they were.
+TEST(ContourOperations, AFailedSurfaceIsRefusedAndNothingChanges) {
+  SessionOptions o;
+  o.canvas = sketch("bean").canvas;
+  o.contour.energy.layer_step = -1;
+  o.contour.energy.min_gap = -0.5;
+  Session s(o);
+  s.apply(op::ModeOp{Mode::contour});
+  s.apply(op::ContourStroke{sketch("bean").strokes[0]});
+  const std::size_t log = s.log().size();
+  EXPECT_THAT([&] { s.apply(op::Complete{}); },
+              testing::ThrowsMessage<NumericalFailure>(testing::HasSubstr("pairs of sheets are out of order")));
+  EXPECT_EQ(s.scene().size(), 0u);
+  EXPECT_EQ(s.contour_strokes().size(), 1u);
+  EXPECT_EQ(s.log().size(), log);
+}
+
+// A loop drawn in two pieces: the second says it continues the first and closes the loop.
+TEST(ContourOperations, APieceThatContinuesAnotherSaysSo) {
+  Session s = contour_session();
+  const Stroke circle = circle_stroke(500, 400, 150, 180);
+  Stroke first, second;
+  for (int i = 0; i <= 180; ++i) {
+    StrokePoint p = circle.points[static_cast<std::size_t>(180 - i)];  // counter-clockwise on screen
+    (i <= 88 ? first : second).points.push_back(p);
+  }
+  EXPECT_EQ(s.apply(op::ContourStroke{first}).message.find("continues"), std::string::npos);
+  const OperationResult r = s.apply(op::ContourStroke{second});
+  EXPECT_THAT(r.message, testing::HasSubstr("stroke 1 continues stroke 0; closed strokes 0+1; 0 tees, 0 cusps"));
 }
 
 }  // namespace

@@ -134,7 +134,8 @@ struct ContourFlags {
   bool given = false;
 };
 
-json contour_report(const core::ContourSurface& s, const std::string& path, const ContourFlags& flags) {
+json contour_report(const core::ContourSurface& s, const std::string& path, const ContourFlags& flags,
+                    std::size_t self_intersections) {
   const core::MeshTopology t = core::mesh_topology(s.mesh);
   json configs = json::array();
   for (const auto& c : s.completion.configurations) {
@@ -149,6 +150,7 @@ json contour_report(const core::ContourSurface& s, const std::string& path, cons
           {"completion",
            {{"tees", s.completion.junctions.tees()},
             {"cusps", s.completion.junctions.cusps()},
+            {"cleanup", core::describe(s.completion.cleanup)},
             {"configurations", configs},
             {"alternative", s.alternative + 1}}},
           {"surface",
@@ -159,7 +161,7 @@ json contour_report(const core::ContourSurface& s, const std::string& path, cons
             {"oriented", t.oriented},
             {"components", t.components},
             {"genus", t.genus},
-            {"self_intersections", core::count_self_intersections(s.mesh)},
+            {"self_intersections", self_intersections},
             {"stack_order_violations", s.order_violations},
             {"remeshed", s.remeshed},
             {"panels", s.panels},
@@ -190,13 +192,20 @@ int cmd_inflate_contour(const std::string& path, const core::Sketch& sketch, con
     return fail(path + ": " + e.what());
   }
   const double ms = elapsed_ms(t0);
-  std::fprintf(stderr, "%s: %zu tees, %zu cusps; alternative %d of %zu; %zu panels; %zu triangles (%.1f ms)\n",
-               path.c_str(), surface.completion.junctions.tees(), surface.completion.junctions.cusps(),
-               flags.alternative, surface.completion.configurations.size(), surface.panels,
-               surface.mesh.triangles.size(), ms);
+  // CGAL's check, independent of the core's own (docs/contour_surfaces.md §5): a surface that
+  // passes through itself is an error, and nothing is written.
+  const std::size_t crossings = core::count_self_intersections(surface.mesh);
+  if (crossings > 0)
+    return fail(path + ": the surface intersects itself (" + std::to_string(crossings) +
+                " pairs of triangles, CGAL); nothing was written");
+  const std::string cleanup = core::describe(surface.completion.cleanup);
+  std::fprintf(stderr, "%s: %s%zu tees, %zu cusps; alternative %d of %zu; %zu panels; %zu triangles (%.1f ms)\n",
+               path.c_str(), cleanup.empty() ? "" : (cleanup + "; ").c_str(), surface.completion.junctions.tees(),
+               surface.completion.junctions.cusps(), flags.alternative, surface.completion.configurations.size(),
+               surface.panels, surface.mesh.triangles.size(), ms);
   core::Scene scene;
   core::add_contour_surface(scene, surface, sketch.strokes, "contour");
-  return finish(scene, out, contour_report(surface, path, flags), ms);
+  return finish(scene, out, contour_report(surface, path, flags, crossings), ms);
 }
 
 int cmd_inflate(const std::string& path, const std::string& mode, const ContourFlags& contour, bool pressure_depth,

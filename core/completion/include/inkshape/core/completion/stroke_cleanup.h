@@ -25,13 +25,15 @@ struct StrokeCleanup {
   std::vector<std::vector<int>> sources;  // per cleaned stroke, the input strokes it was made from
   std::vector<StrokeJoin> joins;          // loops closed and pieces joined, in order
   std::vector<TeeSnap> snaps;             // ends snapped onto the contours they meet
-  /// Whether the cleanup changed the drawing's structure (closed, joined, snapped), beyond smoothing.
-  bool changed() const { return !joins.empty() || !snaps.empty(); }
+  /// Whether the cleanup changed the drawing (closed, joined, or an end moved by a pixel or more),
+  /// beyond smoothing.
+  bool changed() const;
 };
 
-/// One line for a status bar: "closed stroke 2; stroke 4 continues stroke 3; 2 ends snapped", or
-/// empty when nothing was closed, joined or snapped. Strokes are numbered as in the input, from 0.
-std::string describe(const StrokeCleanup& cleanup);
+/// One line for a status bar: "closed stroke 2; stroke 4 continues stroke 3; 2 ends snapped onto
+/// the contour met", or empty when nothing was closed, joined or snapped by a pixel or more. Strokes
+/// are numbered as in the input, from 0. With `stroke`, only what involves that input stroke.
+std::string describe(const StrokeCleanup& cleanup, int stroke = -1);
 
 /// The cleanup of hand-drawn contour strokes before figural completion (docs/contour_labels.md §3,
 /// seed §3.4.1-3.4.2): the pen's jitter smoothed out without rounding drawn corners, loops whose

@@ -53,10 +53,14 @@ struct ContourSurface {
 /// (§3.5.3), the topological embedding (§3.6), the inflation (§3.7) and the remeshing (§3.7.1). Throws
 /// UncompletableDrawing with the completion's reason, InvalidInput for an alternative that does
 /// not exist, a control point move that breaks a rule (named) or a degenerate drawing,
-/// NumericalFailure when a solve fails.
+/// NumericalFailure when a solve fails or the surface it gives fails its checks (depths not finite
+/// or running away, sheets out of order or crossing: docs/contour_surfaces.md §5): a failed surface
+/// is an error, never a result.
 ContourSurface build_contour_surface(const Sketch& sketch, const ContourSurfaceOptions& options = {});
 
-/// The stages after completion, for one labeled drawing on a canvas (tests and benchmarks).
+/// The stages after completion, for one labeled drawing on a canvas (tests and benchmarks). Throws
+/// as build_contour_surface; InvalidInput for a drawing whose vertices, edges and labels do not fit
+/// together.
 ContourSurface surface_from_labeled_drawing(const LabeledDrawing& drawing, const Canvas& canvas,
                                             const ContourSurfaceOptions& options = {});
 

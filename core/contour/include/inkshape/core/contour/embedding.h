@@ -21,7 +21,8 @@ struct EmbeddingOptions {
 /// placed by the mass-spring system, solved as the minimum of its convex energy by Newton's
 /// method; edges interpolate linearly by arc length; panel interiors are harmonic in their
 /// boundary depths with mean-value weights, positive, so that every interior depth is a strict
-/// average and the sheets of a stack keep their order (the seed's proof in §3.6).
+/// average and the sheets of a stack keep their order (the seed's proof in §3.6). Throws
+/// NumericalFailure when Newton's method does not converge in max_newton_steps or a solve is singular.
 std::vector<double> embed_paneling(const LabeledDrawing& drawing, const PlanarTriangulation& triangulation,
                                    const Paneling& paneling, const EmbeddingOptions& options = {});
 

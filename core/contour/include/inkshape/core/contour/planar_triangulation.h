@@ -10,7 +10,9 @@
 namespace inkshape::core {
 
 struct PlanarTriangulationOptions {
-  double spacing_px = 0;      // contour sampling and triangle size; 0: 1/60 of the drawing's diagonal, in [3, 12] px
+  double spacing_px = 0;      // contour sampling and triangle size; 0: 1/60 of the drawing's diagonal, in [3, 12] px,
+                              // coarser where max_triangles needs it
+  std::size_t max_triangles = 200000;  // the triangles the default spacing allows over the drawing's bounds
   double min_angle_deg = 20;  // the mesher's quality bound (Ruppert/Shewchuk; CGAL guarantees up to 20.7)
   /// Rows of points beside every contour, at these fractions of the spacing (see add_fold_rows).
   std::vector<double> fold_rows = {1.0 / 64, 1.0 / 16, 1.0 / 4, 1.0 / 2};
@@ -35,7 +37,8 @@ struct PlanarTriangulation {
 /// that no two sheets glued along a contour can share an edge that is not a contour edge (the role
 /// of the seed's mid-edge vertices, §3.5.3; docs/contour_surfaces.md §1). One 2D point serves every sheet above it;
 /// distinct drawing points at one location (Figure 3.25) stay distinct as different sectors around it (see paneling.h).
-/// Throws InvalidInput when two contours cross away from the drawing's vertices.
+/// Throws InvalidInput for a drawing with a point that is not finite, an edge naming a vertex that
+/// does not exist, or two contours that cross away from the drawing's vertices.
 PlanarTriangulation triangulate_drawing(const LabeledDrawing& drawing, const PlanarTriangulationOptions& options = {});
 
 /// The drawing in plane coordinates (y up), as triangulate_drawing sees it.
