@@ -76,6 +76,9 @@ inkshape_test(core_tests
   core/curves/bishop_frames_test.cpp
   core/curves/epipolar_lines_test.cpp
   core/curves/redraw_test.cpp
+  core/curves/redraw_alignment_test.cpp
+  core/curves/redraw_confidence_test.cpp
+  core/curves/sight_line_depths_test.cpp
   core/curves/cross_section_test.cpp
   core/curves/generalized_cylinder_test.cpp
   core/curves/curve_edits_test.cpp

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "inkshape/core/curves/curve_edits.h"
+#include "inkshape/core/curves/redraw_confidence.h"
 #include "inkshape/core/scene/curve_operations.h"
 #include "inkshape/core/scene/curve_parts.h"
 
@@ -61,9 +62,10 @@ NextCurveStroke next_curve_stroke(const core::Scene& scene, core::PartId selecte
                                   const std::optional<CurvePoint>& section_at) {
   if (section_at && is_curve(scene, section_at->part)) return {NextCurveStroke::Kind::cross_section, *section_at};
   if (!is_curve(scene, selected)) return {};
-  if (degrees_between(core::curve_payload(scene, selected).drawn_in, camera) >= kRedrawMinDegrees)
-    return {NextCurveStroke::Kind::redraw, {selected, 0}};
-  return {NextCurveStroke::Kind::backbone, {selected, 0}};
+  const double expected =
+      core::expected_redraw_error(core::world_curve(scene, selected), core::curve_payload(scene, selected).drawn_in, camera);
+  if (expected <= kRedrawMaxExpectedError) return {NextCurveStroke::Kind::redraw, {selected, 0}, expected};
+  return {NextCurveStroke::Kind::backbone, {selected, 0}, expected};
 }
 
 std::string describe(const NextCurveStroke& next) {
@@ -76,9 +78,12 @@ std::string describe(const NextCurveStroke& next) {
     case K::backbone: break;
   }
   if (next.on.part == core::kNoPart) return "next stroke: a new curve";
-  char turn[16];
-  std::snprintf(turn, sizeof turn, "%g", kRedrawMinDegrees);
-  return "next stroke: a new curve; turn the view " + std::string(turn) + "° or more to redraw curve " + part;
+  if (!std::isfinite(next.expected_error))
+    return "next stroke: a new curve; turn the view further to redraw curve " + part;
+  char off[16];
+  std::snprintf(off, sizeof off, "%.0f", 100 * next.expected_error);
+  return "next stroke: a new curve; turn the view further to redraw curve " + part + " (from here it would be off by " +
+         off + " % of its length)";
 }
 
 core::Operation curve_stroke_operation(const NextCurveStroke& next, core::Stroke stroke) {

@@ -257,4 +257,39 @@ inline Sketch hand_drawn(const Sketch& exact, std::uint32_t seed, const HandOpti
   return out;
 }
 
+/// A hand's version of one open line as drawn (its ends where they are): wobble, jitter, uneven
+/// spacing.
+inline std::vector<Eigen::Vector2d> hand_drawn_line(const std::vector<Eigen::Vector2d>& exact, std::uint32_t seed,
+                                                    const HandOptions& o = {}) {
+  std::mt19937 rng(seed);
+  const ArcPath path(exact, false);
+  const Wobble wobble(rng, o);
+  const Stroke s = draw_piece(path, Piece{0, path.length(), 0}, wobble, rng, o);
+  std::vector<Eigen::Vector2d> out;
+  for (const StrokePoint& p : s.points) out.emplace_back(p.x, p.y);
+  return out;
+}
+
+/// How a person draws a curve again from another view: a few percent larger or smaller (about a
+/// point near its middle) and a few pixels off (its ends off the lines they should be on), by hand.
+struct RedrawHand {
+  double scale_min = 0.03, scale_max = 0.05;  // |scale - 1|, either sign
+  double shift_px = 4;                         // at most, in any direction
+  HandOptions hand;
+};
+
+inline std::vector<Eigen::Vector2d> hand_redrawn(const std::vector<Eigen::Vector2d>& exact, std::uint32_t seed,
+                                                 const RedrawHand& o = {}) {
+  std::mt19937 rng(seed * 7919u + 13u);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double scale = 1 + (unit(rng) < 0.5 ? -1 : 1) * (o.scale_min + (o.scale_max - o.scale_min) * unit(rng));
+  const double angle = 2 * M_PI * unit(rng), shift = o.shift_px * unit(rng);
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  for (const auto& p : exact) centre += p / static_cast<double>(exact.size());
+  centre += 20 * Eigen::Vector2d(unit(rng) - 0.5, unit(rng) - 0.5);
+  std::vector<Eigen::Vector2d> moved;
+  for (const auto& p : exact) moved.push_back(centre + scale * (p - centre) + shift * Eigen::Vector2d(std::cos(angle), std::sin(angle)));
+  return hand_drawn_line(moved, seed, o.hand);
+}
+
 }  // namespace inkshape::core::test_hand

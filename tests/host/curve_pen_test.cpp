@@ -2,10 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include "inkshape/core/curves/redraw.h"
 #include "inkshape/core/scene/curve_operations.h"
 #include "inkshape/core/scene/curve_parts.h"
 
 #include "core/curves/curve_fixtures.h"
+#include "core/hand_drawn.h"
 
 namespace inkshape::host {
 namespace {
@@ -39,10 +41,13 @@ TEST(CurvePen, TheNextStrokeIsABackboneARedrawOrASection) {
   // The selected curve in the view it was drawn in, or one turned too little: a new curve.
   const NextCurveStroke same = next_curve_stroke(scene, 1, fx::camera(0), std::nullopt);
   EXPECT_EQ(same.kind, K::backbone);
-  EXPECT_NE(describe(same).find("turn the view 10° or more to redraw curve 1"), std::string::npos);
-  EXPECT_EQ(next_curve_stroke(scene, 1, fx::camera(0, kRedrawMinDegrees - 1), std::nullopt).kind, K::backbone);
+  EXPECT_EQ(describe(same), "next stroke: a new curve; turn the view further to redraw curve 1");
+  const NextCurveStroke near = next_curve_stroke(scene, 1, fx::camera(5), std::nullopt);
+  EXPECT_EQ(near.kind, K::backbone);
+  EXPECT_NE(describe(near).find("turn the view further to redraw curve 1 (from here it would be off by"),
+            std::string::npos);
   // Turned far enough about either axis: a redraw.
-  const NextCurveStroke redraw = next_curve_stroke(scene, 1, fx::camera(0, kRedrawMinDegrees + 1), std::nullopt);
+  const NextCurveStroke redraw = next_curve_stroke(scene, 1, fx::camera(0, 40), std::nullopt);
   EXPECT_EQ(redraw.kind, K::redraw);
   EXPECT_EQ(redraw.on.part, 1u);
   EXPECT_EQ(describe(redraw), "next stroke: redraw curve 1 along its epipolar lines");
@@ -54,6 +59,27 @@ TEST(CurvePen, TheNextStrokeIsABackboneARedrawOrASection) {
   EXPECT_EQ(next_curve_stroke(scene, 1, fx::camera(0), CurvePoint{9, 7}).kind, K::backbone);  // no such curve
   EXPECT_NEAR(degrees_between(fx::camera(0), fx::camera(30, 40)),
               std::acos(std::cos(M_PI / 6) * std::cos(2 * M_PI / 9)) * 180 / M_PI, 1e-9);
+}
+
+// Where the status line first offers a redraw as the view turns, a hand's redraw from there (drawn
+// a few percent too large or small, a few pixels off, wobbling: tests/core/hand_drawn.h) comes back
+// within 2 % of the cord's length; a degree nearer, the offer is withheld.
+TEST(CurvePen, ARedrawIsOfferedFromWhereAHandsRedrawComesOutRight) {
+  const core::Scene scene = cord_scene();
+  int first_offer = 0;
+  for (int yaw = 1; yaw <= 60 && first_offer == 0; ++yaw)
+    if (next_curve_stroke(scene, 1, fx::camera(yaw), std::nullopt).kind == NextCurveStroke::Kind::redraw)
+      first_offer = yaw;
+  ASSERT_GT(first_offer, 5);
+  ASSERT_LT(first_offer, 30);
+  EXPECT_GT(next_curve_stroke(scene, 1, fx::camera(first_offer - 1), std::nullopt).expected_error, kRedrawMaxExpectedError);
+  const std::vector<Eigen::Vector3d> truth = fx::sampled(fx::cord, 60);
+  for (std::uint32_t seed = 1; seed <= 10; ++seed) {
+    const core::Camera view = fx::camera(first_offer);
+    const core::RedrawnCurve r = core::redraw_curve(core::world_curve(scene, 1), fx::camera(0), view,
+                                                    core::test_hand::hand_redrawn(fx::drawn(truth, view), seed));
+    EXPECT_LT(fx::mean_distance(r.points, truth) / fx::length(truth), 0.02) << "seed " << seed;
+  }
 }
 
 TEST(CurvePen, StrokesAndDragsBecomeTheirOperations) {

@@ -22,6 +22,36 @@ std::vector<double> unwrapped_angles(std::vector<Eigen::Vector2d>& closed) {
   return phi;
 }
 
+/// The outline as a hand draws it made one turn around the curve (docs/curves.md §5): a stroke that
+/// runs on past its start is cut at its last point short of a whole turn; either way the chord back
+/// to its start closes it.
+std::vector<Eigen::Vector2d> one_turn(const std::vector<Eigen::Vector2d>& outline) {
+  std::vector<Eigen::Vector2d> out{outline.front()};
+  double phi = std::atan2(outline[0].y(), outline[0].x()), turned = 0;
+  for (std::size_t i = 1; i < outline.size(); ++i) {
+    const double step = std::remainder(std::atan2(outline[i].y(), outline[i].x()) - phi, 2 * M_PI);
+    if (std::abs(turned + step) >= 2 * M_PI) break;  // this point is past the start: close from the last
+    turned += step, phi += step;
+    out.push_back(outline[i]);
+  }
+  if ((out.back() - out.front()).norm() > 1e-12) out.push_back(out.front());
+  return out;
+}
+
+/// Drops the points at which a hand's jitter turns the outline back by less than `tolerance`
+/// (radians), so that a star-shaped outline drawn by hand is read as one; a larger fold stays.
+void drop_jitter(std::vector<Eigen::Vector2d>& closed, std::vector<double>& phi, double tolerance) {
+  std::vector<Eigen::Vector2d> p{closed.front()};
+  std::vector<double> a{phi.front()};
+  for (std::size_t i = 1; i < phi.size(); ++i) {
+    if (phi[i] < a.back() && phi[i] > a.back() - tolerance && i + 1 < phi.size()) continue;
+    p.push_back(closed[i]);
+    a.push_back(phi[i]);
+  }
+  closed.swap(p);
+  phi.swap(a);
+}
+
 std::string degrees(double angle) {
   return std::to_string(static_cast<int>(std::lround(std::fmod(angle * 180 / M_PI + 720, 360)))) + " degrees";
 }
@@ -31,11 +61,11 @@ std::string degrees(double angle) {
 // seed §5.1.3: r(theta) of a star-shaped outline.
 CrossSection star_section(const std::vector<Eigen::Vector2d>& outline, int samples) {
   if (outline.size() < 3) throw InvalidInput("a cross-section needs at least 3 points");
-  std::vector<Eigen::Vector2d> closed = outline;
-  if (closed.front() != closed.back()) closed.push_back(closed.front());
-  for (const Eigen::Vector2d& p : closed)
+  for (const Eigen::Vector2d& p : outline)
     if (p.norm() < 1e-9) throw InvalidInput("the cross-section passes through the curve: it must go around it");
-  const std::vector<double> phi = unwrapped_angles(closed);
+  std::vector<Eigen::Vector2d> closed = one_turn(outline);
+  std::vector<double> phi = unwrapped_angles(closed);
+  drop_jitter(closed, phi, 3 * M_PI / 180);
   const double turn = phi.back() - phi.front();
   if (std::abs(turn - 2 * M_PI) > 1e-6)
     throw InvalidInput("the cross-section goes around the curve " + std::to_string(std::lround(turn / (2 * M_PI))) +

@@ -1,8 +1,8 @@
 #include "inkshape/core/geometry/mesh_topology.h"
 
-#include <map>
+#include <algorithm>
 #include <numeric>
-#include <unordered_map>
+#include <vector>
 
 namespace inkshape::core {
 
@@ -18,69 +18,90 @@ struct UnionFind {
   void unite(std::uint32_t a, std::uint32_t b) { parent[find(a)] = find(b); }
 };
 
+/// A vertex's link in the compressed rows: the edges opposite to it, (from, to) around it. Its
+/// directed edges leave it towards each `from`.
+struct Links {
+  std::vector<std::uint32_t> start;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
+  std::size_t size(std::uint32_t v) const { return start[v + 1] - start[v]; }
+  const std::pair<std::uint32_t, std::uint32_t>* of(std::uint32_t v) const { return edges.data() + start[v]; }
+  /// How many times the directed edge a -> b occurs.
+  int count(std::uint32_t a, std::uint32_t b) const {
+    return static_cast<int>(std::count_if(of(a), of(a) + size(a), [&](const auto& e) { return e.first == b; }));
+  }
+};
+
+/// Closedness and orientation from the directed edges: each must appear once, and its reverse
+/// once. Returns the number of undirected edges.
+std::size_t check_edges(const Links& l, std::size_t nv, bool& closed, bool& oriented) {
+  std::size_t edges = 0;
+  for (std::uint32_t a = 0; a < nv; ++a)
+    for (std::size_t k = 0; k < l.size(a); ++k) {
+      const std::uint32_t b = l.of(a)[k].first;
+      if (std::any_of(l.of(a), l.of(a) + k, [&](const auto& e) { return e.first == b; })) continue;  // seen
+      const int n = l.count(a, b), back = l.count(b, a);
+      if (n != 1 || back != 1) oriented = false;
+      if (n + back != 2) closed = false;
+      if (a < b || back == 0) ++edges;  // each undirected edge once
+    }
+  return edges;
+}
+
+/// Whether a vertex's link (the edges opposite to it, from -> to) is one cycle: every link edge
+/// seen exactly once following from -> to. Links are a handful of edges: a linear search each step.
+bool link_is_one_cycle(const std::pair<std::uint32_t, std::uint32_t>* l, std::size_t n) {
+  if (n == 0) return true;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j)
+      if (l[i].first == l[j].first) return false;  // two edges leave the same link vertex
+  std::uint32_t x = l[0].first;
+  for (std::size_t steps = 0; steps < n; ++steps) {
+    const auto* e = std::find_if(l, l + n, [&](const auto& p) { return p.first == x; });
+    if (e == l + n) return false;
+    x = e->second;
+    if (x == l[0].first) return steps + 1 == n;
+  }
+  return false;
+}
+
 }  // namespace
 
 MeshTopology mesh_topology(const Mesh& mesh) {
   MeshTopology t;
   const std::size_t nv = mesh.positions.size();
   std::vector<char> used(nv, 0);
-  // Directed edge counts, keyed by (from, to).
-  std::unordered_map<std::uint64_t, int> directed;
-  directed.reserve(mesh.triangles.size() * 3);
-  auto key = [](std::uint32_t a, std::uint32_t b) { return (std::uint64_t{a} << 32) | b; };
-  // Each vertex's link: the edges opposite to it, as (from, to) around the vertex.
-  std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> link(nv);
+  Links links;
+  links.start.assign(nv + 1, 0);
   UnionFind uf(nv);
+  auto degenerate = [](const auto& tri) { return tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]; };
   for (const auto& tri : mesh.triangles) {
     if (tri[0] >= nv || tri[1] >= nv || tri[2] >= nv) return t;  // invalid indices: nothing holds
-    if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]) {
+    if (degenerate(tri)) {
       ++t.degenerate_triangles;
       continue;
     }
+    for (int i = 0; i < 3; ++i) ++links.start[tri[i] + 1];
+  }
+  std::partial_sum(links.start.begin(), links.start.end(), links.start.begin());
+  links.edges.resize(links.start.back());
+  std::vector<std::uint32_t> fill(links.start.begin(), links.start.end() - 1);
+  for (const auto& tri : mesh.triangles) {
+    if (degenerate(tri)) continue;
     for (int i = 0; i < 3; ++i) {
       const std::uint32_t a = tri[i], b = tri[(i + 1) % 3], c = tri[(i + 2) % 3];
       used[a] = 1;
-      ++directed[key(a, b)];
-      link[a].push_back({b, c});
+      links.edges[fill[a]++] = {b, c};
       uf.unite(a, b);
     }
   }
-  std::size_t edges = 0;
   bool closed = true, oriented = true;
-  for (const auto& [k, count] : directed) {
-    const auto a = static_cast<std::uint32_t>(k >> 32), b = static_cast<std::uint32_t>(k & 0xFFFFFFFFu);
-    const auto rev = directed.find(key(b, a));
-    const int back = rev == directed.end() ? 0 : rev->second;
-    if (count != 1 || back != 1) oriented = false;
-    if (count + back != 2) closed = false;
-    if (a < b || back == 0) ++edges;  // count each undirected edge once
-  }
+  const std::size_t edges = check_edges(links, nv, closed, oriented);
   bool manifold = closed;
   std::size_t vertices = 0;
-  std::map<std::uint32_t, int> component_chi;
   for (std::uint32_t v = 0; v < nv; ++v) {
     if (!used[v]) continue;
     ++vertices;
-    // The link must be one cycle: follow from -> to, and see every link edge exactly once.
-    const auto& l = link[v];
-    std::unordered_map<std::uint32_t, std::uint32_t> next;
-    bool ok = true;
-    for (const auto& [from, to] : l) ok = next.emplace(from, to).second && ok;
-    if (ok && !l.empty()) {
-      std::uint32_t x = l[0].first;
-      std::size_t steps = 0;
-      do {
-        auto it = next.find(x);
-        if (it == next.end()) {
-          ok = false;
-          break;
-        }
-        x = it->second;
-        ++steps;
-      } while (x != l[0].first && steps <= l.size());
-      ok = ok && steps == l.size();
-    }
-    if (!ok) manifold = false;
+    if (!link_is_one_cycle(links.of(v), links.size(v))) manifold = false;
   }
   t.closed = closed;
   t.oriented = oriented && closed;

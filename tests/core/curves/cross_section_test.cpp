@@ -7,6 +7,8 @@
 
 #include "inkshape/core/sketch/errors.h"
 
+#include "hand_drawn.h"
+
 namespace inkshape::core {
 namespace {
 
@@ -69,6 +71,32 @@ TEST(CrossSection, OutlinesThatAreNotStarShapedAroundTheCurveAreRefused) {
   EXPECT_THAT(message(ellipse(0.2, 0.2, 40, {1, 1})), testing::HasSubstr("goes around the curve 0 times"));
   EXPECT_THAT(message({{0, 0}, {1, 0}, {0, 1}}), testing::HasSubstr("passes through the curve"));
   EXPECT_THAT(message({{1, 0}, {0, 1}}), testing::HasSubstr("at least 3 points"));
+}
+
+// A section as a hand draws it (tests/core/hand_drawn.h: wobble, jitter, uneven spacing), around an
+// ellipse 60 x 40 px: stopping 15 degrees short of its start, or running 25 degrees on past it.
+// Either way one section, within the hand's wobble of the ellipse.
+TEST(CrossSection, AHandDrawnSectionThatDoesNotCloseExactlyStillMakesOne) {
+  const double a = 60, b = 40;
+  for (const double end_degrees : {345.0, 385.0}) {
+    for (std::uint32_t seed = 1; seed <= 5; ++seed) {
+      SCOPED_TRACE(std::to_string(end_degrees) + " degrees, seed " + std::to_string(seed));
+      std::vector<Eigen::Vector2d> exact;
+      for (double t = 0; t <= end_degrees; t += 1)
+        exact.push_back({a * std::cos(t * M_PI / 180), b * std::sin(t * M_PI / 180)});
+      std::vector<Eigen::Vector2d> hand = test_hand::hand_drawn_line(exact, seed);
+      const CrossSection s = star_section(hand, 64);
+      double worst = 0;
+      for (int k = 0; k < 64; ++k) {
+        const double c = std::cos(theta(k, 64)), d = std::sin(theta(k, 64));
+        const double truth = a * b / std::hypot(b * c, a * d);
+        // The chord closing a 15 degree gap cuts inside the ellipse there; elsewhere the wobble.
+        if (end_degrees < 360 && theta(k, 64) > 340 * M_PI / 180) continue;
+        worst = std::max(worst, std::abs(s.radius[static_cast<std::size_t>(k)] - truth) / truth);
+      }
+      EXPECT_LT(worst, 0.08);
+    }
+  }
 }
 
 TEST(CrossSection, SectionsAlongACurvePropagateOrInterpolate) {

@@ -1,6 +1,7 @@
 #pragma once
 
 // Cameras and known 3D curves for the multi-view curve tests (seed chapter 5).
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <vector>
@@ -41,6 +42,19 @@ inline Eigen::Vector3d cord(double u) {
   return {x, 0.4 * std::sin(2.5 * x), 1.1 * std::exp(-x * x * 2)};
 }
 
+/// A bump whose two halves look alike along horizontal epipolar lines: symmetric in x, out of the
+/// plane in z (the cord's halves do not; this one's do).
+inline Eigen::Vector3d bump(double u) {
+  const double x = -2 + 4 * u;
+  return {x, 0.9 * std::exp(-1.5 * x * x), 0.9 * std::exp(-2 * x * x)};
+}
+
+/// A wave, two periods across, its ends at one height, swinging out of the plane and back.
+inline Eigen::Vector3d wave(double u) {
+  const double x = -2 + 4 * u;
+  return {x, 0.45 * std::cos(M_PI * x), 0.6 * std::sin(M_PI * x / 2)};
+}
+
 /// The projection of a curve into a camera, as the stroke a user draws there.
 inline std::vector<Eigen::Vector2d> drawn(const std::vector<Eigen::Vector3d>& curve, const Camera& c) {
   std::vector<Eigen::Vector2d> out;
@@ -59,6 +73,21 @@ inline double length(const std::vector<Eigen::Vector3d>& p) {
   double l = 0;
   for (std::size_t i = 1; i < p.size(); ++i) l += (p[i] - p[i - 1]).norm();
   return l;
+}
+
+/// Mean distance from each point of `a` to the polyline `truth` (for curves sampled differently).
+inline double mean_distance_to(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& truth) {
+  double sum = 0;
+  for (const auto& p : a) {
+    double best = 1e300;
+    for (std::size_t i = 1; i < truth.size(); ++i) {
+      const Eigen::Vector3d u = truth[i - 1], v = truth[i];
+      const double t = std::clamp((p - u).dot(v - u) / (v - u).squaredNorm(), 0.0, 1.0);
+      best = std::min(best, (u + t * (v - u) - p).norm());
+    }
+    sum += best;
+  }
+  return sum / static_cast<double>(a.size());
 }
 
 /// Mean distance between corresponding points.

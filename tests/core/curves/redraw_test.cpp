@@ -1,5 +1,6 @@
 #include "inkshape/core/curves/redraw.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include <gtest/gtest.h>
@@ -7,6 +8,7 @@
 #include "inkshape/core/sketch/errors.h"
 
 #include "curve_fixtures.h"
+#include "hand_drawn.h"
 
 namespace inkshape::core {
 namespace {
@@ -113,6 +115,40 @@ TEST(Redraw, AStrokeThatCrossesNoLineIsRefused) {
   // From the side the lines are horizontal, through the curve's heights; a stroke along the top.
   EXPECT_THROW((void)redraw_curve(curve, camera(0), camera(90), {{5, 5}, {1000, 5}}), InvalidInput);
   EXPECT_THROW((void)redraw_curve(curve, camera(0), camera(90), {{5, 100}}), InvalidInput);
+}
+
+// Redraws as people make them (tests/core/hand_drawn.h): the first drawing and the redraw both by
+// hand, the redraw 3-5 % too large or small and a few pixels off its lines, from 30 to 150 degrees
+// away, with and without perspective, drawn either way along the curve. Curves whose halves look
+// alike along the lines (the bump, the wave) tempted the matching to run the stroke backwards.
+// Exact redraws come back within 1 % of the curve's length, hand-drawn ones within 2 %, and none is
+// read backwards, save where nothing can tell (the curve's two ends at one point of the view: the
+// bump and the wave seen end-on from exactly 90 degrees, drawn backwards).
+TEST(Redraw, HandDrawnInconsistentRedrawsComeBackAndNeverReverse) {
+  using CurveFn = Eigen::Vector3d (*)(double);
+  int checked = 0;
+  for (const auto& [name, f] : {std::pair<const char*, CurveFn>{"cord", cord}, {"bump", bump}, {"wave", wave},
+                                {"helix", helix}}) {
+    const std::vector<Eigen::Vector3d> truth = sampled(f, 200);
+    for (double angle : {30.0, 60.0, 90.0, 120.0, 150.0})
+      for (Projection p : {Projection::orthographic, Projection::perspective})
+        for (std::uint32_t seed = 0; seed <= 5; ++seed)
+          for (bool backwards : {false, true}) {
+            SCOPED_TRACE(std::string(name) + " " + std::to_string(angle) + (p == Projection::perspective ? " persp" : "") +
+                         " seed " + std::to_string(seed) + (backwards ? " backwards" : ""));
+            const Camera first = camera(0, 0, p), second = camera(angle, seed % 2 ? 15 : 0, p);
+            std::vector<Eigen::Vector2d> a = drawn(truth, first), b = drawn(truth, second);
+            if (seed > 0) a = test_hand::hand_drawn_line(a, seed), b = test_hand::hand_redrawn(b, seed);
+            if (backwards) std::reverse(b.begin(), b.end());
+            const RedrawnCurve r = redraw_curve(on_view_plane(a, first), first, second, b);
+            const bool ends_meet = (second.project(truth.front()) - second.project(truth.back())).head<2>().norm() < 10;
+            if (ends_meet && backwards) continue;  // read as drawn the curve's way: the mirror image
+            EXPECT_EQ(r.reversed, backwards);
+            EXPECT_LT(mean_distance_to(r.points, truth) / length(truth), seed > 0 ? 0.02 : 0.01);
+            ++checked;
+          }
+  }
+  EXPECT_GT(checked, 450);
 }
 
 }  // namespace

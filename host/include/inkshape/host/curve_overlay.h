@@ -13,7 +13,7 @@ namespace inkshape::host {
 /// Half the side of the section plane's square, world units.
 inline constexpr double kSectionSquareHalf = 0.35;
 /// The epipolar lines show once the view has turned this far (degrees) from the one the curve was
-/// last drawn in; a redraw needs kRedrawMinDegrees.
+/// last drawn in; a redraw needs a view a redraw from is expected right from (kRedrawMaxExpectedError).
 inline constexpr double kLinesMinDegrees = 1;
 
 /// Curves mode's overlay in `camera` (seed §5.1.1-5.1.2, Figure 5.3): curve `id` as seen now

@@ -18,9 +18,11 @@ struct CurvePoint {
   friend bool operator==(const CurvePoint&, const CurvePoint&) = default;
 };
 
-/// How far the view must turn from the one a curve was last drawn in (degrees between the look
-/// directions) before a stroke redraws it: nearer, the epipolar lines are too short to draw along.
-inline constexpr double kRedrawMinDegrees = 10;
+/// How far off a redraw from the view may be expected to come out (a fraction of the curve's
+/// length, core/curves/redraw_confidence.h) for a stroke to redraw the curve: from a view nearer the
+/// one it was drawn in, the epipolar lines cross the stroke too glancingly, and the status line
+/// says to turn further. 2.5 % keeps a hand's redraw within 2 % on the test curves (docs/curves.md §3d).
+inline constexpr double kRedrawMaxExpectedError = 0.025;
 /// How near the curve's image (canvas px) a tap or a barrel drag must begin to take a point of it.
 inline constexpr double kCurvePickRadius = 12;
 
@@ -37,11 +39,12 @@ struct NextCurveStroke {
   enum class Kind { backbone, redraw, cross_section };
   Kind kind = Kind::backbone;
   CurvePoint on;  // redraw: the curve; cross_section: the curve and the point; backbone: the selected curve, if any
+  double expected_error = 0;  // redraw, or a backbone with a curve selected: a redraw's expected error from here
 };
 
 /// The meaning of the next stroke drawn in `camera`: a cross-section on the plane normal to the curve at `section_at`
-/// when a tap picked one; else a redraw of the selected curve when the view has turned at least
-/// kRedrawMinDegrees from the one it was last drawn in; else a new backbone.
+/// when a tap picked one; else a redraw of the selected curve when a redraw from this view is
+/// expected within kRedrawMaxExpectedError; else a new backbone.
 NextCurveStroke next_curve_stroke(const core::Scene& scene, core::PartId selected, const core::Camera& camera,
                                   const std::optional<CurvePoint>& section_at);
 

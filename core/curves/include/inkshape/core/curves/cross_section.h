@@ -15,7 +15,9 @@ struct CrossSection {
 
 /// The section of a closed outline drawn on the plane normal to the curve, in that plane's Bishop
 /// coordinates (b1, b2; the curve point at the origin). The outline must be star-shaped with
-/// respect to the origin: every ray from it meets the outline once. Throws InvalidInput for fewer
+/// respect to the origin: every ray from it meets the outline once. As a hand draws it: an outline
+/// that runs on past its start is cut after one turn, one that stops short is closed by a chord,
+/// and jitter that turns it back by under 3 degrees is dropped (docs/curves.md §5). Throws InvalidInput for fewer
 /// than 3 points, an outline that does not go around the curve, or one that a ray meets twice
 /// (naming the ray's angle).
 CrossSection star_section(const std::vector<Eigen::Vector2d>& outline, int samples = 64);

@@ -5,6 +5,8 @@
 #include <Eigen/Core>
 
 #include "inkshape/core/curves/epipolar_lines.h"
+#include "inkshape/core/curves/redraw_alignment.h"
+#include "inkshape/core/curves/sight_line_depths.h"
 #include "inkshape/core/sketch/camera.h"
 
 namespace inkshape::core {
@@ -26,6 +28,8 @@ struct RedrawOptions {
   RedrawMatching matching = RedrawMatching::monotone;
   double stroke_spacing_px = 1.0;  // seed matching: the stroke is resampled this fine first
   int window = 64;                 // monotone: a match may follow one this many points back at most
+  RedrawAlignmentOptions alignment;  // monotone: the stroke's direction, size and place (docs/curves.md §3b)
+  SightLineDepthOptions depths;      // monotone: the depths fitted to the matches (§3c)
 };
 
 /// A redrawn curve.
@@ -33,6 +37,9 @@ struct RedrawnCurve {
   std::vector<Eigen::Vector3d> points;
   std::vector<bool> matched;  // the stroke crossed the point's epipolar line
   std::size_t matched_count = 0;
+  bool reversed = false;  // monotone: the stroke was drawn from the curve's end to its start
+  double scale = 1;       // ... and at 1 / scale of the size its lines say
+  Eigen::Vector2d shift = Eigen::Vector2d::Zero();  // ... and this far off them (canvas px)
 };
 
 /// Redraws a 3D curve from a second view (seed §5.1.2 steps 3-4): the stroke drawn in `current`
