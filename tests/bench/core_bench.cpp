@@ -258,6 +258,26 @@ static void BM_CompleteEllipsoidRow(benchmark::State& state) {
 }
 BENCHMARK(BM_CompleteEllipsoidRow)->Arg(6)->Arg(9)->Unit(benchmark::kMillisecond);
 
+// The cleanup of a hand-drawn contour drawing before completion (docs/contour_labels.md §3): the
+// tilted torus drawn by hand (tests/core/hand_drawn.h) with a tablet's dense sampling, about 2,000
+// points in 5 strokes.
+#include "../core/hand_drawn.h"
+
+static void BM_ContourCleanup(benchmark::State& state) {
+  namespace o = inkshape::core::test_oracle;
+  const inkshape::core::Sketch exact =
+      o::visible_contours({o::transformed(o::torus(1.5, 0.55), o::rotation_x(66), {0, 0, 0})}).sketch;
+  inkshape::core::test_hand::HandOptions dense;
+  dense.spacing_min_px = 0.8, dense.spacing_max_px = 1.6;
+  const inkshape::core::Sketch hand = inkshape::core::test_hand::hand_drawn(exact, 1, dense);
+  std::size_t points = 0;
+  for (const auto& st : hand.strokes) points += st.points.size();
+  state.counters["points"] = static_cast<double>(points);
+  state.counters["strokes"] = static_cast<double>(hand.strokes.size());
+  for (auto _ : state) benchmark::DoNotOptimize(inkshape::core::clean_contour_strokes(hand));
+}
+BENCHMARK(BM_ContourCleanup)->Unit(benchmark::kMillisecond);
+
 static void BM_HiddenCuspLookup(benchmark::State& state) {
   const auto t = inkshape::core::HiddenCuspTable::bundled();
   double a = 0;
