@@ -240,6 +240,10 @@ struct Daemon::Impl {
     if (std::holds_alternative<core::op::Undo>(op) || std::holds_alternative<core::op::Redo>(op)) section_at_.reset();
     try {
       const core::OperationResult r = session_->apply(op);
+      if (std::holds_alternative<core::op::ContourStroke>(op)) {
+        drawing_completion_ = r.completion;
+        drawing_of_ = session_->contour_strokes();
+      }
       log_(LogLevel::info, r.operation + " (" + std::to_string(static_cast<int>(r.milliseconds)) + " ms)" +
                                (r.message.empty() ? "" : ": " + r.message));
       say(r.message);
@@ -528,13 +532,19 @@ struct Daemon::Impl {
     try {
       if (!drawn.empty()) {
         // Where the cleanup closed, joined or snapped strokes, the overlay shows them so.
-        try {
-          const core::FiguralCompletion f = completed(drawn);
-          ov = drawing_overlay(f.cleanup.changed() ? f.cleanup.sketch.strokes : drawn,
-                               &f.configurations.front().drawing);
-        } catch (const core::UncompletableDrawing&) {
-          ov = drawing_overlay(cleaned(drawn), nullptr);
+        // The completion the last contour stroke made, when it is of this drawing (null: not
+        // completable yet); else completed here.
+        std::shared_ptr<const core::FiguralCompletion> f = drawing_completion_;
+        if (drawing_of_ != drawn) {
+          try {
+            f = std::make_shared<const core::FiguralCompletion>(completed(drawn));
+          } catch (const core::UncompletableDrawing&) {
+            f.reset();
+          }
         }
+        ov = f ? drawing_overlay(f->cleanup.changed() ? f->cleanup.sketch.strokes : drawn,
+                                 &f->configurations.front().drawing)
+               : drawing_overlay(cleaned(drawn), nullptr);
       } else if (surface) {
         core::FiguralCompletion f = completed(surface->strokes);
         core::apply_control_point_moves(f, surface->alternative, surface->moves);
@@ -763,6 +773,8 @@ struct Daemon::Impl {
   std::atomic<Clock::rep> last_pen_{Clock::now().time_since_epoch().count()};
   std::size_t completion_tried_ = static_cast<std::size_t>(-1);  // the session log's size at the last try
   std::vector<core::Stroke> overlay_of_;                         // the drawing the last overlay showed
+  std::shared_ptr<const core::FiguralCompletion> drawing_completion_;  // the last contour stroke's completion
+  std::vector<core::Stroke> drawing_of_;                               // ... of this drawing
   const void* overlay_shape_ = nullptr;                          // ... and the contour surface whose handles it showed
   bool overlay_stale_ = false;                                   // a drag's overlay is showing: send the overlay again
   std::optional<core::ControlPointDrag> drag_;                   // a handle being dragged (seed §3.8)

@@ -1,5 +1,6 @@
 #include "inkshape/core/scene/contour_operations.h"
 
+#include <memory>
 #include <string>
 
 #include "inkshape/core/scene/contour_parts.h"
@@ -60,9 +61,10 @@ void apply_operation(const op::ContourStroke& o, SessionState& s, const ContourM
   // What the cleanup made of this stroke (a loop closed, a piece joined) comes first.
   std::string cleaned;
   try {
-    const FiguralCompletion f = complete_figure(d, m.contour.completion);
-    cleaned = describe(f.cleanup, newest);
-    r.message = summary(f);
+    auto f = std::make_shared<const FiguralCompletion>(complete_figure(d, m.contour.completion));
+    cleaned = describe(f->cleanup, newest);
+    r.message = summary(*f);
+    r.completion = std::move(f);
   } catch (const UncompletableDrawing& e) {
     cleaned = describe(clean_contour_strokes(d, m.contour.completion.cleanup), newest);
     r.message = "not completable yet: " + std::string(e.what());

@@ -1,9 +1,11 @@
 #pragma once
 
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "inkshape/core/completion/figural_completion.h"
 #include "inkshape/core/scene/hierarchy.h"
 #include "inkshape/core/scene/scene.h"
 #include "inkshape/core/sketch/camera.h"
@@ -40,6 +42,9 @@ struct OperationResult {
   /// What the user should see about it, when there is something to say (a contour drawing's
   /// completion: its tees, cusps and configurations, or why it cannot be completed yet).
   std::string message;
+  /// A contour stroke: the drawing in progress as completed with it (null when it cannot be yet),
+  /// for what shows it (the daemon's overlay) to use rather than complete it again.
+  std::shared_ptr<const FiguralCompletion> completion;
 };
 
 /// The part an operation names, kNoPart meaning the selected one. Throws InvalidOperation when
