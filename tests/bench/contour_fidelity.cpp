@@ -1,112 +1,139 @@
-// contour_fidelity: how close inkshape's contour surfaces come to the true surfaces of the oracle
-// drawings (tests/core/visible_contours.h), for both inflations: the mean distance between the two
-// surfaces (their vertices, nearest to nearest, both ways, after the best shift in depth, which a
-// drawing cannot tell), over the drawing's width; the time from strokes to mesh; the share of
-// triangles with an angle under 20 degrees. Prints a Markdown table. Not a test: a measurement.
+// contour_fidelity: how close inkshape's contour surfaces come to the true surfaces of the sweep's
+// drawings (tests/core/oracle_surfaces.h: the true visible contours of tori at every tilt, beans,
+// ellipsoids, bodies with legs, chains, a genus-2 surface, capsules, teardrops). Per drawing: the
+// mean and 95th-percentile distance between the two surfaces (both ways, after the best shift in
+// depth, which a drawing cannot tell) over the drawing's width; the share of edges bending more
+// than 20 degrees and the largest bend (the true surface's 99th percentile beside it); whether the
+// topology is the truth's; the time from strokes to mesh. Prints a Markdown table. Not a test: a
+// measurement.
+//   contour_fidelity [--inflation energy|mass-spring] [--inflation-c C] [--layer-step S] [--only TEXT] [--render DIR]
+// --inflation-c and --layer-step set EnergyInflationOptions' inflation and layer_step; --only keeps
+// the drawings whose name contains TEXT; --render writes DIR/<drawing>.png: the true surface (blue) and ours (orange) side by side, seen
+// as drawn, from the side and from above.
 #include <chrono>
-#include <cmath>
 #include <cstdio>
-#include <unordered_map>
+#include <cstdlib>
+#include <cstring>
+#include <string>
 
 #include "inkshape/core/contour/contour_surface.h"
+#include "inkshape/core/geometry/mesh_topology.h"
 
-#include "../core/mesh_angles.h"
-#include "../core/visible_contours.h"
+#include "../core/oracle_surfaces.h"
+#include "fidelity_measures.h"
+#include "mesh_render.h"
 
 namespace {
 
 using namespace inkshape::core;
 using namespace inkshape::core::test_oracle;
 
-// Nearest points by a uniform grid, searched ring by ring.
-class NearestPoints {
- public:
-  NearestPoints(const std::vector<Eigen::Vector3d>& points, double cell) : points_(points), cell_(cell) {
-    for (std::size_t i = 0; i < points.size(); ++i) grid_[key(cellof(points[i]))].push_back(i);
-  }
-  const Eigen::Vector3d& nearest(const Eigen::Vector3d& p) const {
-    const Eigen::Vector3i c = cellof(p);
-    std::size_t best = 0;
-    double d2 = 1e300;
-    for (int r = 0; r < 64; ++r) {
-      for (int x = -r; x <= r; ++x)
-        for (int y = -r; y <= r; ++y)
-          for (int z = -r; z <= r; ++z) {
-            if (std::max({std::abs(x), std::abs(y), std::abs(z)}) != r) continue;
-            const auto it = grid_.find(key(c + Eigen::Vector3i(x, y, z)));
-            if (it == grid_.end()) continue;
-            for (std::size_t i : it->second)
-              if ((points_[i] - p).squaredNorm() < d2) d2 = (points_[i] - p).squaredNorm(), best = i;
-          }
-      if (d2 < (r * cell_) * (r * cell_)) break;
-    }
-    return points_[best];
-  }
-
- private:
-  Eigen::Vector3i cellof(const Eigen::Vector3d& p) const { return (p / cell_).array().floor().cast<int>(); }
-  static long long key(const Eigen::Vector3i& c) {
-    return (static_cast<long long>(c.x()) * 73856093LL) ^ (static_cast<long long>(c.y()) * 19349663LL) ^
-           (static_cast<long long>(c.z()) * 83492791LL);
-  }
-  const std::vector<Eigen::Vector3d>& points_;
-  double cell_;
-  std::unordered_map<long long, std::vector<std::size_t>> grid_;
+struct Row {
+  fidelity::SurfaceDistance distance;
+  fidelity::Bending ours, truth;
+  bool topology = false;
+  double ms = 0;
 };
 
-double mean_distance(const std::vector<Eigen::Vector3d>& from, const NearestPoints& to, double dz, double* mean_dz) {
-  double sum = 0, shift = 0;
-  for (Eigen::Vector3d p : from) {
-    p.z() += dz;
-    const Eigen::Vector3d& q = to.nearest(p);
-    sum += (q - p).norm();
-    shift += q.z() - p.z();
-  }
-  if (mean_dz) *mean_dz = shift / static_cast<double>(from.size());
-  return sum / static_cast<double>(from.size());
+std::string slug(std::string s) {
+  for (char& c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return s;
 }
 
-void measure(const char* name, const std::vector<SurfaceMesh>& meshes) {
-  const OracleDrawing d = visible_contours(meshes);
+void render(const std::string& path, const OracleScene& scene, const Mesh& ours, double dz) {
+  std::vector<render::Shape> truth_shapes;
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
+  for (const auto& m : scene.meshes) {
+    truth_shapes.push_back({m.p, m.t, {0.45, 0.6, 0.85}});
+    for (const auto& p : m.p) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  }
+  render::Shape mine{{}, {}, {0.9, 0.6, 0.35}};
+  for (const auto& p : ours.positions) mine.p.push_back(p + Eigen::Vector3d(0, 0, dz));
+  for (const auto& t : ours.triangles) mine.t.push_back({static_cast<int>(t[0]), static_cast<int>(t[1]), static_cast<int>(t[2])});
+  const Eigen::Vector3d centre = 0.5 * (lo + hi);
+  const int s = 240;
+  const double scale = 0.9 * s / (hi - lo).maxCoeff();
+  render::Picture pic(2 * s, 3 * s);
+  const Eigen::Matrix3d views[3] = {Eigen::Matrix3d::Identity(), rotation_y(-90), rotation_x(70) * rotation_y(-30)};
+  for (int v = 0; v < 3; ++v) {
+    render::draw(pic, 0, v * s, s, truth_shapes, views[v], centre, scale);
+    render::draw(pic, s, v * s, s, {mine}, views[v], centre, scale);
+  }
+  render::write_png(pic, path);
+}
+
+Row measure(const OracleScene& scene, const OracleDrawing& d, const ContourSurfaceOptions& o, const char* render_dir) {
+  Row row;
   std::vector<Eigen::Vector3d> truth;
-  for (const auto& m : meshes) truth.insert(truth.end(), m.p.begin(), m.p.end());
+  std::vector<double> truth_angles;
+  for (const auto& m : scene.meshes) {
+    truth.insert(truth.end(), m.p.begin(), m.p.end());
+    const auto a = fidelity::dihedral_angles(m.p, m.t);
+    truth_angles.insert(truth_angles.end(), a.begin(), a.end());
+  }
   double lo = 1e300, hi = -1e300;
   for (const auto& p : truth) lo = std::min(lo, p.x()), hi = std::max(hi, p.x());
-  const double width = hi - lo;
-  const NearestPoints near_truth(truth, 0.05);
-  std::printf("| %s |", name);
-  for (ContourInflation inflation : {ContourInflation::energy, ContourInflation::mass_spring}) {
-    ContourSurfaceOptions o;
-    o.inflation = inflation;
-    const auto t0 = std::chrono::steady_clock::now();
-    const ContourSurface s = build_contour_surface(d.sketch, o);
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    double dz = 0, step = 0;
-    for (int i = 0; i < 4; ++i) mean_distance(s.mesh.positions, near_truth, dz, &step), dz += step;
-    std::vector<Eigen::Vector3d> ours = s.mesh.positions;
-    for (auto& p : ours) p.z() += dz;
-    const NearestPoints near_ours(ours, 0.05);
-    const double both =
-        0.5 * (mean_distance(ours, near_truth, 0, nullptr) + mean_distance(truth, near_ours, 0, nullptr));
-    std::printf(" %.3f | %.0f ms | %.1f %% |", both / width, ms,
-                100 * test_fixtures::share_with_angle_under(s.mesh, 20));
-  }
-  std::printf("\n");
+  const auto t0 = std::chrono::steady_clock::now();
+  const ContourSurface s = build_contour_surface(d.sketch, o);
+  row.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  row.distance = fidelity::surface_distance(s.mesh.positions, truth, hi - lo);
+  std::vector<std::array<int, 3>> tris;
+  for (const auto& t : s.mesh.triangles) tris.push_back({static_cast<int>(t[0]), static_cast<int>(t[1]), static_cast<int>(t[2])});
+  row.ours = fidelity::bending(fidelity::dihedral_angles(s.mesh.positions, tris));
+  row.truth = fidelity::bending(truth_angles);
+  const MeshTopology top = mesh_topology(s.mesh);
+  row.topology = top.genus == expected_genus(scene, d) && top.components == scene.components;
+  if (render_dir) render(std::string(render_dir) + "/" + slug(scene.name) + ".png", scene, s.mesh, row.distance.shift);
+  return row;
 }
 
 }  // namespace
 
-int main() {
-  std::printf(
-      "| drawing | energy: distance / width | time | < 20 deg | mass-spring: distance / width | time | < 20 deg |\n");
-  std::printf("|---|---|---|---|---|---|---|\n");
-  measure("ellipsoid", {transformed(ellipsoid(2.0, 1.0, 0.8), rotation_z(20) * rotation_x(30), {0, 0, 0})});
-  measure("torus from above", {transformed(torus(1.5, 0.55), rotation_x(0), {0, 0, 0})});
-  measure("torus tilted 66 (2 tees, 2 cusps)", {transformed(torus(1.5, 0.55), rotation_x(66), {0, 0, 0})});
-  measure("bean", {transformed(bean(1.5, 0.5, 0.9), rotation_x(60) * rotation_y(-60), {0, 0, 0})});
-  measure("bigger bean", {transformed(bean(1.95, 0.65, 1.56), rotation_x(70) * rotation_y(-60), {0, 0, 0})});
-  measure("two ellipsoids", {transformed(ellipsoid(1.2, 0.8, 0.8), Eigen::Matrix3d::Identity(), {-0.6, 0, 1.0}),
-                             transformed(ellipsoid(1.3, 0.9, 0.7), Eigen::Matrix3d::Identity(), {0.9, 0.3, -1.0})});
-  measure("body with a leg behind", {transformed(ellipsoid(1.8, 0.8, 0.8), Eigen::Matrix3d::Identity(), {0, 0.4, 0}),
-                                     transformed(ellipsoid(0.3, 0.9, 0.3), rotation_z(10), {0.9, -0.6, -0.3})});
+int main(int argc, char** argv) {
+  ContourSurfaceOptions o;
+  const char* only = nullptr;
+  const char* render_dir = nullptr;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--inflation") && i + 1 < argc)
+      o.inflation = !std::strcmp(argv[++i], "mass-spring") ? ContourInflation::mass_spring : ContourInflation::energy;
+    else if (!std::strcmp(argv[i], "--only") && i + 1 < argc)
+      only = argv[++i];
+    else if (!std::strcmp(argv[i], "--render") && i + 1 < argc)
+      render_dir = argv[++i];
+    else if (!std::strcmp(argv[i], "--layer-step") && i + 1 < argc)
+      o.energy.layer_step = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--inflation-c") && i + 1 < argc)
+      o.energy.inflation = std::atof(argv[++i]);
+    else {
+      std::fprintf(stderr, "usage: contour_fidelity [--inflation energy|mass-spring] [--inflation-c C] [--layer-step S] [--only TEXT] [--render DIR]\n");
+      return 2;
+    }
+  }
+  std::printf("| drawing | mean / width | p95 / width | edges > 20° | largest bend | true p99 | topology | time |\n");
+  std::printf("|---|---|---|---|---|---|---|---|\n");
+  int rows = 0;
+  double worst_mean = 0, worst_p95 = 0, worst_share = 0, worst_bend = 0;
+  for (const OracleScene& scene : fidelity_scenes()) {
+    if (only && scene.name.find(only) == std::string::npos) continue;
+    const OracleDrawing d = visible_contours(scene.meshes);
+    if (!d.degenerate.empty()) {
+      std::printf("| %s | (at a visual event: %s) |||||||\n", scene.name.c_str(), d.degenerate.c_str());
+      continue;
+    }
+    try {
+      const Row r = measure(scene, d, o, render_dir);
+      std::printf("| %s | %.1f %% | %.1f %% | %.2f %% | %.0f° | %.1f° | %s | %.0f ms |\n", scene.name.c_str(),
+                  100 * r.distance.mean, 100 * r.distance.p95, 100 * r.ours.over_20, r.ours.max, r.truth.p99,
+                  r.topology ? "as true" : "WRONG", r.ms);
+      worst_mean = std::max(worst_mean, r.distance.mean), worst_p95 = std::max(worst_p95, r.distance.p95);
+      worst_share = std::max(worst_share, r.ours.over_20), worst_bend = std::max(worst_bend, r.ours.max);
+      ++rows;
+    } catch (const std::exception& e) {
+      std::printf("| %s | failed: %s |||||||\n", scene.name.c_str(), e.what());
+    }
+    std::fflush(stdout);
+  }
+  std::printf("\n%d drawings; worst: mean %.1f %%, p95 %.1f %%, edges > 20° %.2f %%, bend %.0f°\n", rows,
+              100 * worst_mean, 100 * worst_p95, 100 * worst_share, worst_bend);
 }

@@ -18,7 +18,7 @@ namespace {
 
 /// The Dirichlet problems sum_j w_ij (x_i - x_j) = b_i on the vertices off the folds, one per
 /// (source, boundary) pair, with the value at a fold vertex given per triangle corner; cotangent
-/// weights clamped at 0. One factorization serves them all.
+/// weights as they are (the finite-element Laplacian). One factorization serves them all.
 struct DirichletProblem {
   std::vector<double> source;                        // per vertex
   std::function<double(std::size_t, int)> boundary;  // (triangle, corner) -> value at a fold vertex
@@ -37,7 +37,7 @@ std::vector<std::vector<double>> solve_off_folds(const PlanarTriangulation& t, c
   for (std::size_t v = 0; v < n; ++v)
     for (std::size_t k = 0; k < problems.size(); ++k)
       if (unknown[v] >= 0) rhs(unknown[v], static_cast<int>(k)) = problems[k].source[v];
-  surface_operators::for_each_cotangent(t, p, [&](std::size_t f, int r, int o, int oc, double w) {
+  surface_operators::for_each_cotangent(t, p, surface_operators::Cotangents::exact, [&](std::size_t f, int r, int o, int oc, double w) {
     const int row = unknown[static_cast<std::size_t>(r)];
     if (row < 0) return;
     a.emplace_back(row, row, w);

@@ -60,7 +60,7 @@ std::vector<double> inflate_mass_spring(const PlanarTriangulation& t, const Pane
   // outward normal, whose z is +1 on even sheets and -1 on odd ones, by its projected area over 3.
   // Scaled so that a disc of radius r rises to r at its centre at equilibrium.
   std::vector<Eigen::Triplet<double>> lap;
-  surface_operators::for_each_cotangent(t, p, [&](std::size_t, int i, int j, int, double w) {
+  surface_operators::for_each_cotangent(t, p, surface_operators::Cotangents::clamped_at_zero, [&](std::size_t, int i, int j, int, double w) {
     lap.emplace_back(i, i, o.length * w);
     lap.emplace_back(i, j, -o.length * w);
   });

@@ -149,7 +149,10 @@ void separate_cusp_branches(const LabeledDrawing& d, std::vector<std::vector<Eig
 /// Rows of points along the left (surface) side of every contour, at fractions of the spacing
 /// that grow quadratically: every contour is a fold, where the inflation rises as sqrt(distance)
 /// (energy_inflation.h), so rows at distances d_j ~ j^2 give the surface evenly spaced rings in 3D
-/// (ours; the seed remeshes in 3D instead, §3.7.1). Only beside contours with two sheets on their
+/// (ours; the seed remeshes in 3D instead, §3.7.1). Every other row sits between the contour's
+/// points: rows of points straight above each other make rectangles, whose four corners lie on one
+/// circle, and Delaunay then joins a fold edge to any row, not the nearest (docs/contour_surfaces.md
+/// §1). Only beside contours with two sheets on their
 /// left (a rim with nothing passing through: more sheets would be flat there and the rows thin in
 /// 3D too), and not near the drawing's vertices, where contours meet.
 void add_fold_rows(CdtPlus& cdt, const LabeledDrawing& d, const std::vector<std::vector<Eigen::Vector2d>>& lines,
@@ -167,8 +170,9 @@ void add_fold_rows(CdtPlus& cdt, const LabeledDrawing& d, const std::vector<std:
       if (near_vertex) continue;
       const Eigen::Vector2d t = (q[i + 1] - q[i - 1]).normalized();
       const Eigen::Vector2d left(-t.y(), t.x());
-      for (double f : fractions) {
-        const Eigen::Vector2d p = q[i] + f * spacing * left;
+      for (std::size_t j = 0; j < fractions.size(); ++j) {
+        const Eigen::Vector2d at = j % 2 == 0 ? q[i] : Eigen::Vector2d(0.5 * (q[i] + q[i + 1]));
+        const Eigen::Vector2d p = at + fractions[j] * spacing * left;
         cdt.insert(Point(p.x(), p.y()));
       }
     }

@@ -23,11 +23,17 @@ inline const Eigen::Vector2d& position(const PlanarTriangulation& t, const Panel
 /// no longer sum to zero in floating point and whose relaxation diverges (docs/contour_surfaces.md §5).
 inline constexpr double kMaxCotangent = 1e4;
 
+/// How for_each_cotangent treats an obtuse angle's negative cotangent.
+enum class Cotangents {
+  exact,            // kept: the finite-element Laplacian, consistent on any triangulation
+  clamped_at_zero,  // 0: an M-matrix (a maximum principle), as springs need
+};
+
 /// fn(face, i, j, corner_of_j, w) for both ends of every triangle's edges: w is half the
-/// cotangent of the opposite angle, clamped at 0 so that the Laplacian is an M-matrix (a maximum
-/// principle: Poisson heights stay >= 0), and at kMaxCotangent.
+/// cotangent of the opposite angle, within +-kMaxCotangent, and not below 0 when clamped.
 template <class Fn>
-void for_each_cotangent(const PlanarTriangulation& t, const Paneling& p, Fn fn) {
+void for_each_cotangent(const PlanarTriangulation& t, const Paneling& p, Cotangents kind, Fn fn) {
+  const double lowest = kind == Cotangents::exact ? -kMaxCotangent : 0.0;
   for (std::size_t f = 0; f < p.triangles.size(); ++f) {
     const auto& tri = p.triangles[f];
     for (int c = 0; c < 3; ++c) {
@@ -37,7 +43,7 @@ void for_each_cotangent(const PlanarTriangulation& t, const Paneling& p, Fn fn) 
       const Eigen::Vector2d u = position(t, p, i) - pc, w = position(t, p, j) - pc;
       const double area2 = std::abs(u.x() * w.y() - u.y() * w.x());
       if (area2 <= 0) continue;
-      const double cot = std::clamp(0.5 * u.dot(w) / area2, 0.0, kMaxCotangent);
+      const double cot = std::clamp(0.5 * u.dot(w) / area2, lowest, kMaxCotangent);
       fn(f, i, j, cj, cot);
       fn(f, j, i, ci, cot);
     }

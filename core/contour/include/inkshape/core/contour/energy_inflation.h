@@ -15,8 +15,8 @@ struct EnergyInflationOptions {
 
 /// Poisson inflation of the embedded paneling (ours, after Monster Mash, docs/contour_surfaces.md
 /// §5; the seed's §3.7.2 minimizes curvature with Surface Evolver instead). The surface cut along
-/// its folds falls into patches; on each, f solves -Lap f = 4 c with f = 0 on the folds (cotangent
-/// weights of the drawing's metric, clamped at 0 so that f >= 0), and sqrt(f) rises vertically from
+/// its folds falls into patches; on each, f solves -Lap f = 4 c with f = 0 on the folds (the
+/// finite-element Laplacian of the drawing's metric; f < 0 is taken as 0), and sqrt(f) rises vertically from
 /// every fold as a contour generator must. Its sign s is harmonic with s = +1 at folds the patch
 /// is the front sheet of and -1 at those it is the back sheet of, so a sheet between a fold it
 /// fronts and one it backs (the bean's hidden lobe) turns smoothly. Depth = layer_step * height *
