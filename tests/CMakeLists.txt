@@ -54,6 +54,7 @@ inkshape_test(core_tests
   core/contour/paneling_test.cpp
   core/contour/panels_test.cpp
   core/contour/planar_triangulation_test.cpp
+  core/contour/round_sections_test.cpp
   core/contour/self_intersections_test.cpp
   core/contour/sheet_crossings_test.cpp
   core/contour/stack_order_test.cpp

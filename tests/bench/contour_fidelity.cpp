@@ -20,7 +20,7 @@
 #include "inkshape/core/geometry/mesh_topology.h"
 
 #include "../core/oracle_surfaces.h"
-#include "fidelity_measures.h"
+#include "../core/fidelity_measures.h"
 #include "mesh_render.h"
 
 namespace {
@@ -103,6 +103,8 @@ int main(int argc, char** argv) {
       render_dir = argv[++i];
     else if (!std::strcmp(argv[i], "--layer-step") && i + 1 < argc)
       o.energy.layer_step = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--no-round-sections"))
+      o.energy.round_sections = false;
     else if (!std::strcmp(argv[i], "--inflation-c") && i + 1 < argc)
       o.energy.inflation = std::atof(argv[++i]);
     else {

@@ -1,13 +1,19 @@
 #include "inkshape/core/contour/energy_inflation.h"
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 #include <gtest/gtest.h>
 
 #include "inkshape/core/contour/embedding.h"
 #include "inkshape/core/contour/stack_order.h"
 
+#include "inkshape/core/contour/contour_surface.h"
+
 #include "contour_fixtures.h"
+#include "fidelity_measures.h"
+#include "oracle_surfaces.h"
 
 namespace inkshape::core {
 namespace {
@@ -53,6 +59,63 @@ TEST(EnergyInflation, StacksStayApart) {
         inflate_energy(p.triangulation, p.paneling, embed_paneling(p.drawing, p.triangulation, p.paneling));
     EXPECT_EQ(stack_order_violations(p.paneling, z), 0u);
   }
+}
+
+/// The mean distance between the surface of a sweep drawing and its true surface, both ways, after
+/// the best shift in depth, over the drawing's width (tests/core/fidelity_measures.h).
+double distance_to_truth(const std::vector<test_oracle::OracleScene>& scenes, const std::string& name,
+                         const EnergyInflationOptions& energy = {}) {
+  using namespace test_oracle;
+  for (const OracleScene& scene : scenes) {
+    if (scene.name != name) continue;
+    std::vector<Eigen::Vector3d> truth;
+    for (const auto& m : scene.meshes) truth.insert(truth.end(), m.p.begin(), m.p.end());
+    double lo = 1e300, hi = -1e300;
+    for (const auto& q : truth) lo = std::min(lo, q.x()), hi = std::max(hi, q.x());
+    ContourSurfaceOptions o;
+    o.energy = energy;
+    const ContourSurface s = build_contour_surface(visible_contours(scene.meshes).sketch, o);
+    return fidelity::surface_distance(s.mesh.positions, truth, hi - lo).mean;
+  }
+  ADD_FAILURE() << "no sweep drawing " << name;
+  return 1e9;
+}
+
+// Round cross-sections (round_sections.h): drawings that show their shape come within 1.5 % of
+// the true surface (sqrt(f) alone: 1.9-2.6 %, the tube sqrt(2) too deep).
+TEST(EnergyInflation, RoundBodiesComeOutRound) {
+  const auto scenes = test_oracle::fidelity_scenes();
+  for (const std::string name : {"torus tilted 0", "capsule", "ellipsoid long"})
+    EXPECT_LT(distance_to_truth(scenes, name), 0.015) << name;
+}
+
+// A body that passes behind itself (the bean's back lobe, a tilted torus's far side) is deeper
+// than two bodies one behind the other: folded_layer_step. The bean came 13 % of its width from
+// the truth with one step for all (7 % now), the tilted torus 6.8 % (6.2 %); separate bodies keep
+// theirs (the body with legs 3.9 %, now 1.3 %).
+TEST(EnergyInflation, ABodyFoldedBehindItselfHasItsDepth) {
+  const auto scenes = test_oracle::fidelity_scenes();
+  EXPECT_LT(distance_to_truth(scenes, "bean 60/-60"), 0.08);
+  EXPECT_LT(distance_to_truth(scenes, "torus tilted 66"), 0.065);
+  EXPECT_LT(distance_to_truth(scenes, "body with legs behind and in front"), 0.025);
+  EnergyInflationOptions one_step;
+  one_step.folded_layer_step = 1.0;
+  EXPECT_GT(distance_to_truth(scenes, "bean 60/-60", one_step), 0.1);
+}
+
+// The offset smoothed: no rim sticks out of the surface in a horn (the tilted torus's rim bent by
+// up to 158 degrees with the deeper layers and a raw offset, the bean's tee by 157).
+TEST(EnergyInflation, TheRimHasNoHorns) {
+  const auto scenes = test_oracle::fidelity_scenes();
+  for (const auto& [name, most] : {std::pair{"torus tilted 66", 100.0}, std::pair{"bean 60/-60", 125.0}})
+    for (const auto& scene : scenes) {
+      if (scene.name != name) continue;
+      const ContourSurface s = build_contour_surface(test_oracle::visible_contours(scene.meshes).sketch);
+      std::vector<std::array<int, 3>> tris;
+      for (const auto& t : s.mesh.triangles) tris.push_back({int(t[0]), int(t[1]), int(t[2])});
+      const auto angles = fidelity::dihedral_angles(s.mesh.positions, tris);
+      EXPECT_LT(*std::max_element(angles.begin(), angles.end()), most) << name;
+    }
 }
 
 }  // namespace
