@@ -50,6 +50,7 @@ inkshape_test(core_tests
   core/contour/control_points_test.cpp
   core/contour/embedding_test.cpp
   core/contour/energy_inflation_test.cpp
+  core/contour/layer_offset_test.cpp
   core/contour/mass_spring_inflation_test.cpp
   core/contour/paneling_test.cpp
   core/contour/panels_test.cpp
