@@ -317,6 +317,8 @@ add_executable(screenshot_iou e2e/screenshot_iou.cpp)
 target_link_libraries(screenshot_iou PRIVATE inkshape::core PNG::PNG)
 add_executable(hand_drawn_sketch e2e/hand_drawn_sketch.cpp)
 target_link_libraries(hand_drawn_sketch PRIVATE inkshape::core inkshape::util inkshape_warnings)
+add_executable(oracle_fidelity e2e/oracle_fidelity.cpp)
+target_link_libraries(oracle_fidelity PRIVATE inkshape::core inkshape::util inkshape_warnings)
 add_executable(screenshot_colours e2e/screenshot_colours.cpp)
 target_link_libraries(screenshot_colours PRIVATE PNG::PNG)
 find_program(XVFB_RUN xvfb-run)
@@ -335,6 +337,13 @@ if(XVFB_RUN)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/live_contour.sh ${PROJECT_BINARY_DIR} ${SKETCHES}/bean.json
             ${CMAKE_CURRENT_BINARY_DIR}/e2e_live_contour_hand $<TARGET_FILE:screenshot_iou> $<TARGET_FILE:hand_drawn_sketch> 4)
   set_tests_properties(e2e.live_contour_hand_drawn PROPERTIES TIMEOUT 180)
+  # A bean whose true surface is known (tests/core/oracle_surfaces.h), through the daemon: its
+  # surface must come within the fidelity bench's figures of the truth (now 7.1 %, 113 degrees).
+  add_test(NAME e2e.live_contour_oracle_bean
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/live_contour_oracle.sh ${PROJECT_BINARY_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/e2e_live_contour_oracle $<TARGET_FILE:screenshot_iou>
+            $<TARGET_FILE:oracle_fidelity> "bean 60/-60" 0.08 125)
+  set_tests_properties(e2e.live_contour_oracle_bean PROPERTIES TIMEOUT 180)
   add_test(NAME e2e.live_curves
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/live_curves.sh ${PROJECT_BINARY_DIR}
             ${CMAKE_CURRENT_BINARY_DIR}/e2e_live_curves $<TARGET_FILE:screenshot_colours>)
