@@ -6,8 +6,10 @@
 // than 20 degrees and the largest bend (the true surface's 99th percentile beside it); whether the
 // topology is the truth's; the time from strokes to mesh. Prints a Markdown table. Not a test: a
 // measurement.
-//   contour_fidelity [--inflation energy|mass-spring] [--inflation-c C] [--layer-step S] [--only TEXT] [--render DIR]
-// --inflation-c and --layer-step set EnergyInflationOptions' inflation and layer_step; --only keeps
+//   contour_fidelity [--inflation energy|mass-spring] [--inflation-c C] [--layer-step S] [--folded-layer-step K] [--offset-smoothing R] [--no-round-sections] [--only TEXT] [--render DIR]
+// --inflation-c, --layer-step, --folded-layer-step, --offset-smoothing and --no-round-sections set
+// EnergyInflationOptions' inflation, layer_step, folded_layer_step, offset_smoothing and
+// round_sections; --only keeps
 // the drawings whose name contains TEXT; --render writes DIR/<drawing>.png: the true surface (blue) and ours (orange) side by side, seen
 // as drawn, from the side and from above.
 #include <chrono>
@@ -103,12 +105,16 @@ int main(int argc, char** argv) {
       render_dir = argv[++i];
     else if (!std::strcmp(argv[i], "--layer-step") && i + 1 < argc)
       o.energy.layer_step = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--offset-smoothing") && i + 1 < argc)
+      o.energy.offset_smoothing = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--folded-layer-step") && i + 1 < argc)
+      o.energy.folded_layer_step = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--no-round-sections"))
       o.energy.round_sections = false;
     else if (!std::strcmp(argv[i], "--inflation-c") && i + 1 < argc)
       o.energy.inflation = std::atof(argv[++i]);
     else {
-      std::fprintf(stderr, "usage: contour_fidelity [--inflation energy|mass-spring] [--inflation-c C] [--layer-step S] [--only TEXT] [--render DIR]\n");
+      std::fprintf(stderr, "usage: contour_fidelity [--inflation energy|mass-spring] [--inflation-c C] [--layer-step S] [--folded-layer-step K] [--offset-smoothing R] [--no-round-sections] [--only TEXT] [--render DIR]\n");
       return 2;
     }
   }
