@@ -158,10 +158,7 @@ ContourSurface check_surface(const Sketch& sketch, Expected expected, const Cont
   const Silhouette drawn = filled_drawing(s.completion.configurations[0].drawing, sketch.canvas);
   const Silhouette seen = rasterize_silhouette(s.mesh, View{});
   EXPECT_GE(intersection_over_union(drawn, seen), 0.97);
-  // Slivers in 3D: a z-only surface over the plane's triangles samples a steep dive (the bean's
-  // back lobe, folded_layer_step deep behind its front) with triangles long in depth: 2.6 % on the
-  // bean, 0.9 % with one layer step for all (docs/contour_surfaces.md §5).
-  EXPECT_LE(share_with_angle_under(s.mesh, 5), 0.03);
+  EXPECT_LE(share_with_angle_under(s.mesh, 5), 0.01);  // slivers in 3D
   const auto [lo, hi] = s.mesh.bounds();
   EXPECT_GE((hi.z() - lo.z()) * sketch.canvas.width / 6.0, inscribed_radius(drawn));  // not flat
   const std::vector<Eigen::Vector2d> contour = visible_contour(s.mesh, sketch.canvas);

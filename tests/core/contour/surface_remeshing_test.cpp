@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include "inkshape/core/contour/contour_surface.h"
-#include "inkshape/core/contour/self_intersections.h"
 #include "inkshape/core/geometry/mesh_topology.h"
 #include "inkshape/core/geometry/silhouette.h"
 
@@ -17,14 +16,11 @@ namespace {
 
 using namespace test_fixtures;
 
-// The seed's remesh before smoothing (§3.7.1), on the inflated bean with one layer step for all
-// (with the default's deeper back lobe the remesher's projection crosses sheets beside the cusp and
-// the surface is kept unremeshed: below): the topology and the silhouette stay, the triangles
-// become well shaped.
+// The seed's remesh before smoothing (§3.7.1), on the inflated bean: the topology and the silhouette
+// stay, the triangles become well shaped.
 TEST(SurfaceRemeshing, KeepsTopologyAndSilhouetteAndEvensTriangles) {
   ContourSurfaceOptions plain;
-  plain.energy.folded_layer_step = 1.0;
-  ContourSurfaceOptions remeshed = plain;
+  ContourSurfaceOptions remeshed;
   remeshed.remesh = true;
   const ContourSurface a = build_contour_surface(sketch("bean"), plain);
   const ContourSurface b = build_contour_surface(sketch("bean"), remeshed);
@@ -35,16 +31,6 @@ TEST(SurfaceRemeshing, KeepsTopologyAndSilhouetteAndEvensTriangles) {
   EXPECT_GE(intersection_over_union(rasterize_silhouette(a.mesh, View{}), rasterize_silhouette(b.mesh, View{})), 0.99);
   EXPECT_LT(share_with_angle_under(b.mesh, 20), 0.01);
   EXPECT_LT(share_with_angle_under(b.mesh, 20), share_with_angle_under(a.mesh, 20));
-}
-
-// A remesh that would intersect itself is not kept: the default bean comes back unremeshed, whole.
-TEST(SurfaceRemeshing, ARemeshThatWouldCrossItselfKeepsTheSurface) {
-  ContourSurfaceOptions remeshed;
-  remeshed.remesh = true;
-  const ContourSurface b = build_contour_surface(sketch("bean"), remeshed);
-  const MeshTopology t = mesh_topology(b.mesh);
-  EXPECT_TRUE(t.closed && t.manifold && t.oriented);
-  EXPECT_EQ(count_self_intersections(b.mesh), 0u);
 }
 
 TEST(SurfaceRemeshing, AnOpenMeshIsKeptAsItIs) {
