@@ -18,19 +18,19 @@ struct EnergyInflationOptions {
 
 /// Poisson inflation of the embedded paneling (ours, after Monster Mash, docs/contour_surfaces.md
 /// §5; the seed's §3.7.2 minimizes curvature with Surface Evolver instead). The surface cut along
-/// its folds falls into patches; on each, f solves -Lap f = 4 c with f = 0 on the folds (the
+/// its folds falls into patches; on each, f solves -Lap f = 4 * inflation with f = 0 on the folds (the
 /// finite-element Laplacian of the drawing's metric; f < 0 is taken as 0), and sqrt(f) rises vertically from
 /// every fold as a contour generator must. Its sign s is harmonic with s = +1 at folds the patch
 /// is the front sheet of and -1 at those it is the back sheet of, so a sheet between a fold it
 /// fronts and one it backs (the bean's hidden lobe) turns smoothly. Depth = offset + s sqrt(c f):
-/// c from round_section_factors, the offset layer_step * height * embedding (times
-/// folded_layer_step on a component that passes behind itself) smoothed by heat flow; then
+/// c from round_section_factors, the offset from layer_offset (layer_step * height * embedding,
+/// times folded_layer_step on a component that passes behind itself, smoothed by heat flow); then
 /// enforce_stack_order keeps every stack apart. Returns canvas pixels.
 std::vector<double> inflate_energy(const PlanarTriangulation& triangulation, const Paneling& paneling,
                                    const std::vector<double>& embedding, const EnergyInflationOptions& options = {});
 
-/// -Lap f = 4 c on the paneling with f = 0 at fold vertices (the squared heights of
-/// inflate_energy), and the fold-side sign field s; exposed for tests.
+/// -Lap f = 4 * inflation on the paneling with f = 0 at fold vertices (inflate_energy's squared
+/// heights before round_section_factors), and the fold-side sign field s; exposed for tests.
 struct InflationFields {
   std::vector<double> f, s;
 };
