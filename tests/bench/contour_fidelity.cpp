@@ -22,7 +22,6 @@
 #include "inkshape/core/geometry/mesh_topology.h"
 
 #include "../core/oracle_surfaces.h"
-#include "../core/fidelity_measures.h"
 #include "mesh_render.h"
 
 namespace {
@@ -67,22 +66,16 @@ void render(const std::string& path, const OracleScene& scene, const Mesh& ours,
 
 Row measure(const OracleScene& scene, const OracleDrawing& d, const ContourSurfaceOptions& o, const char* render_dir) {
   Row row;
-  std::vector<Eigen::Vector3d> truth;
   std::vector<double> truth_angles;
   for (const auto& m : scene.meshes) {
-    truth.insert(truth.end(), m.p.begin(), m.p.end());
     const auto a = fidelity::dihedral_angles(m.p, m.t);
     truth_angles.insert(truth_angles.end(), a.begin(), a.end());
   }
-  double lo = 1e300, hi = -1e300;
-  for (const auto& p : truth) lo = std::min(lo, p.x()), hi = std::max(hi, p.x());
   const auto t0 = std::chrono::steady_clock::now();
   const ContourSurface s = build_contour_surface(d.sketch, o);
   row.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  row.distance = fidelity::surface_distance(s.mesh.positions, truth, hi - lo);
-  std::vector<std::array<int, 3>> tris;
-  for (const auto& t : s.mesh.triangles) tris.push_back({static_cast<int>(t[0]), static_cast<int>(t[1]), static_cast<int>(t[2])});
-  row.ours = fidelity::bending(fidelity::dihedral_angles(s.mesh.positions, tris));
+  row.distance = distance_to_truth(s.mesh.positions, scene);
+  row.ours = fidelity::bending(fidelity::dihedral_angles(s.mesh.positions, s.mesh.triangles));
   row.truth = fidelity::bending(truth_angles);
   const MeshTopology top = mesh_topology(s.mesh);
   row.topology = top.genus == expected_genus(scene, d) && top.components == scene.components;

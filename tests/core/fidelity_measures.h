@@ -76,15 +76,15 @@ inline SurfaceDistance surface_distance(std::vector<Eigen::Vector3d> ours, const
 }
 
 /// The dihedral angles of a closed mesh's edges (degrees): the angle between the normals of the two
-/// triangles at each edge.
-inline std::vector<double> dihedral_angles(const std::vector<Eigen::Vector3d>& p,
-                                           const std::vector<std::array<int, 3>>& t) {
+/// triangles at each edge. Triangles are three vertex indices of any integer type.
+template <class Triangle>
+std::vector<double> dihedral_angles(const std::vector<Eigen::Vector3d>& p, const std::vector<Triangle>& t) {
   std::map<std::pair<int, int>, Eigen::Vector3d> first;
   std::vector<double> out;
   for (const auto& tri : t) {
     const Eigen::Vector3d n = (p[tri[1]] - p[tri[0]]).cross(p[tri[2]] - p[tri[0]]).normalized();
     for (int c = 0; c < 3; ++c) {
-      const int a = tri[c], b = tri[(c + 1) % 3];
+      const int a = static_cast<int>(tri[c]), b = static_cast<int>(tri[(c + 1) % 3]);
       const std::pair<int, int> key{std::min(a, b), std::max(a, b)};
       const auto it = first.find(key);
       if (it == first.end()) {

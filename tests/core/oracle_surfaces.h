@@ -4,12 +4,15 @@
 // surface (two tori fused, polygonized from their implicit), and the scenes the fidelity sweep
 // draws (tests/bench/contour_fidelity.cpp): tori at every tilt, beans from several sides,
 // ellipsoids, bodies with legs behind and in front, chains of three.
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "inkshape/core/implicit/polygonizer.h"
 
+#include "fidelity_measures.h"
 #include "visible_contours.h"
 
 namespace inkshape::core::test_oracle {
@@ -133,6 +136,22 @@ inline std::vector<OracleScene> fidelity_scenes() {
   s.push_back({"teardrop", {transformed(teardrop(1.8, 0.9), rotation_z(15), {0, 0, 0})}});
   s.push_back({"teardrop turned", {transformed(teardrop(1.8, 0.9), rotation_y(35) * rotation_z(160), {0, 0, 0})}});
   return s;
+}
+
+/// The scene of `scenes` named `name`; throws std::invalid_argument when there is none.
+inline const OracleScene& scene_named(const std::vector<OracleScene>& scenes, const std::string& name) {
+  for (const OracleScene& s : scenes)
+    if (s.name == name) return s;
+  throw std::invalid_argument("no sweep drawing named '" + name + "'");
+}
+
+/// How far `ours` lies from the scene's true surfaces (fidelity_measures.h), over the truth's width.
+inline fidelity::SurfaceDistance distance_to_truth(const std::vector<Eigen::Vector3d>& ours, const OracleScene& scene) {
+  std::vector<Eigen::Vector3d> truth;
+  for (const auto& m : scene.meshes) truth.insert(truth.end(), m.p.begin(), m.p.end());
+  double lo = 1e300, hi = -1e300;
+  for (const auto& q : truth) lo = std::min(lo, q.x()), hi = std::max(hi, q.x());
+  return fidelity::surface_distance(ours, truth, hi - lo);
 }
 
 }  // namespace inkshape::core::test_oracle

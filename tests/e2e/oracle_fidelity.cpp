@@ -16,19 +16,12 @@
 #include "inkshape/core/io/sketch_json.h"
 #include "inkshape/util/text_file.h"
 
-#include "../core/fidelity_measures.h"
 #include "../core/oracle_surfaces.h"
 
 namespace {
 
 using namespace inkshape::core::test_oracle;
 namespace fidelity = inkshape::core::fidelity;
-
-OracleScene scene_named(const std::string& name) {
-  for (OracleScene& s : fidelity_scenes())
-    if (s.name == name) return s;
-  throw std::runtime_error("no sweep drawing named '" + name + "'");
-}
 
 struct ObjMesh {
   std::vector<Eigen::Vector3d> p;
@@ -62,13 +55,9 @@ ObjMesh read_obj(const std::string& path) {
 }
 
 int check(const std::string& name, const std::string& obj, double max_mean, double max_bend) {
-  const OracleScene scene = scene_named(name);
-  std::vector<Eigen::Vector3d> truth;
-  for (const auto& m : scene.meshes) truth.insert(truth.end(), m.p.begin(), m.p.end());
-  double lo = 1e300, hi = -1e300;
-  for (const auto& q : truth) lo = std::min(lo, q.x()), hi = std::max(hi, q.x());
   const ObjMesh ours = read_obj(obj);
-  const auto d = fidelity::surface_distance(ours.p, truth, hi - lo);
+  const std::vector<OracleScene> scenes = fidelity_scenes();
+  const auto d = distance_to_truth(ours.p, scene_named(scenes, name));
   const auto b = fidelity::bending(fidelity::dihedral_angles(ours.p, ours.t));
   std::printf("%s: mean %.2f %%, p95 %.2f %% of the width from the truth; edges > 20 degrees %.2f %%, largest %.0f\n",
               name.c_str(), 100 * d.mean, 100 * d.p95, 100 * b.over_20, b.max);
@@ -81,7 +70,8 @@ int main(int argc, char** argv) {
   try {
     const std::string cmd = argc > 1 ? argv[1] : "";
     if (cmd == "sketch" && argc == 4) {
-      const auto drawing = visible_contours(scene_named(argv[2]).meshes);
+      const std::vector<OracleScene> scenes = fidelity_scenes();
+      const auto drawing = visible_contours(scene_named(scenes, argv[2]).meshes);
       if (!drawing.degenerate.empty()) throw std::runtime_error(std::string(argv[2]) + ": " + drawing.degenerate);
       if (auto w = inkshape::util::write_file_atomic(argv[3], inkshape::core::to_sketch_json(drawing.sketch)); !w)
         throw std::runtime_error(w.error().message);

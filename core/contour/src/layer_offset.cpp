@@ -56,15 +56,12 @@ void smooth_offset(const PlanarTriangulation& t, const Paneling& p, std::vector<
   const int n = static_cast<int>(g.size());
   std::vector<Eigen::Triplet<double>> a;
   Eigen::VectorXd d = Eigen::VectorXd::Zero(n);
-  for (const auto& tri : p.triangles)
-    for (int c = 0; c < 3; ++c) {
-      const int u = tri[static_cast<std::size_t>(c)], v = tri[static_cast<std::size_t>((c + 1) % 3)];
-      if (u > v) continue;  // each edge once: the other triangle at it has it as (v, u)
-      const double w = 1.0 / std::max(1e-6, (surface_operators::position(t, p, u) - surface_operators::position(t, p, v)).norm());
-      d[u] += w, d[v] += w;
-      a.emplace_back(u, u, reach * w), a.emplace_back(v, v, reach * w);
-      a.emplace_back(u, v, -reach * w), a.emplace_back(v, u, -reach * w);
-    }
+  for (const auto& [u, v] : surface_operators::surface_edges(p)) {
+    const double w = 1.0 / std::max(1e-6, (surface_operators::position(t, p, u) - surface_operators::position(t, p, v)).norm());
+    d[u] += w, d[v] += w;
+    a.emplace_back(u, u, reach * w), a.emplace_back(v, v, reach * w);
+    a.emplace_back(u, v, -reach * w), a.emplace_back(v, u, -reach * w);
+  }
   for (int v = 0; v < n; ++v) a.emplace_back(v, v, d[v] + 1e-12);
   Eigen::SparseMatrix<double> m(n, n);
   m.setFromTriplets(a.begin(), a.end());

@@ -1,27 +1,13 @@
 #include "inkshape/core/contour/stack_order.h"
 
-#include <set>
-
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 
 #include "inkshape/core/sketch/errors.h"
 
+#include "surface_operators.h"
+
 namespace inkshape::core {
-
-namespace {
-
-std::vector<std::pair<int, int>> surface_edges(const Paneling& p) {
-  std::set<std::pair<int, int>> e;
-  for (const auto& t : p.triangles)
-    for (int c = 0; c < 3; ++c) {
-      const int a = t[static_cast<std::size_t>(c)], b = t[static_cast<std::size_t>((c + 1) % 3)];
-      e.insert({std::min(a, b), std::max(a, b)});
-    }
-  return {e.begin(), e.end()};
-}
-
-}  // namespace
 
 std::vector<double> enforce_stack_order(const Paneling& p, const std::vector<double>& target,
                                         const StackOrderOptions& o) {
@@ -29,7 +15,7 @@ std::vector<double> enforce_stack_order(const Paneling& p, const std::vector<dou
   const Eigen::Map<const Eigen::VectorXd> t(target.data(), n);
   std::vector<Eigen::Triplet<double>> base;
   for (int v = 0; v < n; ++v) base.emplace_back(v, v, o.anchor);
-  for (const auto& [a, b] : surface_edges(p)) {
+  for (const auto& [a, b] : surface_operators::surface_edges(p)) {
     base.emplace_back(a, a, 1.0), base.emplace_back(b, b, 1.0);
     base.emplace_back(a, b, -1.0), base.emplace_back(b, a, -1.0);
   }

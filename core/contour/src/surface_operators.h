@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -22,6 +23,20 @@ inline const Eigen::Vector2d& position(const PlanarTriangulation& t, const Panel
 /// line, a hidden branch hugging its visible one) would otherwise give weights of 1e14, whose rows
 /// no longer sum to zero in floating point and whose relaxation diverges (docs/contour_surfaces.md §5).
 inline constexpr double kMaxCotangent = 1e4;
+
+/// Every edge of the surface once, as (lower, higher) vertex, in ascending order.
+inline std::vector<std::pair<int, int>> surface_edges(const Paneling& p) {
+  std::vector<std::pair<int, int>> e;
+  e.reserve(3 * p.triangles.size());
+  for (const auto& t : p.triangles)
+    for (int c = 0; c < 3; ++c) {
+      const int a = t[static_cast<std::size_t>(c)], b = t[static_cast<std::size_t>((c + 1) % 3)];
+      e.emplace_back(std::min(a, b), std::max(a, b));
+    }
+  std::sort(e.begin(), e.end());
+  e.erase(std::unique(e.begin(), e.end()), e.end());
+  return e;
+}
 
 /// How for_each_cotangent treats an obtuse angle's negative cotangent.
 enum class Cotangents {

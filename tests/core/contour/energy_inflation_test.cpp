@@ -65,20 +65,11 @@ TEST(EnergyInflation, StacksStayApart) {
 /// the best shift in depth, over the drawing's width (tests/core/fidelity_measures.h).
 double distance_to_truth(const std::vector<test_oracle::OracleScene>& scenes, const std::string& name,
                          const EnergyInflationOptions& energy = {}) {
-  using namespace test_oracle;
-  for (const OracleScene& scene : scenes) {
-    if (scene.name != name) continue;
-    std::vector<Eigen::Vector3d> truth;
-    for (const auto& m : scene.meshes) truth.insert(truth.end(), m.p.begin(), m.p.end());
-    double lo = 1e300, hi = -1e300;
-    for (const auto& q : truth) lo = std::min(lo, q.x()), hi = std::max(hi, q.x());
-    ContourSurfaceOptions o;
-    o.energy = energy;
-    const ContourSurface s = build_contour_surface(visible_contours(scene.meshes).sketch, o);
-    return fidelity::surface_distance(s.mesh.positions, truth, hi - lo).mean;
-  }
-  ADD_FAILURE() << "no sweep drawing " << name;
-  return 1e9;
+  const test_oracle::OracleScene& scene = test_oracle::scene_named(scenes, name);
+  ContourSurfaceOptions o;
+  o.energy = energy;
+  const ContourSurface s = build_contour_surface(test_oracle::visible_contours(scene.meshes).sketch, o);
+  return test_oracle::distance_to_truth(s.mesh.positions, scene).mean;
 }
 
 // Round cross-sections (round_sections.h): drawings that show their shape come within 1.5 % of
@@ -107,15 +98,12 @@ TEST(EnergyInflation, ABodyFoldedBehindItselfHasItsDepth) {
 // up to 158 degrees with the deeper layers and a raw offset, the bean's tee by 157).
 TEST(EnergyInflation, TheRimHasNoHorns) {
   const auto scenes = test_oracle::fidelity_scenes();
-  for (const auto& [name, most] : {std::pair{"torus tilted 66", 100.0}, std::pair{"bean 60/-60", 125.0}})
-    for (const auto& scene : scenes) {
-      if (scene.name != name) continue;
-      const ContourSurface s = build_contour_surface(test_oracle::visible_contours(scene.meshes).sketch);
-      std::vector<std::array<int, 3>> tris;
-      for (const auto& t : s.mesh.triangles) tris.push_back({int(t[0]), int(t[1]), int(t[2])});
-      const auto angles = fidelity::dihedral_angles(s.mesh.positions, tris);
-      EXPECT_LT(*std::max_element(angles.begin(), angles.end()), most) << name;
-    }
+  for (const auto& [name, most] : {std::pair{"torus tilted 66", 100.0}, std::pair{"bean 60/-60", 125.0}}) {
+    const auto& scene = test_oracle::scene_named(scenes, name);
+    const ContourSurface s = build_contour_surface(test_oracle::visible_contours(scene.meshes).sketch);
+    const auto angles = fidelity::dihedral_angles(s.mesh.positions, s.mesh.triangles);
+    EXPECT_LT(*std::max_element(angles.begin(), angles.end()), most) << name;
+  }
 }
 
 }  // namespace
