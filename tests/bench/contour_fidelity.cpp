@@ -6,10 +6,10 @@
 // than 20 degrees and the largest bend (the true surface's 99th percentile beside it); whether the
 // topology is the truth's; the time from strokes to mesh. Prints a Markdown table. Not a test: a
 // measurement.
-//   contour_fidelity [--inflation energy|mass-spring] [--inflation-c C] [--layer-step S] [--folded-layer-step K] [--offset-smoothing R] [--no-round-sections] [--only TEXT] [--render DIR]
+//   contour_fidelity [--inflation energy|mass-spring] [--inflation-c C] [--layer-step S] [--folded-layer-step K] [--offset-smoothing R] [--no-round-sections] [--hand SEED] [--only TEXT] [--render DIR]
 // --inflation-c, --layer-step, --folded-layer-step, --offset-smoothing and --no-round-sections set
 // EnergyInflationOptions' inflation, layer_step, folded_layer_step, offset_smoothing and
-// round_sections; --only keeps
+// round_sections; --hand SEED draws each contour by hand first (tests/core/hand_drawn.h); --only keeps
 // the drawings whose name contains TEXT; --render writes DIR/<drawing>.png: the true surface (blue) and ours (orange) side by side, seen
 // as drawn, from the side and from above.
 #include <chrono>
@@ -21,6 +21,7 @@
 #include "inkshape/core/contour/contour_surface.h"
 #include "inkshape/core/geometry/mesh_topology.h"
 
+#include "../core/hand_drawn.h"
 #include "../core/oracle_surfaces.h"
 #include "mesh_render.h"
 
@@ -64,7 +65,8 @@ void render(const std::string& path, const OracleScene& scene, const Mesh& ours,
   render::write_png(pic, path);
 }
 
-Row measure(const OracleScene& scene, const OracleDrawing& d, const ContourSurfaceOptions& o, const char* render_dir) {
+Row measure(const OracleScene& scene, const OracleDrawing& d, const Sketch& drawn, const ContourSurfaceOptions& o,
+            const char* render_dir) {
   Row row;
   std::vector<double> truth_angles;
   for (const auto& m : scene.meshes) {
@@ -72,7 +74,7 @@ Row measure(const OracleScene& scene, const OracleDrawing& d, const ContourSurfa
     truth_angles.insert(truth_angles.end(), a.begin(), a.end());
   }
   const auto t0 = std::chrono::steady_clock::now();
-  const ContourSurface s = build_contour_surface(d.sketch, o);
+  const ContourSurface s = build_contour_surface(drawn, o);
   row.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   row.distance = distance_to_truth(s.mesh.positions, scene);
   row.ours = fidelity::bending(fidelity::dihedral_angles(s.mesh.positions, s.mesh.triangles));
@@ -89,6 +91,7 @@ int main(int argc, char** argv) {
   ContourSurfaceOptions o;
   const char* only = nullptr;
   const char* render_dir = nullptr;
+  long hand_seed = -1;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--inflation") && i + 1 < argc)
       o.inflation = !std::strcmp(argv[++i], "mass-spring") ? ContourInflation::mass_spring : ContourInflation::energy;
@@ -96,6 +99,8 @@ int main(int argc, char** argv) {
       only = argv[++i];
     else if (!std::strcmp(argv[i], "--render") && i + 1 < argc)
       render_dir = argv[++i];
+    else if (!std::strcmp(argv[i], "--hand") && i + 1 < argc)
+      hand_seed = std::atol(argv[++i]);
     else if (!std::strcmp(argv[i], "--layer-step") && i + 1 < argc)
       o.energy.layer_step = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--offset-smoothing") && i + 1 < argc)
@@ -107,7 +112,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--inflation-c") && i + 1 < argc)
       o.energy.inflation = std::atof(argv[++i]);
     else {
-      std::fprintf(stderr, "usage: contour_fidelity [--inflation energy|mass-spring] [--inflation-c C] [--layer-step S] [--folded-layer-step K] [--offset-smoothing R] [--no-round-sections] [--only TEXT] [--render DIR]\n");
+      std::fprintf(stderr, "usage: contour_fidelity [--inflation energy|mass-spring] [--inflation-c C] [--layer-step S] [--folded-layer-step K] [--offset-smoothing R] [--no-round-sections] [--hand SEED] [--only TEXT] [--render DIR]\n");
       return 2;
     }
   }
@@ -123,7 +128,8 @@ int main(int argc, char** argv) {
       continue;
     }
     try {
-      const Row r = measure(scene, d, o, render_dir);
+      const Sketch drawn = hand_seed < 0 ? d.sketch : test_hand::hand_drawn(d.sketch, static_cast<std::uint32_t>(hand_seed));
+      const Row r = measure(scene, d, drawn, o, render_dir);
       std::printf("| %s | %.1f %% | %.1f %% | %.2f %% | %.0f° | %.1f° | %s | %.0f ms |\n", scene.name.c_str(),
                   100 * r.distance.mean, 100 * r.distance.p95, 100 * r.ours.over_20, r.ours.max, r.truth.p99,
                   r.topology ? "as true" : "WRONG", r.ms);
