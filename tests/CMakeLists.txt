@@ -372,3 +372,19 @@ add_test(NAME e2e.unreadable_tablet_names_the_fix
 add_test(NAME cli.daemon_missing_trace
   COMMAND inkshaped --replay ${CLI_OUT}/no-such-trace.hid.txt --socket ${CLI_OUT}/missing.sock)
 set_tests_properties(cli.daemon_missing_trace PROPERTIES PASS_REGULAR_EXPRESSION "no-such-trace")
+
+# The Blender add-on (blender/inkshape_live): its protocol decoder against the C++ encoder's frames
+# (plain python3), then the add-on itself in Blender, headless (docs/blender.md).
+add_executable(protocol_fixture blender/protocol_fixture.cpp)
+target_link_libraries(protocol_fixture PRIVATE inkshape::daemon inkshape::core nlohmann_json::nlohmann_json inkshape_warnings)
+find_package(Python3 COMPONENTS Interpreter)
+set(BLENDER_OUT ${CMAKE_CURRENT_BINARY_DIR}/blender)
+add_test(NAME blender.protocol_fixture COMMAND ${CMAKE_COMMAND} -E make_directory ${BLENDER_OUT}/wire)
+add_test(NAME blender.protocol_fixture_write COMMAND protocol_fixture write ${SKETCHES}/circle.json ${BLENDER_OUT}/wire)
+add_test(NAME blender.wire_decodes_the_cpp_frames
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/blender/wire_test.py ${PROJECT_SOURCE_DIR}/blender ${BLENDER_OUT}/wire)
+add_test(NAME blender.cpp_decodes_the_wire_frames COMMAND protocol_fixture check ${BLENDER_OUT}/wire)
+set_tests_properties(blender.protocol_fixture PROPERTIES FIXTURES_SETUP blender_dir)
+set_tests_properties(blender.protocol_fixture_write PROPERTIES FIXTURES_SETUP blender_wire FIXTURES_REQUIRED blender_dir)
+set_tests_properties(blender.wire_decodes_the_cpp_frames PROPERTIES FIXTURES_REQUIRED blender_wire FIXTURES_SETUP blender_viewer_frames)
+set_tests_properties(blender.cpp_decodes_the_wire_frames PROPERTIES FIXTURES_REQUIRED blender_viewer_frames)

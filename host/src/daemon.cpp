@@ -622,7 +622,7 @@ struct Daemon::Impl {
     const core::PartId id = drag_->part();
     try {
       const core::Mesh mesh = drag_->move_to(to);
-      server_->publish_mesh(mesh_frame(session_->scene(), id, mesh));
+      server_->publish_mesh(mesh_frame(session_->scene(), id, mesh), part_info(session_->scene(), id));
       published_[id] = 0;  // the viewer shows a preview: the part is sent again when the drag ends
       status(core::describe(drag_->point()) + " follows");
     } catch (const std::exception& e) {
@@ -650,7 +650,7 @@ struct Daemon::Impl {
     publish_overlay();
     const SceneChanges ch = scene_changes(session_->scene(), published_);
     for (core::PartId id : ch.removed) server_->publish_remove(id);
-    for (core::PartId id : ch.changed) server_->publish_mesh(mesh_frame(session_->scene(), id));
+    for (core::PartId id : ch.changed) server_->publish_mesh(mesh_frame(session_->scene(), id), part_info(session_->scene(), id));
     server_->publish(protocol::SceneEnd{static_cast<std::uint32_t>(session_->scene().size()), input_ended});
     const std::size_t drawn = session_->contour_strokes().size();
     const bool curves = session_->mode() == core::Mode::curves;

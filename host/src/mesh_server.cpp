@@ -100,10 +100,22 @@ void MeshServer::publish_mesh(protocol::MeshFrame mesh) {
   wake();
 }
 
+void MeshServer::publish_mesh(protocol::MeshFrame mesh, protocol::PartInfo info) {
+  {
+    std::lock_guard lock(mutex_);
+    std::vector<std::uint8_t>& bytes = part_frames_[info.part];
+    bytes = protocol::encode(info);
+    for (auto& c : clients_)
+      if (c->version >= 5) enqueue(*c, {0, false, bytes});
+  }
+  publish_mesh(std::move(mesh));
+}
+
 void MeshServer::publish_remove(std::uint32_t part) {
   {
     std::lock_guard lock(mutex_);
     scene_.erase(part);
+    part_frames_.erase(part);
     for (auto& c : clients_) {
       // An unsent mesh of a removed part need not be sent at all.
       for (std::size_t i = c->sent > 0 ? 1 : 0; i < c->outbox.size();)
@@ -178,6 +190,17 @@ void MeshServer::welcome(Client& c) {
   if (!last_status_.empty()) enqueue(c, {0, false, last_status_});
 }
 
+// A viewer's hello: its name, and for version 5 or later every part's name and colour, then a
+// scene_end, so that it knows when it has them all.
+void MeshServer::greet(Client& c, const protocol::Hello& hello) {
+  c.name = hello.name.empty() ? c.name : hello.name;
+  const bool first = c.version == 0;
+  c.version = hello.version;
+  if (!first || c.version < 5) return;
+  for (const auto& [part, bytes] : part_frames_) enqueue(c, {0, false, bytes});
+  enqueue(c, {0, false, protocol::encode(protocol::SceneEnd{static_cast<std::uint32_t>(scene_.size()), input_ended_})});
+}
+
 // Reads what the client sent; false drops it.
 bool MeshServer::service_read(Client& c) {
   std::uint8_t buf[4096];
@@ -209,7 +232,7 @@ bool MeshServer::service_read(Client& c) {
     } else if (auto* camera = std::get_if<protocol::ViewCamera>(&**f)) {
       receive(*camera);
     } else if (auto* h = std::get_if<protocol::Hello>(&**f))
-      c.name = h->name.empty() ? c.name : h->name;
+      greet(c, *h);
     else {
       log_(LogLevel::warning, c.name + " dropped: it sent a frame only the daemon sends");
       return false;

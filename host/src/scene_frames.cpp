@@ -2,6 +2,8 @@
 
 #include <cstring>
 
+#include "inkshape/core/io/scene_export.h"
+
 namespace inkshape::host {
 
 protocol::MeshFrame mesh_frame(const core::Scene& scene, core::PartId id) {
@@ -25,6 +27,10 @@ protocol::MeshFrame mesh_frame(const core::Scene& scene, core::PartId id, const 
   f.indices.reserve(3 * mesh.triangles.size());
   for (const auto& t : mesh.triangles) f.indices.insert(f.indices.end(), t.begin(), t.end());
   return f;
+}
+
+protocol::PartInfo part_info(const core::Scene& scene, core::PartId id) {
+  return {id, core::export_name(scene.part(id)), protocol::part_colour(id)};
 }
 
 namespace {

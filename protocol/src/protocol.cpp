@@ -87,6 +87,14 @@ std::string default_socket_path() {
   return std::string(dir && *dir ? dir : "/tmp") + "/inkshape.sock";
 }
 
+std::array<float, 3> part_colour(std::uint32_t part) {
+  const double g = part * 0.61803398875;
+  const auto h = static_cast<float>(g - std::floor(g));
+  constexpr float tau = 6.2831853f;
+  return {0.78f + 0.12f * std::cos(tau * h), 0.66f + 0.1f * std::cos(tau * (h + 0.33f)),
+          0.56f + 0.12f * std::cos(tau * (h + 0.66f))};
+}
+
 std::vector<std::uint8_t> encode(const Frame& frame) {
   Writer w;
   w.u32(0);  // length, patched below
@@ -136,6 +144,12 @@ std::vector<std::uint8_t> encode(const Frame& frame) {
                    w.u16(static_cast<std::uint16_t>(Type::scene_end));
                    w.u32(e.parts);
                    w.u8(e.input_ended ? 1 : 0);
+                 },
+                 [&](const PartInfo& p) {
+                   w.u16(static_cast<std::uint16_t>(Type::part));
+                   w.u32(p.part);
+                   w.str(p.name);
+                   for (float v : p.colour) w.f32(v);
                  },
                  [&](const Command& c) {
                    w.u16(static_cast<std::uint16_t>(Type::command));
@@ -230,6 +244,16 @@ Expected<Frame> read_scene_end(Reader& r) {
   return Frame{std::move(e)};
 }
 
+Expected<Frame> read_part(Reader& r) {
+  PartInfo p;
+  if (!r.u32(p.part) || !r.str(p.name)) return r.error("truncated");
+  for (float& v : p.colour)
+    if (!r.f32(v)) return r.error("truncated colour");
+  for (float v : p.colour)
+    if (!(v >= 0 && v <= 1)) return r.error("a colour component is outside 0-1");
+  return Frame{std::move(p)};
+}
+
 Expected<Frame> read_command(Reader& r) {
   Command c;
   std::uint8_t kind;
@@ -278,6 +302,7 @@ constexpr FrameType kFrameTypes[] = {
     {Type::overlay, "overlay", read_overlay},
     {Type::status, "status", read_status},
     {Type::scene_end, "scene_end", read_scene_end},
+    {Type::part, "part", read_part},
     {Type::command, "command", read_command},
     {Type::handle_drag, "handle_drag", read_handle_drag},
     {Type::camera, "camera", read_camera},

@@ -132,6 +132,47 @@ TEST_F(MeshServerTest, BadAndSlowClientsDoNotAffectOthers) {
   ::close(sleeper);
 }
 
+// A version-5 viewer learns every part's name and colour: those of the scene in answer to its hello
+// (then a scene_end), a new part's before its mesh. A version-4 viewer never sees a part frame.
+TEST_F(MeshServerTest, VersionFiveViewersGetPartNamesAndOthersDoNot) {
+  server_->publish_mesh(mesh(1, 0, 3), PartInfo{1, "part1_blob1", part_colour(1)});
+  const int v5 = connect_to(path_);
+  const int v4 = connect_to(path_);
+  ASSERT_TRUE(v5 >= 0 && v4 >= 0);
+  for (auto [fd, version] : {std::pair{v5, std::uint16_t{5}}, std::pair{v4, std::uint16_t{4}}}) {
+    const auto hello = encode(Hello{version, "test viewer"});
+    ASSERT_EQ(::send(fd, hello.data(), hello.size(), 0), static_cast<ssize_t>(hello.size()));
+  }
+  auto parts = [](const std::vector<Frame>& frames) {
+    std::vector<PartInfo> out;
+    for (const Frame& f : frames)
+      if (auto* p = std::get_if<PartInfo>(&f)) out.push_back(*p);
+    return out;
+  };
+  auto is_part = [](const Frame& f) { return std::holds_alternative<PartInfo>(f); };
+  // The scene's names, then a scene_end after them.
+  auto first = read_until(v5, [&, seen = false](const Frame& f) mutable {
+    seen = seen || is_part(f);
+    return seen && std::holds_alternative<SceneEnd>(f);
+  });
+  ASSERT_EQ(parts(first).size(), 1u);
+  EXPECT_EQ(parts(first)[0], (PartInfo{1, "part1_blob1", part_colour(1)}));
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));  // both hellos are in
+  server_->publish_mesh(mesh(2, 0, 3), PartInfo{2, "part2_blob2", part_colour(2)});
+  server_->publish(SceneEnd{2, false});
+  auto is_second_end = [](const Frame& f) { return std::holds_alternative<SceneEnd>(f) && std::get<SceneEnd>(f).parts == 2; };
+  auto second = read_until(v5, is_second_end);
+  ASSERT_GE(second.size(), 3u);
+  EXPECT_EQ(std::get<PartInfo>(second[0]).name, "part2_blob2");
+  EXPECT_EQ(std::get<MeshFrame>(second[1]).part, 2u);
+  auto old = read_until(v4, is_second_end);
+  ASSERT_FALSE(old.empty());
+  EXPECT_TRUE(std::holds_alternative<SceneEnd>(old.back()));
+  EXPECT_TRUE(parts(old).empty());
+  ::close(v5);
+  ::close(v4);
+}
+
 TEST_F(MeshServerTest, CommandsReachTheDaemon) {
   const int fd = connect_to(path_);
   const auto b = encode(Command{Command::Kind::export_scene, "/tmp/x"});

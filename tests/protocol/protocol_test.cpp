@@ -27,6 +27,7 @@ std::vector<Frame> samples() {
           o,
           StatusMessage{"blobs", "7 parts"},
           SceneEnd{7},
+          PartInfo{7, "part7_blob7", part_colour(7)},
           Command{Command::Kind::mode, "contour"},
           Command{Command::Kind::undo, ""},
           Command{Command::Kind::complete, ""},
@@ -138,6 +139,19 @@ TEST(Protocol, OversizedUnknownAndInconsistentFramesAreRefused) {
   ASSERT_FALSE(infinite);
   EXPECT_NE(infinite.error().message.find("camera frame: the rotation is not finite"), std::string::npos);
   EXPECT_FALSE(decode(18, std::span(cb.data() + 6, cb.size() - 7)));  // truncated
+  // A part whose colour is not one.
+  auto pb = encode(PartInfo{3, "part3_blob3", {0.5f, 1.5f, 0.5f}});
+  auto bad_colour = decode(8, std::span(pb.data() + 6, pb.size() - 6));
+  ASSERT_FALSE(bad_colour);
+  EXPECT_NE(bad_colour.error().message.find("part frame: a colour component is outside 0-1"), std::string::npos);
+}
+
+TEST(Protocol, PartColoursAreClayAndNeighboursDiffer) {
+  for (std::uint32_t id = 1; id < 60; ++id) {
+    const auto c = part_colour(id), next = part_colour(id + 1);
+    for (float v : c) EXPECT_TRUE(v > 0.4f && v < 0.95f) << id;
+    EXPECT_GT(std::abs(c[0] - next[0]) + std::abs(c[1] - next[1]) + std::abs(c[2] - next[2]), 0.05f) << id;
+  }
 }
 
 TEST(Protocol, RandomGarbageNeverCrashes) {

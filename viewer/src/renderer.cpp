@@ -145,10 +145,7 @@ void Renderer::set_mesh(const protocol::MeshFrame& m) {
   glBindVertexArray(0);
   p.count = static_cast<int>(m.indices.size());
   p.transform = m.transform;
-  // A soft clay colour per part, from its id.
-  const float h = static_cast<float>((m.part * 0.61803398875) - std::floor(m.part * 0.61803398875));
-  p.colour = {0.78f + 0.12f * std::cos(6.2831853f * h), 0.66f + 0.1f * std::cos(6.2831853f * (h + 0.33f)),
-              0.56f + 0.12f * std::cos(6.2831853f * (h + 0.66f))};
+  p.colour = protocol::part_colour(m.part);
   const Eigen::Map<const Eigen::Matrix4f> t(m.transform.data());
   p.min_y = 1e9f;
   for (std::size_t i = 0; i + 2 < m.positions.size(); i += 3)

@@ -26,14 +26,14 @@ MeshFormat mesh_format_for(const std::string& path) {
   throw InvalidInput("unknown mesh format \"" + path + "\" (use .obj, .ply, .stl or .glb)");
 }
 
-namespace {
-
-std::string obj_name(const Part& p) {
+std::string export_name(const Part& p) {
   std::string s = "part" + std::to_string(p.id) + (p.name.empty() ? "" : "_" + p.name);
   for (char& c : s)
     if (std::isspace(static_cast<unsigned char>(c)) || c == '(' || c == ')') c = '_';
   return s;
 }
+
+namespace {
 
 std::string write_obj(const Scene& scene) {
   std::string out = "# inkshape scene: " + std::to_string(scene.size()) + " parts, world units (y up, eye on +z)\n";
@@ -41,7 +41,7 @@ std::string write_obj(const Scene& scene) {
   char buf[128];
   for (PartId id : scene.ids()) {
     const Mesh m = scene.world_mesh(id);
-    out += "o " + obj_name(scene.part(id)) + "\ng " + obj_name(scene.part(id)) + "\n";
+    out += "o " + export_name(scene.part(id)) + "\ng " + export_name(scene.part(id)) + "\n";
     for (const Eigen::Vector3d& p : m.positions) {
       std::snprintf(buf, sizeof buf, "v %.7g %.7g %.7g\n", p.x(), p.y(), p.z());
       out += buf;
@@ -124,11 +124,11 @@ std::string write_glb(const Scene& scene) {
     prim.indices = add_accessor(model, idx, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR,
                                 TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER, idx.size());
     tinygltf::Mesh mesh;
-    mesh.name = obj_name(p);
+    mesh.name = export_name(p);
     mesh.primitives.push_back(prim);
     model.meshes.push_back(mesh);
     tinygltf::Node node;
-    node.name = obj_name(p);
+    node.name = export_name(p);
     node.mesh = static_cast<int>(model.meshes.size() - 1);
     const Eigen::Matrix4d m = p.local.matrix();
     for (int c = 0; c < 4; ++c)

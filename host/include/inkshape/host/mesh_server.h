@@ -40,6 +40,9 @@ class MeshServer {
   MeshServer& operator=(const MeshServer&) = delete;
 
   void publish_mesh(protocol::MeshFrame mesh);
+  /// The part's mesh with its name and colour: viewers of version 5 or later get the `part` frame
+  /// before the mesh, and all of a scene's part frames in answer to their hello (docs/protocol.md).
+  void publish_mesh(protocol::MeshFrame mesh, protocol::PartInfo info);
   void publish_remove(std::uint32_t part);
   void publish(protocol::Frame frame);  // ink, status, overlay, scene_end
   /// Commands and handle drags viewers sent since the last call, in order. Drag positions
@@ -62,12 +65,14 @@ class MeshServer {
     std::vector<Outgoing> outbox;
     std::size_t sent = 0;  // bytes of outbox.front() already sent
     std::string name = "viewer";
+    std::uint16_t version = 0;  // from the viewer's hello; 0 until it arrives
   };
   MeshServer(int listen_fd, int wake_fd, MeshServerOptions options, LogSink log);
   void run();
   void enqueue(Client& c, Outgoing o);
   void enqueue_all(Outgoing o);
   void welcome(Client& c);
+  void greet(Client& c, const protocol::Hello& hello);
   bool service_read(Client& c);
   bool service_write(Client& c);
   void wake();
@@ -79,6 +84,7 @@ class MeshServer {
   mutable std::mutex mutex_;
   std::vector<std::unique_ptr<Client>> clients_;
   std::map<std::uint32_t, protocol::MeshFrame> scene_;
+  std::map<std::uint32_t, std::vector<std::uint8_t>> part_frames_;  // encoded, for version-5 viewers
   std::vector<std::uint8_t> last_status_;
   std::vector<std::uint8_t> last_overlay_;  // contour mode's drawing in progress, for late viewers
   bool input_ended_ = false;

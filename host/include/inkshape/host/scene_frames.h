@@ -13,6 +13,9 @@ protocol::MeshFrame mesh_frame(const core::Scene& scene, core::PartId id);
 /// ... with another mesh in the part's frame (a preview of an edit in progress).
 protocol::MeshFrame mesh_frame(const core::Scene& scene, core::PartId id, const core::Mesh& mesh);
 
+/// A part's name as the exports write it and its colour, for viewers of protocol version 5.
+protocol::PartInfo part_info(const core::Scene& scene, core::PartId id);
+
 /// What changed between two publications of a scene: parts to (re)send and parts removed.
 /// `published` maps each part to a fingerprint of what was last sent and is updated.
 struct SceneChanges {

@@ -15,7 +15,7 @@
 ///   frame = u32 length (of what follows) | u16 type | payload
 namespace inkshape::protocol {
 
-inline constexpr std::uint16_t kVersion = 4;  // 2: complete; 3: handle_drag; 4: camera (docs/protocol.md)
+inline constexpr std::uint16_t kVersion = 5;  // 2: complete; 3: handle_drag; 4: camera; 5: part (docs/protocol.md)
 /// Frames longer than this are refused (a mesh of ~1.5 M triangles fits).
 inline constexpr std::uint32_t kDefaultMaxFrame = 64u << 20;
 
@@ -27,6 +27,7 @@ enum class Type : std::uint16_t {
   overlay = 5,
   status = 6,
   scene_end = 7,     // every part of the current scene has been sent
+  part = 8,          // daemon -> viewer, version 5
   command = 16,      // viewer -> daemon
   handle_drag = 17,  // viewer -> daemon, version 3
   camera = 18,       // viewer -> daemon, version 4
@@ -57,6 +58,19 @@ struct MeshFrame {
   std::vector<std::uint32_t> indices;  // three per triangle
   friend bool operator==(const MeshFrame&, const MeshFrame&) = default;
 };
+
+/// A part's name as the exports write it ("part3_blob3") and the colour viewers show it in
+/// (linear RGB, 0-1); sent to viewers of version 5 or later.
+struct PartInfo {
+  std::uint32_t part = 0;
+  std::string name;
+  std::array<float, 3> colour{0.8f, 0.7f, 0.6f};
+  friend bool operator==(const PartInfo&, const PartInfo&) = default;
+};
+
+/// The soft clay colour a viewer shows part `part` in: golden-ratio hues over its id, so
+/// neighbouring ids differ (docs/protocol.md, the part frame).
+std::array<float, 3> part_colour(std::uint32_t part);
 
 struct Remove {
   std::uint32_t part = 0;
@@ -128,8 +142,8 @@ using ViewerRequest = std::variant<Command, HandleDrag, ViewCamera>;
 /// /tmp/inkshape.sock without a runtime folder.
 std::string default_socket_path();
 
-using Frame =
-    std::variant<Hello, Ink, MeshFrame, Remove, Overlay, StatusMessage, SceneEnd, Command, HandleDrag, ViewCamera>;
+using Frame = std::variant<Hello, Ink, MeshFrame, Remove, Overlay, StatusMessage, SceneEnd, PartInfo, Command,
+                           HandleDrag, ViewCamera>;
 
 /// The frame's bytes on the wire, header included.
 std::vector<std::uint8_t> encode(const Frame& frame);
