@@ -388,3 +388,19 @@ set_tests_properties(blender.protocol_fixture PROPERTIES FIXTURES_SETUP blender_
 set_tests_properties(blender.protocol_fixture_write PROPERTIES FIXTURES_SETUP blender_wire FIXTURES_REQUIRED blender_dir)
 set_tests_properties(blender.wire_decodes_the_cpp_frames PROPERTIES FIXTURES_REQUIRED blender_wire FIXTURES_SETUP blender_viewer_frames)
 set_tests_properties(blender.cpp_decodes_the_wire_frames PROPERTIES FIXTURES_REQUIRED blender_viewer_frames)
+find_program(BLENDER blender)
+if(BLENDER)
+  # blender -b --factory-startup --python TEST -- ADDON BUILD WORK ...: the add-on installed from a zip
+  # into WORK's own user scripts folder.
+  function(blender_test name script)
+    set(work ${BLENDER_OUT}/${name})
+    add_test(NAME blender.${name}
+      COMMAND ${CMAKE_COMMAND} -E env BLENDER_USER_SCRIPTS=${work}/scripts BLENDER_USER_CONFIG=${work}/config
+              INKSHAPE_CLI=$<TARGET_FILE:inkshape>
+              ${BLENDER} -b --factory-startup --python-exit-code 1 --python ${CMAKE_CURRENT_SOURCE_DIR}/blender/${script}
+              -- ${PROJECT_SOURCE_DIR}/blender ${PROJECT_BINARY_DIR} ${work} ${ARGN})
+    set_tests_properties(blender.${name} PROPERTIES TIMEOUT 240 FIXTURES_REQUIRED blender_dir
+                         FAIL_REGULAR_EXPRESSION "FAILED:|Traceback|Error:")
+  endfunction()
+  blender_test(live live_test.py ${PROJECT_SOURCE_DIR}/data/traces/animal_blobs.hid.txt)
+endif()

@@ -79,21 +79,22 @@ class Sessions:
 
     def __init__(self):
         self.live = None
+        self.timer = self._tick  # one bound method: timers are registered and found by identity
 
     def connect(self, socket_path, send_view=False):
         self.disconnect()
         self.live = LiveSession(socket_path, send_view)
         self.live.tick()
-        if not bpy.app.timers.is_registered(self._tick):
-            bpy.app.timers.register(self._tick, first_interval=0.01, persistent=True)
+        if not bpy.app.timers.is_registered(self.timer):
+            bpy.app.timers.register(self.timer, first_interval=0.01, persistent=True)
         return self.live
 
     def disconnect(self):
         if self.live is not None:
             self.live.close()
         self.live = None
-        if bpy.app.timers.is_registered(self._tick):
-            bpy.app.timers.unregister(self._tick)
+        if bpy.app.timers.is_registered(self.timer):
+            bpy.app.timers.unregister(self.timer)
 
     def _tick(self):
         if self.live is None:
