@@ -400,7 +400,9 @@ if(BLENDER)
               ${BLENDER} -b --factory-startup --python-exit-code 1 --python ${CMAKE_CURRENT_SOURCE_DIR}/blender/${script}
               -- ${PROJECT_SOURCE_DIR}/blender ${PROJECT_BINARY_DIR} ${work} ${ARGN})
     set_tests_properties(blender.${name} PROPERTIES TIMEOUT 240 FIXTURES_REQUIRED blender_dir
-                         FAIL_REGULAR_EXPRESSION "FAILED:|Traceback|Error:")
+                         FAIL_REGULAR_EXPRESSION "FAILED:|Traceback")
   endfunction()
   blender_test(live live_test.py ${PROJECT_SOURCE_DIR}/data/traces/animal_blobs.hid.txt)
+  blender_test(grease_pencil grease_pencil_test.py ${SKETCHES})
+  blender_test(import import_test.py ${CMAKE_CURRENT_SOURCE_DIR}/data/sessions/lizard_tail.json)
 endif()

@@ -67,7 +67,8 @@ class Job:
             if self.timed_out:
                 raise CliError("inkshape took longer than %g s and was stopped" % self.timeout)
             if self.process.returncode != 0:
-                raise CliError(reason[-1] if reason else "inkshape stopped (%d)" % self.process.returncode)
+                why = reason[-1] if reason else "inkshape stopped (%d)" % self.process.returncode
+                raise CliError(why.replace(self.input + ": ", ""))
             try:
                 with open(self.output) as f:
                     return obj_parts.read_parts(f.read())

@@ -18,14 +18,24 @@ class DrawingError(Exception):
     """Strokes that make no drawing: none, or all of one point."""
 
 
-def frame_strokes(gp_object):
+def active_frame(layer, current):
+    """The layer's frame shown at frame `current`: its active one, or (before Blender has evaluated
+    the layer, as in scripts) the last keyframe at or before `current`."""
+    if layer.active_frame is not None:
+        return layer.active_frame
+    shown = [f for f in layer.frames if f.frame_number <= current]
+    return max(shown, key=lambda f: f.frame_number) if shown else None
+
+
+def frame_strokes(gp_object, current_frame):
     """The active layer's active frame's strokes, each [(world xyz Vector, pressure)]."""
     layer = gp_object.data.layers.active
-    if layer is None or layer.active_frame is None:
+    frame = active_frame(layer, current_frame) if layer is not None else None
+    if frame is None:
         raise DrawingError("the Grease Pencil object %s has no active layer and frame" % gp_object.name)
     m = gp_object.matrix_world
     out = []
-    for stroke in layer.active_frame.strokes:
+    for stroke in frame.strokes:
         pts = [(m @ Vector(p.co), p.pressure) for p in stroke.points]
         if len(pts) >= 2:
             out.append(pts)

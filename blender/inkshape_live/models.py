@@ -100,7 +100,7 @@ class INKSHAPE_OT_from_grease_pencil(_BackgroundRun, bpy.types.Operator):
         return obj is not None and obj.type == "GPENCIL"
 
     def prepare(self, context):
-        strokes = grease_pencil.frame_strokes(context.active_object)
+        strokes = grease_pencil.frame_strokes(context.active_object, context.scene.frame_current)
         projection = grease_pencil.Projection(strokes, view_camera.view_matrix(context))
         doc = grease_pencil.document(strokes, projection, self.mode)
         return doc, projection.model_matrix(), "grease pencil (%s)" % self.mode

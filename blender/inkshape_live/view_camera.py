@@ -24,12 +24,18 @@ def view_region():
     return None
 
 
+def rotation_of(region):
+    """World -> view rotation (4x4) of a 3D view, from its view rotation (up to date even before
+    Blender has drawn the view, unlike its view matrix)."""
+    return region.view_rotation.inverted().to_matrix().to_4x4()
+
+
 def view_matrix(context=None):
-    """World -> view of the view the user looks through: the context's, the first 3D view's, or
-    the front view when there is none (scripts and tests)."""
+    """World -> view of the view the user looks through (its rotation: the strokes are taken
+    orthographically): the context's, the first 3D view's, or the front view without one."""
     region = getattr(context, "region_data", None) if context else None
     region = region or view_region()
-    return region.view_matrix.copy() if region else FRONT_VIEW.copy()
+    return rotation_of(region) if region else FRONT_VIEW.copy()
 
 
 def inkshape_rotation(blender_view):
@@ -43,4 +49,4 @@ def current():
     region = view_region()
     if region is None:
         return None
-    return (inkshape_rotation(region.view_matrix), bool(region.is_perspective), round(region.view_distance, 3))
+    return (inkshape_rotation(rotation_of(region)), bool(region.is_perspective), round(region.view_distance, 3))

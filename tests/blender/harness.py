@@ -22,6 +22,7 @@ def arguments():
 
 def install_addon(addon_dir, work):
     """Zips the add-on's folder and installs and enables the zip through Blender's preferences."""
+    os.makedirs(work, exist_ok=True)
     archive = os.path.join(work, "inkshape_live.zip")
     with zipfile.ZipFile(archive, "w") as z:
         for name in sorted(os.listdir(os.path.join(addon_dir, "inkshape_live"))):
