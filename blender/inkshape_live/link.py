@@ -4,7 +4,6 @@
 frames that arrived. Blender calls it from a timer (see live.py); tests call it in a loop. No bpy.
 """
 
-import errno
 import os
 import socket
 import time
@@ -59,17 +58,20 @@ class Link:
         if not self.connected:
             return False
         self._outbox += data
-        self._flush()
+        broken = self._flush()
+        if broken:
+            self.close(broken)
         return True
 
     def poll(self):
         """The frames that arrived since the last poll (maybe none). Never blocks."""
         if self.sock is None and not self._connect():
             return []
-        self._flush()
-        if self.sock is None:
-            return []
-        return self._read()
+        broken = self._flush()
+        frames = self._read()  # what the daemon sent before it went, too
+        if broken and self.sock is not None:
+            self.close(broken)
+        return frames
 
     def _connect(self):
         if time.monotonic() < self._next_try:
@@ -93,40 +95,43 @@ class Link:
         return True
 
     def _flush(self):
+        """Sends what it can; the fault in words when the daemon is gone, else None."""
         while self._outbox and self.sock is not None:
             try:
                 n = self.sock.send(self._outbox)
             except BlockingIOError:
-                return
+                return None
             except OSError as e:
-                self.close("daemon gone (%s)" % (e.strerror or e))
-                return
+                return "daemon gone (%s)" % (e.strerror or e)
             del self._outbox[:n]
+        return None
 
     def _read(self):
-        got = 0
-        frames = []
+        got, ended = 0, None
         while got < self.read_budget:
             try:
                 data = self.sock.recv(1 << 20)
             except BlockingIOError:
                 break
+            except InterruptedError:
+                continue
             except OSError as e:
-                if e.errno == errno.EINTR:
-                    continue
-                self.close("daemon gone (%s)" % (e.strerror or e))
-                return frames
+                ended = "daemon gone (%s)" % (e.strerror or e)
+                break
             if not data:
-                self.close("daemon gone (it closed the connection)")
-                return frames
+                ended = "daemon gone (it closed the connection)"
+                break
             got += len(data)
             self.reader.feed(data)
+        frames = []
         try:
             for f in self.reader.frames():
                 self._check(f)
                 frames.append(f)
         except wire.ProtocolError as e:
-            self.close("protocol error from the daemon: %s" % e)
+            ended = "protocol error from the daemon: %s" % e
+        if ended:
+            self.close(ended)
         return frames
 
     def _check(self, frame):

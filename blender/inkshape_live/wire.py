@@ -162,22 +162,25 @@ class FrameReader:
         self.buffer += data
 
     def frames(self):
-        """Every complete frame buffered now, in order; ProtocolError ends the stream."""
-        out, at = [], 0
+        """Yields every complete frame buffered now, in order; a ProtocolError ends the stream
+        (the frames before it have been yielded)."""
+        at = 0
         buf = self.buffer
-        while len(buf) - at >= 4:
-            (length,) = struct.unpack_from("<I", buf, at)
-            if length < 2:
-                raise ProtocolError("frame length %d is too short" % length)
-            if length > self.max_frame:
-                raise ProtocolError("frame of %d bytes refused (limit %d)" % (length, self.max_frame))
-            if len(buf) - at < 4 + length:
-                break
-            (frame_type,) = struct.unpack_from("<H", buf, at + 4)
-            out.append(decode(frame_type, bytes(buf[at + 6:at + 4 + length])))
-            at += 4 + length
-        del buf[:at]
-        return out
+        try:
+            while len(buf) - at >= 4:
+                (length,) = struct.unpack_from("<I", buf, at)
+                if length < 2:
+                    raise ProtocolError("frame length %d is too short" % length)
+                if length > self.max_frame:
+                    raise ProtocolError("frame of %d bytes refused (limit %d)" % (length, self.max_frame))
+                if len(buf) - at < 4 + length:
+                    break
+                (frame_type,) = struct.unpack_from("<H", buf, at + 4)
+                frame = decode(frame_type, bytes(buf[at + 6:at + 4 + length]))
+                at += 4 + length
+                yield frame
+        finally:
+            del buf[:at]
 
 
 def _frame(frame_type, payload):

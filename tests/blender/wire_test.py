@@ -91,6 +91,16 @@ class DaemonFrames(unittest.TestCase):
             self.assertIn("trailing", str(trailing.exception))
             at += 4 + length
 
+    def test_frames_before_a_damaged_one_are_kept(self):
+        reader = wire.FrameReader()
+        first = self.stream[:struct.unpack_from("<I", self.stream, 0)[0] + 4]
+        reader.feed(first + struct.pack("<IHI", 6, 99, 0))
+        got = []
+        with self.assertRaises(wire.ProtocolError):
+            for f in reader.frames():
+                got.append(f)
+        self.assertEqual([f["type"] for f in got], ["hello"])
+
     def test_damaged_frames_are_refused(self):
         cases = [
             (struct.pack("<IH", 1, 3), "too short"),
@@ -108,7 +118,7 @@ class DaemonFrames(unittest.TestCase):
             reader = wire.FrameReader()
             reader.feed(data)
             with self.assertRaises(wire.ProtocolError) as e:
-                reader.frames()
+                list(reader.frames())
             self.assertIn(why, str(e.exception))
 
 
