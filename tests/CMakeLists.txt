@@ -309,6 +309,9 @@ set_tests_properties(cli.complete_clockwise_names_reason PROPERTIES PASS_REGULAR
 add_test(NAME cli.cusp_table_small_run COMMAND inkshape-cusp-table -o ${CLI_OUT}/tiny_table.inc --grid -20 40 30 16
   --alpha-bins 4 --phi-bins 4 --scales 4,8 --min-walks 2000 --max-walks 8000 --probe 2 --threads 1 --min-distance 0.3 --branch-margin 0.02 --side-steps 8)
 set_tests_properties(cli.cusp_table_small_run PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*tiny_table.inc: 32 cells")
+add_test(NAME cli.replay_synth_away
+  COMMAND inkshape-replay synth ${SKETCHES}/two_blobs.json --away 3 -o ${CLI_OUT}/two_blobs_away.hid.txt)
+set_tests_properties(cli.replay_synth_away PROPERTIES PASS_REGULAR_EXPRESSION "2 strokes -> 793 reports, 7.0[0-9] s")
 add_test(NAME cli.help COMMAND inkshape run --help)
 set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "session/1")
 
@@ -357,6 +360,10 @@ add_test(NAME e2e.device_lost_mid_stroke
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/device_lost.sh ${PROJECT_BINARY_DIR} ${SKETCHES}/two_blobs.json
           ${CMAKE_CURRENT_BINARY_DIR}/e2e_device_lost)
 set_tests_properties(e2e.device_lost_mid_stroke PROPERTIES TIMEOUT 120)
+add_test(NAME e2e.demo_traces
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/demo_traces.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/e2e_demo_traces $<TARGET_FILE:oracle_fidelity> 0.08 110)
+set_tests_properties(e2e.demo_traces PROPERTIES TIMEOUT 120)
 add_test(NAME e2e.embedding
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/embedding.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/e2e_embedding)
 set_tests_properties(e2e.embedding PROPERTIES TIMEOUT 300)

@@ -22,8 +22,9 @@ def default_socket_path():
 class Link:
     """One connection to a daemon. `status` says, in words, how the link is (for the panel)."""
 
-    def __init__(self, path, retry_seconds=0.5, read_budget=8 << 20):
+    def __init__(self, path, retry_seconds=0.5, read_budget=8 << 20, name=CLIENT_NAME):
         self.path = path
+        self.name = name  # what the daemon's log calls this viewer
         self.retry_seconds = retry_seconds
         self.read_budget = read_budget  # bytes read per poll, so one poll stays short
         self.sock = None
@@ -39,6 +40,11 @@ class Link:
     @property
     def connected(self):
         return self.sock is not None and self.daemon_version > 0
+
+    @property
+    def flushed(self):
+        """Everything queued has gone to the daemon."""
+        return not self._outbox
 
     def close(self, why=None):
         """Drops the connection; with `why`, it is a fault and the link retries."""
@@ -91,7 +97,7 @@ class Link:
         self.sock = s
         self.reader = wire.FrameReader()
         self.status = "connecting to " + self.path
-        self._outbox += wire.encode_hello(CLIENT_NAME)
+        self._outbox += wire.encode_hello(self.name)
         return True
 
     def _flush(self):

@@ -8,7 +8,6 @@ viewer_frames.bin and .json for `protocol_fixture check`, the other direction. D
 be refused with a reason, never taken for something else.
 """
 
-import importlib.util
 import json
 import math
 import os
@@ -16,12 +15,11 @@ import struct
 import sys
 import unittest
 
-# wire.py alone: the package's __init__ needs bpy, the codec does not.
-_spec = importlib.util.spec_from_file_location("wire", os.path.join(sys.argv[1], "inkshape_live", "wire.py"))
-wire = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(wire)
+sys.path.insert(0, sys.argv[1])  # the add-on's package imports without bpy (its Blender side does not)
 FIXTURES = sys.argv[2]
 del sys.argv[1:3]
+
+from inkshape_live import wire  # noqa: E402
 
 
 def plain(frame):

@@ -184,6 +184,8 @@ void Renderer::draw(const Camera& camera, int width, int height, int canvas_widt
   float ground = -3.0f * ch / cw;
   for (const auto& [id, p] : parts_) ground = std::min(ground, p.min_y - 0.02f);
 
+  // Seen from below, the ground would hide the parts' undersides: no grid or shadows then.
+  grid = grid && view(2, 1) >= 0.0f;
   auto lines = [&](const std::vector<float>& xyz, GLenum mode, std::array<float, 3> colour) {
     if (xyz.empty()) return;
     glUseProgram(flat_program_);

@@ -257,7 +257,7 @@ int cmd_strokes(const CommonOptions& o, const std::string& out, const std::strin
   return 0;
 }
 
-int cmd_synth(const std::string& sketch_path, const std::string& out, unsigned rate,
+int cmd_synth(const std::string& sketch_path, const std::string& out, unsigned rate, double away_s,
               const std::vector<std::size_t>& barrel) {
   auto text = util::read_text_file(sketch_path);
   if (!text) return fail(text.error().message);
@@ -266,6 +266,7 @@ int cmd_synth(const std::string& sketch_path, const std::string& out, unsigned r
     replay::SynthOptions so;
     if (rate < 10 || rate > 2000) return fail("--rate must be 10..2000 Hz");
     so.rate_hz = static_cast<std::uint16_t>(rate);
+    so.away_s = away_s;
     for (std::size_t k : barrel) {
       if (k == 0) return fail("--barrel counts strokes from 1");
       so.barrel_strokes.push_back(k - 1);
@@ -436,6 +437,7 @@ int main(int argc, char** argv) {
 
   std::string synth_in, synth_out;
   unsigned synth_rate = 200;
+  double synth_away = 0.25;
   auto* synth = app.add_subcommand(
       "synth", "drive the reference firmware model along a sketch's strokes and write a hid-recorder trace");
   synth->add_option("SKETCH", synth_in, "sketch/1 JSON")->required();
@@ -443,6 +445,9 @@ int main(int argc, char** argv) {
   synth->add_option("--rate", synth_rate, "report rate in Hz")->capture_default_str();
   std::vector<std::size_t> synth_barrel;
   synth->add_option("--barrel", synth_barrel, "strokes (1 the first) drawn with the barrel button held: drags");
+  synth->add_option("--away", synth_away, "seconds the pen is out of range between strokes")
+      ->check(CLI::Range(0.05, 60.0))
+      ->capture_default_str();
 
   RecordOptions rec;
   auto* record = app.add_subcommand(
@@ -469,7 +474,7 @@ int main(int argc, char** argv) {
   try {
     if (info->parsed()) return cmd_info(info_opts);
     if (strokes->parsed()) return cmd_strokes(strokes_opts, strokes_out, strokes_png);
-    if (synth->parsed()) return cmd_synth(synth_in, synth_out, synth_rate, synth_barrel);
+    if (synth->parsed()) return cmd_synth(synth_in, synth_out, synth_rate, synth_away, synth_barrel);
     if (record->parsed()) {
       if (rec.device.empty() && rec.vid_pid.empty() && rec.serial.empty())
         return fail("record needs --device PATH, --vid-pid VID:PID or --serial PATH");
