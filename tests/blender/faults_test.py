@@ -6,6 +6,7 @@ Each fault is reported in words (the status line and the faults the report line 
 on (every tick returns), the objects drawn so far stay, and the link reconnects on its own.
 """
 
+import math
 import os
 import socket
 import struct
@@ -13,6 +14,7 @@ import sys
 import threading
 
 import bpy
+from mathutils import Euler
 
 sys.path.insert(0, os.path.dirname(__file__))
 import harness  # noqa: E402
@@ -114,6 +116,68 @@ harness.check("part42" not in live_objects(), "half a mesh frame is not a mesh")
 stop.set()
 harness.check(harness.drive(live, lambda: "part42" in live_objects(), 10), "the rest of the frame completes it")
 harness.check(len(live_objects()["part42"].data.polygons) == 1, "as the triangle it is")
+fake.join(5)
+
+# With "Send view", the 3D view's orbit reaches the daemon as a camera frame in inkshape's axes:
+# Blender's front view is inkshape's drawing view, its right view a quarter turn about y.
+received = bytearray()
+
+
+def recording_daemon():
+    if os.path.exists(sock):
+        os.unlink(sock)
+    server = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+    server.bind(sock)
+    server.listen(1)
+    conn = server.accept()[0]
+    conn.sendall(hello)
+    conn.settimeout(10)
+    try:
+        while len(received) < 4096:
+            data = conn.recv(4096)
+            if not data:
+                break
+            received.extend(data)
+    except socket.timeout:
+        pass
+    conn.close()
+    server.close()
+
+
+def cameras():
+    out, at = [], 0
+    while at + 6 <= len(received):
+        length, kind = struct.unpack_from("<IH", received, at)
+        if kind == 18 and at + 4 + length <= len(received):
+            out.append(struct.unpack_from("<9fBf", received, at + 6))
+        at += 4 + length
+    return out
+
+
+def turn_view(euler):
+    for window in bpy.context.window_manager.windows:
+        for area in window.screen.areas:
+            if area.type == "VIEW_3D":
+                area.spaces.active.region_3d.view_rotation = Euler(euler).to_quaternion()
+
+
+recorder = threading.Thread(target=recording_daemon, daemon=True)
+recorder.start()
+bpy.context.window_manager.inkshape.send_view = True
+turn_view((math.pi / 2, 0, 0))  # front (numpad 1)
+bpy.ops.inkshape.connect()
+live = addon.live.SESSIONS.live
+harness.check(harness.drive(live, lambda: len(cameras()) >= 1, 10), "the view's orbit is sent")
+front = cameras()[-1]
+harness.check(max(abs(a - b) for a, b in zip(front[:9], (1, 0, 0, 0, 1, 0, 0, 0, 1))) < 1e-3,
+              "Blender's front view is inkshape's drawing view: %s" % (front[:9],))
+turn_view((math.pi / 2, 0, math.pi / 2))  # right (numpad 3)
+harness.check(harness.drive(live, lambda: len(cameras()) >= 2, 10), "an orbit sends the new view")
+right = cameras()[-1]
+harness.check(max(abs(a - b) for a, b in zip(right[:9], (0, 0, -1, 0, 1, 0, 1, 0, 0))) < 1e-3,
+              "its right view is a quarter turn about y: %s" % (right[:9],))
+harness.drive(live, lambda: False, timeout=0.2)
+harness.check(len(cameras()) == 2, "an unchanged view is not sent again")
 bpy.ops.inkshape.disconnect()
 harness.check(addon.live.SESSIONS.live is None and not bpy.app.timers.is_registered(addon.live.SESSIONS.timer),
               "disconnect stops the timer")
