@@ -144,39 +144,40 @@ add_test(NAME device_proto.freestanding
           -P ${CMAKE_CURRENT_SOURCE_DIR}/device_proto/freestanding_check.cmake)
 
 inkshape_test(host_tests
-  host/report_descriptor_test.cpp
-  host/pen_layout_test.cpp
-  host/report_decoder_test.cpp
-  host/normalizer_test.cpp
-  host/stroke_builder_test.cpp
-  host/quirks_test.cpp
-  host/quirk_values_test.cpp
-  host/proximity_tracker_test.cpp
-  host/device_access_test.cpp
-  host/scene_writer_test.cpp
-  host/daemon_test.cpp
-  host/contour_overlay_test.cpp
-  host/curve_overlay_test.cpp
-  host/curve_pen_test.cpp
-  host/serial_port_test.cpp
-  host/serial_pen_source_test.cpp
-  host/uclogic_params_test.cpp
-  host/hid_pen_source_test.cpp
-  host/mesh_server_test.cpp
-  host/pen_gestures_test.cpp
-  host/multi_pen_source_test.cpp
-  host/hid_recording_test.cpp
-  host/usbhid_dump_test.cpp
-  host/evdev_device_test.cpp
-  host/evdev_pen_state_test.cpp
-  host/evdev_reports_test.cpp
-  host/evdev_recording_test.cpp
-  host/evdev_nodes_test.cpp
-  host/evdev_node_test.cpp
-  host/evdev_pen_source_test.cpp
-  host/tablet_nodes_test.cpp
-  host/trace_pen_source_test.cpp)
-target_link_libraries(host_tests PRIVATE inkshape::host inkshape::host_hid inkshape::daemon inkshape::replay inkshape::core inkshape::device_proto)
+  host/hid/report_descriptor_test.cpp
+  host/hid/pen_layout_test.cpp
+  host/hid/report_decoder_test.cpp
+  host/pen/normalizer_test.cpp
+  host/pen/stroke_builder_test.cpp
+  host/pen/quirks_test.cpp
+  host/pen/quirk_values_test.cpp
+  host/pen/proximity_tracker_test.cpp
+  host/pen/device_access_test.cpp
+  host/daemon/scene_writer_test.cpp
+  host/daemon/daemon_test.cpp
+  host/daemon/contour_overlay_test.cpp
+  host/daemon/curve_overlay_test.cpp
+  host/daemon/curve_pen_test.cpp
+  host/serial/serial_port_test.cpp
+  host/serial/serial_pen_source_test.cpp
+  host/hid/uclogic_params_test.cpp
+  host/hidapi/uclogic_init_test.cpp
+  host/hidapi/hid_pen_source_test.cpp
+  host/daemon/mesh_server_test.cpp
+  host/pen/pen_gestures_test.cpp
+  host/pen/multi_pen_source_test.cpp
+  host/recordings/hid_recording_test.cpp
+  host/recordings/usbhid_dump_test.cpp
+  host/evdev/evdev_device_test.cpp
+  host/evdev/evdev_pen_state_test.cpp
+  host/evdev/evdev_reports_test.cpp
+  host/recordings/evdev_recording_test.cpp
+  host/evdev/evdev_nodes_test.cpp
+  host/evdev/evdev_node_test.cpp
+  host/evdev/evdev_pen_source_test.cpp
+  host/pen/tablet_nodes_test.cpp
+  host/recordings/trace_pen_source_test.cpp)
+target_link_libraries(host_tests PRIVATE inkshape::host inkshape::host_hidapi inkshape::daemon inkshape::replay inkshape::core inkshape::device_proto)
 
 inkshape_test(util_tests util/text_file_test.cpp util/config_lines_test.cpp)
 target_link_libraries(util_tests PRIVATE inkshape::util)
@@ -195,8 +196,8 @@ inkshape_test(cusp_table_tests
 target_link_libraries(cusp_table_tests PRIVATE inkshape::cusp_table)
 target_include_directories(core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/core)
 target_include_directories(device_proto_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-# quirk_values_test.cpp tests a private header of host/src.
-target_include_directories(host_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/core ${PROJECT_SOURCE_DIR}/host/src)
+# quirk_values_test.cpp tests a private header of host/pen/src.
+target_include_directories(host_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/core ${PROJECT_SOURCE_DIR}/host/pen/src)
 # The daemon's exported sessions are replayed by the inkshape command, as a user would.
 target_compile_definitions(host_tests PRIVATE INKSHAPE_CLI="$<TARGET_FILE:inkshape>")
 add_dependencies(host_tests inkshape)

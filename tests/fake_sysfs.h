@@ -5,7 +5,7 @@
 #include <string>
 #include <unistd.h>
 
-#include "inkshape/host/evdev_nodes.h"
+#include "inkshape/host/evdev/evdev_nodes.h"
 
 namespace inkshape::test {
 

@@ -13,7 +13,7 @@
 
 #include "inkshape/core/sketch/stroke.h"
 #include "inkshape/device_proto/pen_script.h"
-#include "inkshape/host/stroke_builder.h"
+#include "inkshape/host/pen/stroke_builder.h"
 
 namespace inkshape::test {
 

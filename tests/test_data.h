@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "inkshape/host/report_descriptor.h"
+#include "inkshape/host/hid/report_descriptor.h"
 #include "inkshape/util/text_file.h"
 
 namespace inkshape::test {

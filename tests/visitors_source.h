@@ -5,8 +5,8 @@
 #include <thread>
 #include <vector>
 
-#include "inkshape/host/pen_source.h"
-#include "inkshape/host/recording.h"
+#include "inkshape/host/pen/pen_source.h"
+#include "inkshape/host/recordings/recording.h"
 
 namespace inkshape::test {
 

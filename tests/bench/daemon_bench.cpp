@@ -34,9 +34,9 @@
 #include "inkshape/core/completion/figural_completion.h"
 #include "inkshape/core/contour/control_points.h"
 #include "inkshape/core/io/sketch_json.h"
-#include "inkshape/host/daemon.h"
-#include "inkshape/host/recording.h"
-#include "inkshape/host/serial_pen_source.h"
+#include "inkshape/host/daemon/daemon.h"
+#include "inkshape/host/recordings/recording.h"
+#include "inkshape/host/serial/serial_pen_source.h"
 #include "inkshape/protocol/protocol.h"
 #include "inkshape/replay/synth.h"
 

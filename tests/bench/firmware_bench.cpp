@@ -11,7 +11,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "inkshape/host/serial_pen_source.h"
+#include "inkshape/host/serial/serial_pen_source.h"
 
 #include "qemu_tablet.h"
 

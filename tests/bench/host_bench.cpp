@@ -3,8 +3,8 @@
 #include <benchmark/benchmark.h>
 
 #include "inkshape/core/sketch/sketch.h"
-#include "inkshape/host/pen_pipeline.h"
-#include "inkshape/host/recording.h"
+#include "inkshape/host/pen/pen_pipeline.h"
+#include "inkshape/host/recordings/recording.h"
 #include "inkshape/replay/synth.h"
 
 namespace {

@@ -13,8 +13,8 @@
 #include <thread>
 #include <unistd.h>
 
-#include "inkshape/host/daemon.h"
-#include "inkshape/host/recording.h"
+#include "inkshape/host/daemon/daemon.h"
+#include "inkshape/host/recordings/recording.h"
 #include "inkshape/replay/synth.h"
 
 #include "visitors_source.h"

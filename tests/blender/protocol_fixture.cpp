@@ -11,7 +11,7 @@
 #include "inkshape/core/blobs/blob.h"
 #include "inkshape/core/io/sketch_json.h"
 #include "inkshape/core/scene/blob_parts.h"
-#include "inkshape/host/scene_frames.h"
+#include "inkshape/host/daemon/scene_frames.h"
 #include "inkshape/protocol/protocol.h"
 
 namespace {

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "inkshape/device_proto/report_descriptor.h"
-#include "inkshape/host/pen_layout.h"
+#include "inkshape/host/hid/pen_layout.h"
 
 namespace inkshape::device_proto {
 namespace {

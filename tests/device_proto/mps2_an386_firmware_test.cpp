@@ -12,10 +12,10 @@
 
 #include "inkshape/device_proto/pen_script.h"
 #include "inkshape/device_proto/report_descriptor.h"
-#include "inkshape/host/daemon.h"
-#include "inkshape/host/pen_pipeline.h"
-#include "inkshape/host/recording.h"
-#include "inkshape/host/serial_pen_source.h"
+#include "inkshape/host/daemon/daemon.h"
+#include "inkshape/host/pen/pen_pipeline.h"
+#include "inkshape/host/recordings/recording.h"
+#include "inkshape/host/serial/serial_pen_source.h"
 #include "inkshape/util/text_file.h"
 
 #include "link_proxy.h"

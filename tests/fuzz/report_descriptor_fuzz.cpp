@@ -8,8 +8,8 @@
 #include <span>
 #include <vector>
 
-#include "inkshape/host/pen_pipeline.h"
-#include "inkshape/host/report_descriptor.h"
+#include "inkshape/host/pen/pen_pipeline.h"
+#include "inkshape/host/hid/report_descriptor.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 2) return 0;

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <string_view>
 
-#include "inkshape/host/recording.h"
+#include "inkshape/host/recordings/recording.h"
 #include "inkshape/replay/trace_decode.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -7,7 +7,7 @@
 
 #include "inkshape/core/io/sketch_json.h"
 #include "inkshape/core/sketch/errors.h"
-#include "inkshape/host/pen_pipeline.h"
+#include "inkshape/host/pen/pen_pipeline.h"
 #include "inkshape/replay/trace_decode.h"
 
 #include "test_data.h"

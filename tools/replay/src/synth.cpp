@@ -6,7 +6,7 @@
 #include "inkshape/core/sketch/errors.h"
 #include "inkshape/device_proto/firmware.h"
 #include "inkshape/device_proto/report_descriptor.h"
-#include "inkshape/host/canvas_mapping.h"
+#include "inkshape/host/pen/canvas_mapping.h"
 
 namespace inkshape::replay {
 namespace dp = inkshape::device_proto;

@@ -3,7 +3,7 @@
 #include <vector>
 
 #include "inkshape/core/sketch/sketch.h"
-#include "inkshape/host/recording.h"
+#include "inkshape/host/recordings/recording.h"
 
 namespace inkshape::replay {
 

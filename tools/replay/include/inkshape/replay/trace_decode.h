@@ -5,10 +5,10 @@
 #include <vector>
 
 #include "inkshape/core/sketch/sketch.h"
-#include "inkshape/host/device_info.h"
-#include "inkshape/host/pen_pipeline.h"
-#include "inkshape/host/quirks.h"
-#include "inkshape/host/recording.h"
+#include "inkshape/host/pen/device_info.h"
+#include "inkshape/host/pen/pen_pipeline.h"
+#include "inkshape/host/pen/quirks.h"
+#include "inkshape/host/recordings/recording.h"
 
 namespace inkshape::replay {
 

@@ -1,0 +1,78 @@
+#include "inkshape/host/daemon/scene_frames.h"
+
+#include <cstring>
+
+#include "inkshape/core/io/scene_export.h"
+
+namespace inkshape::host {
+
+protocol::MeshFrame mesh_frame(const core::Scene& scene, core::PartId id) {
+  return mesh_frame(scene, id, scene.part(id).mesh());
+}
+
+protocol::MeshFrame mesh_frame(const core::Scene& scene, core::PartId id, const core::Mesh& mesh) {
+  const core::Part& p = scene.part(id);
+  protocol::MeshFrame f;
+  f.part = id;
+  f.parent = p.parent;
+  const Eigen::Matrix4d m = scene.world_transform(id).matrix();
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) f.transform[static_cast<std::size_t>(c * 4 + r)] = static_cast<float>(m(r, c));
+  f.positions.reserve(3 * mesh.positions.size());
+  for (const Eigen::Vector3d& v : mesh.positions)
+    for (int k = 0; k < 3; ++k) f.positions.push_back(static_cast<float>(v[k]));
+  f.normals.reserve(3 * mesh.normals.size());
+  for (const Eigen::Vector3d& v : mesh.normals)
+    for (int k = 0; k < 3; ++k) f.normals.push_back(static_cast<float>(v[k]));
+  f.indices.reserve(3 * mesh.triangles.size());
+  for (const auto& t : mesh.triangles) f.indices.insert(f.indices.end(), t.begin(), t.end());
+  return f;
+}
+
+protocol::PartInfo part_info(const core::Scene& scene, core::PartId id) {
+  return {id, core::export_name(scene.part(id)), protocol::part_colour(id)};
+}
+
+namespace {
+
+// FNV-1a over the transform and the mesh's data: any change to what a viewer shows changes it.
+std::uint64_t fingerprint(const core::Scene& scene, core::PartId id) {
+  std::uint64_t h = 1469598103934665603ULL;
+  auto mix = [&](const void* data, std::size_t n) {
+    const auto* b = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 1099511628211ULL;
+  };
+  const Eigen::Matrix4d m = scene.world_transform(id).matrix();
+  mix(m.data(), sizeof(double) * 16);
+  const core::Part& p = scene.part(id);
+  mix(&p.parent, sizeof p.parent);
+  if (!p.mesh().positions.empty()) mix(p.mesh().positions.data(), sizeof(Eigen::Vector3d) * p.mesh().positions.size());
+  if (!p.mesh().triangles.empty())
+    mix(p.mesh().triangles.data(), sizeof(p.mesh().triangles[0]) * p.mesh().triangles.size());
+  return h;
+}
+
+}  // namespace
+
+SceneChanges scene_changes(const core::Scene& scene, std::map<core::PartId, std::uint64_t>& published) {
+  SceneChanges out;
+  for (auto it = published.begin(); it != published.end();) {
+    if (!scene.contains(it->first)) {
+      out.removed.push_back(it->first);
+      it = published.erase(it);
+    } else {
+      ++it;
+    }
+  }
+  for (core::PartId id : scene.ids()) {
+    const std::uint64_t f = fingerprint(scene, id);
+    auto it = published.find(id);
+    if (it == published.end() || it->second != f) {
+      out.changed.push_back(id);
+      published[id] = f;
+    }
+  }
+  return out;
+}
+
+}  // namespace inkshape::host
