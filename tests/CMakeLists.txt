@@ -110,6 +110,31 @@ inkshape_layering_case(completion_includes_geometry completion pass none)
 inkshape_layering_case(curves_includes_implicit curves fail inkshape/core/implicit/variational_implicit.h)
 inkshape_layering_case(curves_includes_contour curves fail inkshape/core/contour/contour_surface.h)
 
+# The host's dependency rule (host/CMakeLists.txt): an include across it does not compile.
+function(inkshape_host_layering_case name target expect header)
+  add_library(layering_host_${name} OBJECT EXCLUDE_FROM_ALL host/layering/${name}.cpp)
+  target_link_libraries(layering_host_${name} PRIVATE ${target})
+  add_test(NAME host.layering.${name}
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DTARGET=layering_host_${name} -DEXPECT=${expect}
+            -DHEADER=${header} -P ${CMAKE_CURRENT_SOURCE_DIR}/core/layering/layering.cmake)
+  set_tests_properties(host.layering.${name} PROPERTIES RESOURCE_LOCK build_tree)
+endfunction()
+inkshape_host_layering_case(hid_includes_pen inkshape::host_hid fail inkshape/host/pen/normalizer.h)
+inkshape_host_layering_case(pen_includes_evdev inkshape::host_pen fail inkshape/host/evdev/evdev_pen_source.h)
+inkshape_host_layering_case(pen_includes_recordings inkshape::host_pen fail inkshape/host/recordings/recording.h)
+inkshape_host_layering_case(pen_includes_daemon inkshape::host_pen fail inkshape/host/daemon/daemon.h)
+inkshape_host_layering_case(pen_includes_hidapi_h inkshape::host_pen fail hidapi.h)
+inkshape_host_layering_case(evdev_includes_serial inkshape::host_evdev fail inkshape/host/serial/serial_port.h)
+inkshape_host_layering_case(evdev_includes_hidapi inkshape::host_evdev fail inkshape/host/hidapi/hid_pen_source.h)
+inkshape_host_layering_case(evdev_includes_recordings inkshape::host_evdev fail inkshape/host/recordings/evdev_recording.h)
+inkshape_host_layering_case(serial_includes_evdev inkshape::host_serial fail inkshape/host/evdev/evdev_device.h)
+inkshape_host_layering_case(hidapi_includes_evdev inkshape::host_hidapi fail inkshape/host/evdev/evdev_node.h)
+inkshape_host_layering_case(hidapi_includes_serial inkshape::host_hidapi fail inkshape/host/serial/serial_pen_source.h)
+inkshape_host_layering_case(recordings_includes_hidapi inkshape::host_recordings fail inkshape/host/hidapi/hid_pen_source.h)
+inkshape_host_layering_case(recordings_includes_serial inkshape::host_recordings fail inkshape/host/serial/serial_port.h)
+inkshape_host_layering_case(recordings_includes_evdev inkshape::host_recordings pass none)
+inkshape_host_layering_case(daemon_includes_pen inkshape::daemon pass none)
+
 inkshape_test(device_proto_tests
   device_proto/firmware_test.cpp
   device_proto/pen_script_test.cpp

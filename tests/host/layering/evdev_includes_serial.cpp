@@ -1,0 +1,2 @@
+// Must not compile: sources never see each other.
+#include "inkshape/host/serial/serial_port.h"

@@ -1,0 +1,2 @@
+// Must not compile: only the hidapi source includes hidapi.h.
+#include "hidapi.h"

@@ -1,0 +1,2 @@
+// Must not compile: the pen path does not know the trace formats.
+#include "inkshape/host/recordings/recording.h"
