@@ -2,6 +2,12 @@
 # daemon itself, inkshaped, which opens every kind of source.
 add_library(inkshape_daemon
   src/daemon.cpp
+  src/pen_input.cpp
+  src/mode_tool.cpp
+  src/blob_tool.cpp
+  src/contour_tool.cpp
+  src/curve_tool.cpp
+  src/kiosk_reset.cpp
   src/contour_overlay.cpp
   src/curve_overlay.cpp
   src/curve_pen.cpp
