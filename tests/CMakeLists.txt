@@ -180,6 +180,11 @@ inkshape_test(host_tests
   host/pen/device_access_test.cpp
   host/daemon/scene_writer_test.cpp
   host/daemon/daemon_test.cpp
+  host/daemon/mode_tool_test.cpp
+  host/daemon/blob_tool_test.cpp
+  host/daemon/contour_tool_test.cpp
+  host/daemon/curve_tool_test.cpp
+  host/daemon/kiosk_reset_test.cpp
   host/daemon/contour_overlay_test.cpp
   host/daemon/curve_overlay_test.cpp
   host/daemon/curve_pen_test.cpp

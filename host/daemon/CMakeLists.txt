@@ -2,6 +2,7 @@
 # daemon itself, inkshaped, which opens every kind of source.
 add_library(inkshape_daemon
   src/daemon.cpp
+  src/daemon_setup.cpp
   src/pen_input.cpp
   src/mode_tool.cpp
   src/blob_tool.cpp

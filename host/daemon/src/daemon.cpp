@@ -1,16 +1,12 @@
 #include "inkshape/host/daemon/daemon.h"
 
-#include <algorithm>
-#include <cstdio>
-#include <filesystem>
 #include <thread>
-
-#include <Eigen/SVD>
 
 #include "inkshape/core/scene/session.h"
 #include "inkshape/host/daemon/blob_tool.h"
 #include "inkshape/host/daemon/contour_tool.h"
 #include "inkshape/host/daemon/curve_tool.h"
+#include "inkshape/host/daemon/daemon_setup.h"
 #include "inkshape/host/daemon/kiosk_reset.h"
 #include "inkshape/host/daemon/pen_input.h"
 #include "inkshape/host/daemon/scene_frames.h"
@@ -33,44 +29,24 @@ struct Daemon::Impl final : ToolContext {
         kiosk_({o_.idle_reset_s, o_.archive_keep, o_.export_dir}) {}
 
   Expected<void> start(std::unique_ptr<PenSource> source) {
-    int w = 0, h = 0;
-    if (std::sscanf(o_.canvas.c_str(), "%dx%d", &w, &h) != 2 || w < 16 || h < 16)
-      return make_error("--canvas needs WxH");
-    session_options_.canvas = {w, h};
-    session_options_.blobs.inflation.pressure_depth = o_.pressure_depth;
+    auto setup = daemon_setup(o_);
+    if (!setup) return setup.error();
+    session_options_ = setup->session;
+    tick_ = setup->tick;
     session_ = std::make_unique<core::Session>(session_options_);
-    auto b = parse_button_action(o_.barrel), sb = parse_button_action(o_.secondary_barrel);
-    if (!b || !sb)
-      return make_error("button actions are none, drag, undo, redo, next_mode, complete or next_alternative");
-    const std::optional<core::Mode> mode = core::parse_mode(o_.mode);
-    if (!mode) return make_error("--mode is blobs, contour or curves");
-    if (*mode != core::Mode::blobs) session_->apply(core::op::ModeOp{*mode});
-    auto quirks = load_quirks_dir(o_.quirks_dir.empty() ? default_quirks_dir() : o_.quirks_dir);
-    if (!quirks) return quirks.error();
+    if (setup->mode != core::Mode::blobs) session_->apply(core::op::ModeOp{setup->mode});
     if (!source) return make_error("no pen source");
-    if (!o_.export_dir.empty()) {
-      std::error_code ec;
-      std::filesystem::create_directories(o_.export_dir, ec);
-      if (ec) return make_error("cannot create export folder " + o_.export_dir + ": " + ec.message());
-    }
     MeshServerOptions mo;
     mo.socket_path = o_.socket;
     mo.on_command = [this] { queue_.poke(); };
     auto server = MeshServer::start(mo, [this](LogLevel l, const std::string& m) { log_(l, m); });
     if (!server) return server.error();
     server_ = std::move(*server);
-    NormalizerConfig normalizer;
-    normalizer.canvas = {w, h};
-    normalizer.active_area = o_.active_area;
-    normalizer.curve = o_.pressure_curve;
-    GestureConfig gestures;
-    gestures.barrel = *b;
-    gestures.secondary_barrel = *sb;
     PenInput::Sinks sinks{[this](Gesture g) { queue_.push({Work::Kind::gesture, std::move(g)}); },
                           [this] { queue_.push({Work::Kind::input_ended, {}}); },
                           [this](protocol::Ink i) { server_->publish(std::move(i)); }, log_};
-    pen_ = std::make_unique<PenInput>(std::move(source), std::move(*quirks), normalizer, GestureMapper(gestures),
-                                      std::move(sinks));
+    pen_ = std::make_unique<PenInput>(std::move(source), std::move(setup->quirks), setup->normalizer,
+                                      GestureMapper(setup->gestures), std::move(sinks));
     log_(LogLevel::info, "serving on " + o_.socket);
     status("ready");
     model_ = std::thread([this] { model_loop(); });
@@ -142,17 +118,10 @@ struct Daemon::Impl final : ToolContext {
 
   void log(LogLevel level, const std::string& text) override { log_(level, text); }
 
-  // Routing.
-  std::array<ModeTool*, 3> tools() { return {&blobs_, &contour_, &curves_}; }
-
-  ModeTool& tool() {
-    switch (session_->mode()) {
-      case core::Mode::contour: return contour_;
-      case core::Mode::curves: return curves_;
-      case core::Mode::blobs: break;
-    }
-    return blobs_;
-  }
+  // Routing: the tools in core::Mode's order, and the one of the mode.
+  static_assert(static_cast<int>(core::Mode::contour) == 0 && static_cast<int>(core::Mode::curves) == 2);
+  std::array<ModeTool*, 3> tools() { return {&contour_, &blobs_, &curves_}; }
+  ModeTool& tool() { return *tools().at(static_cast<std::size_t>(session_->mode())); }
 
   /// The overlay viewers see: curves mode's own, else the contour surfaces' (handles show in blobs
   /// mode too).
@@ -168,7 +137,7 @@ struct Daemon::Impl final : ToolContext {
     else if (std::holds_alternative<gesture::Redo>(g))
       apply(core::op::Redo{});
     else if (std::holds_alternative<gesture::NextMode>(g))
-      switch_mode(next_mode());
+      switch_mode(next_mode(session_->mode()));
     else if (std::holds_alternative<gesture::NextAlternative>(g))
       contour_.choose_alternative("next");
     else if (std::holds_alternative<gesture::DragCancelled>(g) && contour_.dragging())
@@ -192,16 +161,14 @@ struct Daemon::Impl final : ToolContext {
 
   void handle_command(const protocol::Command& c) {
     using K = protocol::Command::Kind;
-    if (c.kind == K::undo) {
-      apply(core::op::Undo{});
-    } else if (c.kind == K::redo) {
-      apply(core::op::Redo{});
+    if (c.kind == K::undo || c.kind == K::redo) {
+      c.kind == K::undo ? apply(core::op::Undo{}) : apply(core::op::Redo{});
     } else if (c.kind == K::export_scene) {
       export_scene(c.argument);
     } else if (c.kind == K::complete) {
       tool().complete_command();
     } else if (c.kind == K::mode) {
-      const std::optional<core::Mode> m = c.argument == "next" ? next_mode() : core::parse_mode(c.argument);
+      const std::optional<core::Mode> m = c.argument == "next" ? next_mode(session_->mode()) : core::parse_mode(c.argument);
       if (m)
         switch_mode(*m);
       else
@@ -215,27 +182,10 @@ struct Daemon::Impl final : ToolContext {
   /// the session (a `view` operation) with the first stroke drawn in it, so an orbit alone adds
   /// nothing to undo; curves mode's overlay follows it at once (the epipolar lines, seed §5.1.1).
   void viewer_camera(const protocol::ViewCamera& c) {
-    Eigen::Matrix3d r;
-    for (int i = 0; i < 9; ++i) r(i / 3, i % 3) = c.rotation[static_cast<std::size_t>(i)];
-    const Eigen::JacobiSVD<Eigen::Matrix3d> svd(r, Eigen::ComputeFullU | Eigen::ComputeFullV);
-    const Eigen::Matrix3d nearest = svd.matrixU() * svd.matrixV().transpose();  // floats to a rotation
-    if (!((r - nearest).norm() < 1e-3) || nearest.determinant() < 0) return status("camera ignored: its rotation is not a rotation");
-    core::Camera camera = session_->camera();
-    camera.view.rotation = nearest;
-    camera.projection = c.projection == protocol::ViewCamera::Projection::perspective ? core::Projection::perspective
-                                                                                      : core::Projection::orthographic;
-    camera.eye_distance = c.eye_distance;
-    camera_ = camera;
-  }
-
-  /// What the next_mode button and the viewer's `mode next` switch to: blobs, contour, curves, blobs.
-  core::Mode next_mode() const {
-    switch (session_->mode()) {
-      case core::Mode::blobs: return core::Mode::contour;
-      case core::Mode::contour: return core::Mode::curves;
-      case core::Mode::curves: break;
-    }
-    return core::Mode::blobs;
+    if (auto camera = camera_from_frame(c, session_->camera()))
+      camera_ = *camera;
+    else
+      status("camera ignored: its rotation is not a rotation");
   }
 
   void switch_mode(core::Mode m) {
@@ -294,10 +244,7 @@ struct Daemon::Impl final : ToolContext {
 
   void model_loop() {
     std::optional<Work> w;
-    long tick_ms = o_.idle_reset_s > 0 ? std::clamp(static_cast<long>(o_.idle_reset_s * 250), 50L, 1000L) : 60'000L;
-    if (o_.complete_after_s > 0)
-      tick_ms = std::min(tick_ms, std::clamp(static_cast<long>(o_.complete_after_s * 250), 20L, 1000L));
-    while (queue_.pop(w, stop_, std::chrono::milliseconds(tick_ms))) {
+    while (queue_.pop(w, stop_, tick_)) {
       if (!w) {
         tick();
         continue;
@@ -324,6 +271,7 @@ struct Daemon::Impl final : ToolContext {
   LogSink log_;
   std::unique_ptr<core::Session> session_;
   core::SessionOptions session_options_;
+  std::chrono::milliseconds tick_{60'000};
   std::unique_ptr<MeshServer> server_;
   std::unique_ptr<PenInput> pen_;
   std::map<core::PartId, std::uint64_t> published_;

@@ -4,6 +4,15 @@
 
 namespace inkshape::host {
 
+core::Mode next_mode(core::Mode mode) {
+  switch (mode) {
+    case core::Mode::blobs: return core::Mode::contour;
+    case core::Mode::contour: return core::Mode::curves;
+    case core::Mode::curves: break;
+  }
+  return core::Mode::blobs;
+}
+
 void ModeTool::gesture(const Gesture& g) {
   if (const auto* e = std::get_if<gesture::Erase>(&g))
     erase(*e);

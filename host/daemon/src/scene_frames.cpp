@@ -2,6 +2,8 @@
 
 #include <cstring>
 
+#include <Eigen/SVD>
+
 #include "inkshape/core/io/scene_export.h"
 
 namespace inkshape::host {
@@ -31,6 +33,20 @@ protocol::MeshFrame mesh_frame(const core::Scene& scene, core::PartId id, const 
 
 protocol::PartInfo part_info(const core::Scene& scene, core::PartId id) {
   return {id, core::export_name(scene.part(id)), protocol::part_colour(id)};
+}
+
+std::optional<core::Camera> camera_from_frame(const protocol::ViewCamera& c, const core::Camera& base) {
+  Eigen::Matrix3d r;
+  for (int i = 0; i < 9; ++i) r(i / 3, i % 3) = c.rotation[static_cast<std::size_t>(i)];
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(r, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Eigen::Matrix3d nearest = svd.matrixU() * svd.matrixV().transpose();
+  if (!((r - nearest).norm() < 1e-3) || nearest.determinant() < 0) return std::nullopt;
+  core::Camera camera = base;
+  camera.view.rotation = nearest;
+  camera.projection = c.projection == protocol::ViewCamera::Projection::perspective ? core::Projection::perspective
+                                                                                    : core::Projection::orthographic;
+  camera.eye_distance = c.eye_distance;
+  return camera;
 }
 
 namespace {

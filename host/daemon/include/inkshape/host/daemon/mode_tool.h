@@ -12,6 +12,9 @@ namespace inkshape::host {
 
 class ModeTool;
 
+/// What the next_mode button and the viewer's `mode next` switch to: blobs, contour, curves, blobs.
+core::Mode next_mode(core::Mode mode);
+
 /// What a mode's tool may ask of the daemon: the session, its operations (logged, and what they
 /// say shown), the status line, overlays and previews to the viewers, and the camera the user sees.
 /// The daemon implements it; tests implement it without threads or sockets.

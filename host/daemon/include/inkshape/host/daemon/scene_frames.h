@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 
 #include "inkshape/core/scene/scene.h"
 #include "inkshape/protocol/protocol.h"
@@ -15,6 +16,10 @@ protocol::MeshFrame mesh_frame(const core::Scene& scene, core::PartId id, const 
 
 /// A part's name as the exports write it and its colour, for viewers of protocol version 5.
 protocol::PartInfo part_info(const core::Scene& scene, core::PartId id);
+
+/// The viewer's camera frame (protocol version 4) as the session's camera, on `base`'s other
+/// settings: its floats snapped to the nearest rotation; nothing when they are not one (to 1e-3).
+std::optional<core::Camera> camera_from_frame(const protocol::ViewCamera& frame, const core::Camera& base);
 
 /// What changed between two publications of a scene: parts to (re)send and parts removed.
 /// `published` maps each part to a fingerprint of what was last sent and is updated.
