@@ -185,6 +185,8 @@ inkshape_test(host_tests
   host/daemon/contour_tool_test.cpp
   host/daemon/curve_tool_test.cpp
   host/daemon/kiosk_reset_test.cpp
+  host/daemon/pen_input_test.cpp
+  host/daemon/daemon_setup_test.cpp
   host/daemon/contour_overlay_test.cpp
   host/daemon/curve_overlay_test.cpp
   host/daemon/curve_pen_test.cpp
