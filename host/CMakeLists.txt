@@ -1,11 +1,13 @@
 # The host side, one static library per role (docs/architecture.md, "Host"). Each folder sees only
 # its own headers and those of the folders it links, so an include across the rule fails to
 # compile (tests/host/layering):
-#   hid <- pen <- {hidapi | evdev | serial} ; evdev <- recordings ; all of them <- daemon
+#   hid <- pen <- {hidapi | evdev | serial} ; evdev <- recordings ; {hidapi, evdev, serial} <- tablets ;
+#   all of them <- daemon
 # hid/ is the HID report language every source speaks (descriptors, layouts, decoded reports);
 # pen/ is the source-independent pen path; hidapi/, evdev/ and serial/ are the sources, which
 # never see each other; recordings/ reads and writes traces (evemu and evdev-dump ones through
-# evdev's own translation); daemon/ is the modelling daemon and its viewers.
+# evdev's own translation); tablets/ opens a tablet by the kind of its path; daemon/ is the
+# modelling daemon and its viewers.
 # inkshape::host is the pen path with every source but the hidapi device (for tools and tests).
 
 # inkshape_host_folder(NAME SOURCES ... [PUBLIC targets...] [PRIVATE targets...])
@@ -26,6 +28,7 @@ add_subdirectory(hidapi)
 add_subdirectory(evdev)
 add_subdirectory(serial)
 add_subdirectory(recordings)
+add_subdirectory(tablets)
 add_subdirectory(daemon)
 
 add_library(inkshape_host INTERFACE)

@@ -134,6 +134,8 @@ inkshape_host_layering_case(recordings_includes_hidapi inkshape::host_recordings
 inkshape_host_layering_case(recordings_includes_serial inkshape::host_recordings fail inkshape/host/serial/serial_port.h)
 inkshape_host_layering_case(recordings_includes_evdev inkshape::host_recordings pass none)
 inkshape_host_layering_case(daemon_includes_pen inkshape::daemon pass none)
+inkshape_host_layering_case(tablets_includes_recordings inkshape::host_tablets fail inkshape/host/recordings/recording.h)
+inkshape_host_layering_case(tablets_includes_daemon inkshape::host_tablets fail inkshape/host/daemon/daemon.h)
 
 inkshape_test(device_proto_tests
   device_proto/firmware_test.cpp
@@ -208,8 +210,9 @@ inkshape_test(host_tests
   host/evdev/evdev_node_test.cpp
   host/evdev/evdev_pen_source_test.cpp
   host/pen/tablet_nodes_test.cpp
-  host/recordings/trace_pen_source_test.cpp)
-target_link_libraries(host_tests PRIVATE inkshape::host inkshape::host_hidapi inkshape::daemon inkshape::replay inkshape::core inkshape::device_proto)
+  host/recordings/trace_pen_source_test.cpp
+  host/tablets/open_tablet_test.cpp)
+target_link_libraries(host_tests PRIVATE inkshape::host inkshape::host_hidapi inkshape::host_tablets inkshape::daemon inkshape::replay inkshape::core inkshape::device_proto)
 
 inkshape_test(util_tests util/text_file_test.cpp util/config_lines_test.cpp)
 target_link_libraries(util_tests PRIVATE inkshape::util)

@@ -21,6 +21,6 @@ target_link_libraries(inkshape_daemon PUBLIC inkshape::host_pen inkshape::protoc
   PRIVATE inkshape::core inkshape_warnings)
 
 add_executable(inkshaped src/inkshaped.cpp)
-target_link_libraries(inkshaped PRIVATE inkshape::daemon inkshape::host inkshape::host_hidapi CLI11::CLI11
+target_link_libraries(inkshaped PRIVATE inkshape::daemon inkshape::host inkshape::host_tablets CLI11::CLI11
   inkshape_warnings)
 install(TARGETS inkshaped RUNTIME DESTINATION bin)

@@ -76,7 +76,18 @@ def scene_final():
 
 harness.check(harness.drive(live, scene_final, timeout=90), "the replay's scene arrives, every part named")
 export = os.path.join(work, "export")
-harness.check(harness.drive(live, lambda: os.path.exists(os.path.join(export, "scene.glb")), 20), "the daemon exported")
+
+
+def exported_names():
+    """The parts of the export as it is now (the daemon's writer coalesces: it may lag a change)."""
+    try:
+        return sorted(read_obj(os.path.join(export, "scene.obj")))
+    except (OSError, KeyError, TypeError):
+        return []
+
+
+harness.check(harness.drive(live, lambda: exported_names() == sorted(live_objects()), 20),
+              "the daemon exported the scene Blender shows")
 truth = read_obj(os.path.join(export, "scene.obj"))
 bpy.context.view_layer.update()  # world matrices as Blender evaluates them (the UI does it on redraw)
 objects = live_objects()

@@ -11,16 +11,10 @@
 #include <CLI/CLI.hpp>
 
 #include "inkshape/host/daemon/daemon.h"
-#include "inkshape/host/evdev/evdev_nodes.h"
-#include "inkshape/host/evdev/evdev_pen_source.h"
-#include "inkshape/host/hidapi/hid_pen_source.h"
-#include "inkshape/host/pen/multi_pen_source.h"
-#include "inkshape/host/pen/pen_pipeline.h"
 #include "inkshape/host/pen/quirks.h"
 #include "inkshape/host/recordings/recording.h"
-#include "inkshape/host/serial/serial_pen_source.h"
-#include "inkshape/host/pen/tablet_nodes.h"
 #include "inkshape/host/recordings/trace_pen_source.h"
+#include "inkshape/host/tablets/open_tablet.h"
 #include "inkshape/protocol/protocol.h"
 #include "inkshape/util/config_lines.h"
 #include "inkshape/util/text_file.h"
@@ -134,33 +128,6 @@ class Log {
   mutable std::mutex mutex_;
 };
 
-// The hidraw pen nodes, each marked with whether its reports decode (its descriptor or a quirk).
-std::vector<host::TabletNode> hidraw_nodes(const std::vector<host::Quirk>& quirks) {
-  std::vector<host::TabletNode> nodes;
-  auto pens = host::enumerate_pen_devices();
-  if (!pens) return nodes;
-  for (const auto& e : *pens) {
-    host::TabletNode n{e.path, e.name, e.vendor_id, e.product_id, e.interface, true};
-    if (auto bytes = host::read_sysfs_report_descriptor(e.path)) {
-      host::DeviceInfo info;
-      info.vendor_id = e.vendor_id;
-      info.product_id = e.product_id;
-      info.interface = e.interface;
-      info.report_descriptor = std::move(*bytes);
-      n.decodable = host::resolve_device(info, quirks, {}).has_value();
-    }
-    nodes.push_back(std::move(n));
-  }
-  return nodes;
-}
-
-std::vector<host::TabletNode> evdev_nodes() {
-  std::vector<host::TabletNode> nodes;
-  for (const host::EvdevDevice& d : host::enumerate_evdev_pens())
-    nodes.push_back({d.path, d.name, d.vendor_id, d.product_id, -1, true});
-  return nodes;
-}
-
 // The trace (--replay) or the tablets: a named node (hidraw or evdev), or every tablet now and as
 // they are plugged in (hidraw where its reports decode, evdev for the others; --evdev: evdev only).
 Expected<std::unique_ptr<host::PenSource>> open_source(const Options& o, const host::LogSink& log) {
@@ -175,45 +142,22 @@ Expected<std::unique_ptr<host::PenSource>> open_source(const Options& o, const h
     return std::unique_ptr<host::PenSource>(std::make_unique<host::TracePenSource>(std::move(*rec), po));
   }
   auto quirks = host::load_quirks_dir(o.quirks_dir.empty() ? host::default_quirks_dir() : o.quirks_dir);
-  std::vector<host::Quirk> q = quirks ? std::move(*quirks) : std::vector<host::Quirk>{};
-  auto open_path = [q, log](const std::string& path) -> Expected<std::unique_ptr<host::PenSource>> {
-    if (host::is_evdev_path(path)) {
-      host::EvdevOpenOptions eo;
-      eo.path = path;
-      auto src = host::EvdevPenSource::open(eo);
-      if (!src) return src.error();
-      return std::unique_ptr<host::PenSource>(std::move(*src));
-    }
-    host::HidOpenOptions ho;
-    ho.path = path;
-    ho.quirks = q;
-    auto src = host::HidPenSource::open(ho);
-    if (!src) return src.error();
-    if (!(*src)->init_warning().empty()) log(LogLevel::warning, (*src)->init_warning());
-    return std::unique_ptr<host::PenSource>(std::move(*src));
-  };
+  host::TabletOpenOptions to;
+  to.quirks = quirks ? std::move(*quirks) : std::vector<host::Quirk>{};
+  to.warn = [log](const std::string& m) { log(LogLevel::warning, m); };
   if (!o.serial.empty()) {
-    host::SerialOpenOptions so;
-    so.path = o.serial;
-    if (o.serial_rate_hz) so.report_rate_hz = o.serial_rate_hz;
-    auto src = host::SerialPenSource::open(so);
-    if (!src) return src.error();
-    log(LogLevel::info, "reading " + (*src)->devices().front().name + " on " + o.serial);
-    return std::unique_ptr<host::PenSource>(std::move(*src));
+    to.serial = true;
+    to.serial_rate_hz = o.serial_rate_hz;
+    auto src = host::open_tablet(o.serial, to);
+    if (src) log(LogLevel::info, "reading " + (*src)->devices().front().name + " on " + o.serial);
+    return src;
   }
-  if (!o.device.empty()) return open_path(o.device);
-  if (!o.evdev_path.empty()) return open_path(o.evdev_path);
-  host::PenBackend backend;
-  const bool evdev_only = o.evdev;
-  backend.enumerate = [q, evdev_only] {
-    return host::choose_tablet_nodes(evdev_only ? std::vector<host::TabletNode>{} : hidraw_nodes(q), evdev_nodes());
-  };
-  backend.open = open_path;
-  auto multi = std::make_unique<host::MultiPenSource>(backend);
-  log(LogLevel::info, evdev_only ? "reading every pen tablet through evdev; tablets plugged in later are picked up"
-                                 : "reading every pen tablet (hidraw, or evdev where only the kernel decodes it); "
-                                   "tablets plugged in later are picked up (or use --replay TRACE)");
-  return std::unique_ptr<host::PenSource>(std::move(multi));
+  if (!o.device.empty()) return host::open_tablet(o.device, to);
+  if (!o.evdev_path.empty()) return host::open_tablet(o.evdev_path, to);
+  log(LogLevel::info, o.evdev ? "reading every pen tablet through evdev; tablets plugged in later are picked up"
+                              : "reading every pen tablet (hidraw, or evdev where only the kernel decodes it); "
+                                "tablets plugged in later are picked up (or use --replay TRACE)");
+  return host::open_every_tablet(to, o.evdev);
 }
 
 /// Where the pen comes from: a trace, a named node, or every tablet (--evdev: through evdev).

@@ -10,11 +10,9 @@
 #include "inkshape/core/sketch/errors.h"
 #include "inkshape/host/pen/device_access.h"
 #include "inkshape/host/evdev/evdev_nodes.h"
-#include "inkshape/host/evdev/evdev_pen_source.h"
 #include "inkshape/host/hidapi/hid_pen_source.h"
 #include "inkshape/host/recordings/recording.h"
-#include "inkshape/host/serial/serial_pen_source.h"
-#include "inkshape/host/pen/tablet_nodes.h"
+#include "inkshape/host/tablets/open_tablet.h"
 #include "inkshape/replay/synth.h"
 #include "inkshape/replay/trace_decode.h"
 #include "inkshape/util/text_file.h"
@@ -347,38 +345,20 @@ struct RecordOptions {
 /// The tablet to record: a serial link's tablet, an evdev node as the digitizer it is presented
 /// as, or a hidraw node.
 Expected<std::unique_ptr<host::PenSource>> open_recorded(const RecordOptions& o) {
-  const std::string& device = o.device;
-  const std::string& vid_pid = o.vid_pid;
-  if (!o.serial.empty()) {
-    host::SerialOpenOptions so;
-    so.path = o.serial;
-    if (o.serial_rate_hz) so.report_rate_hz = o.serial_rate_hz;
-    auto src = host::SerialPenSource::open(so);
-    if (!src) return src.error();
-    return std::unique_ptr<host::PenSource>(std::move(*src));
-  }
-  if (host::is_evdev_path(device)) {
-    host::EvdevOpenOptions eo;
-    eo.path = device;
-    auto src = host::EvdevPenSource::open(eo);
-    if (!src) return src.error();
-    return std::unique_ptr<host::PenSource>(std::move(*src));
-  }
-  host::HidOpenOptions oo;
-  if (!device.empty()) oo.path = device;
-  if (!vid_pid.empty()) {
+  host::TabletOpenOptions to;
+  if (!o.vid_pid.empty()) {
     unsigned v = 0, p = 0;
-    if (std::sscanf(vid_pid.c_str(), "%x:%x", &v, &p) != 2 || v > 0xFFFF || p > 0xFFFF)
+    if (std::sscanf(o.vid_pid.c_str(), "%x:%x", &v, &p) != 2 || v > 0xFFFF || p > 0xFFFF)
       return make_error("--vid-pid needs VVVV:PPPP in hex");
-    oo.vendor_id = static_cast<std::uint16_t>(v);
-    oo.product_id = static_cast<std::uint16_t>(p);
+    to.vendor_id = static_cast<std::uint16_t>(v);
+    to.product_id = static_cast<std::uint16_t>(p);
   }
   // The bundled quirks let open() switch UC-Logic tablets to native mode, as the daemon does.
-  if (auto quirks = host::load_quirks_dir(host::default_quirks_dir())) oo.quirks = std::move(*quirks);
-  auto src = host::HidPenSource::open(oo);
-  if (!src) return src.error();
-  if (!(*src)->init_warning().empty()) std::fprintf(stderr, "warning: %s\n", (*src)->init_warning().c_str());
-  return std::unique_ptr<host::PenSource>(std::move(*src));
+  if (auto quirks = host::load_quirks_dir(host::default_quirks_dir())) to.quirks = std::move(*quirks);
+  to.warn = [](const std::string& m) { std::fprintf(stderr, "warning: %s\n", m.c_str()); };
+  to.serial = !o.serial.empty();
+  to.serial_rate_hz = o.serial_rate_hz;
+  return host::open_tablet(to.serial ? o.serial : o.device, to);
 }
 
 int cmd_record(const RecordOptions& o) {

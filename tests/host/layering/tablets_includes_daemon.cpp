@@ -1,0 +1,2 @@
+// Must not compile: opening tablets knows nothing of the daemon.
+#include "inkshape/host/daemon/daemon.h"

@@ -1,0 +1,2 @@
+// Must not compile: opening tablets knows nothing of trace formats.
+#include "inkshape/host/recordings/recording.h"
