@@ -181,13 +181,8 @@ CLI::Option* add_input_options(CLI::App& app, Options& o) {
       ->expected(0, 1);
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App app{"inkshaped: pens in, a modelling session, meshes out to viewers (Unix socket) and an export folder"};
-  Options o;
-  o.socket = protocol::default_socket_path();
-  CLI::Option* evdev_opt = add_input_options(app, o);
+/// The daemon's own options (README, inkshaped), after the input's.
+void add_daemon_options(CLI::App& app, Options& o) {
   app.add_option("--socket", o.socket, "Unix socket viewers connect to (mode 0600)")->capture_default_str();
   app.add_option("--export", o.export_dir,
                  "folder where scene.glb, scene.obj and session.json are written after each change");
@@ -220,16 +215,10 @@ int main(int argc, char** argv) {
   app.add_option("--archive-keep", o.archive_keep,
                  "archived sessions kept in the export folder; older ones are deleted")
       ->capture_default_str();
-  // The config file is read first, so that command-line options override it.
-  for (int i = 1; i + 1 < argc; ++i)
-    if (std::string(argv[i]) == "--config") {
-      if (auto r = apply_config(argv[i + 1], o); !r) {
-        std::fprintf(stderr, "inkshaped: error: %s\n", r.error().message.c_str());
-        return 2;
-      }
-    }
-  CLI11_PARSE(app, argc, argv);
-  o.evdev = evdev_opt->count() > 0;
+}
+
+/// Runs the daemon until SIGINT or SIGTERM, or the end of a --once run.
+int run(const Options& o) {
   // Signals are taken by the main thread only (sigtimedwait); a viewer that vanishes must not
   // kill us with SIGPIPE.
   sigset_t set;
@@ -261,4 +250,25 @@ int main(int argc, char** argv) {
   }
   daemon.shutdown();
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"inkshaped: pens in, a modelling session, meshes out to viewers (Unix socket) and an export folder"};
+  Options o;
+  o.socket = protocol::default_socket_path();
+  CLI::Option* evdev_opt = add_input_options(app, o);
+  add_daemon_options(app, o);
+  // The config file is read first, so that command-line options override it.
+  for (int i = 1; i + 1 < argc; ++i)
+    if (std::string(argv[i]) == "--config") {
+      if (auto r = apply_config(argv[i + 1], o); !r) {
+        std::fprintf(stderr, "inkshaped: error: %s\n", r.error().message.c_str());
+        return 2;
+      }
+    }
+  CLI11_PARSE(app, argc, argv);
+  o.evdev = evdev_opt->count() > 0;
+  return run(o);
 }

@@ -75,7 +75,26 @@ PenSample Normalizer::normalize(const DecodedPenReport& rep, double t) {
   if (!have_t_ || t > last_t_) last_t_ = t;  // traces may go back in time: time never does here
   have_t_ = true;
   s.t = last_t_;
+  place(rep, r, s);
+  // The eraser end reports its contact on Eraser (Microsoft pen protocol) or on Tip Switch.
+  const bool switch_down = rep.tip || rep.eraser;
+  if (!rep.in_range) {
+    in_range_ = false;
+    approaching_ = false;
+    contact_ = false;
+    return s;
+  }
+  if (!in_range_) approaching_ = true;  // proximity in: the next hover samples show the nib's pre-load
+  in_range_ = true;
+  double p = pressure(rep, r, switch_down);
+  update_contact(r, switch_down, p);
+  s.contact = contact_;
+  s.pressure = contact_ ? config_.curve.apply(p) : 0.0;
+  return s;
+}
 
+// Position on the canvas (axes swapped and inverted as configured), tool, buttons and tilt.
+void Normalizer::place(const DecodedPenReport& rep, const Ranges& r, PenSample& s) const {
   double u = (static_cast<double>(rep.x) - r.x_min) / r.x_span;
   double v = (static_cast<double>(rep.y) - r.y_min) / r.y_span;
   if (config_.swap_axes) std::swap(u, v);
@@ -85,7 +104,6 @@ PenSample Normalizer::normalize(const DecodedPenReport& rep, double t) {
   mapping_.to_canvas(tablet_.x + u * tablet_.width, tablet_.y + v * tablet_.height, px, py);
   s.x = std::clamp(px, 0.0, static_cast<double>(config_.canvas.width));
   s.y = std::clamp(py, 0.0, static_cast<double>(config_.canvas.height));
-
   s.in_range = rep.in_range;
   s.tool = (rep.invert || rep.eraser) ? core::Tool::eraser : core::Tool::pen;
   s.barrel = rep.barrel;
@@ -94,39 +112,32 @@ PenSample Normalizer::normalize(const DecodedPenReport& rep, double t) {
     s.tilt_x = static_cast<double>(rep.tilt_x) * r.tilt_scale_x + r.tilt_offset_x;
     s.tilt_y = static_cast<double>(rep.tilt_y) * r.tilt_scale_y + r.tilt_offset_y;
   }
-  // The eraser end reports its contact on Eraser (Microsoft pen protocol) or on Tip Switch.
-  const bool switch_down = rep.tip || rep.eraser;
+}
 
-  if (!rep.in_range) {
-    in_range_ = false;
-    approaching_ = false;
-    contact_ = false;
-    return s;
-  }
-  if (!in_range_) approaching_ = true;  // proximity in: the next hover samples show the nib's pre-load
-  in_range_ = true;
-
-  double p = 0;
-  if (r.has_pressure) {
-    const double raw = static_cast<double>(rep.pressure);
-    // Pressure offset (libinput §"tablet-pressure-offset"): the smallest pressure a hovering pen
-    // reports after proximity-in, lowered whenever a smaller one is seen; more than half the
-    // range is not an offset but a pen pressed down on arrival, and is ignored.
-    if (!offset_fixed_) {
-      const std::int64_t rel = rep.pressure - static_cast<std::int64_t>(r.p_min);
-      if (approaching_ && !switch_down) {
-        if (!offset_seen_ || rel < offset_) offset_ = rel;
-        offset_seen_ = true;
-        if (static_cast<double>(offset_) > (r.p_max - r.p_min) / 2) offset_ = 0;
-      } else if (offset_seen_ && rel < offset_) {
-        offset_ = std::max<std::int64_t>(0, rel);
-      }
+// Pressure in [0, 1] above the offset. The offset (libinput §"tablet-pressure-offset") is the
+// smallest pressure a hovering pen reports after proximity-in, lowered whenever a smaller one is
+// seen; more than half the range is not an offset but a pen pressed down on arrival, and is ignored.
+double Normalizer::pressure(const DecodedPenReport& rep, const Ranges& r, bool switch_down) {
+  if (!r.has_pressure) return 0;
+  const double raw = static_cast<double>(rep.pressure);
+  if (!offset_fixed_) {
+    const std::int64_t rel = rep.pressure - static_cast<std::int64_t>(r.p_min);
+    if (approaching_ && !switch_down) {
+      if (!offset_seen_ || rel < offset_) offset_ = rel;
+      offset_seen_ = true;
+      if (static_cast<double>(offset_) > (r.p_max - r.p_min) / 2) offset_ = 0;
+    } else if (offset_seen_ && rel < offset_) {
+      offset_ = std::max<std::int64_t>(0, rel);
     }
-    const double lo = r.p_min + static_cast<double>(offset_);
-    const double span = r.p_max - lo;
-    p = span > 0 ? std::clamp((raw - lo) / span, 0.0, 1.0) : 0.0;
   }
+  const double lo = r.p_min + static_cast<double>(offset_);
+  const double span = r.p_max - lo;
+  return span > 0 ? std::clamp((raw - lo) / span, 0.0, 1.0) : 0.0;
+}
 
+// Contact with hysteresis on the pressure (down at contact_down, up at contact_up), gated by the
+// tip switch when there is one; without pressure, the switch alone (and full pressure).
+void Normalizer::update_contact(const Ranges& r, bool switch_down, double& p) {
   if (r.has_pressure) {
     const bool switch_ok = r.has_tip ? switch_down : true;
     if (!contact_)
@@ -138,9 +149,6 @@ PenSample Normalizer::normalize(const DecodedPenReport& rep, double t) {
     p = contact_ ? 1.0 : 0.0;
   }
   if (contact_) approaching_ = false;
-  s.contact = contact_;
-  s.pressure = contact_ ? config_.curve.apply(p) : 0.0;
-  return s;
 }
 
 }  // namespace inkshape::host

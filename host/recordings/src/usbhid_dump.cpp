@@ -55,6 +55,21 @@ bool parse_header(std::string_view line, BlockHeader& h) {
   return true;
 }
 
+// One line of a block's bytes, "a1 b2 ...", onto `bytes` (a block holds at most 64 KiB).
+Expected<void> append_hex_bytes(std::string_view line, std::size_t ln, std::vector<std::uint8_t>& bytes) {
+  std::string_view rest = line;
+  while (!rest.empty()) {
+    const std::size_t sp = rest.find(' ');
+    const std::string_view tok = rest.substr(0, sp);
+    if (tok.size() != 2 || text::hex_digit(tok[0]) < 0 || text::hex_digit(tok[1]) < 0)
+      return line_error(ln, "\"" + std::string(tok) + "\" is not a hex byte");
+    bytes.push_back(static_cast<std::uint8_t>(text::hex_digit(tok[0]) << 4 | text::hex_digit(tok[1])));
+    if (bytes.size() > 65536) return line_error(ln, "usbhid-dump block is too large");
+    rest = sp == std::string_view::npos ? std::string_view{} : text::trim(rest.substr(sp));
+  }
+  return Ok{};
+}
+
 }  // namespace
 
 Expected<Recording> parse_usbhid_dump(std::string_view text) {
@@ -104,16 +119,7 @@ Expected<Recording> parse_usbhid_dump(std::string_view text) {
     if (line.front() == '#') continue;
     if (!raw.empty() && (raw.front() == ' ' || raw.front() == '\t')) {
       if (!in_block) return line_error(ln, "hex bytes outside a usbhid-dump block");
-      std::string_view rest = line;
-      while (!rest.empty()) {
-        const std::size_t sp = rest.find(' ');
-        const std::string_view tok = rest.substr(0, sp);
-        if (tok.size() != 2 || text::hex_digit(tok[0]) < 0 || text::hex_digit(tok[1]) < 0)
-          return line_error(ln, "\"" + std::string(tok) + "\" is not a hex byte");
-        bytes.push_back(static_cast<std::uint8_t>(text::hex_digit(tok[0]) << 4 | text::hex_digit(tok[1])));
-        if (bytes.size() > 65536) return line_error(ln, "usbhid-dump block is too large");
-        rest = sp == std::string_view::npos ? std::string_view{} : text::trim(rest.substr(sp));
-      }
+      if (auto r = append_hex_bytes(line, ln, bytes); !r) return r.error();
       continue;
     }
     if (auto s = flush(); !s) return s.error();

@@ -58,6 +58,9 @@ class Normalizer {
     bool has_pressure = false, has_tip = false, has_tilt = false, has_eraser = false;
     double tilt_scale_x = 1, tilt_offset_x = 0, tilt_scale_y = 1, tilt_offset_y = 0;
   };
+  void place(const DecodedPenReport& rep, const Ranges& r, PenSample& s) const;
+  double pressure(const DecodedPenReport& rep, const Ranges& r, bool switch_down);
+  void update_contact(const Ranges& r, bool switch_down, double& p);
   NormalizerConfig config_;
   std::vector<Ranges> ranges_;
   TabletArea tablet_;
