@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include "inkshape/device_proto/report_descriptor.h"
+
 #include "as_nobody.h"
 
 namespace inkshape::host {
@@ -88,6 +90,23 @@ TEST(DeviceAccess, TheUdevRuleCoversEveryQuirkVendor) {
           << e.path().filename() << ": vendor " << vendor << " has no udev rule";
     }
   }
+}
+
+// The reference tablet's serial tty (its firmware's VID:PID) is the user's, has a name that
+// survives a replug, and ModemManager keeps away from it.
+TEST(DeviceAccess, TheReferenceTabletsTtyIsTheUsersAndModemManagerKeepsAway) {
+  std::ifstream rules(udev_rules_path());
+  const std::string text((std::istreambuf_iterator<char>(rules)), {});
+  char ids[96];
+  std::snprintf(ids, sizeof ids, "SUBSYSTEM==\"tty\", ATTRS{idVendor}==\"%04x\", ATTRS{idProduct}==\"%04x\"",
+                device_proto::kVendorId, device_proto::kProductId);
+  const std::size_t at = text.find(ids);
+  ASSERT_NE(at, std::string::npos) << ids;
+  const std::string rule = text.substr(at, text.find('\n', at) - at);
+  EXPECT_NE(rule.find("TAG+=\"uaccess\""), std::string::npos);
+  EXPECT_NE(rule.find("ENV{ID_MM_DEVICE_IGNORE}=\"1\""), std::string::npos);
+  EXPECT_NE(rule.find("SYMLINK+=\"inkshape-tablet\""), std::string::npos);
+  EXPECT_LT(std::string("70-inkshape-tablets.rules"), std::string("77-mm-usb-device-blacklist.rules"));  // runs first
 }
 
 }  // namespace

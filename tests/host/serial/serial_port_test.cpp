@@ -5,8 +5,10 @@
 #include <fcntl.h>
 #include <sys/socket.h>
 #include <sys/un.h>
+#include <sys/ioctl.h>
 #include <termios.h>
 #include <unistd.h>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -46,6 +48,69 @@ TEST(SerialPort, APtyIsSetRawAndCarriesBytesBothWays) {
   EXPECT_EQ(port->read(20, none), SerialPort::Status::timeout);
   ::close(master);  // the emulator exited
   EXPECT_EQ(port->read(1000, none), SerialPort::Status::closed);
+}
+
+// A pty standing in for the tablet's tty, and its path.
+struct Pty {
+  Pty() : master(::posix_openpt(O_RDWR | O_NOCTTY)) {
+    if (master >= 0 && ::grantpt(master) == 0 && ::unlockpt(master) == 0) slave = ::ptsname(master);
+  }
+  ~Pty() {
+    if (master >= 0) ::close(master);
+  }
+  int master;
+  std::string slave;
+};
+
+// Another program left the tty with hardware and software flow control on: opened, it is raw
+// with neither, so a tablet that drives no RTS/CTS and sends no XON/XOFF is still heard.
+TEST(SerialPort, FlowControlLeftOnByAnotherProgramIsCleared) {
+  Pty pty;
+  ASSERT_FALSE(pty.slave.empty());
+  {
+    const int fd = ::open(pty.slave.c_str(), O_RDWR | O_NOCTTY);
+    ASSERT_GE(fd, 0);
+    termios t{};
+    ASSERT_EQ(::tcgetattr(fd, &t), 0);
+    t.c_cflag |= CRTSCTS;
+    t.c_iflag |= IXON | IXOFF;
+    ASSERT_EQ(::tcsetattr(fd, TCSANOW, &t), 0);
+    ::close(fd);
+  }
+  auto port = SerialPort::open(pty.slave);
+  ASSERT_TRUE(port) << port.error().message;
+  const int look = ::open(pty.slave.c_str(), O_RDWR | O_NOCTTY);  // root may, despite TIOCEXCL
+  ASSERT_GE(look, 0);
+  termios t{};
+  ASSERT_EQ(::tcgetattr(look, &t), 0);
+  EXPECT_EQ(t.c_cflag & CRTSCTS, 0u);
+  EXPECT_EQ(t.c_iflag & (IXON | IXOFF | IXANY), 0u);
+  EXPECT_EQ(t.c_lflag & (ICANON | ECHO), 0u);
+  // Opened exclusively: others (but root) are refused while inkshape reads it.
+  int exclusive = 0;
+  ASSERT_EQ(::ioctl(look, TIOCGEXCL, &exclusive), 0);
+  EXPECT_EQ(exclusive, 1);
+  ::close(look);
+}
+
+TEST(SerialPort, ABaudRateItCannotSetNamesTheOnesItCan) {
+  Pty pty;
+  auto port = SerialPort::open(pty.slave, 57600);
+  ASSERT_FALSE(port);
+  EXPECT_NE(port.error().message.find("57600 baud is not supported (115200, 230400, 460800, 921600, 1000000 or 2000000)"),
+            std::string::npos)
+      << port.error().message;
+  EXPECT_TRUE(SerialPort::open(pty.slave, 115200));
+}
+
+// The tablet stopped reading (its buffer is full): a write gives up after its timeout, it never
+// blocks the host.
+TEST(SerialPort, AWriteToALinkThatTakesNothingTimesOut) {
+  Pty pty;
+  auto port = SerialPort::open(pty.slave);
+  ASSERT_TRUE(port) << port.error().message;
+  const std::vector<std::uint8_t> lots(1 << 20, 0x55);
+  EXPECT_FALSE(port->write(lots, 50));
 }
 
 TEST(SerialPort, ASocketIsConnectedAndItsHangUpSeen) {
