@@ -156,12 +156,20 @@ if(TARGET inkshape_firmware)
   # The image's budget is enforced: the size check passes on it and fails on a smaller budget.
   set(FIRMWARE_SIZE_CHECK -DSIZE=arm-none-eabi-size -DELF=${INKSHAPE_FIRMWARE_ELF}
       -P ${PROJECT_SOURCE_DIR}/device-proto/board/firmware_size.cmake)
+  # Both ways on the exit code (a pass regex would hide it): within the budget the check succeeds,
+  # under a smaller flash or RAM budget the same check fails, saying why.
   add_test(NAME firmware.size_within_budget
     COMMAND ${CMAKE_COMMAND} -DFLASH_LIMIT=16384 -DRAM_LIMIT=4096 ${FIRMWARE_SIZE_CHECK})
-  add_test(NAME firmware.size_over_budget_fails
+  set_tests_properties(firmware.size_within_budget PROPERTIES FAIL_REGULAR_EXPRESSION "over its budget")
+  add_test(NAME firmware.size_over_flash_budget_fails
     COMMAND ${CMAKE_COMMAND} -DFLASH_LIMIT=2048 -DRAM_LIMIT=4096 ${FIRMWARE_SIZE_CHECK})
-  set_tests_properties(firmware.size_over_budget_fails PROPERTIES PASS_REGULAR_EXPRESSION "the firmware image is over its budget")
-  set_tests_properties(firmware.size_within_budget PROPERTIES PASS_REGULAR_EXPRESSION "flash [0-9]+ of 16384 bytes, RAM [0-9]+ of 4096 bytes")
+  add_test(NAME firmware.size_over_ram_budget_fails
+    COMMAND ${CMAKE_COMMAND} -DFLASH_LIMIT=16384 -DRAM_LIMIT=256 ${FIRMWARE_SIZE_CHECK})
+  set_tests_properties(firmware.size_over_flash_budget_fails firmware.size_over_ram_budget_fails PROPERTIES WILL_FAIL TRUE)
+  # The semihosting power-off is in the emulator's image only.
+  add_test(NAME firmware.power_off_only_in_the_emulator_image
+    COMMAND ${CMAKE_COMMAND} -DOBJDUMP=arm-none-eabi-objdump -DEMULATED=${INKSHAPE_FIRMWARE_ELF}
+            -DBOARD=${INKSHAPE_FIRMWARE_BOARD_ELF} -P ${CMAKE_CURRENT_SOURCE_DIR}/device_proto/power_off_check.cmake)
 endif()
 if(TARGET inkshape_firmware)
   add_dependencies(firmware_tests inkshape_firmware)

@@ -31,14 +31,20 @@ void start_timer() {
 
 void stop_timer() { reg(kTimer0 + kTimerCtrl) = 0; }
 
+#if INKSHAPE_BOARD_EMULATED
 /// Semihosting SYS_EXIT (ADP_Stopped_ApplicationExit): the emulated board powers off once the
-/// script is over, so a run under qemu ends by itself. Only built for the emulator.
+/// script is over, so a run under qemu ends by itself. Only in the emulator's image: a real board
+/// with no debugger attached would take the breakpoint as a fault.
 [[noreturn]] void power_off() {
   register std::uint32_t r0 asm("r0") = 0x18;
   register std::uint32_t r1 asm("r1") = 0x20026;
   asm volatile("bkpt 0xAB" ::"r"(r0), "r"(r1) : "memory");
   for (;;) wait_for_interrupt();
 }
+#else
+/// A real board has no host to end the run: it idles, still answering the link.
+void power_off() {}
+#endif
 
 void answer(const device_proto::Frame& request, const device_proto::FrameDecoder& decoder) {
   stats.dropped = app.dropped_reports();
