@@ -415,6 +415,10 @@ file(WRITE ${CLI_OUT}/bad.conf "canvas = 800x600\nactive-area = 10, 10, 5, 5\n")
 add_test(NAME cli.daemon_bad_config_names_the_line
   COMMAND inkshaped --config ${CLI_OUT}/bad.conf --replay ${PROJECT_SOURCE_DIR}/data/traces/animal_blobs.hid.txt)
 set_tests_properties(cli.daemon_bad_config_names_the_line PROPERTIES PASS_REGULAR_EXPRESSION "bad.conf:2: active-area")
+file(WRITE ${CLI_OUT}/bad_grab.conf "grab = maybe\n")
+add_test(NAME cli.daemon_bad_grab_names_the_choices
+  COMMAND inkshaped --config ${CLI_OUT}/bad_grab.conf --replay ${PROJECT_SOURCE_DIR}/data/traces/animal_blobs.hid.txt)
+set_tests_properties(cli.daemon_bad_grab_names_the_choices PROPERTIES PASS_REGULAR_EXPRESSION "bad_grab.conf:1: grab needs on or off")
 add_test(NAME cli.daemon_kiosk_config
   COMMAND inkshaped --config ${PROJECT_SOURCE_DIR}/data/kiosk.conf --export ${CLI_OUT}/kiosk --socket ${CLI_OUT}/kiosk.sock
           --replay ${PROJECT_SOURCE_DIR}/data/traces/animal_blobs.hid.txt --speed 0 --once)

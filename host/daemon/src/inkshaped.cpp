@@ -34,6 +34,7 @@ struct Options : host::DaemonOptions {
   std::string evdev_path;            // --evdev PATH: that node only
   std::string serial;                // --serial PATH: a tablet on a serial link (docs/serial_link.md)
   std::uint16_t serial_rate_hz = 0;  // --serial-rate: its report rate (0: the tablet's own)
+  bool grab = true;                  // evdev nodes are grabbed while read (--no-grab, kiosk grab = no)
 };
 
 LogLevel g_level_for_parse(const std::string& s) {
@@ -95,10 +96,10 @@ Expected<void> apply_config(const std::string& path, Options& o) {
         std::find_if(std::begin(strings), std::end(strings), [&](const auto& e) { return line.key == e.first; });
     if (text_key != std::end(strings)) {
       o.*(text_key->second) = line.value;
-    } else if (line.key == "pressure-depth") {
+    } else if (line.key == "pressure-depth" || line.key == "grab") {
       const auto on = util::parse_config_bool(line.value);
-      if (!on) return make_error(where + "pressure-depth needs on or off (or true, false)");
-      o.pressure_depth = *on;
+      if (!on) return make_error(where + line.key + " needs on or off (or true, false)");
+      (line.key == "grab" ? o.grab : o.pressure_depth) = *on;
     } else if (line.key == "fullscreen") {
       // The viewer's key (inkshape-view --config reads it); checked here so a typo is an error.
       if (!util::parse_config_bool(line.value)) return make_error(where + "fullscreen needs true or false");
@@ -145,6 +146,7 @@ Expected<std::unique_ptr<host::PenSource>> open_source(const Options& o, const h
   host::TabletOpenOptions to;
   to.quirks = quirks ? std::move(*quirks) : std::vector<host::Quirk>{};
   to.warn = [log](const std::string& m) { log(LogLevel::warning, m); };
+  to.grab = o.grab;
   if (!o.serial.empty()) {
     to.serial = true;
     to.serial_rate_hz = o.serial_rate_hz;
@@ -189,7 +191,8 @@ void add_daemon_options(CLI::App& app, Options& o) {
   app.add_option(
       "--config", o.config,
       "kiosk config file (key = value: canvas, active-area, pressure-curve, export, socket, log-level, "
-      "quirks, device, barrel, secondary-barrel, idle-reset, archive-keep, mode, complete-after, pressure-depth)");
+      "quirks, device, barrel, secondary-barrel, idle-reset, archive-keep, mode, complete-after, pressure-depth, "
+      "grab)");
   app.add_option("--log-level", o.log_level, "error, warning, info or debug")->capture_default_str();
   app.add_option("--canvas", o.canvas, "canvas size WxH in pixels")->capture_default_str();
   app.add_option("--quirks", o.quirks_dir, "folder of .quirks files (default: the bundled ones)");
@@ -212,6 +215,9 @@ void add_daemon_options(CLI::App& app, Options& o) {
       ->capture_default_str();
   app.add_flag("--pressure-depth", o.pressure_depth,
                "blobs: the stroke's mean pressure sets the blob's depth, 0.4 to 1.6 of the seed's (off: the seed's)");
+  app.add_flag_callback("--no-grab", [&o] { o.grab = false; },
+                        "leave evdev nodes ungrabbed: the desktop's cursor follows the pen too (default: grabbed "
+                        "while read)");
   app.add_option("--archive-keep", o.archive_keep,
                  "archived sessions kept in the export folder; older ones are deleted")
       ->capture_default_str();

@@ -85,7 +85,7 @@ class LibevdevNode final : public EvdevNode {
 
 }  // namespace
 
-Expected<std::unique_ptr<EvdevNode>> open_evdev_node(const std::string& path) {
+Expected<std::unique_ptr<EvdevNode>> open_evdev_node(const std::string& path, bool grab) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0) {
     const int err = errno;
@@ -99,13 +99,21 @@ Expected<std::unique_ptr<EvdevNode>> open_evdev_node(const std::string& path) {
     return make_error(path + " is not an evdev node (" + std::strerror(-rc) +
                       "): give a /dev/input/eventN of the tablet");
   }
-  // Event times on the clock the source measures from (steady_clock is CLOCK_MONOTONIC).
-  (void)libevdev_set_clock_id(dev, CLOCK_MONOTONIC);
-  EvdevDevice d = describe(dev, path);
-  if (!d.is_pen_tablet()) {
+  auto fail = [&](const std::string& why) {
     libevdev_free(dev);
     ::close(fd);
-    return make_error(path + " (" + d.name + ") is not a pen tablet: it has no absolute X and Y with a pen tool");
+    return make_error(why);
+  };
+  // Event times on the clock the source measures from (steady_clock is CLOCK_MONOTONIC).
+  if (const int rc = libevdev_set_clock_id(dev, CLOCK_MONOTONIC); rc != 0)
+    return fail(path + ": cannot time its events on the monotonic clock (" + std::strerror(rc < 0 ? -rc : errno) + ")");
+  EvdevDevice d = describe(dev, path);
+  if (!d.is_pen_tablet())
+    return fail(path + " (" + d.name + ") is not a pen tablet: it has no absolute X and Y with a pen tool");
+  if (grab) {
+    if (const int rc = libevdev_grab(dev, LIBEVDEV_GRAB); rc < 0)
+      return fail("cannot grab " + path + " (" + std::strerror(-rc) +
+                  "): another program holds it (or run with --no-grab, kiosk key grab = no)");
   }
   return std::unique_ptr<EvdevNode>(std::make_unique<LibevdevNode>(fd, dev, std::move(d)));
 }

@@ -50,15 +50,15 @@ EvdevDevice describe(const std::filesystem::path& event_dir, const EvdevScanOpti
 
 }  // namespace
 
-std::vector<unsigned> sysfs_bitmask_bits(const std::string& text) {
+std::vector<unsigned> sysfs_bitmask_bits(const std::string& text, unsigned word_bits) {
   std::vector<std::string> words;
   std::istringstream in(text);
   for (std::string w; in >> w;) words.push_back(w);
   std::vector<unsigned> bits;
   for (std::size_t i = 0; i < words.size(); ++i) {
     const unsigned long long v = std::strtoull(words[words.size() - 1 - i].c_str(), nullptr, 16);
-    for (unsigned b = 0; b < 64; ++b)
-      if ((v >> b) & 1ull) bits.push_back(static_cast<unsigned>(i * 64 + b));
+    for (unsigned b = 0; b < word_bits && b < 64; ++b)
+      if ((v >> b) & 1ull) bits.push_back(static_cast<unsigned>(i * word_bits + b));
   }
   return bits;
 }

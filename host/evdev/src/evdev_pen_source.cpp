@@ -8,7 +8,7 @@
 namespace inkshape::host {
 
 Expected<std::unique_ptr<EvdevPenSource>> EvdevPenSource::open(const EvdevOpenOptions& options) {
-  auto node = options.opener(options.path);
+  auto node = options.opener(options.path, options.grab);
   if (!node) return node.error();
   return std::unique_ptr<EvdevPenSource>(new EvdevPenSource(std::move(*node), options));
 }
@@ -31,7 +31,7 @@ void EvdevPenSource::adopt(std::unique_ptr<EvdevNode> node) {
 bool EvdevPenSource::try_reopen() {
   for (const EvdevDevice& d : enumerate_evdev_pens(options_.scan)) {
     if (d.name != device_.name || d.vendor_id != device_.vendor_id || d.product_id != device_.product_id) continue;
-    auto node = options_.opener(d.path);
+    auto node = options_.opener(d.path, options_.grab);
     if (!node) continue;
     adopt(std::move(*node));
     return true;

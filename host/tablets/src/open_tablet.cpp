@@ -70,6 +70,7 @@ Expected<std::unique_ptr<PenSource>> open_tablet(const std::string& path, const 
   if (is_evdev_path(path)) {
     EvdevOpenOptions eo;
     eo.path = path;
+    eo.grab = o.grab;
     return as_pen_source(EvdevPenSource::open(eo));
   }
   return open_hidraw(path, o);

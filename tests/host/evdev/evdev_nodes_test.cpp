@@ -13,6 +13,10 @@ TEST(EvdevNodes, BitmasksAreWordsOfSixtyFourBitsMostSignificantFirst) {
   EXPECT_EQ(sysfs_bitmask_bits("3"), (std::vector<unsigned>{0, 1}));
   EXPECT_EQ(sysfs_bitmask_bits("1c03 0 0 0 0 0"), (std::vector<unsigned>{320, 321, 330, 331, 332}));
   EXPECT_EQ(sysfs_bitmask_bits("8000000000000000 0"), (std::vector<unsigned>{127}));
+  // A 32-bit kernel prints 32-bit words: BTN_TOOL_PEN (320) is then bit 0 of the tenth word.
+  EXPECT_EQ(sysfs_bitmask_bits("1c03 0 0 0 0 0 0 0 0 0 0", 32), (std::vector<unsigned>{320, 321, 330, 331, 332}));
+  EXPECT_EQ(sysfs_bitmask_bits("80000000 0", 32), (std::vector<unsigned>{63}));
+  EXPECT_EQ(sysfs_bitmask_bits("1 0"), sysfs_bitmask_bits("1 0", 8 * sizeof(long)));
   EXPECT_TRUE(sysfs_bitmask_bits("").empty());
   EXPECT_TRUE(sysfs_bitmask_bits("0").empty());
 }

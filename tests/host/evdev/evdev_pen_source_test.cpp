@@ -92,7 +92,7 @@ TEST(EvdevPenSource, FramesArriveAsReportsOfTheSynthesizedDescriptor) {
                                                  pen_frame(110, 210, 3000), pen_frame(120, 220, 3100)};
   EvdevOpenOptions o;
   o.path = "/dev/input/event5";
-  o.opener = [&](const std::string& path) -> Expected<std::unique_ptr<EvdevNode>> {
+  o.opener = [&](const std::string& path, bool) -> Expected<std::unique_ptr<EvdevNode>> {
     return std::unique_ptr<EvdevNode>(std::make_unique<FakeNode>(intuos(path), batches, false));
   };
   auto src = EvdevPenSource::open(o);
@@ -118,10 +118,30 @@ TEST(EvdevPenSource, FramesArriveAsReportsOfTheSynthesizedDescriptor) {
   EXPECT_EQ(pipeline->stats().pen_reports, 3u);
 }
 
+// The tablet is grabbed while inkshape reads it (the desktop's cursor stays still), unless the
+// user asks otherwise (--no-grab, kiosk key grab = no); a replugged tablet is grabbed again.
+TEST(EvdevPenSource, TheNodeIsGrabbedUnlessToldNot) {
+  for (const bool grab : {true, false}) {
+    std::vector<bool> asked;
+    std::deque<std::vector<EvdevEvent>> batches = {with_key(BTN_TOOL_PEN, 1, pen_frame(100, 200, 0))};
+    EvdevOpenOptions o;
+    o.path = "/dev/input/event5";
+    o.grab = grab;
+    o.opener = [&](const std::string& path, bool g) -> Expected<std::unique_ptr<EvdevNode>> {
+      asked.push_back(g);
+      return std::unique_ptr<EvdevNode>(std::make_unique<FakeNode>(intuos(path), batches, false));
+    };
+    auto src = EvdevPenSource::open(o);
+    ASSERT_TRUE(src) << src.error().message;
+    EXPECT_EQ(asked, std::vector<bool>{grab});
+  }
+  EXPECT_TRUE(EvdevOpenOptions{}.grab);  // the default
+}
+
 TEST(EvdevPenSource, AnOpenErrorIsTheOpeners) {
   EvdevOpenOptions o;
   o.path = "/dev/input/event9";
-  o.opener = [](const std::string& path) -> Expected<std::unique_ptr<EvdevNode>> {
+  o.opener = [](const std::string& path, bool) -> Expected<std::unique_ptr<EvdevNode>> {
     return make_error("cannot open " + path + ": user nobody lacks read permission");
   };
   auto src = EvdevPenSource::open(o);
@@ -139,7 +159,7 @@ TEST(EvdevPenSource, AnUnpluggedTabletIsFoundAgainWhenReplugged) {
   o.path = "/dev/input/event5";
   o.reopen_poll_ms = 5;
   o.scan = sys.options();
-  o.opener = [&](const std::string& path) -> Expected<std::unique_ptr<EvdevNode>> {
+  o.opener = [&](const std::string& path, bool) -> Expected<std::unique_ptr<EvdevNode>> {
     ++opened[path];
     const bool first = path == "/dev/input/event5";
     std::deque<std::vector<EvdevEvent>> batches = {with_key(BTN_TOOL_PEN, 1, pen_frame(first ? 1 : 2, 0, 0))};
@@ -175,7 +195,7 @@ TEST(EvdevPenSource, AnUnpluggedTabletIsFoundAgainWhenReplugged) {
 TEST(EvdevPenSource, ATabletPluggedInLaterIsPickedUpByTheDaemonsSource) {
   test::FakeSysfs sys;
   sys.add("event5", "Wacom Intuos Pro M Pen", test::kPenKeys, test::kPenAbs);
-  EvdevOpener opener = [](const std::string& path) -> Expected<std::unique_ptr<EvdevNode>> {
+  EvdevOpener opener = [](const std::string& path, bool) -> Expected<std::unique_ptr<EvdevNode>> {
     const int x = path == "/dev/input/event5" ? 5 : 9;
     std::deque<std::vector<EvdevEvent>> batches = {with_key(BTN_TOOL_PEN, 1, pen_frame(x, 0, 0))};
     return std::unique_ptr<EvdevNode>(std::make_unique<FakeNode>(intuos(path), batches, false));

@@ -25,12 +25,15 @@ class EvdevNode {
   virtual Status read(int timeout_ms, std::vector<EvdevEvent>& out) = 0;
 };
 
-/// How nodes are opened: open_evdev_node for real ones, fakes in tests.
-using EvdevOpener = std::function<Expected<std::unique_ptr<EvdevNode>>(const std::string& path)>;
+/// How nodes are opened: open_evdev_node for real ones, fakes in tests. `grab`: the node's events
+/// are inkshape's alone while it reads them.
+using EvdevOpener = std::function<Expected<std::unique_ptr<EvdevNode>>(const std::string& path, bool grab)>;
 
-/// Opens /dev/input/eventN through libevdev (read-only, not grabbed: the desktop keeps its
-/// cursor). Errors: the node's access problem and its fix (device_access.h), a file that is not
-/// an evdev node, a node that is not a pen tablet.
-Expected<std::unique_ptr<EvdevNode>> open_evdev_node(const std::string& path);
+/// Opens /dev/input/eventN through libevdev, read-only, its events timed on CLOCK_MONOTONIC, and
+/// with `grab` grabbed (EVIOCGRAB: the desktop's cursor does not move or click while the user
+/// draws; the grab goes with the node). Errors: the node's access problem and its fix
+/// (device_access.h), a file that is not an evdev node, a node that is not a pen tablet, a clock
+/// that cannot be set, a node another program has grabbed.
+Expected<std::unique_ptr<EvdevNode>> open_evdev_node(const std::string& path, bool grab = true);
 
 }  // namespace inkshape::host

@@ -19,8 +19,9 @@ struct EvdevScanOptions {
 /// identity, keys and which axes exist, not their ranges (those come when the node is opened).
 std::vector<EvdevDevice> enumerate_evdev_pens(const EvdevScanOptions& options = {});
 
-/// The set bits of a sysfs capability bitmask ("1c03 0 0 0": hex words of 64 bits, the most
-/// significant first), lowest first.
-std::vector<unsigned> sysfs_bitmask_bits(const std::string& text);
+/// The set bits of a sysfs capability bitmask ("1c03 0 0 0": hex words, the most significant
+/// first), lowest first. The kernel prints one unsigned long per word, so a word has the kernel's
+/// `long` size: this machine's by default (a 32-bit kernel's words hold 32 bits).
+std::vector<unsigned> sysfs_bitmask_bits(const std::string& text, unsigned word_bits = 8 * sizeof(long));
 
 }  // namespace inkshape::host

@@ -19,7 +19,8 @@ struct EvdevOpenOptions {
   std::string path;          // /dev/input/eventN
   int reopen_poll_ms = 500;  // how often to look for the tablet after it is lost
   EvdevScanOptions scan;     // where it is looked for
-  EvdevOpener opener = open_evdev_node;
+  bool grab = true;          // the node's events are inkshape's alone (no desktop cursor) while it reads
+  EvdevOpener opener = [](const std::string& node, bool grabbed) { return open_evdev_node(node, grabbed); };
 };
 
 /// A pen tablet read through its evdev node, for tablets only the kernel decodes (a vendor

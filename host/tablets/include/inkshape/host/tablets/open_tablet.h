@@ -17,6 +17,7 @@ struct TabletOpenOptions {
   std::uint16_t vendor_id = 0, product_id = 0;  // hidraw without a path: the first pen of this VID:PID
   bool serial = false;                          // the path is a serial link's (docs/serial_link.md)
   std::uint16_t serial_rate_hz = 0;             // with serial: the report rate to set (0: the tablet's own)
+  bool grab = true;                             // evdev: the node's events are inkshape's alone while read
   std::function<void(const std::string&)> warn;  // what opening warns of (a UC-Logic initialization that failed)
 };
 
