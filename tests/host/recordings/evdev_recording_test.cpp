@@ -38,6 +38,40 @@ TEST(EvdevRecording, TheCintiqFragmentIsReadFromEvemusDescription) {
   EXPECT_EQ(r->events.back().time_us, 22000);
 }
 
+// A whole evemu-record 1.3 recording, every line kind of the format (the description, N: I: P:
+// B: A: L: S: and E:, made by make_evemu_1_3_fixture.py): the device as its B: and A: lines
+// declare it, and the two strokes it draws.
+TEST(EvdevRecording, AWholeEvemu13RecordingIsReadWithEveryLineKind) {
+  const std::string text = test::read_file("hid/evdev/intuos_pro_m_evemu_1_3.txt");
+  EXPECT_EQ(detect_trace_format(text), TraceFormat::evemu);
+  auto r = parse_evemu(text);
+  ASSERT_TRUE(r) << r.error().message;
+  EXPECT_EQ(r->device.name, "Wacom Intuos Pro M Pen");
+  EXPECT_EQ(r->device.bus, 0x0003);
+  EXPECT_EQ(r->device.vendor_id, 0x056a);
+  EXPECT_EQ(r->device.product_id, 0x0357);
+  EXPECT_FALSE(r->device.direct);  // INPUT_PROP_POINTER: an opaque tablet
+  for (int key : {BTN_TOOL_PEN, BTN_TOOL_RUBBER, BTN_TOOL_AIRBRUSH, BTN_TOUCH, BTN_STYLUS, BTN_STYLUS2, BTN_STYLUS3})
+    EXPECT_TRUE(r->device.has_key(static_cast<std::uint16_t>(key))) << key;
+  EXPECT_FALSE(r->device.has_key(BTN_LEFT));
+  ASSERT_TRUE(r->device.x && r->device.y && r->device.pressure && r->device.tilt_x);
+  EXPECT_EQ(*r->device.x, (EvdevAxis{0, 44800, 200, 0}));
+  EXPECT_EQ(*r->device.y, (EvdevAxis{0, 29600, 200, 0}));
+  EXPECT_EQ(r->device.pressure->maximum, 8191);
+  EXPECT_EQ(r->device.tilt_x->minimum, -64);
+  EXPECT_EQ(r->events.size(), 506u);
+  EXPECT_EQ(r->events.front().time_us, 1'000'000);
+  const Recording rec = trace_of("hid/evdev/intuos_pro_m_evemu_1_3.txt");
+  EXPECT_TRUE(rec.notes.empty());  // every range is declared
+  const auto d = decoded(rec);
+  ASSERT_EQ(d.sketch.strokes.size(), 2u);
+  for (const core::Stroke& k : d.sketch.strokes) {
+    EXPECT_GE(k.points.size(), 30u);
+    EXPECT_GT(k.points.back().x, k.points.front().x);  // drawn left to right
+  }
+  EXPECT_GT(d.sketch.strokes[1].points.front().y, d.sketch.strokes[0].points.front().y);
+}
+
 TEST(EvdevRecording, TheCintiqHoversInRangeWithoutAStroke) {
   const Recording rec = trace_of("hid/evdev/wacom_cintiq24hd_evemu_fragment.txt");
   ASSERT_EQ(rec.devices.size(), 1u);
