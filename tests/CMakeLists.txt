@@ -197,6 +197,7 @@ inkshape_test(host_tests
   host/daemon/kiosk_reset_test.cpp
   host/daemon/pen_input_test.cpp
   host/daemon/daemon_setup_test.cpp
+  host/daemon/scene_frames_test.cpp
   host/daemon/contour_overlay_test.cpp
   host/daemon/curve_overlay_test.cpp
   host/daemon/curve_pen_test.cpp

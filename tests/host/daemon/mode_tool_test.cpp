@@ -54,5 +54,11 @@ TEST(ModeTool, CompleteMergesTheSelectedBlobWithItsParentAndSaysWhenItCannot) {
   EXPECT_GE(context.view_syncs, 1);  // a merge attaches by what the view sees
 }
 
+TEST(ModeTool, TheNextModeCyclesBlobsContourCurves) {
+  EXPECT_EQ(next_mode(core::Mode::blobs), core::Mode::contour);
+  EXPECT_EQ(next_mode(core::Mode::contour), core::Mode::curves);
+  EXPECT_EQ(next_mode(core::Mode::curves), core::Mode::blobs);
+}
+
 }  // namespace
 }  // namespace inkshape::host
