@@ -26,10 +26,14 @@ class ContourTool final : public ModeTool {
   enum class DragPhase { moving, released, cancelled };
 
   using ModeTool::ModeTool;
+  /// A drawn contour, a barrel drag on a handle (previewed, then one move), complete; everything
+  /// else as in every mode.
   void gesture(const Gesture& g) override;
   /// Completes the drawing in progress, even one that failed before.
   void complete_command() override;
+  /// The drawing in progress with its best completion, or the selected surface's handles.
   void publish_overlay() override;
+  /// Another overlay replaced this one: send it again next time.
   void overlay_replaced() override { overlay_stale_ = true; }
 
   /// Builds the drawing in progress, once per drawing (one that cannot be completed says why and

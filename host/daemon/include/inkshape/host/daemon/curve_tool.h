@@ -16,13 +16,18 @@ namespace inkshape::host {
 class CurveTool final : public ModeTool {
  public:
   using ModeTool::ModeTool;
+  /// A drawn stroke (curve, redraw or section), a tap (the section's point), a barrel drag on a
+  /// curve (previewed, then one edit); everything else as in every mode.
   void gesture(const Gesture& g) override;
   /// The selected curve, its epipolar lines once the view turns, the square a section is drawn on.
   void publish_overlay() override;
+  /// Another overlay replaced this one: send it again next time.
   void overlay_replaced() override { overlay_.reset(); }
   /// "; next stroke: ..." in the view the user sees.
   std::string status_suffix() const override;
+  /// The tapped section point may be gone after an undo or redo.
   void forget_picks() override { section_at_.reset(); }
+  /// A new session: no tap, no drag.
   void reset() override;
 
  private:

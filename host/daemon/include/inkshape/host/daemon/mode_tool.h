@@ -21,6 +21,7 @@ core::Mode next_mode(core::Mode mode);
 class ToolContext {
  public:
   virtual ~ToolContext() = default;
+  /// The session the tools edit (a kiosk's reset replaces it: never keep a reference).
   virtual core::Session& session() = 0;
   /// Applies one operation; a refusal is logged and said, and gives nothing.
   virtual std::optional<core::OperationResult> apply(const core::Operation& op) = 0;
@@ -36,6 +37,7 @@ class ToolContext {
   virtual core::Camera camera() const = 0;
   /// Puts the viewer's camera in the session before an operation that reads the view.
   virtual void sync_view() = 0;
+  /// The daemon's log.
   virtual void log(LogLevel level, const std::string& text) = 0;
 };
 

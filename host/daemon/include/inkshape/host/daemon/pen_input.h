@@ -26,6 +26,7 @@ class PenInput {
     std::function<void(protocol::Ink)> ink;
     LogSink log;
   };
+  /// One pipeline per device of `source` (more as tablets are plugged in); what comes out goes to `sinks`.
   PenInput(std::unique_ptr<PenSource> source, std::vector<Quirk> quirks, NormalizerConfig normalizer,
            GestureMapper gestures, Sinks sinks);
   /// Reads until `stop` or the end of the input.
