@@ -357,6 +357,12 @@ set_tests_properties(cli.cusp_table_small_run PROPERTIES PASS_REGULAR_EXPRESSION
 add_test(NAME cli.replay_synth_away
   COMMAND inkshape-replay synth ${SKETCHES}/two_blobs.json --away 3 -o ${CLI_OUT}/two_blobs_away.hid.txt)
 set_tests_properties(cli.replay_synth_away PROPERTIES PASS_REGULAR_EXPRESSION "2 strokes -> 793 reports, 7.0[0-9] s")
+add_test(NAME cli.replay_record_a_missing_tablet_names_the_fix
+  COMMAND inkshape-replay record --device /dev/hidraw250 -o ${CLI_OUT}/missing.hid.txt)
+set_tests_properties(cli.replay_record_a_missing_tablet_names_the_fix PROPERTIES
+  PASS_REGULAR_EXPRESSION "/dev/hidraw250: it does not exist.*fix: plug the tablet in")
+add_test(NAME cli.replay_devices_json COMMAND inkshape-replay devices --json)
+set_tests_properties(cli.replay_devices_json PROPERTIES PASS_REGULAR_EXPRESSION "^\\[")
 add_test(NAME cli.help COMMAND inkshape run --help)
 set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "session/1")
 
