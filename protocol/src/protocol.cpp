@@ -73,13 +73,6 @@ class Reader {
   const char* what_;
 };
 
-template <class... Ts>
-struct Overloaded : Ts... {
-  using Ts::operator()...;
-};
-template <class... Ts>
-Overloaded(Ts...) -> Overloaded<Ts...>;
-
 }  // namespace
 
 std::string default_socket_path() {
@@ -95,80 +88,94 @@ std::array<float, 3> part_colour(std::uint32_t part) {
           0.56f + 0.12f * std::cos(tau * (h + 0.66f))};
 }
 
+namespace {
+
+// Each frame's type and payload (docs/protocol.md, Frames).
+void write_payload(Writer& w, const Hello& h) {
+  w.u16(static_cast<std::uint16_t>(Type::hello));
+  w.u16(h.version);
+  w.str(h.name);
+}
+
+void write_payload(Writer& w, const Ink& i) {
+  w.u16(static_cast<std::uint16_t>(Type::ink));
+  w.u32(i.stroke);
+  w.u8(static_cast<std::uint8_t>(i.state));
+  w.u32(static_cast<std::uint32_t>(i.points.size()));
+  w.array(i.points);
+}
+
+void write_payload(Writer& w, const MeshFrame& m) {
+  w.u16(static_cast<std::uint16_t>(Type::mesh));
+  w.u32(m.part);
+  w.u32(m.parent);
+  for (float v : m.transform) w.f32(v);
+  w.u32(static_cast<std::uint32_t>(m.positions.size() / 3));
+  w.array(m.positions);
+  w.array(m.normals);
+  w.u32(static_cast<std::uint32_t>(m.indices.size() / 3));
+  w.array(m.indices);
+}
+
+void write_payload(Writer& w, const Remove& r) {
+  w.u16(static_cast<std::uint16_t>(Type::remove));
+  w.u32(r.part);
+}
+
+void write_payload(Writer& w, const Overlay& o) {
+  w.u16(static_cast<std::uint16_t>(Type::overlay));
+  w.u32(static_cast<std::uint32_t>(o.curves.size()));
+  for (const auto& c : o.curves) {
+    w.u8(c.label);
+    w.u32(static_cast<std::uint32_t>(c.points.size()));
+    w.array(c.points);
+  }
+}
+
+void write_payload(Writer& w, const StatusMessage& s) {
+  w.u16(static_cast<std::uint16_t>(Type::status));
+  w.str(s.mode);
+  w.str(s.text);
+}
+
+void write_payload(Writer& w, const SceneEnd& e) {
+  w.u16(static_cast<std::uint16_t>(Type::scene_end));
+  w.u32(e.parts);
+  w.u8(e.input_ended ? 1 : 0);
+}
+
+void write_payload(Writer& w, const PartInfo& p) {
+  w.u16(static_cast<std::uint16_t>(Type::part));
+  w.u32(p.part);
+  w.str(p.name);
+  for (float v : p.colour) w.f32(v);
+}
+
+void write_payload(Writer& w, const Command& c) {
+  w.u16(static_cast<std::uint16_t>(Type::command));
+  w.u8(static_cast<std::uint8_t>(c.kind));
+  w.str(c.argument);
+}
+
+void write_payload(Writer& w, const HandleDrag& d) {
+  w.u16(static_cast<std::uint16_t>(Type::handle_drag));
+  for (float v : {d.x0, d.y0, d.x, d.y}) w.f32(v);
+  w.u8(static_cast<std::uint8_t>(d.state));
+}
+
+void write_payload(Writer& w, const ViewCamera& c) {
+  w.u16(static_cast<std::uint16_t>(Type::camera));
+  for (float v : c.rotation) w.f32(v);
+  w.u8(static_cast<std::uint8_t>(c.projection));
+  w.f32(c.eye_distance);
+}
+
+}  // namespace
+
 std::vector<std::uint8_t> encode(const Frame& frame) {
   Writer w;
   w.u32(0);  // length, patched below
-  std::visit(Overloaded{
-                 [&](const Hello& h) {
-                   w.u16(static_cast<std::uint16_t>(Type::hello));
-                   w.u16(h.version);
-                   w.str(h.name);
-                 },
-                 [&](const Ink& i) {
-                   w.u16(static_cast<std::uint16_t>(Type::ink));
-                   w.u32(i.stroke);
-                   w.u8(static_cast<std::uint8_t>(i.state));
-                   w.u32(static_cast<std::uint32_t>(i.points.size()));
-                   w.array(i.points);
-                 },
-                 [&](const MeshFrame& m) {
-                   w.u16(static_cast<std::uint16_t>(Type::mesh));
-                   w.u32(m.part);
-                   w.u32(m.parent);
-                   for (float v : m.transform) w.f32(v);
-                   w.u32(static_cast<std::uint32_t>(m.positions.size() / 3));
-                   w.array(m.positions);
-                   w.array(m.normals);
-                   w.u32(static_cast<std::uint32_t>(m.indices.size() / 3));
-                   w.array(m.indices);
-                 },
-                 [&](const Remove& r) {
-                   w.u16(static_cast<std::uint16_t>(Type::remove));
-                   w.u32(r.part);
-                 },
-                 [&](const Overlay& o) {
-                   w.u16(static_cast<std::uint16_t>(Type::overlay));
-                   w.u32(static_cast<std::uint32_t>(o.curves.size()));
-                   for (const auto& c : o.curves) {
-                     w.u8(c.label);
-                     w.u32(static_cast<std::uint32_t>(c.points.size()));
-                     w.array(c.points);
-                   }
-                 },
-                 [&](const StatusMessage& s) {
-                   w.u16(static_cast<std::uint16_t>(Type::status));
-                   w.str(s.mode);
-                   w.str(s.text);
-                 },
-                 [&](const SceneEnd& e) {
-                   w.u16(static_cast<std::uint16_t>(Type::scene_end));
-                   w.u32(e.parts);
-                   w.u8(e.input_ended ? 1 : 0);
-                 },
-                 [&](const PartInfo& p) {
-                   w.u16(static_cast<std::uint16_t>(Type::part));
-                   w.u32(p.part);
-                   w.str(p.name);
-                   for (float v : p.colour) w.f32(v);
-                 },
-                 [&](const Command& c) {
-                   w.u16(static_cast<std::uint16_t>(Type::command));
-                   w.u8(static_cast<std::uint8_t>(c.kind));
-                   w.str(c.argument);
-                 },
-                 [&](const HandleDrag& d) {
-                   w.u16(static_cast<std::uint16_t>(Type::handle_drag));
-                   for (float v : {d.x0, d.y0, d.x, d.y}) w.f32(v);
-                   w.u8(static_cast<std::uint8_t>(d.state));
-                 },
-                 [&](const ViewCamera& c) {
-                   w.u16(static_cast<std::uint16_t>(Type::camera));
-                   for (float v : c.rotation) w.f32(v);
-                   w.u8(static_cast<std::uint8_t>(c.projection));
-                   w.f32(c.eye_distance);
-                 },
-             },
-             frame);
+  std::visit([&](const auto& f) { write_payload(w, f); }, frame);
   std::vector<std::uint8_t>& b = w.bytes();
   const auto length = static_cast<std::uint32_t>(b.size() - 4);
   std::memcpy(b.data(), &length, 4);
