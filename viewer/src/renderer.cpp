@@ -183,41 +183,48 @@ void Renderer::draw(const Camera& camera, int width, int height, int canvas_widt
   const float cw = static_cast<float>(std::max(canvas_width, 1)), ch = static_cast<float>(canvas_height);
   float ground = -3.0f * ch / cw;
   for (const auto& [id, p] : parts_) ground = std::min(ground, p.min_y - 0.02f);
-
   // Seen from below, the ground would hide the parts' undersides: no grid or shadows then.
   grid = grid && view(2, 1) >= 0.0f;
-  auto lines = [&](const std::vector<float>& xyz, GLenum mode, std::array<float, 3> colour) {
-    if (xyz.empty()) return;
-    glUseProgram(flat_program_);
-    set_matrix(flat_program_, "view", view);
-    set_matrix(flat_program_, "projection", proj);
-    glUniform3f(glGetUniformLocation(flat_program_, "colour"), colour[0], colour[1], colour[2]);
-    glBindVertexArray(line_vao_);
-    glBindBuffer(GL_ARRAY_BUFFER, line_vbo_);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(xyz.size() * sizeof(float)), xyz.data(), GL_STREAM_DRAW);
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
-    glDrawArrays(mode, 0, static_cast<GLsizei>(xyz.size() / 3));
-    glBindVertexArray(0);
-  };
   if (grid) {
     std::vector<float> g;
     for (int i = -12; i <= 12; ++i) {
       const float v = static_cast<float>(i) * 0.5f;
       g.insert(g.end(), {v, ground, -6.0f, v, ground, 6.0f, -6.0f, ground, v, 6.0f, ground, v});
     }
-    lines(g, GL_LINES, {0.26f, 0.28f, 0.31f});
+    draw_lines(g, GL_LINES, {0.26f, 0.28f, 0.31f}, view, proj);
   }
+  draw_parts(view, proj, grid ? std::optional<float>(ground) : std::nullopt);
+  draw_overlay(view, proj, cw, ch);
+}
+
+void Renderer::draw_lines(const std::vector<float>& xyz, unsigned mode, std::array<float, 3> colour,
+                          const Eigen::Matrix4f& view, const Eigen::Matrix4f& proj) {
+  if (xyz.empty()) return;
+  glUseProgram(flat_program_);
+  set_matrix(flat_program_, "view", view);
+  set_matrix(flat_program_, "projection", proj);
+  glUniform3f(glGetUniformLocation(flat_program_, "colour"), colour[0], colour[1], colour[2]);
+  glBindVertexArray(line_vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, line_vbo_);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(xyz.size() * sizeof(float)), xyz.data(), GL_STREAM_DRAW);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
+  glDrawArrays(mode, 0, static_cast<GLsizei>(xyz.size() / 3));
+  glBindVertexArray(0);
+}
+
+// The parts, lit, each with its shadow squashed onto the ground when there is one.
+void Renderer::draw_parts(const Eigen::Matrix4f& view, const Eigen::Matrix4f& proj, std::optional<float> ground) {
   glUseProgram(program_);
   set_matrix(program_, "view", view);
   set_matrix(program_, "projection", proj);
   for (const auto& [id, p] : parts_) {
     set_matrix(program_, "model", Eigen::Map<const Eigen::Matrix4f>(p.transform.data()));
     glBindVertexArray(p.vao);
-    if (grid) {  // the shadow hint: the part squashed onto the ground, pulled in front of the grid
+    if (ground) {  // the shadow hint: the part squashed onto the ground, pulled in front of the grid
       glEnable(GL_POLYGON_OFFSET_FILL);
       glPolygonOffset(-2.0f, -2.0f);
-      glUniform1f(glGetUniformLocation(program_, "flatten_y"), ground);
+      glUniform1f(glGetUniformLocation(program_, "flatten_y"), *ground);
       glUniform1f(glGetUniformLocation(program_, "shade"), 0.0f);
       glUniform3f(glGetUniformLocation(program_, "colour"), 0.09f, 0.095f, 0.11f);
       glDrawElements(GL_TRIANGLES, p.count, GL_UNSIGNED_INT, nullptr);
@@ -229,8 +236,11 @@ void Renderer::draw(const Camera& camera, int width, int height, int canvas_widt
     glDrawElements(GL_TRIANGLES, p.count, GL_UNSIGNED_INT, nullptr);
   }
   glBindVertexArray(0);
-  // The live stroke and the overlays, on the plane through the origin facing the eye, drawn
-  // over everything.
+}
+
+// The live stroke and the overlays, on the plane through the origin facing the eye, drawn over
+// everything.
+void Renderer::draw_overlay(const Eigen::Matrix4f& view, const Eigen::Matrix4f& proj, float cw, float ch) {
   const Eigen::Matrix3f to_world = view.topLeftCorner<3, 3>().transpose();
   const float s = 6.0f / cw;
   auto canvas_line = [&](auto begin, auto end, std::array<float, 3> colour) {
@@ -239,7 +249,7 @@ void Renderer::draw(const Camera& camera, int width, int height, int canvas_widt
       const Eigen::Vector3f w = to_world * Eigen::Vector3f(((*it)[0] - cw / 2.0f) * s, (ch / 2.0f - (*it)[1]) * s, 0);
       xyz.insert(xyz.end(), {w.x(), w.y(), w.z()});
     }
-    lines(xyz, GL_LINE_STRIP, colour);
+    draw_lines(xyz, GL_LINE_STRIP, colour, view, proj);
   };
   glDisable(GL_DEPTH_TEST);
   for (const auto& c : overlay_.curves) {

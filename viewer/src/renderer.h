@@ -3,6 +3,7 @@
 #include <array>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -36,6 +37,10 @@ class Renderer {
     std::array<float, 3> colour{};
     float min_y = 0;  // lowest world y, for the ground
   };
+  void draw_lines(const std::vector<float>& xyz, unsigned mode, std::array<float, 3> colour, const Eigen::Matrix4f& view,
+                  const Eigen::Matrix4f& proj);
+  void draw_parts(const Eigen::Matrix4f& view, const Eigen::Matrix4f& proj, std::optional<float> ground);
+  void draw_overlay(const Eigen::Matrix4f& view, const Eigen::Matrix4f& proj, float cw, float ch);
   unsigned program_ = 0, flat_program_ = 0;
   unsigned line_vao_ = 0, line_vbo_ = 0;
   std::map<std::uint32_t, Part> parts_;
