@@ -272,6 +272,25 @@ int cmd_synth(const std::string& sketch_path, const std::string& out, unsigned r
   return 0;
 }
 
+/// `record`'s subcommand and options, into `rec`.
+CLI::App* add_record(CLI::App& app, inkshape::replay::RecordOptions& rec) {
+  auto* record = app.add_subcommand(
+      "record", "capture a real tablet into a hid-recorder trace (an evdev node as the digitizer it is read as)");
+  auto* dev_opt =
+      record->add_option("--device", rec.device, "hidraw or evdev path, e.g. /dev/hidraw3, /dev/input/event5");
+  auto* vp_opt = record->add_option("--vid-pid", rec.vid_pid, "VVVV:PPPP");
+  auto* serial_opt = record->add_option(
+      "--serial", rec.serial,
+      "a tablet on inkshape's serial link: a serial device, a pty or qemu's Unix-socket chardev (ends when it closes)");
+  record->add_option("--serial-rate", rec.serial_rate_hz, "with --serial: set the report rate, 50-1000 Hz")
+      ->check(CLI::Range(50, 1000));
+  dev_opt->excludes(vp_opt);
+  serial_opt->excludes(dev_opt)->excludes(vp_opt);
+  record->add_option("-o,--output", rec.output, "trace to write")->required();
+  record->add_option("--seconds", rec.seconds, "stop after this long (default: until interrupted)");
+  return record;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -306,20 +325,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
 
   inkshape::replay::RecordOptions rec;
-  auto* record = app.add_subcommand(
-      "record", "capture a real tablet into a hid-recorder trace (an evdev node as the digitizer it is read as)");
-  auto* dev_opt =
-      record->add_option("--device", rec.device, "hidraw or evdev path, e.g. /dev/hidraw3, /dev/input/event5");
-  auto* vp_opt = record->add_option("--vid-pid", rec.vid_pid, "VVVV:PPPP");
-  auto* serial_opt = record->add_option(
-      "--serial", rec.serial,
-      "a tablet on inkshape's serial link: a serial device, a pty or qemu's Unix-socket chardev (ends when it closes)");
-  record->add_option("--serial-rate", rec.serial_rate_hz, "with --serial: set the report rate, 50-1000 Hz")
-      ->check(CLI::Range(50, 1000));
-  dev_opt->excludes(vp_opt);
-  serial_opt->excludes(dev_opt)->excludes(vp_opt);
-  record->add_option("-o,--output", rec.output, "trace to write")->required();
-  record->add_option("--seconds", rec.seconds, "stop after this long (default: until interrupted)");
+  CLI::App* record = add_record(app, rec);
 
   bool devices_json = false;
   auto* devices = app.add_subcommand(
