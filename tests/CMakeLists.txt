@@ -203,6 +203,7 @@ inkshape_test(host_tests
   host/daemon/curve_pen_test.cpp
   host/serial/serial_port_test.cpp
   host/serial/serial_pen_source_test.cpp
+  host/serial/tty_identity_test.cpp
   host/hid/uclogic_params_test.cpp
   host/hidapi/uclogic_init_test.cpp
   host/hidapi/hid_pen_source_test.cpp
@@ -215,6 +216,8 @@ inkshape_test(host_tests
   host/evdev/evdev_pen_state_test.cpp
   host/evdev/evdev_reports_test.cpp
   host/recordings/evdev_recording_test.cpp
+  host/recordings/libinput_record_test.cpp
+  host/recordings/trace_format_test.cpp
   host/evdev/evdev_nodes_test.cpp
   host/evdev/evdev_node_test.cpp
   host/evdev/evdev_pen_source_test.cpp

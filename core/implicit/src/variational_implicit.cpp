@@ -107,8 +107,10 @@ VariationalImplicit VariationalImplicit::fit(const std::vector<Constraint>& cons
 // The field's two hot loops are built twice on x86-64 (GCC function multiversioning), for AVX2 and
 // for the baseline, and the loader picks the one the CPU runs: four lanes instead of two, about a
 // third off a polygonization. The clones sum in different orders, so two CPUs may differ in the
-// last bits; one machine always gives the same result.
-#if defined(__x86_64__) && defined(__GNUC__)
+// last bits; one machine always gives the same result. Clang defines __GNUC__ too, but its
+// target_clones on out-of-line member functions leaves the resolver's symbol undefined at link
+// (clang 14); under clang the loops are built once, for the baseline, which gives the same field.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 #define INKSHAPE_FIELD_CLONES __attribute__((target_clones("avx2", "default")))
 #else
 #define INKSHAPE_FIELD_CLONES

@@ -165,7 +165,7 @@ Expected<std::unique_ptr<host::PenSource>> open_source(const Options& o, const h
 /// Where the pen comes from: a trace, a named node, or every tablet (--evdev: through evdev).
 CLI::Option* add_input_options(CLI::App& app, Options& o) {
   app.add_option("--replay", o.replay,
-                 "play a trace instead of reading tablets: hid-recorder, usbhid-dump, evemu or evdev-dump");
+                 "play a trace instead of reading tablets: hid-recorder, usbhid-dump, evemu, evdev-dump or libinput record");
   app.add_option("--speed", o.speed, "replay speed: 1 real time, 2 twice as fast, 0 as fast as possible")
       ->capture_default_str();
   app.add_flag("--once", o.once, "exit when the replayed trace ends (after writing the scene)");

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <thread>
+#include <utility>
 
 #include "inkshape/device_proto/capabilities_report.h"
 #include "inkshape/device_proto/report_descriptor.h"
@@ -43,7 +44,10 @@ Expected<std::unique_ptr<SerialPenSource>> SerialPenSource::open(const SerialOpe
 }
 
 SerialPenSource::SerialPenSource(SerialPort port, SerialOpenOptions options)
-    : port_(std::move(port)), options_(std::move(options)), start_(std::chrono::steady_clock::now()) {}
+    : port_(std::move(port)),
+      identity_(tty_identity(options.path, options.tty_roots)),
+      options_(std::move(options)),
+      start_(std::chrono::steady_clock::now()) {}
 
 double SerialPenSource::now_s() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
@@ -194,22 +198,40 @@ Expected<device_proto::LinkStats> SerialPenSource::tablet_stats() {
   return stats;
 }
 
+std::optional<std::string> SerialPenSource::reopen_path() const {
+  if (!identity_) return options_.path;
+  if (auto now = find_tty(*identity_, options_.tty_roots)) return now;
+  // The old node may have gone to another tablet meanwhile: only one that is no other USB tty.
+  const auto there = tty_identity(options_.path, options_.tty_roots);
+  if (!there || (there->usb_serial == identity_->usb_serial && !identity_->usb_serial.empty())) return options_.path;
+  return std::nullopt;
+}
+
+std::optional<std::string> SerialPenSource::reconnect() {
+  const auto path = reopen_path();
+  if (!path) return std::nullopt;
+  auto port = SerialPort::open(*path, options_.baud);
+  if (!port) return std::nullopt;
+  port_ = std::move(*port);
+  decoder_ = {};
+  answers_.clear();
+  link_closed_ = false;
+  const std::string old_path = std::exchange(options_.path, *path);
+  if (handshake()) return *path == old_path ? *path : *path + " (was " + old_path + ")";
+  options_.path = old_path;
+  port_.reset();
+  return std::nullopt;
+}
+
 ReadResult SerialPenSource::try_reopen(int timeout_ms) {
   ReadResult r;
   const auto now = std::chrono::steady_clock::now();
   if (now - last_poll_ >= std::chrono::milliseconds(options_.reopen_poll_ms)) {
     last_poll_ = now;
-    if (auto port = SerialPort::open(options_.path, options_.baud)) {
-      port_ = std::move(*port);
-      decoder_ = {};
-      answers_.clear();
-      link_closed_ = false;
-      if (handshake()) {
-        r.status = ReadResult::Kind::device_added;
-        r.message = options_.path;
-        return r;
-      }
-      port_.reset();
+    if (auto where = reconnect()) {
+      r.status = ReadResult::Kind::device_added;
+      r.message = std::move(*where);
+      return r;
     }
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(

@@ -133,18 +133,5 @@ TEST(HidRecording, EveryTruncationIsAnErrorOrAValidPrefix) {
   for (std::size_t n = 0; n < text.size(); n += 7) (void)parse_hid_recording(std::string_view(text).substr(0, n));
 }
 
-TEST(TraceFormat, Detection) {
-  EXPECT_EQ(detect_trace_format(test::read_file("hid/recordings/whd_wacom_penpartner.hid.txt")),
-            TraceFormat::hid_recorder);
-  EXPECT_EQ(detect_trace_format(test::read_file("hid/recordings/digimend_kye_gpen_560_hid_tip.usbhid-dump.txt")),
-            TraceFormat::usbhid_dump);
-  EXPECT_EQ(detect_trace_format("E: 0.078665 0001 0140 0001 # EV_KEY / BTN_TOOL_PEN 1\n"), TraceFormat::evemu);
-  EXPECT_EQ(detect_trace_format("/dev/input/event9  1.000000 EV_ABS ABS_X 0x00001CFE\n"), TraceFormat::evdev_dump);
-  // evemu recordings are read (evdev_recording_test.cpp); one without a pen says so.
-  auto r = parse_trace("# EVEMU 1.3\nN: pen\n");
-  ASSERT_FALSE(r);
-  EXPECT_NE(r.error().message.find("evemu recording sends no ABS_X and ABS_Y: not a pen"), std::string::npos);
-}
-
 }  // namespace
 }  // namespace inkshape::host

@@ -9,6 +9,7 @@
 #include "inkshape/host/pen/pen_pipeline.h"
 
 #include "fake_serial_tablet.h"
+#include "fake_tty_tree.h"
 #include "scripted_strokes.h"
 
 namespace inkshape::host {
@@ -152,6 +153,30 @@ TEST(SerialPenSource, ALinkThatClosesIsOpenedAgainWhenTheTabletIsBack) {
   for (int i = 0; i < 100 && r.status != ReadResult::Kind::device_added; ++i) r = (*source)->read(50);
   ASSERT_EQ(r.status, ReadResult::Kind::device_added);
   EXPECT_EQ(r.message, path);
+  expect_script(read_all(**source), 1000);
+}
+
+// A USB tablet replugged comes back as another ttyACM, while another tablet took its old one: it
+// is found where its by-id link (or its serial number) now leads, and the other is left alone.
+TEST(SerialPenSource, AReplugOnAnotherTtyIsFollowedByTheTabletsSerialNumber) {
+  test::FakeTtyTree tree("replug");
+  tree.plug("ttyACM0", "1-2", "AAA");
+  auto first = std::make_unique<test::FakeSerialTablet>(tree.node("ttyACM0"), kShort);
+  auto source = SerialPenSource::open({.path = tree.node("ttyACM0"), .reopen_poll_ms = 20, .tty_roots = tree.roots()});
+  ASSERT_TRUE(source) << source.error().message;
+  EXPECT_TRUE(read_all(**source).lost);
+  first.reset();
+  tree.unplug("ttyACM0", "AAA");
+  tree.plug("ttyACM0", "1-3", "BBB");
+  test::FakeSerialTablet other(tree.node("ttyACM0"), kShort);
+  for (int i = 0; i < 5; ++i) EXPECT_EQ((*source)->read(30).status, ReadResult::Kind::timeout);  // not ours
+  tree.plug("ttyACM1", "1-2", "AAA", /*with_by_id=*/false);
+  test::FakeSerialTablet ours(tree.node("ttyACM1"), kShort);
+  ReadResult r;
+  for (int i = 0; i < 100 && r.status != ReadResult::Kind::device_added; ++i) r = (*source)->read(50);
+  ASSERT_EQ(r.status, ReadResult::Kind::device_added);
+  EXPECT_EQ(r.message, tree.node("ttyACM1") + " (was " + tree.node("ttyACM0") + ")");
+  EXPECT_EQ((*source)->devices().front().path, tree.node("ttyACM1"));
   expect_script(read_all(**source), 1000);
 }
 

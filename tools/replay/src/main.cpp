@@ -41,7 +41,7 @@ struct CommonOptions {
 };
 
 void add_common(CLI::App* app, CommonOptions& o) {
-  app->add_option("TRACE", o.trace, "trace: hid-recorder, usbhid-dump, evemu or evdev-dump")->required();
+  app->add_option("TRACE", o.trace, "trace: hid-recorder, usbhid-dump, evemu, evdev-dump or libinput record")->required();
   app->add_option("--descriptor", o.descriptor_file,
                   "report descriptor to use instead of the trace's (hex bytes, or usbhid-dump DESCRIPTOR output)");
   app->add_option("--vid-pid", o.vid_pid, "VVVV:PPPP to assume where the trace has none (usbhid-dump), for quirks");

@@ -54,11 +54,11 @@ std::string write_hid_recording(const Recording& recording);
 Expected<Recording> parse_usbhid_dump(std::string_view text);
 
 /// Which text format a trace is in, sniffed from its lines.
-enum class TraceFormat { hid_recorder, usbhid_dump, evemu, evdev_dump, unknown };
+enum class TraceFormat { hid_recorder, usbhid_dump, evemu, evdev_dump, libinput_record, unknown };
 TraceFormat detect_trace_format(std::string_view text);
 
 /// Parses a trace of any supported format. Kernel input event recordings (evemu, DIGImend's
-/// evdev-dump) become the HID trace of the digitizer they are presented as (evdev_recording.h);
+/// evdev-dump, libinput record) become the HID trace of the digitizer they are presented as (evdev_recording.h);
 /// an unknown format is a clear error.
 Expected<Recording> parse_trace(std::string_view text);
 

@@ -13,6 +13,7 @@
 #include "inkshape/device_proto/serial_requests.h"
 #include "inkshape/host/pen/pen_source.h"
 #include "inkshape/host/serial/serial_port.h"
+#include "inkshape/host/serial/tty_identity.h"
 #include "inkshape/util/expected.h"
 
 namespace inkshape::host {
@@ -24,6 +25,7 @@ struct SerialOpenOptions {
   int request_timeout_ms = 250;  // per attempt; a request whose frame or answer was damaged is sent again
   int request_attempts = 12;     // qemu's pty notices its reader only within a second
   int reopen_poll_ms = 500;      // how often to try the link again after it closed
+  TtyRoots tty_roots;            // where a replugged USB tablet is looked for (tty_identity.h)
 };
 
 /// What the host's side of the link has seen.
@@ -38,7 +40,8 @@ struct SerialLinkCounters {
 /// read() then gives the input reports, which go through the same decoder, normalizer and stroke
 /// builder as a USB tablet's. Damaged frames are skipped and counted; the link resynchronizes on
 /// the next intact frame. When the link closes, read() says so once and then tries to open it
-/// again every reopen_poll_ms.
+/// again every reopen_poll_ms: a USB tablet where its by-id link or its serial number now is
+/// (it may come back as another ttyACM), anything else at its old path.
 class SerialPenSource final : public PenSource {
  public:
   static Expected<std::unique_ptr<SerialPenSource>> open(const SerialOpenOptions& options);
@@ -62,9 +65,12 @@ class SerialPenSource final : public PenSource {
   void take_frame(const device_proto::Frame& f, double t);
   void poll_port(int timeout_ms);
   ReadResult try_reopen(int timeout_ms);
+  std::optional<std::string> reopen_path() const;
+  std::optional<std::string> reconnect();
   double now_s() const;
 
   std::optional<SerialPort> port_;
+  std::optional<TtyIdentity> identity_;  // a USB tty's, found again after a replug
   SerialOpenOptions options_;
   device_proto::FrameDecoder decoder_;
   std::deque<RawReport> pending_;
