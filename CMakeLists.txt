@@ -42,7 +42,9 @@ if(INKSHAPE_BUILD_FUZZERS)
     message(FATAL_ERROR "INKSHAPE_BUILD_FUZZERS needs clang (use the `fuzz` preset)")
   endif()
   # Coverage instrumentation and sanitizers for every library the fuzz targets link.
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  # UBSan does not recover, so undefined behaviour anywhere stops the run and keeps its input.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -66,7 +68,8 @@ if(INKSHAPE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
-if(INKSHAPE_BUILD_FUZZERS)
+# The fuzz targets: libFuzzer programs with the fuzz preset, corpus-replay tests otherwise.
+if(INKSHAPE_BUILD_FUZZERS OR INKSHAPE_BUILD_TESTS)
   add_subdirectory(tests/fuzz)
 endif()
 

@@ -195,6 +195,7 @@ inkshape_test(host_tests
   host/daemon/contour_tool_test.cpp
   host/daemon/curve_tool_test.cpp
   host/daemon/kiosk_reset_test.cpp
+  host/daemon/kiosk_config_test.cpp
   host/daemon/pen_input_test.cpp
   host/daemon/daemon_setup_test.cpp
   host/daemon/scene_frames_test.cpp

@@ -9,6 +9,7 @@ add_library(inkshape_daemon
   src/contour_tool.cpp
   src/curve_tool.cpp
   src/kiosk_reset.cpp
+  src/kiosk_config.cpp
   src/contour_overlay.cpp
   src/curve_overlay.cpp
   src/curve_pen.cpp

@@ -10,7 +10,7 @@ namespace inkshape::core {
 double merged_width(const std::vector<double>& widths, const BlobOptions& blobs, const MergeOptions& o) {
   const double w_max = *std::max_element(widths.begin(), widths.end());
   const double w_min = *std::min_element(widths.begin(), widths.end());
-  return std::min(w_max, w_min * blobs.cells_per_width / o.min_cells_small);
+  return std::max(w_max / o.max_width_ratio, std::min(w_max, w_min * blobs.cells_per_width / o.min_cells_small));
 }
 
 // seed §4.3.3, "Automatic Merging".

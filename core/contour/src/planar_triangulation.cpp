@@ -274,7 +274,12 @@ PlanarTriangulation triangulate_drawing(const LabeledDrawing& d, const PlanarTri
   const double s = std::sin(options.min_angle_deg * M_PI / 180.0);
   // Without refining the contours: their samples stay exactly the drawing's (a Steiner point
   // constructed on a constraint in floating point falls beside it and leaves a sliver).
-  CGAL::refine_Delaunay_mesh_2_without_edge_refinement(cdt, Criteria(s * s, 1.25 * spacing));
+  // An empty list of seeds, given: CGAL's overload without seeds reads the mesher's seeds_mark
+  // before setting it (CGAL 5.5, undefined behaviour UBSan reports); with no seeds the mark is not
+  // used, so both mark the same faces: those inside the convex hull.
+  const std::vector<Point> no_seeds;
+  CGAL::refine_Delaunay_mesh_2_without_edge_refinement(cdt, no_seeds.begin(), no_seeds.end(),
+                                                       Criteria(s * s, 1.25 * spacing), false);
   add_fold_rows(cdt, d, lines, spacing, options.fold_rows);
   // A chord left after 4 rounds (between contours a pixel apart, or outside the drawing) is
   // harmless unless its two ends are glued into one vertex on two sheets; the surface's own check

@@ -11,12 +11,12 @@
 #include <CLI/CLI.hpp>
 
 #include "inkshape/host/daemon/daemon.h"
+#include "inkshape/host/daemon/kiosk_config.h"
 #include "inkshape/host/pen/quirks.h"
 #include "inkshape/host/recordings/recording.h"
 #include "inkshape/host/recordings/trace_pen_source.h"
 #include "inkshape/host/tablets/open_tablet.h"
 #include "inkshape/protocol/protocol.h"
-#include "inkshape/util/config_lines.h"
 #include "inkshape/util/text_file.h"
 
 namespace {
@@ -24,94 +24,13 @@ namespace {
 using namespace inkshape;
 using host::LogLevel;
 
-struct Options : host::DaemonOptions {
-  std::string replay;
-  double speed = 1.0;
-  std::string config;
-  std::string log_level = "info";
-  std::string device;
-  bool evdev = false;                // --evdev: read tablets through their evdev nodes only
-  std::string evdev_path;            // --evdev PATH: that node only
-  std::string serial;                // --serial PATH: a tablet on a serial link (docs/serial_link.md)
-  std::uint16_t serial_rate_hz = 0;  // --serial-rate: its report rate (0: the tablet's own)
-  bool grab = true;                  // evdev nodes are grabbed while read (--no-grab, kiosk grab = no)
-};
+using Options = host::InkshapedOptions;
 
 LogLevel g_level_for_parse(const std::string& s) {
   if (s == "error") return LogLevel::error;
   if (s == "warning") return LogLevel::warning;
   if (s == "debug") return LogLevel::debug;
   return LogLevel::info;
-}
-
-/// The four numbers of an active-area or pressure-curve line, checked for their key.
-Expected<void> apply_four_numbers(const std::string& k, const std::string& v, Options& o) {
-  double a, b, c, d;
-  if (std::sscanf(v.c_str(), "%lf , %lf , %lf , %lf", &a, &b, &c, &d) != 4)
-    return make_error(k + " needs four numbers a, b, c, d");
-  if (k == "active-area") {
-    if (c <= a || d <= b) return make_error("active-area needs x0, y0, x1, y1 with x1 > x0, y1 > y0");
-    o.active_area = host::TabletArea{a, b, c - a, d - b};
-    return Ok{};
-  }
-  if (a < 0 || a > 1 || c < 0 || c > 1 || b < 0 || b > 1 || d < 0 || d > 1)
-    return make_error("pressure-curve control points lie in [0, 1]");
-  o.pressure_curve = host::PressureCurve{a, b, c, d};
-  return Ok{};
-}
-
-/// idle-reset and complete-after (seconds, >= 0) and archive-keep (a count).
-Expected<void> apply_kiosk_number(const std::string& k, const std::string& v, Options& o) {
-  char* end = nullptr;
-  const double x = std::strtod(v.c_str(), &end);
-  if (v.empty() || end != v.c_str() + v.size() || !(x >= 0) || x > 1e9)
-    return make_error(k + " needs a number >= 0, got \"" + v + "\"");
-  if (k == "idle-reset")
-    o.idle_reset_s = x;
-  else if (k == "complete-after")
-    o.complete_after_s = x;
-  else if (x != static_cast<double>(static_cast<std::size_t>(x)))
-    return make_error("archive-keep needs a whole number");
-  else
-    o.archive_keep = static_cast<std::size_t>(x);
-  return Ok{};
-}
-
-/// Kiosk config: "key = value" lines, # comments; keys are the long option names. Errors name
-/// the file and line.
-Expected<void> apply_config(const std::string& path, Options& o) {
-  auto text = util::read_text_file(path);
-  if (!text) return make_error("cannot open config " + path);
-  auto lines = util::parse_config_lines(*text, path, {.trailing_comments = true});
-  if (!lines) return lines.error();
-  const std::pair<const char*, std::string Options::*> strings[] = {
-      {"canvas", &Options::canvas},     {"export", &Options::export_dir},
-      {"socket", &Options::socket},     {"log-level", &Options::log_level},
-      {"quirks", &Options::quirks_dir}, {"device", &Options::device},
-      {"barrel", &Options::barrel},     {"secondary-barrel", &Options::secondary_barrel},
-      {"mode", &Options::mode}};
-  for (const util::ConfigLine& line : *lines) {
-    const std::string where = path + ":" + std::to_string(line.number) + ": ";
-    const auto* text_key =
-        std::find_if(std::begin(strings), std::end(strings), [&](const auto& e) { return line.key == e.first; });
-    if (text_key != std::end(strings)) {
-      o.*(text_key->second) = line.value;
-    } else if (line.key == "pressure-depth" || line.key == "grab") {
-      const auto on = util::parse_config_bool(line.value);
-      if (!on) return make_error(where + line.key + " needs on or off (or true, false)");
-      (line.key == "grab" ? o.grab : o.pressure_depth) = *on;
-    } else if (line.key == "fullscreen") {
-      // The viewer's key (inkshape-view --config reads it); checked here so a typo is an error.
-      if (!util::parse_config_bool(line.value)) return make_error(where + "fullscreen needs true or false");
-    } else if (line.key == "idle-reset" || line.key == "archive-keep" || line.key == "complete-after") {
-      if (auto r = apply_kiosk_number(line.key, line.value, o); !r) return make_error(where + r.error().message);
-    } else if (line.key == "active-area" || line.key == "pressure-curve") {
-      if (auto r = apply_four_numbers(line.key, line.value, o); !r) return make_error(where + r.error().message);
-    } else {
-      return make_error(where + "unknown key \"" + line.key + "\"");
-    }
-  }
-  return Ok{};
 }
 
 class Log {
@@ -269,7 +188,7 @@ int main(int argc, char** argv) {
   // The config file is read first, so that command-line options override it.
   for (int i = 1; i + 1 < argc; ++i)
     if (std::string(argv[i]) == "--config") {
-      if (auto r = apply_config(argv[i + 1], o); !r) {
+      if (auto r = host::apply_kiosk_config_file(argv[i + 1], o); !r) {
         std::fprintf(stderr, "inkshaped: error: %s\n", r.error().message.c_str());
         return 2;
       }

@@ -20,13 +20,17 @@ Error line_error(std::size_t line, const std::string& what) {
   return make_error("line " + std::to_string(line) + ": " + what);
 }
 
+/// Times past this many seconds (about 31,700 years) are no recording's: their microseconds would
+/// overflow.
+constexpr long long kMaxSeconds = 1'000'000'000'000;
+
 /// `sec.usec` as two integers (docs/trace_formats.md §1: never as one float).
 bool parse_time(const std::string& s, std::int64_t& us) {
   const std::size_t dot = s.find('.');
   if (dot == std::string::npos || dot == 0 || s.size() - dot - 1 != 6) return false;
   char* end = nullptr;
   const long long sec = std::strtoll(s.c_str(), &end, 10);
-  if (end != s.c_str() + dot || sec < 0) return false;
+  if (end != s.c_str() + dot || sec < 0 || sec > kMaxSeconds) return false;
   const long long usec = std::strtoll(s.c_str() + dot + 1, &end, 10);
   if (end != s.c_str() + s.size() || usec < 0) return false;
   us = sec * 1'000'000 + usec;

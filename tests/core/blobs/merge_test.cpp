@@ -47,6 +47,30 @@ TEST(Merge, AThinNeckStaysOnePiece) {
   EXPECT_LE(m.triangles.size(), ImplicitRemeshOptions{}.max_triangles);
 }
 
+// The merged cell follows the smallest part down to the largest's width over max_width_ratio, no
+// further: a sliver (found by fuzzing: a 3-point stroke merged with a cylinder took 12 s and made a
+// 36 MB mesh) would otherwise set a cell that makes the merged surface millions of cells.
+TEST(Merge, APartFarNarrowerThanTheOthersDoesNotSetTheCell) {
+  const BlobOptions blobs;
+  const MergeOptions o;
+  EXPECT_DOUBLE_EQ(merged_width({2.0, 0.5}, blobs, o), std::min(2.0, 0.5 * blobs.cells_per_width / o.min_cells_small));
+  EXPECT_DOUBLE_EQ(merged_width({2.0, 1e-4}, blobs, o), 2.0 / o.max_width_ratio);
+  const View view{};
+  Scene scene;
+  const PartId a = add_blob(scene, inflate_stroke(circle_stroke(400, 400, 150), view, {}), view, "a");
+  Stroke sliver;
+  sliver.points = {{520, 384}, {519, 368}, {516, 353}, {520, 384}};
+  const PartId b = add_blob(scene, inflate_stroke(sliver, view, {}), view, "sliver");
+  try {
+    const MergeReport r = merge_parts(scene, {a, b}, {}, {}, view, {});
+    const MeshTopology t = mesh_topology(scene.world_mesh(r.merged));
+    EXPECT_TRUE(t.closed && t.manifold && t.oriented);
+    EXPECT_LE(scene.world_mesh(r.merged).triangles.size(), ImplicitRemeshOptions{}.max_triangles);
+  } catch (const InvalidOperation&) {  // nothing of the sliver outside the big blob: also an answer
+    EXPECT_EQ(scene.size(), 2u);
+  }
+}
+
 TEST(Merge, TakesTheFirstsPlaceAndAdoptsTheSecondsChildren) {
   Session s = session_of("animal_blobs");
   Scene scene = s.scene();

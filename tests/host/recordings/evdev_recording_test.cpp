@@ -221,6 +221,11 @@ TEST(EvdevRecording, BadLinesNameTheLine) {
   auto bad_time = parse_evemu("E: 0.1 0003 0000 5\n");
   ASSERT_FALSE(bad_time);
   EXPECT_NE(bad_time.error().message.find("seconds.microseconds"), std::string::npos);
+  // Seconds whose microseconds overflow 64 bits (found by fuzzing: undefined behaviour before).
+  auto huge_time = parse_evemu("E: 128117783181177831.000000 0003 0000 1\n");
+  ASSERT_FALSE(huge_time);
+  EXPECT_NE(huge_time.error().message.find("line 1: bad time"), std::string::npos);
+  EXPECT_FALSE(parse_evdev_dump("/dev/input/event9 99999999999999.000000 EV_ABS ABS_X 0x00000001\n"));
   auto bad_name = parse_evdev_dump("/dev/input/event9 1.000000 EV_ABS ABS_NOPE 0x00000001\n");
   ASSERT_FALSE(bad_name);
   EXPECT_NE(bad_name.error().message.find("line 1: unknown event EV_ABS ABS_NOPE"), std::string::npos);

@@ -18,6 +18,11 @@ struct MergeOptions {
   /// keeps this many cells across its width (the seed's "details of the small one may disappear",
   /// §4.5, without paying the small part's cell over the whole merged surface).
   double min_cells_small = 3.0;
+  /// ... but never finer than the largest part's width over this: a part far narrower than the
+  /// others (a sliver of a stroke) would otherwise set a cell that makes the merged surface
+  /// millions of cells (seconds, hundreds of MB; found by fuzzing, docs/fuzzing.md). Such a part
+  /// keeps fewer than min_cells_small cells and may vanish, as the seed allows small details to.
+  double max_width_ratio = 4.0;
   /// The remesher starts from the coarse polygonization when that has the merged surface's
   /// topology, and gives it up past this many triangles: a sizing that asks for more there has
   /// met what the coarse lattice missed.

@@ -25,7 +25,7 @@ struct SerialOpenOptions {
   int request_timeout_ms = 250;  // per attempt; a request whose frame or answer was damaged is sent again
   int request_attempts = 12;     // qemu's pty notices its reader only within a second
   int reopen_poll_ms = 500;      // how often to try the link again after it closed
-  TtyRoots tty_roots;            // where a replugged USB tablet is looked for (tty_identity.h)
+  TtyRoots tty_roots{};          // where a replugged USB tablet is looked for (tty_identity.h)
 };
 
 /// What the host's side of the link has seen.
