@@ -1,6 +1,7 @@
 #include "quirk_values.h"
 
 #include <algorithm>
+#include <cmath>
 #include <array>
 #include <cctype>
 #include <cstdlib>
@@ -47,7 +48,7 @@ std::optional<double> parse_quirk_double(std::string_view s) {
   if (str.empty()) return std::nullopt;
   char* end = nullptr;
   const double v = std::strtod(str.c_str(), &end);
-  if (end != str.c_str() + str.size()) return std::nullopt;
+  if (end != str.c_str() + str.size() || !std::isfinite(v)) return std::nullopt;  // "nan", "inf" are no value
   return v;
 }
 

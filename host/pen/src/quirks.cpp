@@ -59,11 +59,14 @@ Expected<void> report_layout(std::string_view, std::string_view value, Quirk& q)
   return Ok{};
 }
 
+constexpr double kMaxSizeMm = 10'000;  // no tablet is larger; keeps unit conversions finite
+
 Expected<void> physical_size(std::string_view, std::string_view value, Quirk& q) {
   const std::size_t x = value.find('x');
   const auto w = x == std::string_view::npos ? std::nullopt : parse_quirk_double(value.substr(0, x));
   const auto h = x == std::string_view::npos ? std::nullopt : parse_quirk_double(value.substr(x + 1));
-  if (!w || !h || *w <= 0 || *h <= 0) return make_error("PhysicalSize needs WIDTHxHEIGHT in millimetres");
+  if (!w || !h || *w <= 0 || *h <= 0 || *w > kMaxSizeMm || *h > kMaxSizeMm)
+    return make_error("PhysicalSize needs WIDTHxHEIGHT in millimetres (at most 10 m)");
   q.width_mm = *w;
   q.height_mm = *h;
   return Ok{};
@@ -103,7 +106,8 @@ Expected<void> pressure_thresholds(std::string_view, std::string_view value, Qui
 
 Expected<void> tilt_range(std::string_view, std::string_view value, Quirk& q) {
   const auto range = number_pair(value);
-  if (!range || range->second <= range->first) return make_error("TiltRange needs MIN:MAX degrees");
+  if (!range || range->second <= range->first || range->first < -180 || range->second > 180)
+    return make_error("TiltRange needs MIN:MAX degrees, -180 <= MIN < MAX <= 180");
   q.tilt_min = range->first;
   q.tilt_max = range->second;
   return Ok{};

@@ -131,5 +131,17 @@ TEST(Quirks, TiltRangeFixAndAxes) {
   EXPECT_EQ(*c.pressure_offset, 9);
 }
 
+// Found by fuzzing: a tilt range past what an int64 holds was undefined behaviour when cast, and
+// "nan" or "inf" read as numbers that every range check lets through.
+TEST(Quirks, ValuesOutsideWhatATabletCanHaveAreErrors) {
+  for (const char* bad : {"TiltRange=-2e59:60", "TiltRange=-60:181", "TiltRange=nan:60", "PhysicalSize=infx100",
+                          "PhysicalSize=200x1e6", "PressureThresholds=nan:0.1"}) {
+    auto q = parse_quirks(std::string("[T]\nMatchVidPid=28bd:0905\n") + bad + "\n", "t.quirks");
+    ASSERT_FALSE(q) << bad;
+    EXPECT_NE(q.error().message.find("t.quirks:3"), std::string::npos) << q.error().message;
+  }
+  EXPECT_TRUE(parse_quirks("[T]\nMatchVidPid=28bd:0905\nTiltRange=-90:90\nPhysicalSize=254x158.75\n", "t.quirks"));
+}
+
 }  // namespace
 }  // namespace inkshape::host
