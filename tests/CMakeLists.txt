@@ -183,6 +183,9 @@ inkshape_test(host_tests
   host/hid/pen_layout_test.cpp
   host/hid/report_decoder_test.cpp
   host/pen/normalizer_test.cpp
+  host/pen/pressure_curve_test.cpp
+  host/pen/canvas_mapping_test.cpp
+  host/pen/pen_pipeline_test.cpp
   host/pen/stroke_builder_test.cpp
   host/pen/quirks_test.cpp
   host/pen/quirk_values_test.cpp

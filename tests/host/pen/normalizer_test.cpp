@@ -115,37 +115,5 @@ TEST(Normalizer, AxisSwapAndInvert) {
   EXPECT_NEAR(n.normalize(at(0, 0, 0, false), 0).x, 1000, 1e-9);
 }
 
-TEST(PressureCurve, LinearByDefaultAndMonotone) {
-  PressureCurve lin;
-  EXPECT_TRUE(lin.is_linear());
-  EXPECT_DOUBLE_EQ(lin.apply(0.3), 0.3);
-  PressureCurve soft{0.0, 0.6, 0.4, 1.0};
-  double last = 0;
-  for (double p = 0; p <= 1.0; p += 0.01) {
-    const double v = soft.apply(p);
-    EXPECT_GE(v, last - 1e-12);
-    EXPECT_GE(v, p - 1e-9);  // a soft curve lifts light pressure
-    last = v;
-  }
-  EXPECT_NEAR(soft.apply(1.0), 1.0, 1e-9);
-  EXPECT_NEAR(soft.apply(0.0), 0.0, 1e-9);
-}
-
-TEST(CanvasMapping, InverseOfItself) {
-  const CanvasMapping m({10, 20, 200, 125}, {1024, 768});
-  for (double x : {0.0, 100.5, 1024.0})
-    for (double y : {0.0, 383.25, 768.0}) {
-      double tx, ty, px, py;
-      m.to_tablet(x, y, tx, ty);
-      m.to_canvas(tx, ty, px, py);
-      EXPECT_NEAR(px, x, 1e-9);
-      EXPECT_NEAR(py, y, 1e-9);
-      EXPECT_GE(tx, 10 - 1e-9);
-      EXPECT_LE(tx, 210 + 1e-9);
-      EXPECT_GE(ty, 20 - 1e-9);
-      EXPECT_LE(ty, 145 + 1e-9);
-    }
-}
-
 }  // namespace
 }  // namespace inkshape::host
