@@ -211,6 +211,7 @@ inkshape_test(host_tests
   host/hid/uclogic_params_test.cpp
   host/hidapi/uclogic_init_test.cpp
   host/hidapi/hid_pen_source_test.cpp
+  host/hidapi/usb_control_test.cpp
   host/daemon/mesh_server_test.cpp
   host/pen/pen_gestures_test.cpp
   host/pen/multi_pen_source_test.cpp
