@@ -204,6 +204,7 @@ Expected<EvdevRecording> parse_evdev_dump(std::string_view text) {
   text::Lines lines(text);
   std::string_view raw;
   std::optional<std::int64_t> first;
+  bool clock_went_back = false;
   while (lines.next(raw)) {
     const std::string_view line = text::trim(raw);
     if (line.empty() || line.front() == '#') continue;
@@ -221,6 +222,14 @@ Expected<EvdevRecording> parse_evdev_dump(std::string_view text) {
       return line_error(lines.number(), "bad value \"" + value + "\" (expected 0x and 32-bit hex)");
     if (!first) first = e.time_us, r.device.path = node, r.device.name = "evdev-dump of " + node;
     e.time_us -= *first;
+    if (!r.events.empty() && e.time_us < r.events.back().time_us) {  // the wall clock was set back
+      if (!clock_went_back)
+        r.notes.push_back("line " + std::to_string(lines.number()) + ": the clock went back " +
+                          std::to_string(r.events.back().time_us - e.time_us) +
+                          " us; such events keep the time of the one before them");
+      clock_went_back = true;
+      e.time_us = r.events.back().time_us;
+    }
     e.type = static_cast<std::uint16_t>(ty);
     e.code = static_cast<std::uint16_t>(co);
     e.value = static_cast<std::int32_t>(static_cast<std::uint32_t>(v));

@@ -103,6 +103,23 @@ TEST(EvdevRecording, TheKyeDumpIsOnlyHoverWithLightPressure) {
   EXPECT_EQ(d.devices[0].cancelled, 0u);
 }
 
+// evdev-dump's times are the wall clock's, which can be set back mid-recording (found by fuzzing:
+// times before the first event were negative, and the evemu written from them did not read).
+TEST(EvdevRecording, AClockSetBackKeepsTimesInOrderAndSaysSo) {
+  auto r = parse_evdev_dump(
+      "/dev/input/event9 100.000000 EV_ABS ABS_X 0x00000010\n/dev/input/event9 100.005000 EV_SYN SYN_REPORT 0x0\n"
+      "/dev/input/event9 40.000000 EV_ABS ABS_X 0x00000011\n/dev/input/event9 40.005000 EV_SYN SYN_REPORT 0x0\n");
+  ASSERT_TRUE(r) << r.error().message;
+  std::vector<std::int64_t> times;
+  for (const EvdevEvent& e : r->events) times.push_back(e.time_us);
+  EXPECT_EQ(times, (std::vector<std::int64_t>{0, 5000, 5000, 5000}));
+  ASSERT_EQ(r->notes.size(), 1u);
+  EXPECT_NE(r->notes[0].find("line 3: the clock went back"), std::string::npos) << r->notes[0];
+  auto back = parse_evemu(write_evemu(*r));
+  ASSERT_TRUE(back) << back.error().message;
+  EXPECT_EQ(back->events.size(), r->events.size());
+}
+
 TEST(EvdevRecording, TheNuvisionRubberTakesOverAndTouchesUntilTheFragmentEnds) {
   const Recording rec = trace_of("hid/evdev/nuvision_solo10_evemu_pen_rubber_fragment.txt");
   // Pen in proximity; the pen leaves (forced); the rubber arrives touching.

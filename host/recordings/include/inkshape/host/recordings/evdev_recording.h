@@ -26,7 +26,8 @@ Expected<EvdevRecording> parse_evemu(std::string_view text);
 
 /// Reads DIGImend's evdev-dump text (docs/trace_formats.md §2): `<node> <sec>.<usec> <EV_TYPE>
 /// <CODE> <0xVALUE>` lines with libevdev's names. The format has no header, so the node's keys
-/// are the ones its events use.
+/// are the ones its events use. Its times are the wall clock's, made relative to the first event;
+/// an event before the one above it (the clock was set back) keeps that one's time, with a note.
 Expected<EvdevRecording> parse_evdev_dump(std::string_view text);
 
 /// Writes evemu-record text that evemu-play and parse_evemu read: `N:`, `I:`, `P:`, `B:` for
