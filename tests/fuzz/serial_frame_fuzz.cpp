@@ -1,9 +1,9 @@
 // The serial link on arbitrary bytes, both ways (docs/serial_link.md): the deframer never reads
 // or writes out of bounds, every frame it gives has a matching CRC, its buffer stays bounded, and
-// an intact frame sent after any noise is still found (at least one of two copies, once the
-// line is quiet). Each frame is also a request to the tablet's side (answer_request, whose answer
-// must itself be a frame that decodes) and an answer to the host's (the stats and capabilities
-// readers).
+// an intact frame sent after any noise is still found (one of as many copies as outlast the
+// longest frame, once the line is quiet). Each frame is also a request to the tablet's side
+// (answer_request, whose answer must itself be a frame that decodes) and an answer to the host's
+// (the stats and capabilities readers).
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -58,8 +58,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::size_t n = 0;
   const std::uint8_t payload[3] = {0x5A, 0xA5, 0x01};
   (void)encode_frame(0x42, payload, probe, &n);
-  // Noise may end in a candidate that a CRC collision completes with the first copy's bytes.
-  for (int copy = 0; copy < 2; ++copy) {
+  // Noise may end in a frame that the copies' bytes complete with a good CRC (the fuzzer builds
+  // such collisions from the CRC comparisons it sees): it swallows at most a frame's worth of
+  // them, so enough copies to outlast the longest frame, and one more, must show one intact.
+  const std::size_t copies = kMaxFrameSize / n + 2;
+  for (std::size_t copy = 0; copy < copies; ++copy) {
     for (std::size_t i = 0; i < n; ++i) {
       d.push(probe[i]);
       while (d.next(f)) found = found || (f.kind == 0x42 && f.size == 3 && f.data[1] == 0xA5);

@@ -15,6 +15,13 @@ double finite_number(const json& v, const std::string& where) {
   return d;
 }
 
+double canvas_coordinate(const json& v, const std::string& where) {
+  const double d = finite_number(v, where);
+  if (std::abs(d) > kMaxCanvasCoordinate)
+    throw InvalidInput(where + ": " + std::to_string(d) + " px is off any canvas (at most 1e6 px from the origin)");
+  return d;
+}
+
 Stroke stroke_from_json(const json& s, const std::string& where) {
   if (!s.is_object() || !s.contains("points") || !s["points"].is_array())
     throw InvalidInput(where + ": expected an object with a \"points\" array");
@@ -24,7 +31,7 @@ Stroke stroke_from_json(const json& s, const std::string& where) {
     const json& p = pts[i];
     const std::string pw = where + ".points[" + std::to_string(i) + "]";
     if (!p.is_array() || p.size() < 2) throw InvalidInput(pw + ": expected [x, y]");
-    stroke.points.push_back({finite_number(p[0], pw), finite_number(p[1], pw), 1.0, 0.0});
+    stroke.points.push_back({canvas_coordinate(p[0], pw), canvas_coordinate(p[1], pw), 1.0, 0.0});
   }
   auto per_point = [&](const char* key, auto assign) {
     if (!s.contains(key) || s[key].is_null()) return false;

@@ -10,6 +10,7 @@ namespace inkshape::core {
 
 namespace {
 
+using detail::canvas_coordinate;
 using detail::finite_number;
 using nlohmann::json;
 
@@ -51,8 +52,8 @@ op::MoveControlPoint move_control_point(const json& o, const std::string& where)
   m.move.control = index("control", 1, 2);
   if (!o.contains("position") || !o["position"].is_array() || o["position"].size() != 2)
     throw InvalidInput(where + ".position: expected [x, y]");
-  m.move.position = {finite_number(o["position"][0], where + ".position"),
-                     finite_number(o["position"][1], where + ".position")};
+  m.move.position = {canvas_coordinate(o["position"][0], where + ".position"),
+                     canvas_coordinate(o["position"][1], where + ".position")};
   return m;
 }
 
@@ -86,7 +87,7 @@ Operation curve_edit(const std::string& name, const json& o, const std::string& 
   const int point = curve_point(o, "point", where);
   if (!o.contains("to") || !o["to"].is_array() || o["to"].size() != 2)
     throw InvalidInput(where + ".to: expected [x, y]");
-  const Eigen::Vector2d to(finite_number(o["to"][0], where + ".to"), finite_number(o["to"][1], where + ".to"));
+  const Eigen::Vector2d to(canvas_coordinate(o["to"][0], where + ".to"), canvas_coordinate(o["to"][1], where + ".to"));
   if (name == "shear") return op::Shear{part, point, to};
   if (name == "translate_curve") return op::TranslateCurve{part, point, to};
   return op::MovePoint{part, point, o.contains("last") ? curve_point(o, "last", where) : -1, to};
@@ -156,15 +157,15 @@ Operation parse_operation(const json& o, const std::string& where) {
   if (name == "translate") {
     op::Translate t;
     t.part = part_id(o, "part", where, false);
-    t.dx = o.contains("dx") ? finite_number(o["dx"], where + ".dx") : 0.0;
-    t.dy = o.contains("dy") ? finite_number(o["dy"], where + ".dy") : 0.0;
+    t.dx = o.contains("dx") ? canvas_coordinate(o["dx"], where + ".dx") : 0.0;
+    t.dy = o.contains("dy") ? canvas_coordinate(o["dy"], where + ".dy") : 0.0;
     const std::string plane = o.value("plane", std::string("view"));
     if (plane != "view" && plane != "ground") throw InvalidInput(where + ".plane: expected view or ground");
     t.ground = plane == "ground";
     if (o.contains("from")) {
       const json& f = o["from"];
       if (!f.is_array() || f.size() != 2) throw InvalidInput(where + ".from: expected [x, y]");
-      t.from = {finite_number(f[0], where + ".from"), finite_number(f[1], where + ".from")};
+      t.from = {canvas_coordinate(f[0], where + ".from"), canvas_coordinate(f[1], where + ".from")};
     }
     return t;
   }

@@ -45,5 +45,19 @@ TEST(SketchJson, BadDocumentsThrowInvalidInput) {
   }
 }
 
+// Found by fuzzing: one point at x = 7.12e9 in a curve made resampling allocate 16 GB before it
+// failed. A point farther than a million pixels from the origin is no drawing's, and is refused
+// naming where it is.
+TEST(SketchJson, PointsOffAnyCanvasAreRefusedByPlace) {
+  try {
+    parse_sketch_json("{\"inkshape\":\"sketch/1\",\"strokes\":[{\"points\":[[1,2],[7120000000,3]]}]}");
+    FAIL() << "accepted";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("strokes[0].points[1]: "), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("off any canvas"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(parse_sketch_json("{\"inkshape\":\"sketch/1\",\"strokes\":[{\"points\":[[-999999,1e6]]}]}"));
+}
+
 }  // namespace
 }  // namespace inkshape::core
