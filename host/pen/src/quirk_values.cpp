@@ -1,10 +1,11 @@
 #include "quirk_values.h"
 
 #include <algorithm>
-#include <cmath>
 #include <array>
 #include <cctype>
+#include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -38,6 +39,7 @@ std::optional<std::int64_t> parse_quirk_int(std::string_view s) {
       d = std::tolower(c) - 'a' + 10;
     else
       return std::nullopt;
+    if (v > (std::numeric_limits<std::int64_t>::max() - d) / base) return std::nullopt;  // past int64
     v = v * base + d;
   }
   return neg ? -v : v;

@@ -131,11 +131,13 @@ TEST(Quirks, TiltRangeFixAndAxes) {
   EXPECT_EQ(*c.pressure_offset, 9);
 }
 
-// Found by fuzzing: a tilt range past what an int64 holds was undefined behaviour when cast, and
-// "nan" or "inf" read as numbers that every range check lets through.
+// Found by fuzzing: a tilt range past what an int64 holds was undefined behaviour when cast, as
+// was a 16-digit hex integer, and "nan" or "inf" read as numbers that every range check lets
+// through.
 TEST(Quirks, ValuesOutsideWhatATabletCanHaveAreErrors) {
   for (const char* bad : {"TiltRange=-2e59:60", "TiltRange=-60:181", "TiltRange=nan:60", "PhysicalSize=infx100",
-                          "PhysicalSize=200x1e6", "PressureThresholds=nan:0.1"}) {
+                          "PhysicalSize=200x1e6", "PressureThresholds=nan:0.1",
+                          "PressureMax=0xffffffffffffffff", "PressureMax=99999999999999999999"}) {
     auto q = parse_quirks(std::string("[T]\nMatchVidPid=28bd:0905\n") + bad + "\n", "t.quirks");
     ASSERT_FALSE(q) << bad;
     EXPECT_NE(q.error().message.find("t.quirks:3"), std::string::npos) << q.error().message;
