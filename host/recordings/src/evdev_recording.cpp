@@ -44,18 +44,6 @@ bool parse_number(const std::string& s, int base, long long& out) {
   return end == s.c_str() + s.size();
 }
 
-/// The axes a pen needs, by code.
-std::optional<EvdevAxis>* pen_axis(EvdevDevice& d, unsigned code) {
-  switch (code) {
-    case ABS_X: return &d.x;
-    case ABS_Y: return &d.y;
-    case ABS_PRESSURE: return &d.pressure;
-    case ABS_TILT_X: return &d.tilt_x;
-    case ABS_TILT_Y: return &d.tilt_y;
-    default: return nullptr;
-  }
-}
-
 /// What evemu's header says, from its tagged lines or, failing those, from its `#` description.
 struct EvemuHeader {
   std::map<unsigned, EvdevAxis> abs, abs_described;
@@ -132,13 +120,12 @@ Expected<EvdevEvent> read_evemu_event(std::istringstream& in, std::size_t line) 
   return e;
 }
 
-/// A node's keys also include every key its events use (a node cannot send a key it lacks).
-void add_keys_used(EvdevRecording& r) {
-  for (const EvdevEvent& e : r.events)
-    if (e.type == EV_KEY) r.device.keys.insert(e.code);
-}
-
 }  // namespace
+
+void EvdevRecording::add_keys_used() {
+  for (const EvdevEvent& e : events)
+    if (e.type == EV_KEY) device.keys.insert(e.code);
+}
 
 Expected<EvdevRecording> parse_evemu(std::string_view text) {
   EvdevRecording r;
@@ -194,8 +181,8 @@ Expected<EvdevRecording> parse_evemu(std::string_view text) {
   r.device.keys = h.keys.empty() ? h.keys_described : h.keys;
   if (r.device.name.empty()) r.device.name = "evemu recording";
   for (const auto& [code, axis] : h.abs.empty() ? h.abs_described : h.abs)
-    if (auto* slot = pen_axis(r.device, code)) *slot = axis;
-  add_keys_used(r);
+    if (auto* slot = r.device.pen_axis(code)) *slot = axis;
+  r.add_keys_used();
   return r;
 }
 
@@ -237,7 +224,7 @@ Expected<EvdevRecording> parse_evdev_dump(std::string_view text) {
     r.events.push_back(e);
   }
   if (r.events.empty()) return make_error("evdev-dump has no events");
-  add_keys_used(r);
+  r.add_keys_used();
   return r;
 }
 
@@ -287,7 +274,7 @@ void guess_missing_axes(EvdevRecording& r) {
     it->second.second = std::max(it->second.second, e.value);
   }
   for (const auto& [code, span] : seen) {
-    std::optional<EvdevAxis>* slot = pen_axis(r.device, code);
+    std::optional<EvdevAxis>* slot = r.device.pen_axis(code);
     if (!slot || slot->has_value()) continue;
     const char* name = libevdev_event_code_get_name(EV_ABS, code);
     if (code == ABS_TILT_X || code == ABS_TILT_Y) {

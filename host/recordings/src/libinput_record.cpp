@@ -54,14 +54,7 @@ void read_absinfo(const YAML::Node& absinfo, EvdevDevice& d) {
     if (!v.IsSequence() || v.size() < 5)
       throw BadValue{line_of(v), "absinfo needs [min, max, fuzz, flat, resolution]"};
     const EvdevAxis axis{int32(v[0], "min"), int32(v[1], "max"), int32(v[4], "resolution"), 0};
-    switch (code) {
-      case ABS_X: d.x = axis; break;
-      case ABS_Y: d.y = axis; break;
-      case ABS_PRESSURE: d.pressure = axis; break;
-      case ABS_TILT_X: d.tilt_x = axis; break;
-      case ABS_TILT_Y: d.tilt_y = axis; break;
-      default: break;
-    }
+    if (auto* slot = d.pen_axis(code)) *slot = axis;
   }
 }
 
@@ -138,8 +131,7 @@ Expected<EvdevRecording> pick_pen(const YAML::Node& devices) {
   EvdevRecording r;
   r.device = seen[*best];
   r.events = read_events(child(devices[*best], "events"));
-  for (const EvdevEvent& e : r.events)
-    if (e.type == EV_KEY) r.device.keys.insert(e.code);
+  r.add_keys_used();
   if (seen.size() > 1)
     r.notes.push_back("the recording has " + std::to_string(seen.size()) + " devices: playing \"" + r.device.name +
                       "\" (" + r.device.path + ")");

@@ -31,5 +31,16 @@ TEST(EvdevDevice, ToolKeysAreThePenLikeTools) {
   EXPECT_TRUE(d.has_tool_keys());
 }
 
+TEST(EvdevDevice, EachPenAxisHasItsSlotAndOtherAxesNone) {
+  EvdevDevice d;
+  EXPECT_EQ(d.pen_axis(ABS_X), &d.x);
+  EXPECT_EQ(d.pen_axis(ABS_Y), &d.y);
+  EXPECT_EQ(d.pen_axis(ABS_PRESSURE), &d.pressure);
+  EXPECT_EQ(d.pen_axis(ABS_TILT_X), &d.tilt_x);
+  EXPECT_EQ(d.pen_axis(ABS_TILT_Y), &d.tilt_y);
+  EXPECT_EQ(d.pen_axis(ABS_DISTANCE), nullptr);
+  EXPECT_EQ(d.pen_axis(ABS_WHEEL), nullptr);
+}
+
 }  // namespace
 }  // namespace inkshape::host

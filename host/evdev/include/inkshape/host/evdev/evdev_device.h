@@ -39,6 +39,9 @@ struct EvdevDevice {
   bool direct = false;           // INPUT_PROP_DIRECT: a screen tablet, drawn on where it shows
 
   bool has_key(std::uint16_t code) const { return keys.count(code) != 0; }
+  /// The pen axis an ABS_ code fills (X, Y, pressure, tilt), or null for one a pen does not use;
+  /// for the readers of recordings, which meet the axes by code.
+  std::optional<EvdevAxis>* pen_axis(unsigned code);
   /// A pen tablet as udev's input_id builtin and libinput see one: absolute X and Y and a pen
   /// tool (BTN_TOOL_PEN) or a stylus button.
   bool is_pen_tablet() const;

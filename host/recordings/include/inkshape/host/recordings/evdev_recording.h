@@ -16,6 +16,10 @@ struct EvdevRecording {
   std::vector<EvdevEvent> events;
   /// What the reader had to guess (an axis with no absinfo), for the caller to show.
   std::vector<std::string> notes;
+
+  /// Adds every key the events use to the device's keys: a node cannot send a key it lacks, and
+  /// some recordings (evdev-dump) declare none.
+  void add_keys_used();
 };
 
 /// Reads evemu-record text (docs/trace_formats.md §2): `N:`, `I:`, `P:`, `B:` and `A:` header
