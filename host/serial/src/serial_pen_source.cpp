@@ -203,7 +203,7 @@ std::optional<std::string> SerialPenSource::reopen_path() const {
   if (auto now = find_tty(*identity_, options_.tty_roots)) return now;
   // The old node may have gone to another tablet meanwhile: only one that is no other USB tty.
   const auto there = tty_identity(options_.path, options_.tty_roots);
-  if (!there || (there->usb_serial == identity_->usb_serial && !identity_->usb_serial.empty())) return options_.path;
+  if (!there || there->same_device(*identity_)) return options_.path;
   return std::nullopt;
 }
 

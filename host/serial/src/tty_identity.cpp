@@ -54,11 +54,6 @@ std::string by_id_link(const fs::path& node, const TtyRoots& roots) {
   return {};
 }
 
-bool same_device(const TtyIdentity& a, const TtyIdentity& b) {
-  return !a.usb_serial.empty() && a.usb_serial == b.usb_serial && a.vendor_id == b.vendor_id &&
-         a.product_id == b.product_id;
-}
-
 }  // namespace
 
 std::optional<TtyIdentity> tty_identity(const std::string& path, const TtyRoots& roots) {
@@ -77,7 +72,7 @@ std::optional<std::string> find_tty(const TtyIdentity& identity, const TtyRoots&
   for (const auto& entry : fs::directory_iterator(fs::path(roots.sys) / "class" / "tty", ec)) {
     const auto id = usb_device_of(entry.path());
     const fs::path node = fs::path(roots.dev) / entry.path().filename();
-    if (id && same_device(*id, identity) && fs::exists(node, ec)) return node.string();
+    if (id && id->same_device(identity) && fs::exists(node, ec)) return node.string();
   }
   return std::nullopt;
 }

@@ -46,6 +46,15 @@ TEST(TtyIdentity, AReplugOnAnotherTtyIsFoundByTheLinkThenByTheSerialNumber) {
   EXPECT_EQ(find_tty(id, tree.roots()), tree.node("ttyACM1"));
 }
 
+TEST(TtyIdentity, OneTabletIsTheSameSerialNumberAndIds) {
+  const TtyIdentity a{"", "AAA", 0x1209, 0x1e55};
+  EXPECT_TRUE(a.same_device(TtyIdentity{"/dev/serial/by-id/x", "AAA", 0x1209, 0x1e55}));
+  EXPECT_FALSE(a.same_device(TtyIdentity{"", "BBB", 0x1209, 0x1e55}));
+  EXPECT_FALSE(a.same_device(TtyIdentity{"", "AAA", 0x1209, 0x0001}));
+  const TtyIdentity none{"", "", 0x1209, 0x1e55};
+  EXPECT_FALSE(none.same_device(none));  // without a serial number nothing names it
+}
+
 TEST(TtyIdentity, ADeviceWithoutASerialNumberIsFoundByItsLinkOnly) {
   test::FakeTtyTree tree("noserial");
   tree.plug("ttyUSB0", "1-4", "");

@@ -20,6 +20,13 @@ struct TtyIdentity {
   std::string usb_serial;  // the USB device's `serial` attribute, empty when it has none
   std::uint16_t vendor_id = 0, product_id = 0;
 
+  /// Whether both name one tablet: the same serial number (a device without one is never known
+  /// again) and the same ids.
+  bool same_device(const TtyIdentity& other) const {
+    return !usb_serial.empty() && usb_serial == other.usb_serial && vendor_id == other.vendor_id &&
+           product_id == other.product_id;
+  }
+
   friend bool operator==(const TtyIdentity&, const TtyIdentity&) = default;
 };
 
