@@ -4,13 +4,12 @@
 // NumericalFailure), never a crash; a surface is a closed mesh with finite vertices and its
 // sheets in stack order. Drawings are kept small (at most 4 strokes and 200 points,
 // docs/fuzzing.md) so that a run does real work.
-#include <map>
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
-#include <utility>
 
 #include "inkshape/core/contour/contour_surface.h"
+#include "inkshape/core/geometry/mesh_topology.h"
 #include "inkshape/core/io/sketch_json.h"
 #include "inkshape/core/sketch/errors.h"
 
@@ -24,20 +23,9 @@ bool small(const Sketch& sketch) {
   return sketch.strokes.size() <= 4 && points <= 200;
 }
 
-/// Closed and oriented: every directed edge once, and its opposite once.
-bool closed(const Mesh& mesh) {
-  std::map<std::pair<std::uint32_t, std::uint32_t>, int> edges;
-  for (const auto& t : mesh.triangles)
-    for (int k = 0; k < 3; ++k) ++edges[{t[k], t[(k + 1) % 3]}];
-  for (const auto& [e, n] : edges) {
-    const auto back = edges.find({e.second, e.first});
-    if (n != 1 || back == edges.end() || back->second != 1) return false;
-  }
-  return true;
-}
-
 void check(const ContourSurface& surface) {
-  if (surface.mesh.empty() || surface.order_violations != 0 || !closed(surface.mesh)) __builtin_trap();
+  const MeshTopology t = mesh_topology(surface.mesh);  // the independent oracle the tests use
+  if (surface.mesh.empty() || surface.order_violations != 0 || !t.closed || !t.oriented) __builtin_trap();
   for (const auto& v : surface.mesh.positions)
     if (!v.allFinite()) __builtin_trap();
 }
