@@ -1,9 +1,7 @@
 // inkshaped: the command line, config file and signals around host::Daemon (pens in, a modelling
 // session, meshes out to viewers over a Unix socket and to an export folder).
-#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
-#include <iterator>
 #include <mutex>
 #include <signal.h>
 #include <string>
