@@ -24,28 +24,34 @@ void store_centres(const std::vector<Constraint>& c, std::vector<double>& x, std
   }
 }
 
-}  // namespace
-
-// seed §4.2; conditioning and the null-space solve: docs/implicit_surfaces.md §1.
-VariationalImplicit VariationalImplicit::fit(const std::vector<Constraint>& constraints) {
-  const Eigen::Index n = static_cast<Eigen::Index>(constraints.size());
-  if (n < 5)
-    throw NumericalFailure("a variational implicit surface needs at least 5 constraints, got " + std::to_string(n));
-
-  // Centre and scale to unit size: |x|^3 spans many orders of magnitude otherwise.
+/// The constraints' positions centred on their mean and scaled to unit size (|x|^3 spans many
+/// orders of magnitude otherwise), with their values.
+struct Conditioned {
+  Eigen::MatrixXd q;
+  Eigen::VectorXd f;
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (const Constraint& c : constraints) mean += c.position;
-  mean /= static_cast<double>(n);
   double scale = 0.0;
-  for (const Constraint& c : constraints) scale = std::max(scale, (c.position - mean).norm());
-  if (!(scale > 0.0) || !std::isfinite(scale)) throw NumericalFailure("constraints coincide or are not finite");
+};
 
-  Eigen::MatrixXd q(n, 3);
-  Eigen::VectorXd f(n);
+Conditioned condition(const std::vector<Constraint>& constraints) {
+  const Eigen::Index n = static_cast<Eigen::Index>(constraints.size());
+  Conditioned out;
+  for (const Constraint& c : constraints) out.mean += c.position;
+  out.mean /= static_cast<double>(n);
+  for (const Constraint& c : constraints) out.scale = std::max(out.scale, (c.position - out.mean).norm());
+  if (!(out.scale > 0.0) || !std::isfinite(out.scale)) throw NumericalFailure("constraints coincide or are not finite");
+  out.q.resize(n, 3);
+  out.f.resize(n);
   for (Eigen::Index i = 0; i < n; ++i) {
-    q.row(i) = ((constraints[static_cast<std::size_t>(i)].position - mean) / scale).transpose();
-    f(i) = constraints[static_cast<std::size_t>(i)].value;
+    out.q.row(i) = ((constraints[static_cast<std::size_t>(i)].position - out.mean) / out.scale).transpose();
+    out.f(i) = constraints[static_cast<std::size_t>(i)].value;
   }
+  return out;
+}
+
+/// The thin-plate kernel |q_i - q_j|^3 between every two conditioned positions.
+Eigen::MatrixXd kernel_matrix(const Eigen::MatrixXd& q) {
+  const Eigen::Index n = q.rows();
   Eigen::MatrixXd a(n, n);
   for (Eigen::Index j = 0; j < n; ++j) {
     a(j, j) = 0.0;
@@ -54,21 +60,30 @@ VariationalImplicit VariationalImplicit::fit(const std::vector<Constraint>& cons
       a(i, j) = a(j, i) = r * r * r;
     }
   }
-  Eigen::MatrixXd p(n, 4);
+  return a;
+}
+
+/// The affine block [1 q]; it must have full rank: constraints all in one plane leave the normal
+/// direction of the affine term free and the saddle-point matrix singular.
+Eigen::MatrixXd affine_block(const Eigen::MatrixXd& q) {
+  Eigen::MatrixXd p(q.rows(), 4);
   p.col(0).setOnes();
   p.rightCols(3) = q;
-
-  // The affine block must have full rank: constraints all in one plane leave the normal direction
-  // of the affine term free and the saddle-point matrix singular.
   Eigen::ColPivHouseholderQR<Eigen::MatrixXd> rank_check(p);
   rank_check.setThreshold(1e-9);
   if (rank_check.rank() < 4)
     throw NumericalFailure(
         "the constraints lie in one plane (or on a line): the thin-plate system is singular; "
         "inflation needs points off the drawing plane");
+  return p;
+}
 
-  // P = Q [R; 0]. With lambda = Q [0; y] (so P^T lambda = 0), Q^T f = (Q^T A Q) [0; y] + [R c; 0]:
-  // the lower rows give (Q2^T A Q2) y = Q2^T f, the upper four R c = Q1^T f - (Q1^T A Q2) y.
+/// Solves [A P; P^T 0] [lambda; c] = [f; 0] in the null space of P^T. P = Q [R; 0]. With
+/// lambda = Q [0; y] (so P^T lambda = 0), Q^T f = (Q^T A Q) [0; y] + [R c; 0]: the lower rows give
+/// (Q2^T A Q2) y = Q2^T f, the upper four R c = Q1^T f - (Q1^T A Q2) y. `a` is overwritten.
+void null_space_solve(Eigen::MatrixXd& a, const Eigen::MatrixXd& p, const Eigen::VectorXd& f, Eigen::VectorXd& lambda,
+                      Eigen::Vector4d& c) {
+  const Eigen::Index n = a.rows();
   Eigen::HouseholderQR<Eigen::MatrixXd> qr(p);
   // Q^T A Q in place of A (no n x n copies: at a few thousand centres the copies and their page
   // faults, not the arithmetic, dominated), then an in-place Cholesky of its lower-right block;
@@ -85,22 +100,37 @@ VariationalImplicit VariationalImplicit::fit(const std::vector<Constraint>& cons
     throw NumericalFailure(
         "the thin-plate system is not positive definite on the constraint space (coincident constraints?)");
   const Eigen::VectorXd y = llt.solve(qtf.tail(m));
-  Eigen::VectorXd lambda = Eigen::VectorXd::Zero(n);
+  lambda = Eigen::VectorXd::Zero(n);
   lambda.tail(m) = y;
   lambda.applyOnTheLeft(qr.householderQ());
   const Eigen::Vector4d rhs = qtf.head(4) - qtaq.topRightCorner(4, m) * y;
-  const Eigen::Vector4d c = qr.matrixQR().topLeftCorner(4, 4).triangularView<Eigen::Upper>().solve(rhs);
+  c = qr.matrixQR().topLeftCorner(4, 4).triangularView<Eigen::Upper>().solve(rhs);
   if (!lambda.allFinite() || !c.allFinite()) throw NumericalFailure("the thin-plate solve produced non-finite weights");
+}
+
+}  // namespace
+
+// seed §4.2; conditioning and the null-space solve: docs/implicit_surfaces.md §1.
+VariationalImplicit VariationalImplicit::fit(const std::vector<Constraint>& constraints) {
+  const Eigen::Index n = static_cast<Eigen::Index>(constraints.size());
+  if (n < 5)
+    throw NumericalFailure("a variational implicit surface needs at least 5 constraints, got " + std::to_string(n));
+  const Conditioned k = condition(constraints);
+  const Eigen::MatrixXd p = affine_block(k.q);
+  Eigen::MatrixXd a = kernel_matrix(k.q);
+  Eigen::VectorXd lambda;
+  Eigen::Vector4d c;
+  null_space_solve(a, p, k.f, lambda, c);
 
   // Back to world coordinates: |q - q_j|^3 = |x - c_j|^3 / s^3 and c'.q = (c'/s).x - (c'/s).m.
   VariationalImplicit out;
   out.constraints_ = constraints;
   store_centres(constraints, out.cx_, out.cy_, out.cz_);
   out.weights_.resize(static_cast<std::size_t>(n));
-  const double s3 = scale * scale * scale;
+  const double s3 = k.scale * k.scale * k.scale;
   for (Eigen::Index i = 0; i < n; ++i) out.weights_[static_cast<std::size_t>(i)] = lambda(i) / s3;
-  out.a_ = c.tail<3>() / scale;
-  out.b_ = c(0) - out.a_.dot(mean);
+  out.a_ = c.tail<3>() / k.scale;
+  out.b_ = c(0) - out.a_.dot(k.mean);
   return out;
 }
 

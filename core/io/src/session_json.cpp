@@ -37,6 +37,13 @@ Eigen::Vector3d vec3(const json& v, const std::string& where) {
   return {finite_number(v[0], where), finite_number(v[1], where), finite_number(v[2], where)};
 }
 
+/// `o[key]` as a canvas point [x, y] (pixels within kMaxCanvasCoordinate).
+Eigen::Vector2d canvas_point(const json& o, const char* key, const std::string& where) {
+  const std::string at = where + "." + key;
+  if (!o.contains(key) || !o[key].is_array() || o[key].size() != 2) throw InvalidInput(at + ": expected [x, y]");
+  return {canvas_coordinate(o[key][0], at), canvas_coordinate(o[key][1], at)};
+}
+
 /// {"op": "move_control_point", "part", "hidden", "piece", "control": 1-based, "position": [x, y]}.
 op::MoveControlPoint move_control_point(const json& o, const std::string& where) {
   op::MoveControlPoint m;
@@ -50,10 +57,7 @@ op::MoveControlPoint move_control_point(const json& o, const std::string& where)
   m.move.hidden = index("hidden", 1, 1000) - 1;  // as `inkshape complete --json` lists them, from 1
   m.move.piece = index("piece", 1, 2) - 1;
   m.move.control = index("control", 1, 2);
-  if (!o.contains("position") || !o["position"].is_array() || o["position"].size() != 2)
-    throw InvalidInput(where + ".position: expected [x, y]");
-  m.move.position = {canvas_coordinate(o["position"][0], where + ".position"),
-                     canvas_coordinate(o["position"][1], where + ".position")};
+  m.move.position = canvas_point(o, "position", where);
   return m;
 }
 
@@ -85,9 +89,7 @@ int curve_point(const json& o, const char* key, const std::string& where) {
 Operation curve_edit(const std::string& name, const json& o, const std::string& where) {
   const PartId part = part_id(o, "part", where, false);
   const int point = curve_point(o, "point", where);
-  if (!o.contains("to") || !o["to"].is_array() || o["to"].size() != 2)
-    throw InvalidInput(where + ".to: expected [x, y]");
-  const Eigen::Vector2d to(canvas_coordinate(o["to"][0], where + ".to"), canvas_coordinate(o["to"][1], where + ".to"));
+  const Eigen::Vector2d to = canvas_point(o, "to", where);
   if (name == "shear") return op::Shear{part, point, to};
   if (name == "translate_curve") return op::TranslateCurve{part, point, to};
   return op::MovePoint{part, point, o.contains("last") ? curve_point(o, "last", where) : -1, to};
@@ -147,6 +149,35 @@ op::ViewOp view_operation(const json& o, const std::string& where) {
   return v;
 }
 
+/// {"op": "translate", "part", "dx", "dy", "plane": "view" | "ground", "from": [x, y]}.
+op::Translate translate_operation(const json& o, const std::string& where) {
+  op::Translate t;
+  t.part = part_id(o, "part", where, false);
+  t.dx = o.contains("dx") ? canvas_coordinate(o["dx"], where + ".dx") : 0.0;
+  t.dy = o.contains("dy") ? canvas_coordinate(o["dy"], where + ".dy") : 0.0;
+  const std::string plane = o.value("plane", std::string("view"));
+  if (plane != "view" && plane != "ground") throw InvalidInput(where + ".plane: expected view or ground");
+  t.ground = plane == "ground";
+  if (o.contains("from")) t.from = canvas_point(o, "from", where);
+  return t;
+}
+
+/// {"op": "rotate", "part", "axis": [x, y, z], "angle" (degrees), "pivot"}.
+op::Rotate rotate_operation(const json& o, const std::string& where) {
+  op::Rotate r;
+  r.part = part_id(o, "part", where, false);
+  if (o.contains("axis")) r.axis = vec3(o["axis"], where + ".axis");
+  r.angle_deg = o.contains("angle") ? finite_number(o["angle"], where + ".angle") : 0.0;
+  const std::string pivot = o.value("pivot", std::string("centre_of_mass"));
+  if (pivot == "centre_of_mass")
+    r.pivot = Pivot::centre_of_mass;
+  else if (pivot == "parent_intersection")
+    r.pivot = Pivot::parent_intersection;
+  else
+    throw InvalidInput(where + ".pivot: expected centre_of_mass or parent_intersection");
+  return r;
+}
+
 Operation parse_operation(const json& o, const std::string& where) {
   if (!o.is_object() || !o.contains("op") || !o["op"].is_string())
     throw InvalidInput(where + ": expected {\"op\": NAME, ...}");
@@ -154,35 +185,8 @@ Operation parse_operation(const json& o, const std::string& where) {
   if (name == "stroke") return op::StrokeOp{detail::stroke_from_json(o, where)};
   if (name == "view") return view_operation(o, where);
   if (name == "select") return op::Select{part_id(o, "part", where, false)};
-  if (name == "translate") {
-    op::Translate t;
-    t.part = part_id(o, "part", where, false);
-    t.dx = o.contains("dx") ? canvas_coordinate(o["dx"], where + ".dx") : 0.0;
-    t.dy = o.contains("dy") ? canvas_coordinate(o["dy"], where + ".dy") : 0.0;
-    const std::string plane = o.value("plane", std::string("view"));
-    if (plane != "view" && plane != "ground") throw InvalidInput(where + ".plane: expected view or ground");
-    t.ground = plane == "ground";
-    if (o.contains("from")) {
-      const json& f = o["from"];
-      if (!f.is_array() || f.size() != 2) throw InvalidInput(where + ".from: expected [x, y]");
-      t.from = {canvas_coordinate(f[0], where + ".from"), canvas_coordinate(f[1], where + ".from")};
-    }
-    return t;
-  }
-  if (name == "rotate") {
-    op::Rotate r;
-    r.part = part_id(o, "part", where, false);
-    if (o.contains("axis")) r.axis = vec3(o["axis"], where + ".axis");
-    r.angle_deg = o.contains("angle") ? finite_number(o["angle"], where + ".angle") : 0.0;
-    const std::string pivot = o.value("pivot", std::string("centre_of_mass"));
-    if (pivot == "centre_of_mass")
-      r.pivot = Pivot::centre_of_mass;
-    else if (pivot == "parent_intersection")
-      r.pivot = Pivot::parent_intersection;
-    else
-      throw InvalidInput(where + ".pivot: expected centre_of_mass or parent_intersection");
-    return r;
-  }
+  if (name == "translate") return translate_operation(o, where);
+  if (name == "rotate") return rotate_operation(o, where);
   if (name == "symmetrize") return op::Symmetrize{part_id(o, "part", where, false)};
   if (name == "merge") {
     op::Merge m;
