@@ -3,11 +3,24 @@ include(GoogleTest)
 
 set(INKSHAPE_TEST_DATA "${CMAKE_CURRENT_SOURCE_DIR}/data")
 
+# The headers most test files parse, precompiled once (in core_tests) and reused by every test
+# executable: parsing them was most of a test file's compile (docs/build_time.md).
+set(INKSHAPE_TEST_PCH <gtest/gtest.h> <Eigen/Core> <Eigen/Geometry> <algorithm> <array> <chrono> <cmath>
+  <filesystem> <fstream> <functional> <map> <memory> <optional> <set> <sstream> <string> <thread> <vector>)
+
 function(inkshape_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main GTest::gmock inkshape_warnings)
   # Tests build layouts with designated aggregates whose trailing members keep their defaults.
   target_compile_options(${name} PRIVATE -Wno-missing-field-initializers)
+  # GCC 12 reports false out-of-bounds copies inside libstdc++'s std::string once its headers come
+  # from the precompiled header (the same files compile silently without it).
+  target_compile_options(${name} PRIVATE -Wno-array-bounds -Wno-stringop-overflow)
+  if(name STREQUAL "core_tests")
+    target_precompile_headers(${name} PRIVATE ${INKSHAPE_TEST_PCH})
+  else()
+    target_precompile_headers(${name} REUSE_FROM core_tests)
+  endif()
   target_compile_definitions(${name} PRIVATE INKSHAPE_TEST_DATA="${INKSHAPE_TEST_DATA}"
     INKSHAPE_QUIRKS_DIR="${INKSHAPE_SOURCE_DATA_DIR}/quirks")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30)
