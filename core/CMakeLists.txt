@@ -6,6 +6,18 @@
 
 include(GNUInstallDirs)
 
+# The standard and Eigen headers most core files parse, precompiled once and reused by every core
+# folder (docs/build_time.md). It holds no inkshape header, so the dependency rule stands. Contour
+# compiles with CGAL's flags (-frounding-math), under which this header is not valid: it makes its own.
+set(INKSHAPE_CORE_PCH <Eigen/Core> <Eigen/Geometry> <algorithm> <array> <cmath> <cstddef> <cstdint>
+  <functional> <limits> <map> <memory> <optional> <set> <string> <string_view> <utility> <vector>)
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/core_pch.cpp CONTENT "// The core's precompiled header.\n")
+add_library(inkshape_core_pch OBJECT ${CMAKE_CURRENT_BINARY_DIR}/core_pch.cpp)
+target_link_libraries(inkshape_core_pch PRIVATE inkshape_warnings Eigen3::Eigen)
+set_target_properties(inkshape_core_pch PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_options(inkshape_core_pch PRIVATE -fno-math-errno -fopenmp-simd)
+target_precompile_headers(inkshape_core_pch PRIVATE ${INKSHAPE_CORE_PCH})
+
 # inkshape_core_folder(NAME SOURCES ... [PUBLIC targets...] [PRIVATE targets...])
 function(inkshape_core_folder name)
   cmake_parse_arguments(F "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
@@ -19,6 +31,11 @@ function(inkshape_core_folder name)
   set_target_properties(${target} PROPERTIES EXPORT_NAME core_${name} POSITION_INDEPENDENT_CODE ON)
   # Field evaluation is the hot loop: let sqrt vectorize (no errno).
   target_compile_options(${target} PRIVATE -fno-math-errno -fopenmp-simd)
+  if(name STREQUAL "contour")
+    target_precompile_headers(${target} PRIVATE ${INKSHAPE_CORE_PCH})
+  else()
+    target_precompile_headers(${target} REUSE_FROM inkshape_core_pch)
+  endif()
   install(TARGETS ${target} EXPORT inkshapeTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
   install(DIRECTORY include/inkshape DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endfunction()

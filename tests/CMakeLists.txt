@@ -490,3 +490,17 @@ if(BLENDER)
   blender_test(import import_test.py ${CMAKE_CURRENT_SOURCE_DIR}/data/sessions/lizard_tail.json)
   blender_test(faults faults_test.py ${PROJECT_SOURCE_DIR}/data/traces/animal_blobs.hid.txt)
 endif()
+
+# ctest starts the costliest tests first; a fresh tree has no timings yet, so the long ones say so
+# (seconds on 2 cores), and the short ones fill the cores beside them.
+set_tests_properties(e2e.demo_traces PROPERTIES COST 20)
+set_tests_properties(e2e.embedding PROPERTIES COST 9)
+if(XVFB_RUN)
+  set_tests_properties(e2e.live_contour_oracle_bean e2e.live_blobs e2e.live_contour_hand_drawn e2e.live_contour
+                       PROPERTIES COST 2)
+endif()
+if(BLENDER)
+  set_tests_properties(blender.live PROPERTIES COST 11)
+  set_tests_properties(blender.faults PROPERTIES COST 7)
+  set_tests_properties(blender.grease_pencil blender.import PROPERTIES COST 2)
+endif()
