@@ -29,6 +29,7 @@ endfunction()
 inkshape_test(core_tests
   core/sketch/errors_test.cpp
   core/sketch/camera_test.cpp
+  core/sketch/counted_test.cpp
   core/sketch/sketch_test.cpp
   core/geometry/bezier_test.cpp
   core/geometry/contour_generator_test.cpp
@@ -340,7 +341,7 @@ set_tests_properties(cli.inflate_open_stroke_is_refused PROPERTIES PASS_REGULAR_
 add_test(NAME cli.inflate_contour_bean
   COMMAND inkshape inflate ${SKETCHES}/bean.json -o ${CLI_OUT}/bean_contour.glb -o ${CLI_OUT}/bean_contour.obj
           --report ${CLI_OUT}/bean_contour.json)
-set_tests_properties(cli.inflate_contour_bean PROPERTIES PASS_REGULAR_EXPRESSION "1 tees, 1 cusps; alternative 1 of 1"
+set_tests_properties(cli.inflate_contour_bean PROPERTIES PASS_REGULAR_EXPRESSION "1 tee, 1 cusp; alternative 1 of 1"
   FIXTURES_SETUP bean_contour)
 add_test(NAME cli.inflate_contour_report
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_contour_report.py ${CLI_OUT}/bean_contour.json 0)

@@ -21,7 +21,7 @@ sock="$work/inkshape.sock"
 source "$(dirname "$0")/replay_and_shoot.sh"
 screen=1280x1024x24; viewer_args=(--socket "$sock" --no-grid)
 replay_and_shoot --mode contour --socket "$sock" --export "$work/export" --log-level info
-grep -q "contour_stroke.*1 tees, 1 cusps" "$work/daemon.log" || { echo "no completion on pen-up:"; cat "$work/daemon.log"; exit 1; }
+grep -q "contour_stroke.*1 tee, 1 cusp" "$work/daemon.log" || { echo "no completion on pen-up:"; cat "$work/daemon.log"; exit 1; }
 if [ -n "$hand" ] && [ "$(python3 -c "import json,sys; print(len(json.load(open(sys.argv[1]))['strokes']))" "$drawn")" -gt 1 ]; then
   grep -q "contour_stroke.*continues stroke" "$work/daemon.log" || { echo "pieces not joined:"; cat "$work/daemon.log"; exit 1; }
 fi

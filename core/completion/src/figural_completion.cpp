@@ -3,6 +3,7 @@
 #include <string>
 
 #include "inkshape/core/completion/huffman_validator.h"
+#include "inkshape/core/sketch/counted.h"
 #include "inkshape/core/sketch/errors.h"
 
 namespace inkshape::core {
@@ -76,7 +77,7 @@ void search(FiguralCompletion& out, const Candidates& c, const FiguralCompletion
 std::string no_pairing_reason(const FiguralCompletion& out, const std::string& violation) {
   const ContourJunctions& j = out.junctions;
   std::string why = "no valid pairing: " + std::to_string(j.endpoints.size()) + " endpoints (" +
-                    std::to_string(j.tees()) + " tees, " + std::to_string(j.cusps()) + " cusps), " +
+                    counted(j.tees(), "tee") + ", " + counted(j.cusps(), "cusp") + "), " +
                     std::to_string(out.candidate_pairs) + " pairs pass the rules";
   // What turned the others down (orientation is left out: half of all pairs fail it by design).
   std::string rejected;

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "inkshape/core/scene/contour_parts.h"
+#include "inkshape/core/sketch/counted.h"
 #include "inkshape/core/sketch/errors.h"
 
 namespace inkshape::core {
@@ -13,8 +14,8 @@ namespace {
 Sketch drawing(const std::vector<Stroke>& strokes, const Canvas& canvas) { return {canvas, Mode::contour, strokes}; }
 
 std::string summary(const FiguralCompletion& f) {
-  return std::to_string(f.junctions.tees()) + " tees, " + std::to_string(f.junctions.cusps()) + " cusps; " +
-         std::to_string(f.configurations.size()) + " configurations";
+  return counted(f.junctions.tees(), "tee") + ", " + counted(f.junctions.cusps(), "cusp") + "; " +
+         counted(f.configurations.size(), "configuration");
 }
 
 ContourSurface build(const std::vector<Stroke>& strokes, int alternative, const ContourModelling& m, OperationResult& r,

@@ -3,6 +3,7 @@
 #include <thread>
 
 #include "inkshape/core/scene/session.h"
+#include "inkshape/core/sketch/counted.h"
 #include "inkshape/host/daemon/blob_tool.h"
 #include "inkshape/host/daemon/contour_tool.h"
 #include "inkshape/host/daemon/curve_tool.h"
@@ -203,9 +204,9 @@ struct Daemon::Impl final : ToolContext {
     for (core::PartId id : ch.changed)
       server_->publish_mesh(mesh_frame(session_->scene(), id), part_info(session_->scene(), id));
     server_->publish(protocol::SceneEnd{static_cast<std::uint32_t>(session_->scene().size()), input_ended});
-    const std::size_t drawn = session_->contour_strokes().size();
-    status((said_.empty() ? "" : said_ + "; ") + std::to_string(session_->scene().size()) + " parts" +
-           (drawn > 0 ? "; " + std::to_string(drawn) + " contours drawn" : "") + tool().status_suffix() +
+    const std::size_t parts = session_->scene().size(), drawn = session_->contour_strokes().size();
+    status((said_.empty() ? "" : said_ + "; ") + core::counted(parts, "part") +
+           (drawn > 0 ? "; " + core::counted(drawn, "contour") + " drawn" : "") + tool().status_suffix() +
            (input_ended ? "; input ended" : ""));
     said_.clear();
   }

@@ -26,7 +26,7 @@ Session contour_session() {
 TEST(ContourOperations, StrokesCompleteAtOnceAndCompleteBuildsOneSurface) {
   Session s = contour_session();
   const OperationResult drawn = s.apply(op::ContourStroke{sketch("bean").strokes[0]});
-  EXPECT_EQ(drawn.message, "1 tees, 1 cusps; 1 configurations");
+  EXPECT_EQ(drawn.message, "1 tee, 1 cusp; 1 configuration");
   EXPECT_EQ(s.scene().size(), 0u);
   const OperationResult built = s.apply(op::Complete{});
   ASSERT_EQ(built.created.size(), 1u);

@@ -174,7 +174,7 @@ TEST(Daemon, ContourModeCompletesTheDrawingWhenThePenStaysAway) {
   EXPECT_NE(text.find("\"op\": \"contour_stroke\""), std::string::npos);
   std::lock_guard lock(run.log_mutex);
   EXPECT_TRUE(std::any_of(run.log.begin(), run.log.end(), [](const std::string& m) {
-    return m.find("contour_stroke") != std::string::npos && m.find("1 tees, 1 cusps") != std::string::npos;
+    return m.find("contour_stroke") != std::string::npos && m.find("1 tee, 1 cusp") != std::string::npos;
   }));
 }
 
@@ -335,6 +335,13 @@ TEST(Daemon, ADragThatBreaksRuleFourSnapsBackWithItsReason) {
   ASSERT_TRUE(run.wait_for_op("complete"));
   test::TestViewer viewer(run.options.socket);
   ASSERT_TRUE(viewer.read_until(is_scene_end));
+  std::string said;  // the status after the scene: one surface is "1 part"
+  ASSERT_TRUE(viewer.read_until([&](const protocol::Frame& f) {
+    const auto* st = std::get_if<protocol::StatusMessage>(&f);
+    return st && (said = st->text).find("part") != std::string::npos;
+  }));
+  EXPECT_NE(said.find("1 part"), std::string::npos) << said;
+  EXPECT_EQ(said.find("1 parts"), std::string::npos) << said;
   const protocol::MeshFrame before = *last_mesh(viewer.frames, 1);
   const core::ControlPointMove h = handles_of("bean", 0).at(0);  // piece 1's control point 1
   const auto x0 = static_cast<float>(h.position.x()), y0 = static_cast<float>(h.position.y());
