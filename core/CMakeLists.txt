@@ -8,7 +8,8 @@ include(GNUInstallDirs)
 
 # The standard and Eigen headers most core files parse, precompiled once and reused by every core
 # folder (docs/build_time.md). It holds no inkshape header, so the dependency rule stands. Contour
-# compiles with CGAL's flags (-frounding-math), under which this header is not valid: it makes its own.
+# compiles with CGAL's flags (-frounding-math, CGAL's macros), which a precompiled header must be
+# built with: it makes its own.
 set(INKSHAPE_CORE_PCH <Eigen/Core> <Eigen/Geometry> <algorithm> <array> <cmath> <cstddef> <cstdint>
   <functional> <limits> <map> <memory> <optional> <set> <string> <string_view> <utility> <vector>)
 file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/core_pch.cpp CONTENT "// The core's precompiled header.\n")
