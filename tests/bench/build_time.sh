@@ -17,6 +17,7 @@ for arg in "$@"; do
   esac
 done
 work="$(mktemp -d "${TMPDIR:-/tmp}/inkshape-build-time.XXXXXX")"
+chmod 755 "$work"  # e2e.unreadable_tablet_names_the_fix runs the daemon as nobody from the clone
 [ "$keep" -eq 1 ] || trap 'rm -rf "$work"' EXIT
 git clone -q "$src" "$work/clone"
 git -C "$work/clone" checkout -q "$commit"
