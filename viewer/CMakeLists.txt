@@ -17,6 +17,7 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)  # stb_truetype for the stat
 add_executable(inkshape-view
   src/inkshape_view.cpp
   src/gl_program.cpp
+  src/inbox.cpp
   src/renderer.cpp
   src/status_text.cpp
   src/viewer_client.cpp)

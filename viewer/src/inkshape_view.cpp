@@ -7,12 +7,9 @@
 #include <GLFW/glfw3.h>
 #define GL_GLEXT_PROTOTYPES
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <deque>
-#include <mutex>
 #include <optional>
 #include <thread>
 
@@ -25,6 +22,7 @@
 #include "inkshape/viewer/ink_image.h"
 #include "inkshape/viewer/overlay_handles.h"
 
+#include "inbox.h"
 #include "renderer.h"
 #include "status_text.h"
 #include "viewer_client.h"
@@ -259,48 +257,6 @@ void install_input(GLFWwindow* window, State& state) {
   glfwSetFramebufferSizeCallback(window, [](GLFWwindow* w, int, int) { state_of(w).dirty = true; });
 }
 
-/// The network thread: it blocks on the socket and wakes the UI when frames arrive, so an idle
-/// viewer sleeps in glfwWaitEvents (no busy loop, no redraw without a change).
-class Inbox {
- public:
-  explicit Inbox(viewer::ViewerClient& client) : client_(client), net_([this] { run(); }) {}
-  ~Inbox() {
-    quit_ = true;
-    net_.join();
-  }
-  std::deque<protocol::Frame> take() {
-    std::deque<protocol::Frame> frames;
-    std::lock_guard lock(mutex_);
-    frames.swap(frames_);
-    return frames;
-  }
-  bool take_disconnected() { return disconnected_.exchange(false); }
-
- private:
-  void run() {
-    while (!quit_) {
-      if (!client_.ensure_connected()) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(250));
-        continue;
-      }
-      if (!client_.wait_readable(250)) continue;
-      auto frames = client_.poll();
-      if (client_.take_disconnected()) disconnected_ = true;
-      {
-        std::lock_guard lock(mutex_);
-        for (auto& f : frames) frames_.push_back(std::move(f));
-      }
-      glfwPostEmptyEvent();
-    }
-  }
-
-  viewer::ViewerClient& client_;
-  std::mutex mutex_;
-  std::deque<protocol::Frame> frames_;
-  std::atomic<bool> quit_{false}, disconnected_{false};
-  std::thread net_;  // last: starts once the rest is ready
-};
-
 /// What the daemon has said so far: the status line, and whether a (final) scene has arrived.
 struct SceneProgress {
   std::string status;
@@ -331,7 +287,7 @@ struct SceneProgress {
 int render_loop(GLFWwindow* window, const ViewerOptions& o, State& state, viewer::ViewerClient& client) {
   viewer::Renderer renderer;
   viewer::StatusText status_line;
-  Inbox inbox(client);
+  viewer::Inbox inbox(client);
   SceneProgress progress{"connecting to " + o.socket};
   const bool shooting = !o.screenshot.empty();
   const auto start = std::chrono::steady_clock::now();
