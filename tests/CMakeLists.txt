@@ -207,6 +207,7 @@ inkshape_test(host_tests
   host/pen/device_access_test.cpp
   host/daemon/scene_writer_test.cpp
   host/daemon/daemon_test.cpp
+  host/daemon/daemon_curves_test.cpp
   host/daemon/mode_tool_test.cpp
   host/daemon/blob_tool_test.cpp
   host/daemon/contour_tool_test.cpp
