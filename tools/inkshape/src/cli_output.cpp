@@ -58,6 +58,25 @@ json operation_entry(const core::Operation& op, const core::OperationResult& r, 
   return entry;
 }
 
+/// Applies operations with progress on stderr, logging each into `log`; the first failure stops
+/// with its reason and where it was.
+bool apply_all(core::Session& session, const std::vector<SourcedOperation>& ops, json& log) {
+  std::size_t i = 0;
+  for (const auto& [where, op] : ops) {
+    ++i;
+    try {
+      const core::OperationResult r = session.apply(op);
+      std::string line = "[" + std::to_string(i) + "/" + std::to_string(ops.size()) + "] ";
+      log.push_back(operation_entry(op, r, line));
+      std::fprintf(stderr, "%s\n", line.c_str());
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "inkshape: %s (%s): %s\n", where.c_str(), core::operation_name(op).c_str(), e.what());
+      return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 int finish(const core::Scene& scene, const Outputs& out, json report, double model_ms) {
@@ -83,21 +102,23 @@ int finish(const core::Scene& scene, const Outputs& out, json report, double mod
   return 0;
 }
 
-bool apply_all(core::Session& session, const std::vector<SourcedOperation>& ops, json& log) {
-  std::size_t i = 0;
-  for (const auto& [where, op] : ops) {
-    ++i;
-    try {
-      const core::OperationResult r = session.apply(op);
-      std::string line = "[" + std::to_string(i) + "/" + std::to_string(ops.size()) + "] ";
-      log.push_back(operation_entry(op, r, line));
-      std::fprintf(stderr, "%s\n", line.c_str());
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "inkshape: %s (%s): %s\n", where.c_str(), core::operation_name(op).c_str(), e.what());
-      return false;
-    }
-  }
-  return true;
+std::vector<SourcedOperation> stroke_operations(const std::vector<core::Stroke>& strokes) {
+  std::vector<SourcedOperation> ops;
+  for (std::size_t i = 0; i < strokes.size(); ++i)
+    ops.emplace_back("strokes[" + std::to_string(i) + "]", core::op::StrokeOp{strokes[i]});
+  return ops;
 }
+
+std::optional<Replay> replay(const core::Canvas& canvas, bool pressure_depth, const std::vector<SourcedOperation>& ops) {
+  core::SessionOptions options;
+  options.canvas = canvas;
+  options.blobs.inflation.pressure_depth = pressure_depth;
+  Replay r{core::Session(options)};
+  const auto t0 = std::chrono::steady_clock::now();
+  if (!apply_all(r.session, ops, r.log)) return std::nullopt;
+  r.model_ms = elapsed_ms(t0);
+  return r;
+}
+
 
 }  // namespace inkshape::cli

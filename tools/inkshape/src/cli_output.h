@@ -3,6 +3,7 @@
 // What every inkshape command shares: failing with a reason, reading a document, applying
 // operations with progress, and writing the meshes and the JSON report.
 #include <chrono>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -52,8 +53,19 @@ int finish(const core::Scene& scene, const Outputs& out, json report, double mod
 /// A session operation and where it came from in its document ("operations[3]").
 using SourcedOperation = std::pair<std::string, core::Operation>;
 
-/// Applies operations with progress on stderr, logging each into `log`; the first failure stops
-/// with its reason and where it was.
-bool apply_all(core::Session& session, const std::vector<SourcedOperation>& ops, json& log);
+/// The strokes of a document as operations, each named by its place ("strokes[3]").
+std::vector<SourcedOperation> stroke_operations(const std::vector<core::Stroke>& strokes);
+
+/// What replaying a document gave: the session, each operation's log entry, and the time taken.
+struct Replay {
+  core::Session session;
+  json log = json::array();
+  double model_ms = 0;
+};
+
+/// A session on `canvas` (blob depth from the pen's pressure when asked, docs/implicit_surfaces.md
+/// §6) with `ops` applied in order, progress on stderr; nothing when one fails, whose reason and
+/// place are printed.
+std::optional<Replay> replay(const core::Canvas& canvas, bool pressure_depth, const std::vector<SourcedOperation>& ops);
 
 }  // namespace inkshape::cli

@@ -91,19 +91,9 @@ int inflate_contour(const std::string& path, const core::Sketch& sketch, const C
 }
 
 int inflate_blobs(const std::string& path, const core::Sketch& sketch, bool pressure_depth, const Outputs& out) {
-  core::SessionOptions options;
-  options.canvas = sketch.canvas;
-  options.blobs.inflation.pressure_depth = pressure_depth;
-  core::Session session(options);
-  std::vector<SourcedOperation> ops;
-  for (std::size_t i = 0; i < sketch.strokes.size(); ++i)
-    ops.emplace_back("strokes[" + std::to_string(i) + "]", core::op::StrokeOp{sketch.strokes[i]});
-  json log = json::array();
-  const auto t0 = std::chrono::steady_clock::now();
-  const bool ok = apply_all(session, ops, log);
-  const double ms = elapsed_ms(t0);
-  if (!ok) return 1;
-  return finish(session.scene(), out, {{"input", path}, {"mode", "blobs"}, {"operations", log}}, ms);
+  const auto r = replay(sketch.canvas, pressure_depth, stroke_operations(sketch.strokes));
+  if (!r) return 1;
+  return finish(r->session.scene(), out, {{"input", path}, {"mode", "blobs"}, {"operations", r->log}}, r->model_ms);
 }
 
 }  // namespace
