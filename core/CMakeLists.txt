@@ -6,6 +6,10 @@
 
 include(GNUInstallDirs)
 
+# Field evaluation is the hot loop: let sqrt vectorize (no errno). Every core folder compiles with
+# these, and so does the precompiled header they share, which must match them.
+set(INKSHAPE_CORE_OPTIONS -fno-math-errno -fopenmp-simd)
+
 # The standard and Eigen headers most core files parse, precompiled once and reused by every core
 # folder (docs/build_time.md). It holds no inkshape header, so the dependency rule stands. Contour
 # compiles with CGAL's flags (-frounding-math, CGAL's macros), which a precompiled header must be
@@ -16,7 +20,7 @@ file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/core_pch.cpp CONTENT "// The c
 add_library(inkshape_core_pch OBJECT ${CMAKE_CURRENT_BINARY_DIR}/core_pch.cpp)
 target_link_libraries(inkshape_core_pch PRIVATE inkshape_warnings Eigen3::Eigen)
 set_target_properties(inkshape_core_pch PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_compile_options(inkshape_core_pch PRIVATE -fno-math-errno -fopenmp-simd)
+target_compile_options(inkshape_core_pch PRIVATE ${INKSHAPE_CORE_OPTIONS})
 target_precompile_headers(inkshape_core_pch PRIVATE ${INKSHAPE_CORE_PCH})
 
 # inkshape_core_folder(NAME SOURCES ... [PUBLIC targets...] [PRIVATE targets...])
@@ -30,8 +34,7 @@ function(inkshape_core_folder name)
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(${target} PUBLIC ${F_PUBLIC} PRIVATE $<BUILD_INTERFACE:inkshape_warnings> ${F_PRIVATE})
   set_target_properties(${target} PROPERTIES EXPORT_NAME core_${name} POSITION_INDEPENDENT_CODE ON)
-  # Field evaluation is the hot loop: let sqrt vectorize (no errno).
-  target_compile_options(${target} PRIVATE -fno-math-errno -fopenmp-simd)
+  target_compile_options(${target} PRIVATE ${INKSHAPE_CORE_OPTIONS})
   if(name STREQUAL "contour")
     target_precompile_headers(${target} PRIVATE ${INKSHAPE_CORE_PCH})
   else()
