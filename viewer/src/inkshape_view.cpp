@@ -11,7 +11,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <optional>
-#include <thread>
 
 #include <CLI/CLI.hpp>
 #include <GL/gl.h>
