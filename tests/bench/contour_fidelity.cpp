@@ -6,19 +6,28 @@
 // than 20 degrees and the largest bend (the true surface's 99th percentile beside it); whether the
 // topology is the truth's; the time from strokes to mesh. Prints a Markdown table. Not a test: a
 // measurement.
-//   contour_fidelity [--inflation energy|mass-spring] [--inflation-c C] [--layer-step S] [--folded-layer-step K] [--offset-smoothing R] [--no-round-sections] [--hand SEED] [--only TEXT] [--render DIR]
+//   contour_fidelity [--inflation energy|mass-spring] [--inflation-c C] [--layer-step S] [--folded-layer-step K] [--offset-smoothing R] [--no-round-sections] [--hand SEED] [--only TEXT] [--render DIR] [--where] [--fold-rows F,F,...]
 // --inflation-c, --layer-step, --folded-layer-step, --offset-smoothing and --no-round-sections set
 // EnergyInflationOptions' inflation, layer_step, folded_layer_step, offset_smoothing and
 // round_sections; --hand SEED draws each contour by hand first (tests/core/hand_drawn.h); --only keeps
 // the drawings whose name contains TEXT; --render writes DIR/<drawing>.png: the true surface (blue) and ours (orange) side by side, seen
-// as drawn, from the side and from above.
+// as drawn, from the side and from above; --where adds a line per drawing saying where its edges
+// over 20 degrees are (near which junction, on a fold, inside) and paints them red in the pictures;
+// --fold-rows sets PlanarTriangulationOptions::fold_rows (fractions of the spacing).
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <map>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "inkshape/core/contour/contour_surface.h"
+#include "inkshape/core/contour/paneling.h"
+#include "inkshape/core/contour/panels.h"
+#include "inkshape/core/contour/planar_triangulation.h"
 #include "inkshape/core/geometry/mesh_topology.h"
 
 #include "../core/hand_drawn.h"
@@ -43,16 +52,35 @@ std::string slug(std::string s) {
   return s;
 }
 
-void render(const std::string& path, const OracleScene& scene, const Mesh& ours, double dz) {
+/// The triangles of `m` beside an edge that bends more than 20 degrees.
+std::vector<bool> beside_bends(const Mesh& m) {
+  std::map<std::pair<int, int>, std::vector<std::size_t>> faces;
+  for (std::size_t f = 0; f < m.triangles.size(); ++f)
+    for (int c = 0; c < 3; ++c) {
+      const int a = static_cast<int>(m.triangles[f][c]), b = static_cast<int>(m.triangles[f][(c + 1) % 3]);
+      faces[{std::min(a, b), std::max(a, b)}].push_back(f);
+    }
+  std::vector<bool> out(m.triangles.size(), false);
+  for (const auto& [a, b] : fidelity::bent_edges(m.positions, m.triangles, 20))
+    for (std::size_t f : faces[{std::min(a, b), std::max(a, b)}]) out[f] = true;
+  return out;
+}
+
+void render(const std::string& path, const OracleScene& scene, const Mesh& ours, double dz, bool bends) {
   std::vector<render::Shape> truth_shapes;
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
   for (const auto& m : scene.meshes) {
     truth_shapes.push_back({m.p, m.t, {0.45, 0.6, 0.85}});
     for (const auto& p : m.p) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
   }
-  render::Shape mine{{}, {}, {0.9, 0.6, 0.35}};
+  render::Shape mine{{}, {}, {0.9, 0.6, 0.35}}, bent{{}, {}, {0.9, 0.1, 0.1}};
   for (const auto& p : ours.positions) mine.p.push_back(p + Eigen::Vector3d(0, 0, dz));
-  for (const auto& t : ours.triangles) mine.t.push_back({static_cast<int>(t[0]), static_cast<int>(t[1]), static_cast<int>(t[2])});
+  bent.p = mine.p;
+  const std::vector<bool> marked = bends ? beside_bends(ours) : std::vector<bool>(ours.triangles.size(), false);
+  for (std::size_t f = 0; f < ours.triangles.size(); ++f) {
+    const auto& t = ours.triangles[f];
+    (marked[f] ? bent : mine).t.push_back({static_cast<int>(t[0]), static_cast<int>(t[1]), static_cast<int>(t[2])});
+  }
   const Eigen::Vector3d centre = 0.5 * (lo + hi);
   const int s = 240;
   const double scale = 0.9 * s / (hi - lo).maxCoeff();
@@ -60,13 +88,37 @@ void render(const std::string& path, const OracleScene& scene, const Mesh& ours,
   const Eigen::Matrix3d views[3] = {Eigen::Matrix3d::Identity(), rotation_y(-90), rotation_x(70) * rotation_y(-30)};
   for (int v = 0; v < 3; ++v) {
     render::draw(pic, 0, v * s, s, truth_shapes, views[v], centre, scale);
-    render::draw(pic, s, v * s, s, {mine}, views[v], centre, scale);
+    render::draw(pic, s, v * s, s, {mine, bent}, views[v], centre, scale);
   }
   render::write_png(pic, path);
 }
 
+/// Where the edges bending more than 20 degrees lie, printed under the drawing's row: within 1, 2
+/// or 4 spacings of a tee, a visible or a hidden cusp (the nearest), on a fold elsewhere, or inside.
+void print_bends(const ContourSurface& s, const ContourSurfaceOptions& o) {
+  const LabeledDrawing& d = s.completion.configurations[static_cast<std::size_t>(s.alternative)].drawing;
+  const PlanarTriangulation t = triangulate_drawing(d, o.triangulation);
+  const Paneling p = build_paneling(d, t, find_panels(d, t));
+  int counts[5][3] = {};
+  for (const auto& [a, b] : fidelity::bent_edges(s.mesh.positions, s.mesh.triangles, 20)) {
+    const Eigen::Vector2d mid = 0.5 * (t.points[p.point[a]] + t.points[p.point[b]]);
+    double nearest = 1e300;
+    int kind = 3;
+    for (const DrawingVertex& v : d.vertices) {
+      const double dist = (to_plane(v.position) - mid).norm() / t.spacing_px;
+      if (v.kind != VertexKind::loop && dist < 4 && dist < nearest) nearest = dist, kind = static_cast<int>(v.kind);
+    }
+    if (kind == 3 && !p.on_fold[a] && !p.on_fold[b]) kind = 4;
+    ++counts[kind][nearest < 1 ? 0 : nearest < 2 ? 1 : 2];
+  }
+  const char* names[5] = {"tee", "visible cusp", "hidden cusp", "fold", "inside"};
+  std::printf("|   bends, within 1/2/4 spacings of a |");
+  for (int k = 0; k < 3; ++k) std::printf(" %s %d/%d/%d |", names[k], counts[k][0], counts[k][1], counts[k][2]);
+  std::printf(" %s %d | %s %d ||\n", names[3], counts[3][2], names[4], counts[4][2]);
+}
+
 Row measure(const OracleScene& scene, const OracleDrawing& d, const Sketch& drawn, const ContourSurfaceOptions& o,
-            const char* render_dir) {
+            const char* render_dir, bool where) {
   Row row;
   std::vector<double> truth_angles;
   for (const auto& m : scene.meshes) {
@@ -81,7 +133,8 @@ Row measure(const OracleScene& scene, const OracleDrawing& d, const Sketch& draw
   row.truth = fidelity::bending(truth_angles);
   const MeshTopology top = mesh_topology(s.mesh);
   row.topology = top.genus == expected_genus(scene, d) && top.components == scene.components;
-  if (render_dir) render(std::string(render_dir) + "/" + slug(scene.name) + ".png", scene, s.mesh, row.distance.shift);
+  if (where) print_bends(s, o);
+  if (render_dir) render(std::string(render_dir) + "/" + slug(scene.name) + ".png", scene, s.mesh, row.distance.shift, where);
   return row;
 }
 
@@ -91,6 +144,7 @@ int main(int argc, char** argv) {
   ContourSurfaceOptions o;
   const char* only = nullptr;
   const char* render_dir = nullptr;
+  bool where = false;
   long hand_seed = -1;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--inflation") && i + 1 < argc)
@@ -107,12 +161,17 @@ int main(int argc, char** argv) {
       o.energy.offset_smoothing = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--folded-layer-step") && i + 1 < argc)
       o.energy.folded_layer_step = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--fold-rows") && i + 1 < argc) {
+      o.triangulation.fold_rows.clear();
+      for (char* f = std::strtok(argv[++i], ","); f; f = std::strtok(nullptr, ",")) o.triangulation.fold_rows.push_back(std::atof(f));
+    } else if (!std::strcmp(argv[i], "--where"))
+      where = true;
     else if (!std::strcmp(argv[i], "--no-round-sections"))
       o.energy.round_sections = false;
     else if (!std::strcmp(argv[i], "--inflation-c") && i + 1 < argc)
       o.energy.inflation = std::atof(argv[++i]);
     else {
-      std::fprintf(stderr, "usage: contour_fidelity [--inflation energy|mass-spring] [--inflation-c C] [--layer-step S] [--folded-layer-step K] [--offset-smoothing R] [--no-round-sections] [--hand SEED] [--only TEXT] [--render DIR]\n");
+      std::fprintf(stderr, "usage: contour_fidelity [--inflation energy|mass-spring] [--inflation-c C] [--layer-step S] [--folded-layer-step K] [--offset-smoothing R] [--no-round-sections] [--hand SEED] [--only TEXT] [--render DIR] [--where] [--fold-rows F,F,...]\n");
       return 2;
     }
   }
@@ -129,7 +188,7 @@ int main(int argc, char** argv) {
     }
     try {
       const Sketch drawn = hand_seed < 0 ? d.sketch : test_hand::hand_drawn(d.sketch, static_cast<std::uint32_t>(hand_seed));
-      const Row r = measure(scene, d, drawn, o, render_dir);
+      const Row r = measure(scene, d, drawn, o, render_dir, where);
       std::printf("| %s | %.1f %% | %.1f %% | %.2f %% | %.0f° | %.1f° | %s | %.0f ms |\n", scene.name.c_str(),
                   100 * r.distance.mean, 100 * r.distance.p95, 100 * r.ours.over_20, r.ours.max, r.truth.p99,
                   r.topology ? "as true" : "WRONG", r.ms);

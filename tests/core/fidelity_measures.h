@@ -98,6 +98,29 @@ std::vector<double> dihedral_angles(const std::vector<Eigen::Vector3d>& p, const
   return out;
 }
 
+/// The edges of a closed mesh whose dihedral angle exceeds `degrees`, as vertex pairs.
+template <class Triangle>
+std::vector<std::pair<int, int>> bent_edges(const std::vector<Eigen::Vector3d>& p, const std::vector<Triangle>& t,
+                                            double degrees) {
+  std::map<std::pair<int, int>, Eigen::Vector3d> first;
+  std::vector<std::pair<int, int>> out;
+  for (const auto& tri : t) {
+    const Eigen::Vector3d n = (p[tri[1]] - p[tri[0]]).cross(p[tri[2]] - p[tri[0]]).normalized();
+    for (int c = 0; c < 3; ++c) {
+      const int a = static_cast<int>(tri[c]), b = static_cast<int>(tri[(c + 1) % 3]);
+      const std::pair<int, int> key{std::min(a, b), std::max(a, b)};
+      const auto it = first.find(key);
+      if (it == first.end()) {
+        first.emplace(key, n);
+        continue;
+      }
+      if (std::acos(std::clamp(it->second.dot(n), -1.0, 1.0)) * 180 / M_PI > degrees) out.push_back(key);
+      first.erase(it);
+    }
+  }
+  return out;
+}
+
 struct Bending {
   double over_20 = 0, max = 0, p99 = 0;  // share of edges over 20 degrees, the largest, the 99th percentile
 };

@@ -1,9 +1,10 @@
 #include "inkshape/core/contour/layer_offset.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include <Eigen/Sparse>
-#include <Eigen/IterativeLinearSolvers>
+#include <Eigen/SparseCholesky>
 
 #include "inkshape/core/sketch/errors.h"
 
@@ -49,30 +50,38 @@ std::vector<double> layer_factors(const Paneling& p, double folded) {
 
 namespace {
 
-/// One implicit step of heat flow on the offset, (D + reach L) g' = D g: L the graph Laplacian with
-/// weights 1 / (each edge's length in the plane), D its diagonal (docs/contour_surfaces.md §5).
+/// One implicit step of heat flow with the finite-element operators, (M + t K) g' = M g: M the
+/// lumped mass, K the cotangent stiffness in the plane's metric, t = (reach * spacing)^2
+/// (docs/contour_surfaces.md §5). K is consistent on any triangulation (K g = 0 for an affine g), so
+/// the flow smooths the embedding's kinks and adds no bumps of its own where the triangles change
+/// size, as the rows beside the contours make them.
 void smooth_offset(const PlanarTriangulation& t, const Paneling& p, std::vector<double>& g, double reach) {
   if (reach <= 0) return;
   const int n = static_cast<int>(g.size());
+  const double time = reach * reach * t.spacing_px * t.spacing_px;
+  const std::vector<double> mass = surface_operators::vertex_areas(t, p);
   std::vector<Eigen::Triplet<double>> a;
-  Eigen::VectorXd d = Eigen::VectorXd::Zero(n);
-  for (const auto& [u, v] : surface_operators::surface_edges(p)) {
-    const double w = 1.0 / std::max(1e-6, (surface_operators::position(t, p, u) - surface_operators::position(t, p, v)).norm());
-    d[u] += w, d[v] += w;
-    a.emplace_back(u, u, reach * w), a.emplace_back(v, v, reach * w);
-    a.emplace_back(u, v, -reach * w), a.emplace_back(v, u, -reach * w);
+  surface_operators::for_each_cotangent(t, p, surface_operators::Cotangents::exact,
+                                        [&](std::size_t, int r, int o, int, double w) {
+                                          a.emplace_back(r, r, time * w), a.emplace_back(r, o, -time * w);
+                                        });
+  Eigen::VectorXd rhs(n);
+  for (int v = 0; v < n; ++v) {
+    const double m = std::max(mass[static_cast<std::size_t>(v)], 1e-12);
+    a.emplace_back(v, v, m);
+    rhs[v] = m * g[static_cast<std::size_t>(v)];
   }
-  for (int v = 0; v < n; ++v) a.emplace_back(v, v, d[v] + 1e-12);
   Eigen::SparseMatrix<double> m(n, n);
   m.setFromTriplets(a.begin(), a.end());
-  const Eigen::VectorXd rhs = d.cwiseProduct(Eigen::Map<const Eigen::VectorXd>(g.data(), n));
-  // Conjugate gradients (Jacobi-preconditioned) from the unsmoothed offset: the matrix is symmetric
-  // positive definite; about 150 iterations on the bean, 8 ms less than a factorization.
-  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> cg(m);
-  cg.setTolerance(1e-7);
-  const Eigen::VectorXd out = cg.solveWithGuess(rhs, Eigen::Map<const Eigen::VectorXd>(g.data(), n));
-  if (cg.info() != Eigen::Success) throw NumericalFailure("layer_offset: the offset's smoothing did not converge");
-  for (int v = 0; v < n; ++v) g[static_cast<std::size_t>(v)] = out[v];
+  // Symmetric positive definite (K is positive semidefinite, M positive). A factorization: 6 ms on
+  // the bean, where conjugate gradients took 300-400 iterations and 15 ms.
+  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(m);
+  if (solver.info() != Eigen::Success) throw NumericalFailure("layer_offset: the offset's smoothing is singular");
+  const Eigen::VectorXd out = solver.solve(rhs);
+  for (int v = 0; v < n; ++v) {
+    if (!std::isfinite(out[v])) throw NumericalFailure("layer_offset: the offset's smoothing is not finite");
+    g[static_cast<std::size_t>(v)] = out[v];
+  }
 }
 
 }  // namespace

@@ -11,7 +11,7 @@ struct EnergyInflationOptions {
   double inflation = 1.0;   // 1: a disc becomes a sphere (Monster Mash's c = 4)
   double layer_step = 1.0;  // the embedding's unit step, as a fraction of the thickest point's height
   double folded_layer_step = 3.0;  // its factor on a component that passes behind itself (a bean, a tilted torus)
-  double offset_smoothing = 150;   // the reach of the heat flow that smooths the layers' offset (0: none)
+  double offset_smoothing = 4.0;   // the reach of the heat flow that smooths the layers' offset, in spacings (0: none)
   double min_gap = 0.02;    // the least distance between sheets of a stack, same fraction
   bool round_sections = true;  // heights of round cross-sections (round_sections.h), else sqrt(f) as Monster Mash
 };
