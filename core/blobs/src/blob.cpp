@@ -45,8 +45,9 @@ Blob polygonize_blob(VariationalImplicit surface, double width, const BlobOption
   const auto t0 = std::chrono::steady_clock::now();
   Blob b;
   b.stats = polygonize(field, seeds, po);
-  while (b.stats.missed_seeds > 0 && po.cell_size > o.min_cell) {
-    po.cell_size = std::max(o.min_cell, po.cell_size / 2);
+  const double finest = std::max(o.min_cell, (hi - lo).maxCoeff() / o.max_cells_per_extent);
+  while (b.stats.missed_seeds > 0 && po.cell_size > finest) {
+    po.cell_size = std::max(finest, po.cell_size / 2);
     b.stats = polygonize(field, seeds, po);
   }
   if (b.stats.reached_bounds)

@@ -105,7 +105,8 @@ InflationInput prepare_inflation(const Stroke& stroke, const View& view, const I
     raw.emplace_back((p.x - view.canvas.width / 2.0) * s, (view.canvas.height / 2.0 - p.y) * s);
   const double stroke_length = polyline_length(raw);
   // Small strokes keep at least ~16 points: 15 px would leave a 40 px circle a triangle.
-  const double spacing = std::min(options.resample_px * s, stroke_length / 16.0);
+  const double spacing = std::max(std::min(options.resample_px * s, stroke_length / 16.0),
+                                  stroke_length / static_cast<double>(std::max<std::size_t>(options.max_points, 16)));
   std::vector<Eigen::Vector2d> c = resample_polyline(raw, spacing);
   if (c.size() < 3 || !(stroke_length > 0.0)) throw InvalidInput("stroke has fewer than 3 distinct points");
   check_size(stroke, options);

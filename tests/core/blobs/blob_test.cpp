@@ -216,5 +216,22 @@ TEST(Blob, TinyAndHugeStrokesStayClosedManifolds) {
   }
 }
 
+// A blob far longer than it is thin (a circle with one point 5,000 px off: found by fuzzing) is
+// polygonized no finer than its extent over max_cells_per_extent: the halving for its missed tip
+// went down to min_cell, 23.5 million field evaluations and 27 s; the default floor takes 2.6
+// million. The test floors coarser still, to stay quick, and checks the spike is meshed.
+TEST(Blob, ABlobFarLongerThanItIsThinHasABoundedCost) {
+  const View view{};
+  Stroke spiked = circle_stroke(512, 384, 120, 64);
+  spiked.points[8].x = 5000;
+  BlobOptions o;
+  o.max_cells_per_extent = 256;
+  const Blob b = inflate_stroke(spiked, view, o);
+  EXPECT_LT(b.stats.field_evaluations, 1'000'000u);
+  EXPECT_TRUE(mesh_topology(b.mesh).closed);
+  const auto [lo, hi] = b.mesh.bounds();
+  EXPECT_GT((hi - lo).x(), 0.5 * 4500 / view.pixels_per_unit());
+}
+
 }  // namespace
 }  // namespace inkshape::core

@@ -1,5 +1,8 @@
 #include "inkshape/core/blobs/inflation.h"
 
+#include <limits>
+#include <utility>
+
 #include <gtest/gtest.h>
 
 #include "inkshape/core/blobs/blob.h"
@@ -82,6 +85,22 @@ TEST(PressureDepth, ALightStrokeIsFlatterAndAFirmOneRounderWithTheSameSilhouette
   EXPECT_LT(depth(seed), depth(firm));
   EXPECT_GE(intersection_over_union(rasterize_silhouette(light.mesh, view), rasterize_silhouette(firm.mesh, view)),
             0.99);
+}
+
+// A stroke far longer than the canvas (a session file or a kiosk's own strokes may hold one: a
+// point 10^6 px off, found by fuzzing, made 500,000 points and a crossing test of 52 s) is
+// resampled to at most max_points more than it had; strokes on the canvas keep the 15 px spacing.
+TEST(Inflation, AStrokeFarLongerThanTheCanvasHasBoundedPoints) {
+  const View view{};
+  Stroke square;
+  for (const auto& [x, y] : {std::pair{0.0, 0.0}, {1e6, 0.0}, {1e6, 1e6}, {0.0, 1e6}, {0.0, 0.0}})
+    square.points.push_back({x, y, 0.5, 0.0});
+  const InflationOptions o;
+  EXPECT_LE(prepare_inflation(square, view, o).contour.size(), o.max_points + square.points.size());
+  InflationOptions uncapped;
+  uncapped.max_points = std::numeric_limits<std::size_t>::max();
+  const Stroke round = circle_stroke(512, 384, 120, 64);
+  EXPECT_EQ(prepare_inflation(round, view, o).contour.size(), prepare_inflation(round, view, uncapped).contour.size());
 }
 
 }  // namespace

@@ -36,6 +36,11 @@ struct BlobOptions {
   double cells_per_width = 8.0;
   double min_cell = 0.004;  // world units (about 0.7 px): bounds the cost of tiny blobs
   double max_cell = 0.25;   // world units: bounds the error of huge ones
+  /// The finest cell the halving for a missed part may reach is the constraints' extent over this:
+  /// it bounds the cost of a blob far longer than it is thin (a stroke with one point thousands of
+  /// pixels off took 27 s in polygonizations at min_cell; found by fuzzing). A blob within the
+  /// canvas (6 world units wide, 8 with its depth) still reaches min_cell.
+  double max_cells_per_extent = 2048.0;
   /// The display mesh (docs/implicit_surfaces.md §4): the polygonization, made coarse, is
   /// remeshed on the implicit into well-shaped triangles sized by curvature. Off: the
   /// polygonization at the cell above is the mesh (the seed's).
@@ -62,7 +67,9 @@ double blob_cell_size(double width, const BlobOptions& options);
 
 /// Polygonizes a surface at the cell its width asks for, seeded at every zero constraint so that
 /// every component is found; where a part of the surface is thinner than a cell (a seed finds no
-/// sign change) the cell is halved and the surface polygonized again, down to min_cell. Then, with
+/// sign change) the cell is halved and the surface polygonized again, down to min_cell or the
+/// constraints' extent over max_cells_per_extent, whichever is coarser (a part thinner than that
+/// is left out; stats.missed_seeds counts its seeds). Then, with
 /// options.mesh.remesh, the polygonization is remeshed on the implicit (remesh_on_implicit).
 /// Throws NumericalFailure when the surface is unbounded (escapes far beyond its constraints).
 Blob polygonize_blob(VariationalImplicit surface, double width, const BlobOptions& options);

@@ -32,6 +32,10 @@ struct InflationOptions {
   /// The smallest stroke (its bounding box's longer side, canvas px) that makes a blob: at 3 px the
   /// polygonizer's finest cell leaves a few dozen triangles, below it none.
   double min_size_px = 4.0;
+  /// The most points the outline is resampled to: a stroke far longer than the canvas is sampled
+  /// more coarsely (a point 10^6 px off made 500,000 points and a crossing test that took 52 s;
+  /// found by fuzzing). An outline on a 1024 px canvas has at most about 250.
+  std::size_t max_points = 2048;
   /// Pressure shapes blobs (opt-in; off is the seed's behaviour): the depth constraints of every
   /// method are scaled by pressure_depth_scale(stroke), so a stroke drawn lightly makes a flatter
   /// blob and one drawn hard a rounder one, with the same silhouette.
