@@ -419,8 +419,12 @@ if(XVFB_RUN)
   add_test(NAME e2e.live_contour_oracle_bean
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/live_contour_oracle.sh ${PROJECT_BINARY_DIR}
             ${CMAKE_CURRENT_BINARY_DIR}/e2e_live_contour_oracle $<TARGET_FILE:screenshot_iou>
-            $<TARGET_FILE:oracle_fidelity> "bean 60/-60" 0.08 125)
-  set_tests_properties(e2e.live_contour_oracle_bean PROPERTIES TIMEOUT 180)
+            $<TARGET_FILE:oracle_fidelity> "bean 60/-60" 0.075 75 0.007)
+  add_test(NAME e2e.live_contour_oracle_tilted_torus
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/live_contour_oracle.sh ${PROJECT_BINARY_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/e2e_live_contour_oracle_torus $<TARGET_FILE:screenshot_iou>
+            $<TARGET_FILE:oracle_fidelity> "torus tilted 66" 0.07 80 0.015 "2 tees, 2 cusps" 1)
+  set_tests_properties(e2e.live_contour_oracle_bean e2e.live_contour_oracle_tilted_torus PROPERTIES TIMEOUT 180)
   add_test(NAME e2e.live_curves
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/live_curves.sh ${PROJECT_BINARY_DIR}
             ${CMAKE_CURRENT_BINARY_DIR}/e2e_live_curves $<TARGET_FILE:screenshot_colours>)
@@ -498,7 +502,7 @@ endif()
 set_tests_properties(e2e.demo_traces PROPERTIES COST 20)
 set_tests_properties(e2e.embedding PROPERTIES COST 9)
 if(XVFB_RUN)
-  set_tests_properties(e2e.live_contour_oracle_bean e2e.live_blobs e2e.live_contour_hand_drawn e2e.live_contour
+  set_tests_properties(e2e.live_contour_oracle_bean e2e.live_contour_oracle_tilted_torus e2e.live_blobs e2e.live_contour_hand_drawn e2e.live_contour
                        PROPERTIES COST 2)
 endif()
 if(BLENDER)
