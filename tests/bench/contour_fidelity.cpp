@@ -20,6 +20,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -138,23 +139,27 @@ Row measure(const OracleScene& scene, const OracleDrawing& d, const Sketch& draw
   return row;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+struct Args {
   ContourSurfaceOptions o;
   const char* only = nullptr;
   const char* render_dir = nullptr;
   bool where = false;
   long hand_seed = -1;
+};
+
+/// The command line, or nothing (after the usage on stderr) when it holds an unknown argument.
+std::optional<Args> parse_args(int argc, char** argv) {
+  Args r;
+  ContourSurfaceOptions& o = r.o;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--inflation") && i + 1 < argc)
       o.inflation = !std::strcmp(argv[++i], "mass-spring") ? ContourInflation::mass_spring : ContourInflation::energy;
     else if (!std::strcmp(argv[i], "--only") && i + 1 < argc)
-      only = argv[++i];
+      r.only = argv[++i];
     else if (!std::strcmp(argv[i], "--render") && i + 1 < argc)
-      render_dir = argv[++i];
+      r.render_dir = argv[++i];
     else if (!std::strcmp(argv[i], "--hand") && i + 1 < argc)
-      hand_seed = std::atol(argv[++i]);
+      r.hand_seed = std::atol(argv[++i]);
     else if (!std::strcmp(argv[i], "--layer-step") && i + 1 < argc)
       o.energy.layer_step = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--offset-smoothing") && i + 1 < argc)
@@ -165,16 +170,25 @@ int main(int argc, char** argv) {
       o.triangulation.fold_rows.clear();
       for (char* f = std::strtok(argv[++i], ","); f; f = std::strtok(nullptr, ",")) o.triangulation.fold_rows.push_back(std::atof(f));
     } else if (!std::strcmp(argv[i], "--where"))
-      where = true;
+      r.where = true;
     else if (!std::strcmp(argv[i], "--no-round-sections"))
       o.energy.round_sections = false;
     else if (!std::strcmp(argv[i], "--inflation-c") && i + 1 < argc)
       o.energy.inflation = std::atof(argv[++i]);
     else {
       std::fprintf(stderr, "usage: contour_fidelity [--inflation energy|mass-spring] [--inflation-c C] [--layer-step S] [--folded-layer-step K] [--offset-smoothing R] [--no-round-sections] [--hand SEED] [--only TEXT] [--render DIR] [--where] [--fold-rows F,F,...]\n");
-      return 2;
+      return std::nullopt;
     }
   }
+  return r;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::optional<Args> args = parse_args(argc, argv);
+  if (!args) return 2;
+  const auto& [o, only, render_dir, where, hand_seed] = *args;
   std::printf("| drawing | mean / width | p95 / width | edges > 20° | largest bend | true p99 | topology | time |\n");
   std::printf("|---|---|---|---|---|---|---|---|\n");
   int rows = 0;
