@@ -8,6 +8,7 @@
 #include <cmath>
 #include <map>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -75,12 +76,12 @@ inline SurfaceDistance surface_distance(std::vector<Eigen::Vector3d> ours, const
   return {sum / static_cast<double>(d.size()) / width, d[d.size() * 95 / 100] / width, dz};
 }
 
-/// The dihedral angles of a closed mesh's edges (degrees): the angle between the normals of the two
-/// triangles at each edge. Triangles are three vertex indices of any integer type.
-template <class Triangle>
-std::vector<double> dihedral_angles(const std::vector<Eigen::Vector3d>& p, const std::vector<Triangle>& t) {
+/// fn(edge, degrees) for every edge of a closed mesh: the angle between the normals of its two
+/// triangles, the edge as its (lower, higher) vertex. Triangles are three vertex indices of any
+/// integer type.
+template <class Triangle, class Fn>
+void for_each_dihedral_angle(const std::vector<Eigen::Vector3d>& p, const std::vector<Triangle>& t, Fn fn) {
   std::map<std::pair<int, int>, Eigen::Vector3d> first;
-  std::vector<double> out;
   for (const auto& tri : t) {
     const Eigen::Vector3d n = (p[tri[1]] - p[tri[0]]).cross(p[tri[2]] - p[tri[0]]).normalized();
     for (int c = 0; c < 3; ++c) {
@@ -91,10 +92,17 @@ std::vector<double> dihedral_angles(const std::vector<Eigen::Vector3d>& p, const
         first.emplace(key, n);
         continue;
       }
-      out.push_back(std::acos(std::clamp(it->second.dot(n), -1.0, 1.0)) * 180 / M_PI);
+      fn(key, std::acos(std::clamp(it->second.dot(n), -1.0, 1.0)) * 180 / M_PI);
       first.erase(it);
     }
   }
+}
+
+/// The dihedral angles of a closed mesh's edges (degrees).
+template <class Triangle>
+std::vector<double> dihedral_angles(const std::vector<Eigen::Vector3d>& p, const std::vector<Triangle>& t) {
+  std::vector<double> out;
+  for_each_dihedral_angle(p, t, [&](const std::pair<int, int>&, double angle) { out.push_back(angle); });
   return out;
 }
 
@@ -102,22 +110,10 @@ std::vector<double> dihedral_angles(const std::vector<Eigen::Vector3d>& p, const
 template <class Triangle>
 std::vector<std::pair<int, int>> bent_edges(const std::vector<Eigen::Vector3d>& p, const std::vector<Triangle>& t,
                                             double degrees) {
-  std::map<std::pair<int, int>, Eigen::Vector3d> first;
   std::vector<std::pair<int, int>> out;
-  for (const auto& tri : t) {
-    const Eigen::Vector3d n = (p[tri[1]] - p[tri[0]]).cross(p[tri[2]] - p[tri[0]]).normalized();
-    for (int c = 0; c < 3; ++c) {
-      const int a = static_cast<int>(tri[c]), b = static_cast<int>(tri[(c + 1) % 3]);
-      const std::pair<int, int> key{std::min(a, b), std::max(a, b)};
-      const auto it = first.find(key);
-      if (it == first.end()) {
-        first.emplace(key, n);
-        continue;
-      }
-      if (std::acos(std::clamp(it->second.dot(n), -1.0, 1.0)) * 180 / M_PI > degrees) out.push_back(key);
-      first.erase(it);
-    }
-  }
+  for_each_dihedral_angle(p, t, [&](const std::pair<int, int>& e, double angle) {
+    if (angle > degrees) out.push_back(e);
+  });
   return out;
 }
 
