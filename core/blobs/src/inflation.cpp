@@ -139,19 +139,66 @@ InflationInput prepare_inflation(const Stroke& stroke, const View& view, const I
   return in;
 }
 
-// seed §4.3.1, "Placing the constraints".
-std::vector<Constraint> inflation_constraints(const InflationInput& in, const View& view, const InflationOptions& o) {
-  const std::vector<Eigen::Vector2d>& c = in.contour;
+namespace {
+
+/// View-plane points at a depth, in world coordinates.
+struct ViewPlane {
+  Eigen::Matrix3d to_world;
+  Eigen::Vector3d operator()(const Eigen::Vector2d& p, double depth) const {
+    return to_world * Eigen::Vector3d(p.x(), p.y(), depth);
+  }
+};
+
+/// Per vertex of a counter-clockwise contour, its outward unit normal.
+std::vector<Eigen::Vector2d> outward_normals(const std::vector<Eigen::Vector2d>& c) {
   const std::size_t n = c.size();
-  const Eigen::Matrix3d to_world = view.rotation.transpose();
-  auto world = [&](const Eigen::Vector2d& p, double depth) {
-    return Eigen::Vector3d(to_world * Eigen::Vector3d(p.x(), p.y(), depth));
-  };
   std::vector<Eigen::Vector2d> outward(n);
   for (std::size_t i = 0; i < n; ++i) {
     const Eigen::Vector2d t = (c[(i + 1) % n] - c[(i + n - 1) % n]).normalized();
     outward[i] = Eigen::Vector2d(t.y(), -t.x());  // right of the tangent: outside a CCW contour
   }
+  return outward;
+}
+
+/// Depth method (4), the curvature-displaced contour copies.
+void add_curvature_copies(const InflationInput& in, const InflationOptions& o, const ViewPlane& world,
+                          const std::vector<Eigen::Vector2d>& outward, std::vector<Constraint>& out) {
+  // The seed leaves the factor open. We choose it so that a circle becomes a sphere: at
+  // height h = copies_factor * width the sphere of radius r is smaller by
+  // delta = r - sqrt(r^2 - h^2) = (1 - sqrt(1 - f^2)) r, and with curvature k = 1/r that is
+  // delta = (1 - sqrt(1 - f^2)) * k * width^2 when width = r. Displacements are clamped to
+  // [-width/2, width] so sharp corners and concave dents cannot throw copies across the shape.
+  // These are zero points, each with a plus point outward along the 3D normal of the shape
+  // there (tilted by the slope of the copy) so the surface keeps its orientation.
+  const std::vector<Eigen::Vector2d>& c = in.contour;
+  const double f = std::min(o.copies_factor, 0.95);
+  const double h = in.depth_scale * f * in.width;
+  const double gain = (1.0 - std::sqrt(1.0 - f * f)) * in.width * in.width;
+  const std::vector<double> k = curvatures(c);
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    const double delta = std::clamp(gain * k[i], -0.5 * in.width, in.width);
+    const Eigen::Vector2d p = c[i] - delta * outward[i];
+    // On a sphere the normal at (r - delta, h) is ((r - delta), h) / r: tilt the 2D normal by
+    // the same slope.
+    const double radial = std::max(in.width - delta, 1e-6);
+    for (const double side : {1.0, -1.0}) {
+      const Eigen::Vector3d nrm =
+          (world.to_world * Eigen::Vector3d(outward[i].x() * radial, outward[i].y() * radial, side * h)).normalized();
+      const Eigen::Vector3d zp = world(p, side * h);
+      out.push_back({zp, 0.0});
+      out.push_back({zp + o.plus_offset * nrm, 1.0});
+    }
+  }
+}
+
+}  // namespace
+
+// seed §4.3.1, "Placing the constraints".
+std::vector<Constraint> inflation_constraints(const InflationInput& in, const View& view, const InflationOptions& o) {
+  const std::vector<Eigen::Vector2d>& c = in.contour;
+  const std::size_t n = c.size();
+  const ViewPlane world{view.rotation.transpose()};
+  const std::vector<Eigen::Vector2d> outward = outward_normals(c);
   std::vector<Constraint> out;
   out.reserve(4 * n + 2);
   for (std::size_t i = 0; i < n; ++i) {
@@ -175,38 +222,13 @@ std::vector<Constraint> inflation_constraints(const InflationInput& in, const Vi
       }
       break;
     }
-    case DepthMethod::curvature_copies: {
-      // The seed leaves the factor open. We choose it so that a circle becomes a sphere: at
-      // height h = copies_factor * width the sphere of radius r is smaller by
-      // delta = r - sqrt(r^2 - h^2) = (1 - sqrt(1 - f^2)) r, and with curvature k = 1/r that is
-      // delta = (1 - sqrt(1 - f^2)) * k * width^2 when width = r. Displacements are clamped to
-      // [-width/2, width] so sharp corners and concave dents cannot throw copies across the shape.
-      // These are zero points, each with a plus point outward along the 3D normal of the shape
-      // there (tilted by the slope of the copy) so the surface keeps its orientation.
-      const double f = std::min(o.copies_factor, 0.95);
-      const double h = in.depth_scale * f * in.width;
-      const double gain = (1.0 - std::sqrt(1.0 - f * f)) * in.width * in.width;
-      const std::vector<double> k = curvatures(c);
-      for (std::size_t i = 0; i < n; ++i) {
-        const double delta = std::clamp(gain * k[i], -0.5 * in.width, in.width);
-        const Eigen::Vector2d p = c[i] - delta * outward[i];
-        // On a sphere the normal at (r - delta, h) is ((r - delta), h) / r: tilt the 2D normal by
-        // the same slope.
-        const double radial = std::max(in.width - delta, 1e-6);
-        for (const double side : {1.0, -1.0}) {
-          const Eigen::Vector3d nrm =
-              (to_world * Eigen::Vector3d(outward[i].x() * radial, outward[i].y() * radial, side * h)).normalized();
-          const Eigen::Vector3d zp = world(p, side * h);
-          out.push_back({zp, 0.0});
-          out.push_back({zp + o.plus_offset * nrm, 1.0});
-        }
-      }
+    case DepthMethod::curvature_copies:
+      add_curvature_copies(in, o, world, outward, out);
       // The copies leave the caps free; method (2)'s plus points above and below the centroid
       // close them at about the width.
       out.push_back({world(in.centroid, in.depth_scale * o.depth_constant * in.width), 1.0});
       out.push_back({world(in.centroid, -in.depth_scale * o.depth_constant * in.width), 1.0});
       break;
-    }
   }
   return out;
 }
