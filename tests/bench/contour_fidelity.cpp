@@ -12,7 +12,8 @@
 // round_sections; --hand SEED draws each contour by hand first (tests/core/hand_drawn.h); --only keeps
 // the drawings whose name contains TEXT; --render writes DIR/<drawing>.png: the true surface (blue) and ours (orange) side by side, seen
 // as drawn, from the side and from above; --where adds a line per drawing saying where its edges
-// over 20 degrees are (near which junction, on a fold, inside) and paints them red in the pictures;
+// over 20 degrees are (near which junction, on a fold, inside) and paints them red in the pictures,
+// and with --render writes DIR/<drawing>_bend.png, a close-up of the largest bend with its triangles;
 // --fold-rows sets PlanarTriangulationOptions::fold_rows (fractions of the spacing).
 #include <chrono>
 #include <cmath>
@@ -32,6 +33,7 @@
 #include "inkshape/core/geometry/mesh_topology.h"
 
 #include "../core/hand_drawn.h"
+#include "../core/mesh_angles.h"
 #include "../core/oracle_surfaces.h"
 #include "mesh_render.h"
 
@@ -44,6 +46,7 @@ struct Row {
   fidelity::SurfaceDistance distance;
   fidelity::Bending ours, truth;
   bool topology = false;
+  double slivers = 0;  // share of triangles with an angle under 5 degrees in 3D
   double ms = 0;
 };
 
@@ -94,6 +97,32 @@ void render(const std::string& path, const OracleScene& scene, const Mesh& ours,
   render::write_png(pic, path);
 }
 
+/// A close-up of the edge that bends most: ours flat-shaded with its triangles drawn, over a fifth
+/// of its diagonal (about 12 spacings), seen as drawn, from the side, from above and from below-left; the bent triangles red.
+void render_largest_bend(const std::string& path, const Mesh& ours) {
+  double largest = -1;
+  std::pair<int, int> at{0, 0};
+  fidelity::for_each_dihedral_angle(ours.positions, ours.triangles, [&](const std::pair<int, int>& e, double angle) {
+    if (angle > largest) largest = angle, at = e;
+  });
+  const Eigen::Vector3d centre = 0.5 * (ours.positions[static_cast<std::size_t>(at.first)] +
+                                        ours.positions[static_cast<std::size_t>(at.second)]);
+  render::Shape mine{{}, {}, {0.9, 0.6, 0.35}, true}, bent{{}, {}, {0.9, 0.1, 0.1}, true};
+  mine.p = bent.p = ours.positions;
+  const std::vector<bool> marked = beside_bends(ours);
+  for (std::size_t f = 0; f < ours.triangles.size(); ++f) {
+    const auto& t = ours.triangles[f];
+    (marked[f] ? bent : mine).t.push_back({static_cast<int>(t[0]), static_cast<int>(t[1]), static_cast<int>(t[2])});
+  }
+  const auto [lo, hi] = ours.bounds();
+  const int s = 320;
+  render::Picture pic(2 * s, 2 * s);
+  const Eigen::Matrix3d views[4] = {Eigen::Matrix3d::Identity(), rotation_y(-90), rotation_x(70),
+                                    rotation_x(-50) * rotation_y(40)};
+  for (int v = 0; v < 4; ++v) render::draw(pic, (v % 2) * s, (v / 2) * s, s, {mine, bent}, views[v], centre, 20.0 * s / (hi - lo).norm());
+  render::write_png(pic, path);
+}
+
 /// Where the edges bending more than 20 degrees lie, printed under the drawing's row: within 1, 2
 /// or 4 spacings of a tee, a visible or a hidden cusp (the nearest), on a fold elsewhere, or inside.
 void print_bends(const ContourSurface& s, const ContourSurfaceOptions& o) {
@@ -101,7 +130,11 @@ void print_bends(const ContourSurface& s, const ContourSurfaceOptions& o) {
   const PlanarTriangulation t = triangulate_drawing(d, o.triangulation);
   const Paneling p = build_paneling(d, t, find_panels(d, t));
   int counts[5][3] = {};
-  for (const auto& [a, b] : fidelity::bent_edges(s.mesh.positions, s.mesh.triangles, 20)) {
+  double largest = 0, largest_at = 0;
+  int largest_kind = 0;
+  fidelity::for_each_dihedral_angle(s.mesh.positions, s.mesh.triangles, [&](const std::pair<int, int>& e, double angle) {
+    if (angle <= 20) return;
+    const auto a = static_cast<std::size_t>(e.first), b = static_cast<std::size_t>(e.second);
     const Eigen::Vector2d mid = 0.5 * (t.points[p.point[a]] + t.points[p.point[b]]);
     double nearest = 1e300;
     int kind = 3;
@@ -111,11 +144,15 @@ void print_bends(const ContourSurface& s, const ContourSurfaceOptions& o) {
     }
     if (kind == 3 && !p.on_fold[a] && !p.on_fold[b]) kind = 4;
     ++counts[kind][nearest < 1 ? 0 : nearest < 2 ? 1 : 2];
-  }
+    if (angle > largest) largest = angle, largest_kind = kind, largest_at = kind < 3 ? nearest : 0;
+  });
   const char* names[5] = {"tee", "visible cusp", "hidden cusp", "fold", "inside"};
   std::printf("|   bends, within 1/2/4 spacings of a |");
   for (int k = 0; k < 3; ++k) std::printf(" %s %d/%d/%d |", names[k], counts[k][0], counts[k][1], counts[k][2]);
-  std::printf(" %s %d | %s %d ||\n", names[3], counts[3][2], names[4], counts[4][2]);
+  std::printf(" %s %d | %s %d | largest: %.0f° %s", names[3], counts[3][2], names[4], counts[4][2], largest,
+              names[largest_kind]);
+  if (largest_kind < 3) std::printf(" (%.1f spacings)", largest_at);
+  std::printf(" ||\n");
 }
 
 Row measure(const OracleScene& scene, const OracleDrawing& d, const Sketch& drawn, const ContourSurfaceOptions& o,
@@ -132,10 +169,12 @@ Row measure(const OracleScene& scene, const OracleDrawing& d, const Sketch& draw
   row.distance = distance_to_truth(s.mesh.positions, scene);
   row.ours = fidelity::bending(fidelity::dihedral_angles(s.mesh.positions, s.mesh.triangles));
   row.truth = fidelity::bending(truth_angles);
+  row.slivers = test_fixtures::share_with_angle_under(s.mesh, 5);
   const MeshTopology top = mesh_topology(s.mesh);
   row.topology = top.genus == expected_genus(scene, d) && top.components == scene.components;
   if (where) print_bends(s, o);
   if (render_dir) render(std::string(render_dir) + "/" + slug(scene.name) + ".png", scene, s.mesh, row.distance.shift, where);
+  if (render_dir && where) render_largest_bend(std::string(render_dir) + "/" + slug(scene.name) + "_bend.png", s.mesh);
   return row;
 }
 
@@ -189,31 +228,32 @@ int main(int argc, char** argv) {
   const std::optional<Args> args = parse_args(argc, argv);
   if (!args) return 2;
   const auto& [o, only, render_dir, where, hand_seed] = *args;
-  std::printf("| drawing | mean / width | p95 / width | edges > 20° | largest bend | true p99 | topology | time |\n");
-  std::printf("|---|---|---|---|---|---|---|---|\n");
+  std::printf("| drawing | mean / width | p95 / width | edges > 20° | largest bend | true p99 | slivers < 5° | topology | time |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|\n");
   int rows = 0;
-  double worst_mean = 0, worst_p95 = 0, worst_share = 0, worst_bend = 0;
+  double worst_mean = 0, worst_p95 = 0, worst_share = 0, worst_bend = 0, worst_slivers = 0;
   for (const OracleScene& scene : fidelity_scenes()) {
     if (only && scene.name.find(only) == std::string::npos) continue;
     const OracleDrawing d = visible_contours(scene.meshes);
     if (!d.degenerate.empty()) {
-      std::printf("| %s | (at a visual event: %s) |||||||\n", scene.name.c_str(), d.degenerate.c_str());
+      std::printf("| %s | (at a visual event: %s) ||||||||\n", scene.name.c_str(), d.degenerate.c_str());
       continue;
     }
     try {
       const Sketch drawn = hand_seed < 0 ? d.sketch : test_hand::hand_drawn(d.sketch, static_cast<std::uint32_t>(hand_seed));
       const Row r = measure(scene, d, drawn, o, render_dir, where);
-      std::printf("| %s | %.1f %% | %.1f %% | %.2f %% | %.0f° | %.1f° | %s | %.0f ms |\n", scene.name.c_str(),
+      std::printf("| %s | %.1f %% | %.1f %% | %.2f %% | %.0f° | %.1f° | %.2f %% | %s | %.0f ms |\n", scene.name.c_str(),
                   100 * r.distance.mean, 100 * r.distance.p95, 100 * r.ours.over_20, r.ours.max, r.truth.p99,
-                  r.topology ? "as true" : "WRONG", r.ms);
+                  100 * r.slivers, r.topology ? "as true" : "WRONG", r.ms);
       worst_mean = std::max(worst_mean, r.distance.mean), worst_p95 = std::max(worst_p95, r.distance.p95);
       worst_share = std::max(worst_share, r.ours.over_20), worst_bend = std::max(worst_bend, r.ours.max);
+      worst_slivers = std::max(worst_slivers, r.slivers);
       ++rows;
     } catch (const std::exception& e) {
-      std::printf("| %s | failed: %s |||||||\n", scene.name.c_str(), e.what());
+      std::printf("| %s | failed: %s ||||||||\n", scene.name.c_str(), e.what());
     }
     std::fflush(stdout);
   }
-  std::printf("\n%d drawings; worst: mean %.1f %%, p95 %.1f %%, edges > 20° %.2f %%, bend %.0f°\n", rows,
-              100 * worst_mean, 100 * worst_p95, 100 * worst_share, worst_bend);
+  std::printf("\n%d drawings; worst: mean %.1f %%, p95 %.1f %%, edges > 20° %.2f %%, bend %.0f°, slivers %.2f %%\n",
+              rows, 100 * worst_mean, 100 * worst_p95, 100 * worst_share, worst_bend, 100 * worst_slivers);
 }

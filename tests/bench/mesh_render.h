@@ -25,6 +25,7 @@ struct Shape {
   std::vector<Eigen::Vector3d> p;
   std::vector<std::array<int, 3>> t;
   Eigen::Vector3d colour{0.85, 0.55, 0.35};
+  bool wire = false;  // flat-shaded, with its edges drawn: to see the triangles of a close-up
 };
 
 /// Draws `shapes` into the tile of `pic` at (x0, y0), size s x s, seen along -z of `view` (world to
@@ -62,9 +63,15 @@ inline void draw(Picture& pic, int x0, int y0, int s, const std::vector<Shape>& 
           double& d = depth[static_cast<std::size_t>(y) * s + x];
           if (z <= d) continue;
           d = z;
-          Eigen::Vector3d nn = (w0 * n[t[0]] + w1 * n[t[1]] + w2 * n[t[2]]).normalized();
+          Eigen::Vector3d nn = shape.wire ? (q[t[1]] - q[t[0]]).cross(q[t[2]] - q[t[0]]).normalized()
+                                          : (w0 * n[t[0]] + w1 * n[t[1]] + w2 * n[t[2]]).normalized();
           if (nn.z() < 0) nn = -nn;  // a back face seen through a gap: shade it as a front
-          const double shade = 0.25 + 0.75 * std::max(0.0, nn.dot(light));
+          double shade = 0.25 + 0.75 * std::max(0.0, nn.dot(light));
+          if (shape.wire) {
+            const double px_to_edge = std::abs(area) * std::min({w0 / (sp[2] - sp[1]).norm(), w1 / (sp[0] - sp[2]).norm(),
+                                                                 w2 / (sp[1] - sp[0]).norm()});
+            if (px_to_edge < 0.6) shade *= 0.45;
+          }
           unsigned char* px = &pic.rgb[(static_cast<std::size_t>(y0 + y) * pic.width + x0 + x) * 3];
           for (int k = 0; k < 3; ++k) px[k] = static_cast<unsigned char>(std::clamp(255 * shade * shape.colour[k], 0.0, 255.0));
         }

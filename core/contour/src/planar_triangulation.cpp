@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <string>
 
 #include "inkshape/core/completion/huffman_validator.h"
@@ -179,9 +180,30 @@ void add_fold_rows(CdtPlus& cdt, const LabeledDrawing& d, const std::vector<std:
   }
 }
 
-/// Splits every chord (both ends on contours, not itself a contour) at its midpoint, inside the
-/// drawing or out (the meshed domain's marks do not follow later insertions). Delaunay insertion
-/// only makes edges at the new point, so a pass leaves no chord but where a midpoint fell on one.
+/// Where to split the chord opposite corner `i` of face `f`: its midpoint, unless a triangle on
+/// either side is flat, its third corner near that midpoint (three samples of a straight piece of
+/// contour, the chord joining the outer two): the midpoint would then fall a rounding error from
+/// the middle sample, and the sheets over the two points make a vertical triangle. Then the
+/// centroid of the triangle on the chord's other side, which takes the flat one away.
+std::optional<Point> chord_split_point(const CdtPlus& cdt, CdtPlus::Face_handle f, int i) {
+  const auto a = f->vertex(CdtPlus::cw(i)), b = f->vertex(CdtPlus::ccw(i));
+  const Point mid = CGAL::midpoint(a->point(), b->point());
+  const double near = 0.1 * std::sqrt(CGAL::to_double(CGAL::squared_distance(a->point(), b->point())));
+  const CdtPlus::Face_handle g = f->neighbor(i);
+  const auto c = f->vertex(i), e = g->vertex(g->index(f));
+  auto flat = [&](CdtPlus::Vertex_handle apex) {
+    return !cdt.is_infinite(apex) && std::sqrt(CGAL::to_double(CGAL::squared_distance(apex->point(), mid))) < near;
+  };
+  if (!flat(c) && !flat(e)) return mid;
+  const CdtPlus::Face_handle other = flat(c) ? g : f;
+  if (cdt.is_infinite(other) || (flat(c) && flat(e))) return std::nullopt;
+  return CGAL::centroid(other->vertex(0)->point(), other->vertex(1)->point(), other->vertex(2)->point());
+}
+
+/// Splits every chord (both ends on contours, not itself a contour) at its midpoint
+/// (chord_split_point), inside the drawing or out (the meshed domain's marks do not follow later
+/// insertions). Delaunay insertion only makes edges at the new point, so a pass leaves no chord
+/// but where a midpoint fell on one.
 std::size_t split_chords(CdtPlus& cdt) {
   std::vector<Point> midpoints;
   auto on_contour = [&](CdtPlus::Vertex_handle v) {
@@ -196,7 +218,8 @@ std::size_t split_chords(CdtPlus& cdt) {
     const auto f = e.first;
     if (cdt.is_constrained(e)) continue;
     const auto a = f->vertex(CdtPlus::cw(e.second)), b = f->vertex(CdtPlus::ccw(e.second));
-    if (on_contour(a) && on_contour(b)) midpoints.push_back(CGAL::midpoint(a->point(), b->point()));
+    if (!on_contour(a) || !on_contour(b)) continue;
+    if (const std::optional<Point> at = chord_split_point(cdt, f, e.second)) midpoints.push_back(*at);
   }
   for (const Point& p : midpoints) cdt.insert(p);
   return midpoints.size();

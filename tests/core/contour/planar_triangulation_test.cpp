@@ -1,5 +1,6 @@
 #include "inkshape/core/contour/planar_triangulation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -84,6 +85,28 @@ TEST(PlanarTriangulation, NoChordJoinsTwoContourPoints) {
       EXPECT_FALSE(on_contour.count(a) && on_contour.count(b))
           << "chord (" << t.points[a].transpose() << ") - (" << t.points[b].transpose() << ")";
     }
+  }
+}
+
+// Three samples of a contour in a line (a straight piece of the drawing) leave a flat triangle on
+// the side without rows; its chord's midpoint fell within 1e-13 px of the middle sample, a second
+// point there, and the sheets over it a vertical triangle bending 97 degrees (bean 60/45 of the
+// fidelity sweep, whose contour is the true one's polyline).
+TEST(PlanarTriangulation, NoTwoPointsFallTogether) {
+  using namespace test_oracle;
+  const LabeledDrawing bean = labeled(
+      visible_contours({transformed(test_oracle::bean(1.5, 0.5, 0.9), rotation_x(60) * rotation_y(45), {0, 0, 0})}).sketch);
+  for (const LabeledDrawing& d : {bean, tilted_torus(), labeled("bean")}) {
+    const PlanarTriangulation t = triangulate_drawing(d);
+    std::vector<std::size_t> order(t.points.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return t.points[a].x() < t.points[b].x(); });
+    const double close = t.spacing_px / 1000;
+    std::size_t together = 0;
+    for (std::size_t i = 0; i < order.size(); ++i)
+      for (std::size_t j = i + 1; j < order.size() && t.points[order[j]].x() - t.points[order[i]].x() < close; ++j)
+        together += (t.points[order[i]] - t.points[order[j]]).norm() < close;
+    EXPECT_EQ(together, 0u);
   }
 }
 
