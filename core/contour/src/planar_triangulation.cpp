@@ -11,6 +11,7 @@
 #include <cmath>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 
 #include "inkshape/core/completion/huffman_validator.h"
@@ -147,6 +148,16 @@ void separate_cusp_branches(const LabeledDrawing& d, std::vector<std::vector<Eig
   }
 }
 
+/// Whether v is a point of a contour (an end of a constrained edge).
+bool on_contour(const CdtPlus& cdt, CdtPlus::Vertex_handle v) {
+  auto e = cdt.incident_edges(v), done = e;
+  if (e == nullptr) return false;
+  do
+    if (!cdt.is_infinite(*e) && cdt.is_constrained(*e)) return true;
+  while (++e != done);
+  return false;
+}
+
 /// Rows of points along the left (surface) side of every contour, at fractions of the spacing
 /// that grow quadratically: every contour is a fold, where the inflation rises as sqrt(distance)
 /// (energy_inflation.h), so rows at distances d_j ~ j^2 give the surface evenly spaced rings in 3D
@@ -155,9 +166,11 @@ void separate_cusp_branches(const LabeledDrawing& d, std::vector<std::vector<Eig
 /// circle, and Delaunay then joins a fold edge to any row, not the nearest (docs/contour_surfaces.md
 /// §1). Only beside contours with two sheets on their
 /// left (a rim with nothing passing through: more sheets would be flat there and the rows thin in
-/// 3D too), and not near the drawing's vertices, where contours meet.
-void add_fold_rows(CdtPlus& cdt, const LabeledDrawing& d, const std::vector<std::vector<Eigen::Vector2d>>& lines,
-                   double spacing, const std::vector<double>& fractions) {
+/// 3D too), and not near the drawing's vertices, where contours meet. Returns the points added.
+std::vector<CdtPlus::Vertex_handle> add_fold_rows(CdtPlus& cdt, const LabeledDrawing& d,
+                                                  const std::vector<std::vector<Eigen::Vector2d>>& lines,
+                                                  double spacing, const std::vector<double>& fractions) {
+  std::vector<CdtPlus::Vertex_handle> added;
   std::vector<Eigen::Vector2d> corners;
   for (const DrawingVertex& v : d.vertices) corners.push_back(to_plane(v.position));
   for (const auto& q : lines) {
@@ -174,10 +187,32 @@ void add_fold_rows(CdtPlus& cdt, const LabeledDrawing& d, const std::vector<std:
       for (std::size_t j = 0; j < fractions.size(); ++j) {
         const Eigen::Vector2d at = j % 2 == 0 ? q[i] : Eigen::Vector2d(0.5 * (q[i] + q[i + 1]));
         const Eigen::Vector2d p = at + fractions[j] * spacing * left;
-        cdt.insert(Point(p.x(), p.y()));
+        added.push_back(cdt.insert(Point(p.x(), p.y())));
       }
     }
   }
+  return added;
+}
+
+/// Removes the refinement's points closer than `clearance` to a row point: the rows come after the
+/// refinement, and a refinement point just beside the outermost row (at the spacing) made
+/// triangles with an angle under 5 degrees in 3D (docs/contour_surfaces.md §1). The nearest
+/// neighbour of a point is among its Delaunay neighbours, so only those are looked at.
+void clear_refinement_near_rows(CdtPlus& cdt, const std::vector<CdtPlus::Vertex_handle>& rows, double clearance) {
+  std::set<CdtPlus::Vertex_handle> row_set(rows.begin(), rows.end());
+  std::vector<CdtPlus::Vertex_handle> doomed;
+  for (auto v : cdt.finite_vertex_handles()) {
+    if (row_set.count(v) || on_contour(cdt, v)) continue;
+    auto n = cdt.incident_vertices(v), done = n;
+    do
+      if (!cdt.is_infinite(n) && row_set.count(n) &&
+          CGAL::squared_distance(n->point(), v->point()) < clearance * clearance) {
+        doomed.push_back(v);
+        break;
+      }
+    while (++n != done);
+  }
+  for (auto v : doomed) cdt.remove(v);
 }
 
 /// Where to split the chord opposite corner `i` of face `f`: its midpoint, unless a triangle on
@@ -206,19 +241,11 @@ std::optional<Point> chord_split_point(const CdtPlus& cdt, CdtPlus::Face_handle 
 /// but where a midpoint fell on one.
 std::size_t split_chords(CdtPlus& cdt) {
   std::vector<Point> midpoints;
-  auto on_contour = [&](CdtPlus::Vertex_handle v) {
-    auto e = cdt.incident_edges(v), done = e;
-    if (e == nullptr) return false;
-    do
-      if (!cdt.is_infinite(*e) && cdt.is_constrained(*e)) return true;
-    while (++e != done);
-    return false;
-  };
   for (auto e : cdt.finite_edges()) {
     const auto f = e.first;
     if (cdt.is_constrained(e)) continue;
     const auto a = f->vertex(CdtPlus::cw(e.second)), b = f->vertex(CdtPlus::ccw(e.second));
-    if (!on_contour(a) || !on_contour(b)) continue;
+    if (!on_contour(cdt, a) || !on_contour(cdt, b)) continue;
     if (const std::optional<Point> at = chord_split_point(cdt, f, e.second)) midpoints.push_back(*at);
   }
   for (const Point& p : midpoints) cdt.insert(p);
@@ -303,7 +330,8 @@ PlanarTriangulation triangulate_drawing(const LabeledDrawing& d, const PlanarTri
   const std::vector<Point> no_seeds;
   CGAL::refine_Delaunay_mesh_2_without_edge_refinement(cdt, no_seeds.begin(), no_seeds.end(),
                                                        Criteria(s * s, 1.25 * spacing), false);
-  add_fold_rows(cdt, d, lines, spacing, options.fold_rows);
+  const auto rows = add_fold_rows(cdt, d, lines, spacing, options.fold_rows);
+  clear_refinement_near_rows(cdt, rows, options.row_clearance * spacing);
   // A chord left after 4 rounds (between contours a pixel apart, or outside the drawing) is
   // harmless unless its two ends are glued into one vertex on two sheets; the surface's own check
   // catches that (contour_surface.h).

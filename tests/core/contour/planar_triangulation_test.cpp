@@ -7,9 +7,13 @@
 #include <gtest/gtest.h>
 
 #include "inkshape/core/completion/huffman_validator.h"
+#include "inkshape/core/contour/contour_surface.h"
 #include "inkshape/core/sketch/errors.h"
 
 #include "contour_fixtures.h"
+#include "fidelity_measures.h"
+#include "mesh_angles.h"
+#include "oracle_surfaces.h"
 
 namespace inkshape::core {
 namespace {
@@ -121,6 +125,22 @@ TEST(PlanarTriangulation, RimsGetRowsOfPointsCloseBeside) {
     close += r < 200 - 0.5 * t.spacing_px / 64 && r > 200 - 2.0 * t.spacing_px / 64;
   }
   EXPECT_GT(close, 50u);
+}
+
+// The outermost row (at the spacing) and the refinement's points beside it: without clearing those
+// points (row_clearance) 0.4-0.7 % of the triangles of every smooth drawing had an angle under 5
+// degrees in 3D, and without the row the surface bent 20-24 degrees at the ring after the row at
+// h/2 (the torus from above: 0.47 % of its edges over 20 degrees, now 0.10 %).
+TEST(PlanarTriangulation, TheRowsLeaveNoSliversAndNoRingOfBends) {
+  using namespace test_oracle;
+  const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
+  for (const SurfaceMesh& m : {transformed(torus(1.5, 0.55), I, {0, 0, 0}),
+                               transformed(ellipsoid(2.2, 0.7, 0.7), rotation_z(-15), {0, 0, 0}),
+                               transformed(teardrop(1.8, 0.9), rotation_z(15), {0, 0, 0})}) {
+    const ContourSurface s = build_contour_surface(visible_contours({m}).sketch);
+    EXPECT_LE(share_with_angle_under(s.mesh, 5), 0.0005);
+    EXPECT_LE(fidelity::bending(fidelity::dihedral_angles(s.mesh.positions, s.mesh.triangles)).over_20, 0.0025);
+  }
 }
 
 TEST(PlanarTriangulation, CrossingContoursAreRefusedWithWhere) {

@@ -15,7 +15,9 @@ struct PlanarTriangulationOptions {
   std::size_t max_triangles = 200000;  // the triangles the default spacing allows over the drawing's bounds
   double min_angle_deg = 20;  // the mesher's quality bound (Ruppert/Shewchuk; CGAL guarantees up to 20.7)
   /// Rows of points beside every contour, at these fractions of the spacing (see add_fold_rows).
-  std::vector<double> fold_rows = {1.0 / 64, 1.0 / 16, 1.0 / 4, 1.0 / 2};
+  std::vector<double> fold_rows = {1.0 / 64, 1.0 / 16, 1.0 / 4, 1.0 / 2, 1.0};
+  /// The refinement's points closer than this to a row point are removed (a fraction of the spacing).
+  double row_clearance = 0.5;
 };
 
 /// The labeled drawing as one constrained Delaunay triangulation (seed §3.5.2). Points are in
