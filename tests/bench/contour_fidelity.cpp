@@ -6,10 +6,10 @@
 // than 20 degrees and the largest bend (the true surface's 99th percentile beside it); whether the
 // topology is the truth's; the time from strokes to mesh. Prints a Markdown table. Not a test: a
 // measurement.
-//   contour_fidelity [--inflation energy|mass-spring] [--inflation-c C] [--layer-step S] [--folded-layer-step K] [--offset-smoothing R] [--no-round-sections] [--hand SEED] [--only TEXT] [--render DIR] [--where] [--fold-rows F,F,...]
+//   contour_fidelity [--inflation energy|mass-spring] [--inflation-c C] [--layer-step S] [--folded-layer-step K] [--offset-smoothing R] [--no-round-sections] [--remesh] [--hand SEED] [--only TEXT] [--render DIR] [--where] [--fold-rows F,F,...]
 // --inflation-c, --layer-step, --folded-layer-step, --offset-smoothing and --no-round-sections set
 // EnergyInflationOptions' inflation, layer_step, folded_layer_step, offset_smoothing and
-// round_sections; --hand SEED draws each contour by hand first (tests/core/hand_drawn.h); --only keeps
+// round_sections; --remesh remeshes each surface (ContourSurfaceOptions::remesh); --hand SEED draws each contour by hand first (tests/core/hand_drawn.h); --only keeps
 // the drawings whose name contains TEXT; --render writes DIR/<drawing>.png: the true surface (blue) and ours (orange) side by side, seen
 // as drawn, from the side and from above; --where adds a line per drawing saying where its edges
 // over 20 degrees are (near which junction, on a fold, inside) and paints them red in the pictures,
@@ -172,7 +172,8 @@ Row measure(const OracleScene& scene, const OracleDrawing& d, const Sketch& draw
   row.slivers = test_fixtures::share_with_angle_under(s.mesh, 5);
   const MeshTopology top = mesh_topology(s.mesh);
   row.topology = top.genus == expected_genus(scene, d) && top.components == scene.components;
-  if (where) print_bends(s, o);
+  // A remeshed surface's vertices are no longer the paneling's, which print_bends maps to the drawing.
+  if (where && !s.remeshed) print_bends(s, o);
   if (render_dir) render(std::string(render_dir) + "/" + slug(scene.name) + ".png", scene, s.mesh, row.distance.shift, where);
   if (render_dir && where) render_largest_bend(std::string(render_dir) + "/" + slug(scene.name) + "_bend.png", s.mesh);
   return row;
@@ -212,10 +213,12 @@ std::optional<Args> parse_args(int argc, char** argv) {
       r.where = true;
     else if (!std::strcmp(argv[i], "--no-round-sections"))
       o.energy.round_sections = false;
+    else if (!std::strcmp(argv[i], "--remesh"))
+      o.remesh = true;
     else if (!std::strcmp(argv[i], "--inflation-c") && i + 1 < argc)
       o.energy.inflation = std::atof(argv[++i]);
     else {
-      std::fprintf(stderr, "usage: contour_fidelity [--inflation energy|mass-spring] [--inflation-c C] [--layer-step S] [--folded-layer-step K] [--offset-smoothing R] [--no-round-sections] [--hand SEED] [--only TEXT] [--render DIR] [--where] [--fold-rows F,F,...]\n");
+      std::fprintf(stderr, "usage: contour_fidelity [--inflation energy|mass-spring] [--inflation-c C] [--layer-step S] [--folded-layer-step K] [--offset-smoothing R] [--no-round-sections] [--remesh] [--hand SEED] [--only TEXT] [--render DIR] [--where] [--fold-rows F,F,...]\n");
       return std::nullopt;
     }
   }
