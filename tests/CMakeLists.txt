@@ -26,6 +26,13 @@ function(inkshape_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30)
 endfunction()
 
+# The test oracles (known surfaces, their true visible contours, the fidelity sweep's scenes,
+# hand-drawn variants), compiled once for every test and benchmark that uses them: as header-only
+# code each of the 25 files including them compiled them again (docs/build_time.md).
+add_library(inkshape_test_oracles STATIC core/visible_contours.cpp core/oracle_surfaces.cpp core/hand_drawn.cpp)
+target_include_directories(inkshape_test_oracles PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core)
+target_link_libraries(inkshape_test_oracles PUBLIC inkshape::core PRIVATE inkshape_warnings)
+
 inkshape_test(core_tests
   core/sketch/errors_test.cpp
   core/sketch/camera_test.cpp
@@ -102,7 +109,7 @@ inkshape_test(core_tests
   core/io/session_json_test.cpp
   core/io/sketch_json_test.cpp)
 # tinygltf reads the exported .glb back: an independent reader of what we write.
-target_link_libraries(core_tests PRIVATE inkshape::core inkshape::replay TinyGLTF::TinyGLTF)
+target_link_libraries(core_tests PRIVATE inkshape::core inkshape::replay inkshape_test_oracles TinyGLTF::TinyGLTF)
 
 # The core's dependency rule (core/CMakeLists.txt): an include across it does not compile.
 function(inkshape_layering_case name folder expect header)
@@ -244,7 +251,7 @@ inkshape_test(host_tests
   host/pen/tablet_nodes_test.cpp
   host/recordings/trace_pen_source_test.cpp
   host/tablets/open_tablet_test.cpp)
-target_link_libraries(host_tests PRIVATE inkshape::host inkshape::host_hidapi inkshape::host_tablets inkshape::daemon inkshape::replay inkshape::core inkshape::device_proto)
+target_link_libraries(host_tests PRIVATE inkshape_test_oracles inkshape::host inkshape::host_hidapi inkshape::host_tablets inkshape::daemon inkshape::replay inkshape::core inkshape::device_proto)
 
 inkshape_test(util_tests util/text_file_test.cpp util/config_lines_test.cpp)
 target_link_libraries(util_tests PRIVATE inkshape::util)
@@ -281,11 +288,11 @@ if(INKSHAPE_BUILD_BENCHMARKS)
   target_link_libraries(curves_bench PRIVATE benchmark::benchmark inkshape::core inkshape_warnings)
   set_target_properties(curves_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bench)
   add_executable(core_bench bench/core_bench.cpp)
-  target_link_libraries(core_bench PRIVATE benchmark::benchmark inkshape::core inkshape::protocol inkshape_warnings)
+  target_link_libraries(core_bench PRIVATE benchmark::benchmark inkshape_test_oracles inkshape::core inkshape::protocol inkshape_warnings)
   target_compile_definitions(core_bench PRIVATE INKSHAPE_SKETCHES="${INKSHAPE_TEST_DATA}/sketches")
   set_target_properties(core_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bench)
   add_executable(contour_fidelity bench/contour_fidelity.cpp)
-  target_link_libraries(contour_fidelity PRIVATE inkshape::core inkshape_warnings)
+  target_link_libraries(contour_fidelity PRIVATE inkshape_test_oracles inkshape::core inkshape_warnings)
   target_include_directories(contour_fidelity PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core)
   set_target_properties(contour_fidelity PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bench)
   add_executable(daemon_bench bench/daemon_bench.cpp)
@@ -393,9 +400,9 @@ set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "session/1")
 add_executable(screenshot_iou e2e/screenshot_iou.cpp)
 target_link_libraries(screenshot_iou PRIVATE inkshape::core PNG::PNG)
 add_executable(hand_drawn_sketch e2e/hand_drawn_sketch.cpp)
-target_link_libraries(hand_drawn_sketch PRIVATE inkshape::core inkshape::util inkshape_warnings)
+target_link_libraries(hand_drawn_sketch PRIVATE inkshape_test_oracles inkshape::core inkshape::util inkshape_warnings)
 add_executable(oracle_fidelity e2e/oracle_fidelity.cpp)
-target_link_libraries(oracle_fidelity PRIVATE inkshape::core inkshape::util inkshape_warnings)
+target_link_libraries(oracle_fidelity PRIVATE inkshape_test_oracles inkshape::core inkshape::util inkshape_warnings)
 add_executable(screenshot_colours e2e/screenshot_colours.cpp)
 target_link_libraries(screenshot_colours PRIVATE PNG::PNG)
 find_program(XVFB_RUN xvfb-run)
