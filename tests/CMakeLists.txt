@@ -295,7 +295,7 @@ if(INKSHAPE_BUILD_BENCHMARKS)
   target_link_libraries(contour_fidelity PRIVATE inkshape_test_oracles inkshape::core inkshape_warnings)
   target_include_directories(contour_fidelity PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core)
   set_target_properties(contour_fidelity PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bench)
-  add_executable(daemon_bench bench/daemon_bench.cpp)
+  add_executable(daemon_bench bench/daemon_bench.cpp bench/daemon_edit_bench.cpp)
   target_link_libraries(daemon_bench PRIVATE benchmark::benchmark inkshape::daemon inkshape::replay inkshape::core_io inkshape_warnings)
   target_compile_definitions(daemon_bench PRIVATE INKSHAPE_SKETCHES="${INKSHAPE_TEST_DATA}/sketches"
     INKSHAPE_FIRMWARE_ELF="${INKSHAPE_FIRMWARE_ELF}")
