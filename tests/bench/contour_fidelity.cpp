@@ -9,9 +9,10 @@
 //   contour_fidelity [--inflation energy|mass-spring] [--inflation-c C] [--layer-step S] [--folded-layer-step K] [--offset-smoothing R] [--no-round-sections] [--remesh] [--hand SEED] [--only TEXT] [--render DIR] [--where] [--fold-rows F,F,...]
 // --inflation-c, --layer-step, --folded-layer-step, --offset-smoothing and --no-round-sections set
 // EnergyInflationOptions' inflation, layer_step, folded_layer_step, offset_smoothing and
-// round_sections; --remesh remeshes each surface (ContourSurfaceOptions::remesh); --hand SEED draws each contour by hand first (tests/core/hand_drawn.h); --only keeps
-// the drawings whose name contains TEXT; --render writes DIR/<drawing>.png: the true surface (blue) and ours (orange) side by side, seen
-// as drawn, from the side and from above; --where adds a line per drawing saying where its edges
+// round_sections; --remesh remeshes each surface (ContourSurfaceOptions::remesh); --hand SEED draws
+// each contour by hand first (tests/core/hand_drawn.h); --only keeps the drawings whose name
+// contains TEXT; --render writes DIR/<drawing>.png: the true surface (blue) and ours (orange) side
+// by side, seen as drawn, from the side and from above; --where adds a line per drawing saying where its edges
 // over 20 degrees are (near which junction, on a fold, inside) and paints them red in the pictures,
 // and with --render writes DIR/<drawing>_bend.png, a close-up of the largest bend with its triangles;
 // --fold-rows sets PlanarTriangulationOptions::fold_rows (fractions of the spacing).
@@ -70,14 +71,10 @@ std::vector<bool> beside_bends(const Mesh& m) {
   return out;
 }
 
-void render(const std::string& path, const OracleScene& scene, const Mesh& ours, double dz, bool bends) {
-  std::vector<render::Shape> truth_shapes;
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
-  for (const auto& m : scene.meshes) {
-    truth_shapes.push_back({m.p, m.t, {0.45, 0.6, 0.85}});
-    for (const auto& p : m.p) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-  }
-  render::Shape mine{{}, {}, {0.9, 0.6, 0.35}}, bent{{}, {}, {0.9, 0.1, 0.1}};
+/// Ours as two shapes to draw, moved dz in depth: orange, and (with `bends`) red beside the edges
+/// bending more than 20 degrees; `wire` draws their triangles.
+std::vector<render::Shape> shapes_of(const Mesh& ours, double dz, bool bends, bool wire) {
+  render::Shape mine{{}, {}, {0.9, 0.6, 0.35}, wire}, bent{{}, {}, {0.9, 0.1, 0.1}, wire};
   for (const auto& p : ours.positions) mine.p.push_back(p + Eigen::Vector3d(0, 0, dz));
   bent.p = mine.p;
   const std::vector<bool> marked = bends ? beside_bends(ours) : std::vector<bool>(ours.triangles.size(), false);
@@ -85,6 +82,17 @@ void render(const std::string& path, const OracleScene& scene, const Mesh& ours,
     const auto& t = ours.triangles[f];
     (marked[f] ? bent : mine).t.push_back({static_cast<int>(t[0]), static_cast<int>(t[1]), static_cast<int>(t[2])});
   }
+  return {mine, bent};
+}
+
+void render(const std::string& path, const OracleScene& scene, const Mesh& ours, double dz, bool bends) {
+  std::vector<render::Shape> truth_shapes;
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
+  for (const auto& m : scene.meshes) {
+    truth_shapes.push_back({m.p, m.t, {0.45, 0.6, 0.85}});
+    for (const auto& p : m.p) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  }
+  const std::vector<render::Shape> ours_shapes = shapes_of(ours, dz, bends, false);
   const Eigen::Vector3d centre = 0.5 * (lo + hi);
   const int s = 240;
   const double scale = 0.9 * s / (hi - lo).maxCoeff();
@@ -92,13 +100,14 @@ void render(const std::string& path, const OracleScene& scene, const Mesh& ours,
   const Eigen::Matrix3d views[3] = {Eigen::Matrix3d::Identity(), rotation_y(-90), rotation_x(70) * rotation_y(-30)};
   for (int v = 0; v < 3; ++v) {
     render::draw(pic, 0, v * s, s, truth_shapes, views[v], centre, scale);
-    render::draw(pic, s, v * s, s, {mine, bent}, views[v], centre, scale);
+    render::draw(pic, s, v * s, s, ours_shapes, views[v], centre, scale);
   }
   render::write_png(pic, path);
 }
 
-/// A close-up of the edge that bends most: ours flat-shaded with its triangles drawn, over a fifth
-/// of its diagonal (about 12 spacings), seen as drawn, from the side, from above and from below-left; the bent triangles red.
+/// A close-up of the edge that bends most: ours flat-shaded with its triangles drawn, over a
+/// twentieth of its diagonal (about 3 spacings), seen as drawn, from the side, from above and from
+/// below-left; the bent triangles red.
 void render_largest_bend(const std::string& path, const Mesh& ours) {
   double largest = -1;
   std::pair<int, int> at{0, 0};
@@ -107,19 +116,14 @@ void render_largest_bend(const std::string& path, const Mesh& ours) {
   });
   const Eigen::Vector3d centre = 0.5 * (ours.positions[static_cast<std::size_t>(at.first)] +
                                         ours.positions[static_cast<std::size_t>(at.second)]);
-  render::Shape mine{{}, {}, {0.9, 0.6, 0.35}, true}, bent{{}, {}, {0.9, 0.1, 0.1}, true};
-  mine.p = bent.p = ours.positions;
-  const std::vector<bool> marked = beside_bends(ours);
-  for (std::size_t f = 0; f < ours.triangles.size(); ++f) {
-    const auto& t = ours.triangles[f];
-    (marked[f] ? bent : mine).t.push_back({static_cast<int>(t[0]), static_cast<int>(t[1]), static_cast<int>(t[2])});
-  }
+  const std::vector<render::Shape> shapes = shapes_of(ours, 0, true, true);
   const auto [lo, hi] = ours.bounds();
   const int s = 320;
   render::Picture pic(2 * s, 2 * s);
   const Eigen::Matrix3d views[4] = {Eigen::Matrix3d::Identity(), rotation_y(-90), rotation_x(70),
                                     rotation_x(-50) * rotation_y(40)};
-  for (int v = 0; v < 4; ++v) render::draw(pic, (v % 2) * s, (v / 2) * s, s, {mine, bent}, views[v], centre, 20.0 * s / (hi - lo).norm());
+  for (int v = 0; v < 4; ++v)
+    render::draw(pic, (v % 2) * s, (v / 2) * s, s, shapes, views[v], centre, 20.0 * s / (hi - lo).norm());
   render::write_png(pic, path);
 }
 
