@@ -68,6 +68,7 @@ inkshape_test(core_tests
   core/completion/stroke_smoothing_test.cpp
   core/completion/tee_snapping_test.cpp
   core/contour/contour_surface_test.cpp
+  core/contour/component_tilt_test.cpp
   core/contour/control_points_test.cpp
   core/contour/embedding_test.cpp
   core/contour/energy_inflation_test.cpp

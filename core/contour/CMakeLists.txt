@@ -4,7 +4,7 @@
 find_package(CGAL REQUIRED)
 inkshape_core_folder(contour
   SOURCES src/planar_triangulation.cpp src/panels.cpp src/paneling.cpp src/embedding.cpp src/stack_order.cpp
-          src/energy_inflation.cpp src/layer_offset.cpp src/round_sections.cpp src/mass_spring_inflation.cpp src/self_intersections.cpp src/sheet_crossings.cpp
+          src/energy_inflation.cpp src/layer_offset.cpp src/component_tilt.cpp src/round_sections.cpp src/mass_spring_inflation.cpp src/self_intersections.cpp src/sheet_crossings.cpp
           src/surface_remeshing.cpp
           src/contour_surface.cpp src/control_points.cpp
   PUBLIC inkshape::core_completion

@@ -6,9 +6,9 @@
 // than 20 degrees and the largest bend (the true surface's 99th percentile beside it); whether the
 // topology is the truth's; the time from strokes to mesh. Prints a Markdown table. Not a test: a
 // measurement.
-//   contour_fidelity [--inflation energy|mass-spring] [--inflation-c C] [--layer-step S] [--folded-layer-step K] [--offset-smoothing R] [--no-round-sections] [--remesh] [--hand SEED] [--only TEXT] [--render DIR] [--where] [--fold-rows F,F,...]
-// --inflation-c, --layer-step, --folded-layer-step, --offset-smoothing and --no-round-sections set
-// EnergyInflationOptions' inflation, layer_step, folded_layer_step, offset_smoothing and
+//   contour_fidelity [--inflation energy|mass-spring] [--inflation-c C] [--layer-step S] [--folded-layer-step K] [--offset-smoothing R] [--no-round-sections] [--no-tilt] [--remesh] [--hand SEED] [--only TEXT] [--render DIR] [--where] [--fold-rows F,F,...]
+// --inflation-c, --layer-step, --folded-layer-step, --offset-smoothing, --no-tilt and --no-round-sections set
+// EnergyInflationOptions' inflation, layer_step, folded_layer_step, offset_smoothing, tilt_rings and
 // round_sections; --remesh remeshes each surface (ContourSurfaceOptions::remesh); --hand SEED draws
 // each contour by hand first (tests/core/hand_drawn.h); --only keeps the drawings whose name
 // contains TEXT; --render writes DIR/<drawing>.png: the true surface (blue) and ours (orange) side
@@ -49,6 +49,7 @@ struct Row {
   bool topology = false;
   double slivers = 0;  // share of triangles with an angle under 5 degrees in 3D
   double ms = 0;
+  bool mirrored = false;  // measured against the truth mirrored in depth (mirror_draws_the_same)
 };
 
 std::string slug(std::string s) {
@@ -171,6 +172,12 @@ Row measure(const OracleScene& scene, const OracleDrawing& d, const Sketch& draw
   const ContourSurface s = build_contour_surface(drawn, o);
   row.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   row.distance = distance_to_truth(s.mesh.positions, scene);
+  // A drawing without junctions does not tell the truth from its mirror in depth.
+  OracleScene mirror;
+  if (mirror_draws_the_same(scene, d))
+    if (const auto m = distance_to_truth(s.mesh.positions, mirror = mirrored_in_depth(scene)); m.mean < row.distance.mean)
+      row.distance = m, row.mirrored = true;
+  const OracleScene& truth = row.mirrored ? mirror : scene;
   row.ours = fidelity::bending(fidelity::dihedral_angles(s.mesh.positions, s.mesh.triangles));
   row.truth = fidelity::bending(truth_angles);
   row.slivers = test_fixtures::share_with_angle_under(s.mesh, 5);
@@ -178,7 +185,7 @@ Row measure(const OracleScene& scene, const OracleDrawing& d, const Sketch& draw
   row.topology = top.genus == expected_genus(scene, d) && top.components == scene.components;
   // A remeshed surface's vertices are no longer the paneling's, which print_bends maps to the drawing.
   if (where && !s.remeshed) print_bends(s, o);
-  if (render_dir) render(std::string(render_dir) + "/" + slug(scene.name) + ".png", scene, s.mesh, row.distance.shift, where);
+  if (render_dir) render(std::string(render_dir) + "/" + slug(scene.name) + ".png", truth, s.mesh, row.distance.shift, where);
   if (render_dir && where) render_largest_bend(std::string(render_dir) + "/" + slug(scene.name) + "_bend.png", s.mesh);
   return row;
 }
@@ -215,6 +222,8 @@ std::optional<Args> parse_args(int argc, char** argv) {
       for (char* f = std::strtok(argv[++i], ","); f; f = std::strtok(nullptr, ",")) o.triangulation.fold_rows.push_back(std::atof(f));
     } else if (!std::strcmp(argv[i], "--where"))
       r.where = true;
+    else if (!std::strcmp(argv[i], "--no-tilt"))
+      o.energy.tilt_rings = false;
     else if (!std::strcmp(argv[i], "--no-round-sections"))
       o.energy.round_sections = false;
     else if (!std::strcmp(argv[i], "--remesh"))
@@ -222,7 +231,7 @@ std::optional<Args> parse_args(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--inflation-c") && i + 1 < argc)
       o.energy.inflation = std::atof(argv[++i]);
     else {
-      std::fprintf(stderr, "usage: contour_fidelity [--inflation energy|mass-spring] [--inflation-c C] [--layer-step S] [--folded-layer-step K] [--offset-smoothing R] [--no-round-sections] [--remesh] [--hand SEED] [--only TEXT] [--render DIR] [--where] [--fold-rows F,F,...]\n");
+      std::fprintf(stderr, "usage: contour_fidelity [--inflation energy|mass-spring] [--inflation-c C] [--layer-step S] [--folded-layer-step K] [--offset-smoothing R] [--no-round-sections] [--no-tilt] [--remesh] [--hand SEED] [--only TEXT] [--render DIR] [--where] [--fold-rows F,F,...]\n");
       return std::nullopt;
     }
   }
@@ -249,8 +258,8 @@ int main(int argc, char** argv) {
     try {
       const Sketch drawn = hand_seed < 0 ? d.sketch : test_hand::hand_drawn(d.sketch, static_cast<std::uint32_t>(hand_seed));
       const Row r = measure(scene, d, drawn, o, render_dir, where);
-      std::printf("| %s | %.1f %% | %.1f %% | %.2f %% | %.0f° | %.1f° | %.2f %% | %s | %.0f ms |\n", scene.name.c_str(),
-                  100 * r.distance.mean, 100 * r.distance.p95, 100 * r.ours.over_20, r.ours.max, r.truth.p99,
+      std::printf("| %s | %.1f %%%s | %.1f %% | %.2f %% | %.0f° | %.1f° | %.2f %% | %s | %.0f ms |\n", scene.name.c_str(),
+                  100 * r.distance.mean, r.mirrored ? " (mirror)" : "", 100 * r.distance.p95, 100 * r.ours.over_20, r.ours.max, r.truth.p99,
                   100 * r.slivers, r.topology ? "as true" : "WRONG", r.ms);
       worst_mean = std::max(worst_mean, r.distance.mean), worst_p95 = std::max(worst_p95, r.distance.p95);
       worst_share = std::max(worst_share, r.ours.over_20), worst_bend = std::max(worst_bend, r.ours.max);

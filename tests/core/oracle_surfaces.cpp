@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include "inkshape/core/implicit/polygonizer.h"
 
@@ -132,6 +133,22 @@ const OracleScene& scene_named(const std::vector<OracleScene>& scenes, const std
   for (const OracleScene& s : scenes)
     if (s.name == name) return s;
   throw std::invalid_argument("no sweep drawing named '" + name + "'");
+}
+
+OracleScene mirrored_in_depth(const OracleScene& scene) {
+  OracleScene out = scene;
+  for (SurfaceMesh& m : out.meshes) {
+    for (auto& q : m.p) q.z() = -q.z();
+    for (auto& n : m.n) n.z() = -n.z();
+    for (auto& t : m.t) std::swap(t[1], t[2]);
+  }
+  return out;
+}
+
+bool mirror_draws_the_same(const OracleScene& scene, const OracleDrawing& drawing) {
+  if (drawing.tees != 0 || drawing.cusps != 0) return false;
+  const OracleDrawing m = visible_contours(mirrored_in_depth(scene).meshes);
+  return m.tees == 0 && m.cusps == 0;
 }
 
 fidelity::SurfaceDistance distance_to_truth(const std::vector<Eigen::Vector3d>& ours, const OracleScene& scene) {

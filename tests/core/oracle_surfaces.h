@@ -42,6 +42,15 @@ std::vector<OracleScene> fidelity_scenes();
 /// The scene of `scenes` named `name`; throws std::invalid_argument when there is none.
 const OracleScene& scene_named(const std::vector<OracleScene>& scenes, const std::string& name);
 
+/// The scene mirrored in depth (z -> -z), each surface still oriented outward.
+OracleScene mirrored_in_depth(const OracleScene& scene);
+
+/// Whether the scene mirrored in depth draws the same as `drawing`: neither drawing has a tee or a
+/// cusp, so each shows the whole contour generator, which the mirror leaves where it was. Such a
+/// drawing does not tell which of the two it is (as it does not tell the depth shift), and the
+/// fidelity sweep measures against the nearer.
+bool mirror_draws_the_same(const OracleScene& scene, const OracleDrawing& drawing);
+
 /// How far `ours` lies from the scene's true surfaces (fidelity_measures.h), over the truth's width.
 fidelity::SurfaceDistance distance_to_truth(const std::vector<Eigen::Vector3d>& ours, const OracleScene& scene);
 

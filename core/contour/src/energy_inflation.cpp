@@ -7,6 +7,7 @@
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 
+#include "inkshape/core/contour/component_tilt.h"
 #include "inkshape/core/contour/layer_offset.h"
 #include "inkshape/core/contour/round_sections.h"
 #include "inkshape/core/contour/stack_order.h"
@@ -81,15 +82,20 @@ InflationFields inflation_fields(const PlanarTriangulation& t, const Paneling& p
 std::vector<double> inflate_energy(const PlanarTriangulation& t, const Paneling& p,
                                    const std::vector<double>& embedding, const EnergyInflationOptions& o) {
   InflationFields fields = inflation_fields(t, p, o.inflation);
-  if (o.round_sections) {
-    const std::vector<double> c = round_section_factors(t, p, fields.f);
-    for (std::size_t v = 0; v < c.size(); ++v) fields.f[v] *= c[v];
+  const std::vector<double> c =
+      o.round_sections ? round_section_factors(t, p, fields.f) : std::vector<double>(p.vertex_count(), 1.0);
+  std::vector<double> offset;  // the rings' planes at their sections' centres (component_tilt.h)
+  if (o.tilt_rings) {
+    offset.resize(p.vertex_count());
+    const std::vector<ComponentTilt> tilts = ring_tilts(t, p, embedding);
+    const std::vector<Eigen::Vector2d> centres = section_centres(t, p, fields.f, c, o.inflation);
+    for (std::size_t v = 0; v < offset.size(); ++v) offset[v] = tilts[v].depth(centres[v]);
   }
+  for (std::size_t v = 0; v < c.size(); ++v) fields.f[v] *= c[v];
   double height = 0;
   for (double f : fields.f) height = std::max(height, std::sqrt(f));
   if (height <= 0) throw NumericalFailure("inflate_energy: the drawing encloses no area");
-  const std::vector<double> offset =
-      layer_offset(t, p, embedding, {o.layer_step * height, o.folded_layer_step, o.offset_smoothing});
+  offset = layer_offset(t, p, embedding, {o.layer_step * height, o.folded_layer_step, o.offset_smoothing}, offset);
   std::vector<double> target(p.vertex_count());
   for (std::size_t v = 0; v < target.size(); ++v)
     target[v] = offset[v] + fields.s[v] * std::sqrt(fields.f[v]);

@@ -12,28 +12,8 @@
 
 namespace inkshape::core {
 
-namespace {
-
-/// Per vertex, its connected component of the surface.
-std::vector<int> surface_components(const Paneling& p) {
-  std::vector<int> parent(p.vertex_count());
-  for (std::size_t v = 0; v < parent.size(); ++v) parent[v] = static_cast<int>(v);
-  auto up = [&](int v) -> int& { return parent[static_cast<std::size_t>(v)]; };
-  auto find = [&](int v) {
-    while (up(v) != v) v = up(v) = up(up(v));  // path halving
-    return v;
-  };
-  for (const auto& tri : p.triangles)
-    for (int c = 1; c < 3; ++c) parent[static_cast<std::size_t>(find(tri[0]))] = find(tri[static_cast<std::size_t>(c)]);
-  std::vector<int> out(parent.size());
-  for (std::size_t v = 0; v < out.size(); ++v) out[v] = find(static_cast<int>(v));
-  return out;
-}
-
-}  // namespace
-
 std::vector<double> layer_factors(const Paneling& p, double folded) {
-  const std::vector<int> comp = surface_components(p);
+  const std::vector<int> comp = surface_operators::surface_components(p);
   std::vector<int> sheet(p.vertex_count(), -1);
   for (std::size_t f = 0; f < p.triangles.size(); ++f)
     for (int v : p.triangles[f]) sheet[static_cast<std::size_t>(v)] = p.triangle_sheet[f];
@@ -87,10 +67,10 @@ void smooth_offset(const PlanarTriangulation& t, const Paneling& p, std::vector<
 }  // namespace
 
 std::vector<double> layer_offset(const PlanarTriangulation& t, const Paneling& p, const std::vector<double>& embedding,
-                                 const LayerOffsetOptions& o) {
+                                 const LayerOffsetOptions& o, const std::vector<double>& base) {
   const std::vector<double> k = layer_factors(p, o.folded_factor);
   std::vector<double> g(p.vertex_count());
-  for (std::size_t v = 0; v < g.size(); ++v) g[v] = o.step * k[v] * embedding[v];
+  for (std::size_t v = 0; v < g.size(); ++v) g[v] = o.step * k[v] * embedding[v] + (base.empty() ? 0.0 : base[v]);
   smooth_offset(t, p, g, o.smoothing);
   return g;
 }

@@ -85,4 +85,12 @@ std::vector<double> round_section_factors(const PlanarTriangulation& t, const Pa
   return ratio;
 }
 
+std::vector<Eigen::Vector2d> section_centres(const PlanarTriangulation& t, const Paneling& p, const std::vector<double>& f,
+                                             const std::vector<double>& c, double inflation) {
+  std::vector<Eigen::Vector2d> out = vertex_gradients(t, p, triangle_gradients(t, p, f));
+  for (std::size_t v = 0; v < out.size(); ++v)
+    out[v] = surface_operators::position(t, p, static_cast<int>(v)) + c[v] * out[v] / (2 * inflation);
+  return out;
+}
+
 }  // namespace inkshape::core

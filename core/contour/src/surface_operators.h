@@ -82,4 +82,20 @@ inline std::vector<double> vertex_areas(const PlanarTriangulation& t, const Pane
   return area;
 }
 
+/// Per vertex, its connected component of the surface (a representative vertex's index).
+inline std::vector<int> surface_components(const Paneling& p) {
+  std::vector<int> parent(p.vertex_count());
+  for (std::size_t v = 0; v < parent.size(); ++v) parent[v] = static_cast<int>(v);
+  auto up = [&](int v) -> int& { return parent[static_cast<std::size_t>(v)]; };
+  auto find = [&](int v) {
+    while (up(v) != v) v = up(v) = up(up(v));  // path halving
+    return v;
+  };
+  for (const auto& tri : p.triangles)
+    for (int c = 1; c < 3; ++c) parent[static_cast<std::size_t>(find(tri[0]))] = find(tri[static_cast<std::size_t>(c)]);
+  std::vector<int> out(parent.size());
+  for (std::size_t v = 0; v < out.size(); ++v) out[v] = find(static_cast<int>(v));
+  return out;
+}
+
 }  // namespace inkshape::core::surface_operators

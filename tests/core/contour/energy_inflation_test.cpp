@@ -82,16 +82,31 @@ TEST(EnergyInflation, RoundBodiesComeOutRound) {
 
 // A body that passes behind itself (the bean's back lobe, a tilted torus's far side) is deeper
 // than two bodies one behind the other: folded_layer_step. The bean came 13 % of its width from
-// the truth with one step for all (7 % now), the tilted torus 6.8 % (6.2 %); separate bodies keep
-// theirs (the body with legs 3.9 %, now 1.3 %).
+// the truth with one step for all (7 % now); separate bodies keep theirs (the body with legs 3.9 %,
+// now 1.3 %). The tilted torus: ARingDrawnAsAnEllipseIsTilted.
 TEST(EnergyInflation, ABodyFoldedBehindItselfHasItsDepth) {
   const auto scenes = test_oracle::fidelity_scenes();
   EXPECT_LT(distance_to_truth(scenes, "bean 60/-60"), 0.08);
-  EXPECT_LT(distance_to_truth(scenes, "torus tilted 66"), 0.065);
   EXPECT_LT(distance_to_truth(scenes, "body with legs behind and in front"), 0.025);
   EnergyInflationOptions one_step;
   one_step.folded_layer_step = 1.0;
   EXPECT_GT(distance_to_truth(scenes, "bean 60/-60", one_step), 0.1);
+}
+
+// A ring lies in its most compact plane (component_tilt.h): the torus tilted 40 degrees, two nested
+// ellipses with no tee or cusp, was built flat, 8.0 % of its width from the truth; tilted, 1.2 %.
+// Its drawing does not tell the mirror, and ours is seen from above (ComponentTilt tests): near the
+// sweep's torus mirrored in depth (the oracle's is seen from below). With two tees and two cusps the embedding
+// tells the mirror: the torus tilted 66 degrees 6.0 % -> 2.2 %.
+TEST(EnergyInflation, ARingDrawnAsAnEllipseIsTilted) {
+  const auto scenes = test_oracle::fidelity_scenes();
+  const test_oracle::OracleScene& flat = test_oracle::scene_named(scenes, "torus tilted 40");
+  const ContourSurface s = build_contour_surface(test_oracle::visible_contours(flat.meshes).sketch);
+  EXPECT_LT(test_oracle::distance_to_truth(s.mesh.positions, test_oracle::mirrored_in_depth(flat)).mean, 0.02);
+  EnergyInflationOptions untilted;
+  untilted.tilt_rings = false;
+  EXPECT_LT(distance_to_truth(scenes, "torus tilted 66"), 0.03);
+  EXPECT_GT(distance_to_truth(scenes, "torus tilted 66", untilted), 0.05);
 }
 
 // The offset smoothed: no rim sticks out of the surface in a horn (the tilted torus's rim bent by

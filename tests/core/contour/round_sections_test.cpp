@@ -74,5 +74,39 @@ TEST(RoundSections, TheTubeIsAsDeepAsItIsWide) {
   EXPECT_NEAR(top, 0.5 * (hi_y - lo_y), 0.04 * (hi_y - lo_y));
 }
 
+// The centre of a section: a tube's points, fold vertices included, all have it on the tube's middle
+// line (its straight part: within 5 % of the width of it); a disc's, at its centre (within 10 % of
+// the radius, away from the fold where the gradient is one-sided).
+TEST(RoundSections, EverySectionIsCentredOnTheMiddleLine) {
+  const Paneled tube = paneled(labeled(visible_contours({transformed(capsule(1.6, 0.45), Eigen::Matrix3d::Identity(), {0, 0, 0})}).sketch));
+  const InflationFields tf = inflation_fields(tube.triangulation, tube.paneling, 1.0);
+  const std::vector<Eigen::Vector2d> centres = section_centres(
+      tube.triangulation, tube.paneling, tf.f, round_section_factors(tube.triangulation, tube.paneling, tf.f), 1.0);
+  double lo_y = 1e9, hi_y = -1e9, mid_x = 0;
+  for (const auto& q : tube.triangulation.points) lo_y = std::min(lo_y, q.y()), hi_y = std::max(hi_y, q.y()), mid_x += q.x();
+  mid_x /= static_cast<double>(tube.triangulation.points.size());
+  int checked = 0;
+  for (std::size_t v = 0; v < centres.size(); ++v) {
+    const Eigen::Vector2d& q = tube.triangulation.points[static_cast<std::size_t>(tube.paneling.point[v])];
+    if (std::abs(q.x() - mid_x) > 60) continue;
+    EXPECT_NEAR(centres[v].y(), 0.5 * (lo_y + hi_y), 0.05 * (hi_y - lo_y)) << "at " << q.transpose();
+    EXPECT_NEAR(centres[v].x(), q.x(), 0.05 * (hi_y - lo_y));
+    ++checked;
+  }
+  EXPECT_GT(checked, 40);
+  const Paneled disc = paneled(labeled(visible_contours({transformed(ellipsoid(1.2, 1.2, 1.2), Eigen::Matrix3d::Identity(), {0, 0, 0})}).sketch));
+  const InflationFields df = inflation_fields(disc.triangulation, disc.paneling, 1.0);
+  const std::vector<Eigen::Vector2d> dc = section_centres(
+      disc.triangulation, disc.paneling, df.f, round_section_factors(disc.triangulation, disc.paneling, df.f), 1.0);
+  Eigen::Vector2d mid = Eigen::Vector2d::Zero();
+  for (const auto& q : disc.triangulation.points) mid += q;
+  mid /= static_cast<double>(disc.triangulation.points.size());
+  const double radius = std::sqrt(*std::max_element(df.f.begin(), df.f.end()));
+  for (std::size_t v = 0; v < dc.size(); ++v) {
+    if (disc.paneling.on_fold[v]) continue;
+    EXPECT_LT((dc[v] - mid).norm(), 0.1 * radius);
+  }
+}
+
 }  // namespace
 }  // namespace inkshape::core

@@ -12,6 +12,7 @@ struct EnergyInflationOptions {
   double layer_step = 1.0;  // the embedding's unit step, as a fraction of the thickest point's height
   double folded_layer_step = 3.0;  // its factor on a component that passes behind itself (a bean, a tilted torus)
   double offset_smoothing = 4.0;   // the reach of the heat flow that smooths the layers' offset, in spacings (0: none)
+  bool tilt_rings = true;          // a ring lies in its most compact plane (component_tilt.h)
   double min_gap = 0.02;    // the least distance between sheets of a stack, same fraction
   bool round_sections = true;  // heights of round cross-sections (round_sections.h), else sqrt(f) as Monster Mash
 };
@@ -24,7 +25,8 @@ struct EnergyInflationOptions {
 /// is the front sheet of and -1 at those it is the back sheet of, so a sheet between a fold it
 /// fronts and one it backs (the bean's hidden lobe) turns smoothly. Depth = offset + s sqrt(c f):
 /// c from round_section_factors, the offset from layer_offset (layer_step * height * embedding,
-/// times folded_layer_step on a component that passes behind itself, smoothed by heat flow); then
+/// times folded_layer_step on a component that passes behind itself, plus a ring's plane
+/// (ring_tilts) at its sections' centres (section_centres), smoothed by heat flow); then
 /// enforce_stack_order keeps every stack apart. Returns canvas pixels.
 std::vector<double> inflate_energy(const PlanarTriangulation& triangulation, const Paneling& paneling,
                                    const std::vector<double>& embedding, const EnergyInflationOptions& options = {});

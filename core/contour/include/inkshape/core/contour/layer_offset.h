@@ -20,9 +20,11 @@ struct LayerOffsetOptions {
 /// implicit step of heat flow, (M + t K) g' = M g (the finite-element mass and cotangent stiffness
 /// in the plane, t = (smoothing * spacing)^2), so that the rims, which have no height of their own,
 /// do not stand out on the embedding's kinks in horns and fins. Throws NumericalFailure when the
-/// flow's system cannot be solved.
+/// flow's system cannot be solved. `base`, if not empty, is a depth per vertex added before the flow
+/// (the rings' planes, component_tilt.h), so that the flow smooths the sum.
 std::vector<double> layer_offset(const PlanarTriangulation& triangulation, const Paneling& paneling,
-                                 const std::vector<double>& embedding, const LayerOffsetOptions& options = {});
+                                 const std::vector<double>& embedding, const LayerOffsetOptions& options = {},
+                                 const std::vector<double>& base = {});
 
 /// Per surface vertex, its layer factor: `folded` for a component with a back-facing sheet in front
 /// of a front-facing sheet of its own (Paneling::order, away from the contours), 1 for the others.

@@ -2,6 +2,8 @@
 
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "inkshape/core/contour/paneling.h"
 #include "inkshape/core/contour/planar_triangulation.h"
 
@@ -21,5 +23,14 @@ struct RoundSectionOptions {
 /// take their values from the interior.
 std::vector<double> round_section_factors(const PlanarTriangulation& triangulation, const Paneling& paneling,
                                           const std::vector<double>& f, const RoundSectionOptions& options = {});
+
+/// Per surface vertex, the point of the drawing its round cross-section is centred on (ours,
+/// docs/contour_surfaces.md §5): q + c grad f / (2 inflation), with f solving -Lap f = 4 inflation
+/// and c its round_section_factors. Over a strip of half-width r, f = 2 inflation (r^2 - y^2) and
+/// c = 1/2: the point on the strip's middle line; over a disc (c = 1), its centre. A tube whose
+/// middle line dives in depth has its whole cross-section at the middle line's depth, rims included.
+std::vector<Eigen::Vector2d> section_centres(const PlanarTriangulation& triangulation, const Paneling& paneling,
+                                             const std::vector<double>& f, const std::vector<double>& c,
+                                             double inflation);
 
 }  // namespace inkshape::core
