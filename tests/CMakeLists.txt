@@ -423,7 +423,8 @@ if(XVFB_RUN)
             ${CMAKE_CURRENT_BINARY_DIR}/e2e_live_contour_hand $<TARGET_FILE:screenshot_iou> $<TARGET_FILE:hand_drawn_sketch> 4)
   set_tests_properties(e2e.live_contour_hand_drawn PROPERTIES TIMEOUT 180)
   # A bean whose true surface is known (tests/core/oracle_surfaces.h), through the daemon: its
-  # surface must come within the fidelity bench's figures of the truth (now 7.1 %, 113 degrees).
+  # surface must come within the fidelity bench's figures of the truth (the bean 6.6 %, 57 degrees,
+  # 0.40 % of edges over 20; the tilted torus, a ring in its plane, 2.2 %, 80 degrees, 0.62 %).
   add_test(NAME e2e.live_contour_oracle_bean
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/live_contour_oracle.sh ${PROJECT_BINARY_DIR}
             ${CMAKE_CURRENT_BINARY_DIR}/e2e_live_contour_oracle $<TARGET_FILE:screenshot_iou>
@@ -431,7 +432,7 @@ if(XVFB_RUN)
   add_test(NAME e2e.live_contour_oracle_tilted_torus
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/live_contour_oracle.sh ${PROJECT_BINARY_DIR}
             ${CMAKE_CURRENT_BINARY_DIR}/e2e_live_contour_oracle_torus $<TARGET_FILE:screenshot_iou>
-            $<TARGET_FILE:oracle_fidelity> "torus tilted 66" 0.07 80 0.015 "2 tees, 2 cusps" 1)
+            $<TARGET_FILE:oracle_fidelity> "torus tilted 66" 0.035 85 0.01 "2 tees, 2 cusps" 1)
   set_tests_properties(e2e.live_contour_oracle_bean e2e.live_contour_oracle_tilted_torus PROPERTIES TIMEOUT 180)
   add_test(NAME e2e.live_curves
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/live_curves.sh ${PROJECT_BINARY_DIR}

@@ -160,6 +160,19 @@ void print_bends(const ContourSurface& s, const ContourSurfaceOptions& o) {
   std::printf(" ||\n");
 }
 
+std::vector<Eigen::Vector3d> every_16th(const std::vector<Eigen::Vector3d>& p) {
+  std::vector<Eigen::Vector3d> out;
+  for (std::size_t i = 0; i < p.size(); i += 16) out.push_back(p[i]);
+  return out;
+}
+
+/// The scene with every 16th point of its surfaces (enough for distance_to_truth to tell which of
+/// two truths is nearer).
+OracleScene sparse(OracleScene scene) {
+  for (SurfaceMesh& m : scene.meshes) m.p = every_16th(m.p);
+  return scene;
+}
+
 Row measure(const OracleScene& scene, const OracleDrawing& d, const Sketch& drawn, const ContourSurfaceOptions& o,
             const char* render_dir, bool where) {
   Row row;
@@ -171,13 +184,13 @@ Row measure(const OracleScene& scene, const OracleDrawing& d, const Sketch& draw
   const auto t0 = std::chrono::steady_clock::now();
   const ContourSurface s = build_contour_surface(drawn, o);
   row.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  row.distance = distance_to_truth(s.mesh.positions, scene);
-  // A drawing without junctions does not tell the truth from its mirror in depth.
-  OracleScene mirror;
-  if (mirror_draws_the_same(scene, d))
-    if (const auto m = distance_to_truth(s.mesh.positions, mirror = mirrored_in_depth(scene)); m.mean < row.distance.mean)
-      row.distance = m, row.mirrored = true;
+  // A drawing without junctions does not tell the truth from its mirror in depth: the nearer is
+  // told on every 16th point (a far surface makes the nearest-point search slow), then measured.
+  const OracleScene mirror = mirror_draws_the_same(scene, d) ? mirrored_in_depth(scene) : OracleScene{};
+  row.mirrored = !mirror.meshes.empty() && distance_to_truth(every_16th(s.mesh.positions), sparse(mirror)).mean <
+                                               distance_to_truth(every_16th(s.mesh.positions), sparse(scene)).mean;
   const OracleScene& truth = row.mirrored ? mirror : scene;
+  row.distance = distance_to_truth(s.mesh.positions, truth);
   row.ours = fidelity::bending(fidelity::dihedral_angles(s.mesh.positions, s.mesh.triangles));
   row.truth = fidelity::bending(truth_angles);
   row.slivers = test_fixtures::share_with_angle_under(s.mesh, 5);

@@ -26,15 +26,17 @@ class NearestPoints {
     std::size_t best = 0;
     double d2 = 1e300;
     for (int r = 0; r < 64; ++r) {
+      // The cells of the shell at Chebyshev distance r only: its faces, not the whole cube.
       for (int x = -r; x <= r; ++x)
-        for (int y = -r; y <= r; ++y)
-          for (int z = -r; z <= r; ++z) {
-            if (std::max({std::abs(x), std::abs(y), std::abs(z)}) != r) continue;
+        for (int y = -r; y <= r; ++y) {
+          const bool side = std::max(std::abs(x), std::abs(y)) == r;
+          for (int z = -r; z <= r; z += side || z == r ? 1 : 2 * r) {
             const auto it = grid_.find(key(c + Eigen::Vector3i(x, y, z)));
             if (it == grid_.end()) continue;
             for (std::size_t i : it->second)
               if ((points_[i] - p).squaredNorm() < d2) d2 = (points_[i] - p).squaredNorm(), best = i;
           }
+        }
       if (d2 < (r * cell_) * (r * cell_)) break;
     }
     return points_[best];

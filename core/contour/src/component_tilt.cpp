@@ -63,14 +63,14 @@ std::vector<std::vector<Eigen::Vector2d>> fold_loops(const PlanarTriangulation& 
   return loops;
 }
 
-/// Per component (indexed by its representative vertex), its genus: (2 - V + E - F) / 2.
+/// Per component (indexed by its representative vertex), its genus: the glued sheets are closed
+/// (every edge on two triangles, E = 3F/2), so V - E + F = V - F/2 = 2 - 2 genus.
 std::vector<long> component_genus(const Paneling& p, const std::vector<int>& comp) {
-  std::vector<long> chi(p.vertex_count(), 0);
-  for (std::size_t v = 0; v < comp.size(); ++v) ++chi[static_cast<std::size_t>(comp[v])];
-  for (const auto& e : surface_operators::surface_edges(p)) --chi[static_cast<std::size_t>(comp[static_cast<std::size_t>(e.first)])];
-  for (const auto& tri : p.triangles) ++chi[static_cast<std::size_t>(comp[static_cast<std::size_t>(tri[0])])];
-  for (long& c : chi) c = (2 - c) / 2;
-  return chi;
+  std::vector<long> twice_chi(p.vertex_count(), 0);
+  for (std::size_t v = 0; v < comp.size(); ++v) twice_chi[static_cast<std::size_t>(comp[v])] += 2;
+  for (const auto& tri : p.triangles) --twice_chi[static_cast<std::size_t>(comp[static_cast<std::size_t>(tri[0])])];
+  for (long& c : twice_chi) c = (4 - c) / 4;
+  return twice_chi;
 }
 
 }  // namespace

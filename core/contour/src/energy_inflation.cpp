@@ -85,11 +85,10 @@ std::vector<double> inflate_energy(const PlanarTriangulation& t, const Paneling&
   const std::vector<double> c =
       o.round_sections ? round_section_factors(t, p, fields.f) : std::vector<double>(p.vertex_count(), 1.0);
   std::vector<double> offset;  // the rings' planes at their sections' centres (component_tilt.h)
-  if (o.tilt_rings) {
-    offset.resize(p.vertex_count());
-    const std::vector<ComponentTilt> tilts = ring_tilts(t, p, embedding);
+  const std::vector<ComponentTilt> tilts = o.tilt_rings ? ring_tilts(t, p, embedding) : std::vector<ComponentTilt>{};
+  if (std::any_of(tilts.begin(), tilts.end(), [](const ComponentTilt& r) { return r.tilt_degrees > 0; })) {
     const std::vector<Eigen::Vector2d> centres = section_centres(t, p, fields.f, c, o.inflation);
-    for (std::size_t v = 0; v < offset.size(); ++v) offset[v] = tilts[v].depth(centres[v]);
+    for (std::size_t v = 0; v < tilts.size(); ++v) offset.push_back(tilts[v].depth(centres[v]));
   }
   for (std::size_t v = 0; v < c.size(); ++v) fields.f[v] *= c[v];
   double height = 0;
