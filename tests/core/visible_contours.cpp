@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <stdexcept>
 
 namespace inkshape::core::test_oracle {
 
@@ -17,6 +18,7 @@ SurfaceMesh torus_like(const std::function<Eigen::Vector3d(double, double)>& f, 
       m.t.push_back({a, b, c});
       m.t.push_back({a, c, d});
     }
+  compute_normals(m);
   return m;
 }
 
@@ -35,6 +37,7 @@ SurfaceMesh sphere_like(const std::function<Eigen::Vector3d(double, double)>& f,
       m.t.push_back({ring(j, i), ring(j + 1, i + 1), ring(j + 1, i)});
     }
   for (int i = 0; i < nt; ++i) m.t.push_back({top, ring(np - 1, i), ring(np - 1, i + 1)});
+  compute_normals(m);
   return m;
 }
 
@@ -59,6 +62,8 @@ SurfaceMesh transformed(SurfaceMesh m, const Eigen::Matrix3d& r, const Eigen::Ve
 }
 
 OracleDrawing visible_contours(const std::vector<SurfaceMesh>& meshes) {
+  for (const auto& m : meshes)
+    if (m.n.size() != m.p.size()) throw std::invalid_argument("visible_contours: a mesh without a normal per vertex");
   const double W = 1024, H = 768, s = W / 6.0;
   auto to_canvas = [&](const Eigen::Vector3d& p) { return Eigen::Vector2d(W / 2 + p.x() * s, H / 2 - p.y() * s); };
   // All triangles, for the ray casts, bucketed on a grid over the xy bounds.
