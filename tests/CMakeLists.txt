@@ -362,6 +362,15 @@ set_tests_properties(cli.inflate_contour_torus_mass_spring PROPERTIES FIXTURES_S
 add_test(NAME cli.inflate_contour_torus_report
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_contour_report.py ${CLI_OUT}/torus_contour.json 1)
 set_tests_properties(cli.inflate_contour_torus_report PROPERTIES FIXTURES_REQUIRED torus_contour)
+# A ring drawn as two nested ellipses lies in its most compact plane; --flat-rings keeps it flat.
+add_test(NAME cli.inflate_contour_torus_tilted
+  COMMAND inkshape inflate ${SKETCHES}/torus.json -o ${CLI_OUT}/torus_tilted.obj)
+add_test(NAME cli.inflate_contour_torus_flat
+  COMMAND inkshape inflate ${SKETCHES}/torus.json --flat-rings -o ${CLI_OUT}/torus_flat.obj)
+set_tests_properties(cli.inflate_contour_torus_tilted cli.inflate_contour_torus_flat PROPERTIES FIXTURES_SETUP torus_rings)
+add_test(NAME cli.inflate_contour_ring_tilt
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_ring_tilt.py ${CLI_OUT}/torus_tilted.obj ${CLI_OUT}/torus_flat.obj)
+set_tests_properties(cli.inflate_contour_ring_tilt PROPERTIES FIXTURES_REQUIRED torus_rings)
 add_test(NAME cli.inflate_contour_impossible_names_reason
   COMMAND inkshape inflate ${SKETCHES}/open_segment.json --mode contour -o ${CLI_OUT}/open.glb)
 set_tests_properties(cli.inflate_contour_impossible_names_reason PROPERTIES PASS_REGULAR_EXPRESSION "open segment")

@@ -33,6 +33,7 @@ json contour_report(const core::ContourSurface& s, const std::string& path, cons
   return {{"input", path},
           {"mode", "contour"},
           {"inflation", flags.inflation},
+          {"rings", flags.flat_rings ? "flat" : "tilted"},
           {"completion", completion_summary(s)},
           {"surface",
            {{"vertices", s.mesh.positions.size()},
@@ -64,6 +65,7 @@ int inflate_contour(const std::string& path, const core::Sketch& sketch, const C
   o.alternative = flags.alternative - 1;
   o.inflation = flags.inflation == "mass-spring" ? core::ContourInflation::mass_spring : core::ContourInflation::energy;
   o.remesh = flags.remesh;
+  o.energy.tilt_rings = !flags.flat_rings;
   const auto t0 = std::chrono::steady_clock::now();
   core::ContourSurface surface;
   try {
@@ -106,7 +108,7 @@ int inflate_command(const std::string& path, const std::string& mode, const Cont
   const std::string m = mode.empty() ? std::string(core::mode_name(sketch.mode)) : mode;
   if (sketch.strokes.empty()) return fail(path + ": the sketch has no strokes");
   if (core::parse_mode(m) == core::Mode::contour) return inflate_contour(path, sketch, contour, out);
-  if (contour.given) return fail("--alternative, --inflation and --remesh apply to --mode contour only");
+  if (contour.given) return fail("--alternative, --inflation, --remesh and --flat-rings apply to --mode contour only");
   if (core::parse_mode(m) != core::Mode::blobs)
     return fail("mode \"" + m + "\" is not available yet (curves mode is its own issue); use --mode blobs or contour");
   return inflate_blobs(path, sketch, pressure_depth, out);

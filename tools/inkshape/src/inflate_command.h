@@ -11,6 +11,7 @@ struct ContourFlags {
   int alternative = 1;  // 1-based, as `complete` numbers them
   std::string inflation = "energy";
   bool remesh = false;
+  bool flat_rings = false;  // no ring tilted into its most compact plane (docs/contour_surfaces.md §5)
   bool given = false;  // one of them was on the command line
 };
 

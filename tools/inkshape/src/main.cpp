@@ -44,7 +44,11 @@ CLI::App* add_inflate(CLI::App& app, CommandLine& c) {
           ->check(CLI::IsMember({"energy", "mass-spring"})),
       inflate->add_flag("--remesh", c.contour.remesh,
                         "contour mode: remesh the surface isotropically, contours kept (seed §3.7.1; slower, "
-                        "even triangles)")};
+                        "even triangles)"),
+      inflate->add_flag("--flat-rings", c.contour.flat_rings,
+                        "contour mode: keep a ring (a torus, two nested loops) flat in the drawing's plane instead "
+                        "of tilting it into the plane where its rims are most compact (an ellipse seen as a "
+                        "tilted circle; docs/contour_surfaces.md §5)")};
   inflate->add_flag("--pressure-depth", c.pressure_depth, kPressureHelp);
   inflate->add_option("-o,--output", c.inflate_out.meshes, "mesh file(s) to write: .obj, .ply, .stl or .glb")
       ->required();
