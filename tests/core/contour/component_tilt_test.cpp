@@ -42,7 +42,7 @@ TEST(ComponentTilt, AnEllipseLiftsToTheCircleItIsTheViewOf) {
 
 // A ring's two rims, the outer one rounder in view than the tube's centre line and the inner one
 // flatter, agree on the tilt between them (the torus R = 1.5, r = 0.55 tilted 40 degrees: the
-// outer rim alone says 33, the inner one 53).
+// outer rim alone says 34, the inner one 51).
 TEST(ComponentTilt, TwoRimsOfARingAgreeOnItsTilt) {
   const double t = 40 * std::numbers::pi / 180, R = 150, r = 55;
   const ComponentTilt both = most_compact_tilt(
