@@ -22,7 +22,7 @@ target_link_libraries(inkshape_daemon PUBLIC inkshape::host_pen inkshape::protoc
   PRIVATE inkshape::core inkshape_warnings)
 
 add_executable(inkshaped src/inkshaped.cpp)
-target_link_libraries(inkshaped PRIVATE inkshape::daemon inkshape::host inkshape::host_tablets CLI11::CLI11
+target_link_libraries(inkshaped PRIVATE inkshape::daemon inkshape::host inkshape::host_tablets inkshape::util CLI11::CLI11
   inkshape_warnings)
 # Where it always was in a build tree (build/host/inkshaped): scripts, tests and users run it there.
 set_target_properties(inkshaped PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/host)

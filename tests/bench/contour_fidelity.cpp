@@ -32,6 +32,7 @@
 #include "inkshape/core/contour/panels.h"
 #include "inkshape/core/contour/planar_triangulation.h"
 #include "inkshape/core/geometry/mesh_topology.h"
+#include "inkshape/util/allocator_policy.h"
 
 #include "../core/hand_drawn.h"
 #include "../core/mesh_angles.h"
@@ -254,6 +255,7 @@ std::optional<Args> parse_args(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  static_cast<void>(inkshape::util::keep_freed_memory());  // as the programs run (docs/architecture.md, "Memory")
   const std::optional<Args> args = parse_args(argc, argv);
   if (!args) return 2;
   const auto& [o, only, render_dir, where, hand_seed] = *args;

@@ -227,7 +227,6 @@ BENCHMARK(BM_AnimalMeshFrames)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
-BENCHMARK_MAIN();
 
 // Figural completion (seed §3.4): the bean, and rows of overlapping ellipsoids (oracle drawings)
 // with 2 (n - 1) tees: 10 and 16 endpoints.

@@ -51,4 +51,3 @@ BENCHMARK(BM_CylinderToBlob)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
-BENCHMARK_MAIN();

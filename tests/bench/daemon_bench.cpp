@@ -167,4 +167,3 @@ BENCHMARK(BM_SerialReportToInkFrame)->Iterations(1)->Unit(benchmark::kSecond);
 
 }  // namespace
 
-BENCHMARK_MAIN();

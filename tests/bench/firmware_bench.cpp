@@ -62,4 +62,3 @@ BENCHMARK(BM_FirmwareCostPerReport)->Arg(5)->Arg(4)->Iterations(1)->Unit(benchma
 
 }  // namespace
 
-BENCHMARK_MAIN();

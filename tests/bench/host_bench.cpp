@@ -54,4 +54,3 @@ BENCHMARK(BM_HidRecorderParse);
 
 }  // namespace
 
-BENCHMARK_MAIN();

@@ -16,6 +16,7 @@
 #include "inkshape/host/daemon/daemon.h"
 #include "inkshape/host/recordings/recording.h"
 #include "inkshape/replay/synth.h"
+#include "inkshape/util/allocator_policy.h"
 
 #include "visitors_source.h"
 
@@ -58,6 +59,7 @@ long rss_kib() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  static_cast<void>(inkshape::util::keep_freed_memory());  // as inkshaped runs (docs/architecture.md, "Memory")
   const int visitors = argc > 1 ? std::atoi(argv[1]) : 300;
   const std::size_t keep = argc > 2 ? static_cast<std::size_t>(std::atoi(argv[2])) : 20;
   std::mt19937 rng(14);

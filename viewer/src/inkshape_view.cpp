@@ -15,6 +15,7 @@
 #include <CLI/CLI.hpp>
 #include <GL/gl.h>
 
+#include "inkshape/util/allocator_policy.h"
 #include "inkshape/util/config_lines.h"
 #include "inkshape/util/text_file.h"
 #include "inkshape/viewer/camera.h"
@@ -337,6 +338,7 @@ int render_loop(GLFWwindow* window, const ViewerOptions& o, State& state, viewer
 }  // namespace
 
 int main(int argc, char** argv) {
+  static_cast<void>(inkshape::util::keep_freed_memory());  // speed only: each mesh frame reuses the last one's memory
   CLI::App app{"inkshape-view: shows the parts, live ink and status that inkshaped serves"};
   ViewerOptions o;
   add_options(app, o);

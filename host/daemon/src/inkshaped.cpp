@@ -15,6 +15,7 @@
 #include "inkshape/host/recordings/trace_pen_source.h"
 #include "inkshape/host/tablets/open_tablet.h"
 #include "inkshape/protocol/protocol.h"
+#include "inkshape/util/allocator_policy.h"
 #include "inkshape/util/text_file.h"
 
 namespace {
@@ -152,6 +153,8 @@ int run(const Options& o) {
   signal(SIGPIPE, SIG_IGN);
   const Log log(g_level_for_parse(o.log_level));
   auto sink = [&log](LogLevel l, const std::string& m) { log(l, m); };
+  // Each stroke's mesh reuses the last one's memory (docs/architecture.md, "Memory").
+  if (auto kept = util::keep_freed_memory(); !kept) log(LogLevel::debug, kept.error().message);
   auto source = open_source(o, sink);
   if (!source) {
     log(LogLevel::error, source.error().message);

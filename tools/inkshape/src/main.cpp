@@ -8,6 +8,7 @@
 #include "complete_command.h"
 #include "inflate_command.h"
 #include "inkshape/core/io/scene_export.h"
+#include "inkshape/util/allocator_policy.h"
 #include "run_command.h"
 
 namespace {
@@ -106,6 +107,7 @@ int check_outputs(const CommandLine& c) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  static_cast<void>(inkshape::util::keep_freed_memory());  // speed only: a session's operations reuse each other's memory
   CLI::App app{"inkshape: sketch-based modelling on files (sketch/1 and session/1 documents in, meshes out)"};
   app.require_subcommand(1);
   CommandLine c;
