@@ -41,6 +41,7 @@ inkshape_test(core_tests
   core/geometry/bezier_test.cpp
   core/geometry/contour_generator_test.cpp
   core/geometry/mesh_test.cpp
+  core/geometry/silhouette_test.cpp
   core/geometry/mesh_topology_test.cpp
   core/geometry/polyline_test.cpp
   core/implicit/centre_selection_test.cpp
@@ -90,6 +91,7 @@ inkshape_test(core_tests
   core/scene/curve_operations_test.cpp
   core/scene/curve_parts_test.cpp
   core/scene/hierarchy_test.cpp
+  core/scene/silhouette_cache_test.cpp
   core/scene/part_motion_test.cpp
   core/scene/picking_test.cpp
   core/scene/scene_operations_test.cpp

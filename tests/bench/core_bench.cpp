@@ -11,6 +11,7 @@
 #include "inkshape/core/io/scene_export.h"
 #include "inkshape/core/io/sketch_json.h"
 #include "inkshape/core/scene/blob_parts.h"
+#include "inkshape/core/scene/hierarchy.h"
 #include "inkshape/protocol/protocol.h"
 
 namespace {
@@ -187,6 +188,21 @@ void BM_AnimalRasterize(benchmark::State& state) {
   state.counters["triangles"] = static_cast<double>(scene_triangles(scene));
 }
 BENCHMARK(BM_AnimalRasterize)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// The hierarchy's parent search (seed §4.3.2) for one more 400 px circle over a pile of N of them,
+// every one a candidate: the daemon's pile of strokes (daemon_bench) without the rest. Second
+// argument 1: with the session's silhouette cache, warm (the pile's parts were seen before).
+void BM_ChooseParentInAPile(benchmark::State& state) {
+  const View view{};
+  const Blob blob = inflate_stroke(circle(512, 384, 200, 120), view, {});
+  Scene scene;
+  for (int i = 0; i < state.range(0); ++i) add_blob(scene, blob, view, "part" + std::to_string(i));
+  SilhouetteCache cache;
+  SilhouetteCache* used = state.range(1) == 1 ? &cache : nullptr;
+  if (used) choose_parent(scene, blob.mesh, view, {}, used);
+  for (auto _ : state) benchmark::DoNotOptimize(choose_parent(scene, blob.mesh, view, {}, used));
+}
+BENCHMARK(BM_ChooseParentInAPile)->Args({10, 0})->Args({50, 0})->Args({50, 1})->Unit(benchmark::kMillisecond);
 
 void BM_AnimalExport(benchmark::State& state) {
   const Sketch sk = load("animal_blobs");

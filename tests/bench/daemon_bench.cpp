@@ -86,11 +86,14 @@ void BM_PenUpToMeshFrame(benchmark::State& state) {
   }
   ::close(fd);
   state.counters["pen_up_to_mesh_median_ms"] = median_of(mesh_ms);
+  state.counters["pen_up_to_mesh_last_ms"] = mesh_ms.empty() ? 0.0 : mesh_ms.back();
   state.counters["ink_latency_median_ms"] = median_of(ink_ms);
   state.counters["ink_latency_p99_ms"] = p99_of(ink_ms);
   state.counters["ink_frames"] = static_cast<double>(ink_ms.size());
 }
 BENCHMARK(BM_PenUpToMeshFrame)->Arg(0)->Arg(1)->UseManualTime()->Iterations(10)->Unit(benchmark::kMillisecond);
+// The pile: the 50th part's latency is `last`.
+BENCHMARK(BM_PenUpToMeshFrame)->Arg(1)->UseManualTime()->Iterations(50)->Unit(benchmark::kMillisecond);
 
 // A source whose reports are timestamped as they are handed to the daemon.
 class StampedSource final : public host::PenSource {

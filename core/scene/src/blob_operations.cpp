@@ -11,7 +11,7 @@ namespace inkshape::core {
 void apply_operation(const op::StrokeOp& o, SessionState& s, const BlobModelling& m, OperationResult& r) {
   Blob blob = inflate_stroke(o.stroke, s.view, m.blobs);
   const auto t0 = std::chrono::steady_clock::now();
-  r.parent = choose_parent(s.scene, blob.mesh, s.view, m.hierarchy);
+  r.parent = choose_parent(s.scene, blob.mesh, s.view, m.hierarchy, m.silhouettes);
   r.stages = {
       {"fit_ms", blob.fit_ms},
       {"polygonize_ms", blob.polygonize_ms},

@@ -20,7 +20,7 @@ Session::Session(SessionOptions options) : options_(std::move(options)) {
 OperationResult Session::run(const Operation& operation, SessionState& s) const {
   OperationResult r;
   r.operation = operation_name(operation);
-  const BlobModelling blobs{options_.blobs, options_.hierarchy};
+  const BlobModelling blobs{options_.blobs, options_.hierarchy, &silhouettes_};
   const ContourModelling contour{options_.canvas, options_.contour};
   std::visit(
       [&](const auto& o) {

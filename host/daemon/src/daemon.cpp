@@ -107,7 +107,7 @@ struct Daemon::Impl final : ToolContext {
 
   void publish_preview(core::PartId id, const core::Mesh& mesh) override {
     server_->publish_mesh(mesh_frame(session_->scene(), id, mesh), part_info(session_->scene(), id));
-    published_[id] = 0;  // the viewer shows a preview: the part is sent again when the edit ends
+    published_[id] = {};  // the viewer shows a preview: the part is sent again when the edit ends
   }
 
   core::Camera camera() const override { return camera_ ? *camera_ : session_->camera(); }
@@ -275,7 +275,7 @@ struct Daemon::Impl final : ToolContext {
   std::chrono::milliseconds tick_{60'000};
   std::unique_ptr<MeshServer> server_;
   std::unique_ptr<PenInput> pen_;
-  std::map<core::PartId, std::uint64_t> published_;
+  std::map<core::PartId, PublishedPart> published_;
   WorkQueue queue_;
   SceneWriter writer_;
   KioskReset kiosk_;

@@ -52,25 +52,15 @@ std::optional<core::Camera> camera_from_frame(const protocol::ViewCamera& c, con
 namespace {
 
 // FNV-1a over the transform and the mesh's data: any change to what a viewer shows changes it.
-std::uint64_t fingerprint(const core::Scene& scene, core::PartId id) {
-  std::uint64_t h = 1469598103934665603ULL;
-  auto mix = [&](const void* data, std::size_t n) {
-    const auto* b = static_cast<const unsigned char*>(data);
-    for (std::size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 1099511628211ULL;
-  };
-  const Eigen::Matrix4d m = scene.world_transform(id).matrix();
-  mix(m.data(), sizeof(double) * 16);
+bool same_as_published(const core::Scene& scene, core::PartId id, const PublishedPart& was) {
   const core::Part& p = scene.part(id);
-  mix(&p.parent, sizeof p.parent);
-  if (!p.mesh().positions.empty()) mix(p.mesh().positions.data(), sizeof(Eigen::Vector3d) * p.mesh().positions.size());
-  if (!p.mesh().triangles.empty())
-    mix(p.mesh().triangles.data(), sizeof(p.mesh().triangles[0]) * p.mesh().triangles.size());
-  return h;
+  const bool same_shape = !was.shape.owner_before(p.shape) && !p.shape.owner_before(was.shape);
+  return same_shape && was.parent == p.parent && was.world == scene.world_transform(id).matrix();
 }
 
 }  // namespace
 
-SceneChanges scene_changes(const core::Scene& scene, std::map<core::PartId, std::uint64_t>& published) {
+SceneChanges scene_changes(const core::Scene& scene, std::map<core::PartId, PublishedPart>& published) {
   SceneChanges out;
   for (auto it = published.begin(); it != published.end();) {
     if (!scene.contains(it->first)) {
@@ -81,12 +71,11 @@ SceneChanges scene_changes(const core::Scene& scene, std::map<core::PartId, std:
     }
   }
   for (core::PartId id : scene.ids()) {
-    const std::uint64_t f = fingerprint(scene, id);
     auto it = published.find(id);
-    if (it == published.end() || it->second != f) {
-      out.changed.push_back(id);
-      published[id] = f;
-    }
+    if (it != published.end() && same_as_published(scene, id, it->second)) continue;
+    out.changed.push_back(id);
+    const core::Part& p = scene.part(id);
+    published[id] = {p.shape, scene.world_transform(id).matrix(), p.parent};
   }
   return out;
 }

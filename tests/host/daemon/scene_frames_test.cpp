@@ -70,7 +70,7 @@ TEST(SceneFrames, ACameraFrameIsSnappedToARotationOrRefused) {
 TEST(SceneFrames, ChangesAreWhatMovedWhatWentAndWhatCame) {
   core::PartId a = 0, b = 0;
   core::Scene scene = two_blobs(a, b);
-  std::map<core::PartId, std::uint64_t> published;
+  std::map<core::PartId, PublishedPart> published;
   SceneChanges ch = scene_changes(scene, published);
   EXPECT_EQ(ch.changed.size(), 2u);
   EXPECT_TRUE(ch.removed.empty());
@@ -79,6 +79,26 @@ TEST(SceneFrames, ChangesAreWhatMovedWhatWentAndWhatCame) {
   scene.remove(b);
   ch = scene_changes(scene, published);
   EXPECT_EQ(ch.removed, std::vector<core::PartId>{b});
+}
+
+TEST(SceneFrames, AMovedReshapedOrReparentedPartIsSentAgainAndOnlyIt) {
+  core::PartId a = 0, b = 0;
+  core::Scene scene = two_blobs(a, b);
+  std::map<core::PartId, PublishedPart> published;
+  static_cast<void>(scene_changes(scene, published));
+  Eigen::Isometry3d moved = scene.world_transform(a);
+  moved.translation().x() += 0.01;
+  scene.set_world_transform(a, moved);
+  EXPECT_EQ(scene_changes(scene, published).changed, std::vector<core::PartId>{a});
+  // A new shape, even with the same mesh, is another shape (an edit made it).
+  const core::Part& pb = scene.part(b);
+  scene.edit(b).shape = core::make_shape(pb.mesh(), pb.shape->payload);
+  EXPECT_EQ(scene_changes(scene, published).changed, std::vector<core::PartId>{b});
+  scene.reparent(b, a);
+  EXPECT_EQ(scene_changes(scene, published).changed, std::vector<core::PartId>{b});
+  published[a] = {};  // a preview was shown instead
+  EXPECT_EQ(scene_changes(scene, published).changed, std::vector<core::PartId>{a});
+  EXPECT_TRUE(scene_changes(scene, published).changed.empty());
 }
 
 }  // namespace

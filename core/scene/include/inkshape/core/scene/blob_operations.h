@@ -40,6 +40,7 @@ struct Oversketch {
 struct BlobModelling {
   const BlobOptions& blobs;
   const HierarchyOptions& hierarchy;
+  SilhouetteCache* silhouettes = nullptr;  // the session's, for the parent search; may be null
 };
 
 /// Inflates a closed stroke and attaches it to the part it overlaps most (seed §4.3.1-4.3.2);

@@ -5,6 +5,7 @@
 
 #include "inkshape/core/geometry/mesh.h"
 #include "inkshape/core/scene/scene.h"
+#include "inkshape/core/scene/silhouette_cache.h"
 #include "inkshape/core/sketch/view.h"
 
 namespace inkshape::core {
@@ -31,8 +32,10 @@ struct ParentChoice {
 
 /// Seed §4.3.2: rasterizes the new blob's and every existing part's projection in `view`, and
 /// picks the part with the largest overlap ratio (overlap / new blob's area) above the threshold;
-/// failing that, the part with the largest overlap of the new blob grown by touch_px.
+/// failing that, the part with the largest overlap of the new blob grown by touch_px. With a
+/// cache, the parts' silhouettes come from it (the same choice, without rasterizing every part
+/// for every new blob).
 ParentChoice choose_parent(const Scene& scene, const Mesh& new_blob_world, const View& view,
-                           const HierarchyOptions& options = {});
+                           const HierarchyOptions& options = {}, SilhouetteCache* cache = nullptr);
 
 }  // namespace inkshape::core

@@ -12,6 +12,7 @@
 #include "inkshape/core/scene/scene.h"
 #include "inkshape/core/scene/scene_operations.h"
 #include "inkshape/core/scene/session_state.h"
+#include "inkshape/core/scene/silhouette_cache.h"
 #include "inkshape/core/sketch/sketch.h"
 #include "inkshape/core/sketch/view.h"
 
@@ -71,6 +72,8 @@ class Session {
   SessionState state_;
   std::vector<SessionState> undo_, redo_;
   std::vector<Operation> log_;
+  /// The parts' silhouettes for the next stroke's parent search; a cache, so run() stays const.
+  mutable SilhouetteCache silhouettes_;
 };
 
 }  // namespace inkshape::core

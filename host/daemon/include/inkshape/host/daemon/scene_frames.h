@@ -2,7 +2,11 @@
 
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <optional>
+#include <vector>
+
+#include <Eigen/Core>
 
 #include "inkshape/core/scene/scene.h"
 #include "inkshape/protocol/protocol.h"
@@ -21,12 +25,22 @@ protocol::PartInfo part_info(const core::Scene& scene, core::PartId id);
 /// settings: its floats snapped to the nearest rotation; nothing when they are not one (to 1e-3).
 std::optional<core::Camera> camera_from_frame(const protocol::ViewCamera& frame, const core::Camera& base);
 
+/// What was last sent of a part: its shape, by identity (a shape is immutable and an edit makes
+/// a new one, so comparing the pointer's owner says whether the mesh changed without reading it),
+/// where it was and under which parent. A default one matches no part: the part is sent again.
+struct PublishedPart {
+  std::weak_ptr<const core::PartShape> shape;
+  Eigen::Matrix4d world = Eigen::Matrix4d::Zero();
+  core::PartId parent = core::kNoPart;
+};
+
 /// What changed between two publications of a scene: parts to (re)send and parts removed.
-/// `published` maps each part to a fingerprint of what was last sent and is updated.
+/// `published` holds what was last sent of each part and is updated. Constant time per part: a
+/// pile of 50 parts hashed 3 MB of meshes for every stroke before.
 struct SceneChanges {
   std::vector<core::PartId> changed;
   std::vector<core::PartId> removed;
 };
-SceneChanges scene_changes(const core::Scene& scene, std::map<core::PartId, std::uint64_t>& published);
+SceneChanges scene_changes(const core::Scene& scene, std::map<core::PartId, PublishedPart>& published);
 
 }  // namespace inkshape::host
