@@ -38,16 +38,24 @@ void BM_CylinderMesh(benchmark::State& state) {
 BENCHMARK(BM_CylinderMesh)->Unit(benchmark::kMillisecond);
 
 // The cylinder as a blob (seed §4.2's mesh-to-implicit conversion): fit and polygonization.
+// Arg 0: a round section all along; 1: the sharp case, a circle turning into a triangle.
 void BM_CylinderToBlob(benchmark::State& state) {
   const std::vector<Eigen::Vector3d> backbone = sampled(cord, 120);
   const std::vector<CrossSection> sections =
-      sections_along({{0, circle_section(0.3, 48)}}, arc_length_fractions(backbone), {1, 0.3});
+      state.range(0) == 0
+          ? sections_along({{0, circle_section(0.3, 48)}}, arc_length_fractions(backbone), {1, 0.3})
+          : sections_along({{0, circle_section(0.3, 48)}, {1, star_section({{0.35, 0}, {-0.2, 0.3}, {-0.2, -0.3}}, 48)}},
+                           arc_length_fractions(backbone));
+  std::size_t centres = 0;
   for (auto _ : state) {
     const Mesh tube = generalized_cylinder(backbone, sections);
-    benchmark::DoNotOptimize(blob_from_mesh(tube, 0.4, BlobOptions{}));
+    const MergedBlob b = blob_from_mesh(tube, 0.4, BlobOptions{});
+    centres = b.centres;
+    benchmark::DoNotOptimize(b);
   }
+  state.counters["centres"] = static_cast<double>(centres);
 }
-BENCHMARK(BM_CylinderToBlob)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CylinderToBlob)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

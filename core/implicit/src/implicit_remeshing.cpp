@@ -107,18 +107,26 @@ bool Remesher::build(const Mesh& mesh, const std::vector<VH>& v) {
 }
 
 /// Newton steps along the gradient onto the zero set; the normal becomes the gradient's direction.
+/// Once a step is below 1e-7 of the shortest edge the gradient it was taken with is the normal
+/// (it moved the point by less than that): no evaluation is spent on it again.
 void Remesher::project(VH v, int steps) {
   Eigen::Vector3d x = eig(m_.point(v)), g;
-  for (int i = 0; i < steps; ++i) {
+  bool converged = false;
+  std::size_t used = 0;
+  for (int i = 0; i < steps && !converged; ++i) {
     const double f = field_.value_and_gradient(x, g);
+    ++used;
     const double gg = g.squaredNorm();
     if (!(gg > 1e-24) || !std::isfinite(f)) break;
     const Eigen::Vector3d step = f * g / gg;
     x -= step;
-    if (step.norm() < 1e-7 * o_.min_edge) break;
+    converged = step.norm() < 1e-7 * o_.min_edge;
   }
-  field_.value_and_gradient(x, g);
-  evaluations_ += static_cast<std::size_t>(steps) + 1;
+  if (!converged) {
+    field_.value_and_gradient(x, g);
+    ++used;
+  }
+  evaluations_ += used;
   m_.set_point(v, om(x));
   if (g.squaredNorm() > 0) m_.set_normal(v, om(g.normalized()));
 }
