@@ -45,6 +45,7 @@ inkshape_test(core_tests
   core/geometry/mesh_topology_test.cpp
   core/geometry/polyline_test.cpp
   core/implicit/centre_selection_test.cpp
+  core/implicit/growing_fit_test.cpp
   core/implicit/polygonizer_test.cpp
   core/implicit/implicit_remeshing_test.cpp
   core/implicit/variational_implicit_test.cpp
@@ -111,6 +112,8 @@ inkshape_test(core_tests
   core/io/scene_export_test.cpp
   core/io/session_json_test.cpp
   core/io/sketch_json_test.cpp)
+# The growing fit is private to core/implicit (core/implicit/src/growing_fit.h); its test alone sees it.
+set_source_files_properties(core/implicit/growing_fit_test.cpp PROPERTIES INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/core/implicit/src)
 # tinygltf reads the exported .glb back: an independent reader of what we write.
 target_link_libraries(core_tests PRIVATE inkshape::core inkshape::replay inkshape_test_oracles TinyGLTF::TinyGLTF)
 

@@ -5,6 +5,7 @@
 #include <numeric>
 #include <unordered_map>
 
+#include "growing_fit.h"
 #include "inkshape/core/sketch/errors.h"
 
 namespace inkshape::core {
@@ -58,11 +59,14 @@ CentreSelection select_centres(const std::vector<Constraint>& c, const std::vect
   for (std::size_t i : singles) add(i);
   for (std::size_t i : farthest_point_order(c, zeros, o.initial_centres / 2)) add(i);
 
+  GrowingFit fit(c);  // each round adds to the last round's factorization (growing_fit.h)
+  std::size_t fitted = 0;  // set[0, fitted) are in the fit
   while (true) {
-    std::vector<Constraint> subset;
-    subset.reserve(set.size());
-    for (std::size_t i : set) subset.push_back(c[i]);
-    out.surface = VariationalImplicit::fit(subset);
+    std::vector<Constraint> added;
+    added.reserve(set.size() - fitted);
+    for (; fitted < set.size(); ++fitted) added.push_back(c[set[fitted]]);
+    fit.add(added);
+    out.surface = fit.surface();
     ++out.rounds;
     // Error of every candidate as a distance: |f - value| / |grad f|.
     std::vector<std::pair<double, std::size_t>> errors;

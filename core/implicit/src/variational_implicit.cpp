@@ -196,6 +196,17 @@ Eigen::Vector3d VariationalImplicit::gradient(const Eigen::Vector3d& x) const {
   return g;
 }
 
+VariationalImplicit VariationalImplicit::from_weights(std::vector<Constraint> centres, std::vector<double> weights,
+                                                      const Eigen::Vector3d& a, double b) {
+  VariationalImplicit out;
+  out.constraints_ = std::move(centres);
+  store_centres(out.constraints_, out.cx_, out.cy_, out.cz_);
+  out.weights_ = std::move(weights);
+  out.a_ = a;
+  out.b_ = b;
+  return out;
+}
+
 VariationalImplicit VariationalImplicit::translated(const Eigen::Vector3d& k) const {
   VariationalImplicit out = *this;
   for (Constraint& c : out.constraints_) c.position += k;

@@ -30,6 +30,11 @@ class VariationalImplicit {
   /// coincident points.
   static VariationalImplicit fit(const std::vector<Constraint>& constraints);
 
+  /// The function of a fit solved elsewhere (the growing fit of centre selection): its centres,
+  /// their weights and the affine part a.x + b, in world coordinates.
+  static VariationalImplicit from_weights(std::vector<Constraint> centres, std::vector<double> weights,
+                                          const Eigen::Vector3d& a, double b);
+
   double value(const Eigen::Vector3d& x) const;
   Eigen::Vector3d gradient(const Eigen::Vector3d& x) const;
   /// Value and gradient in one pass.
