@@ -59,7 +59,9 @@ CentreSelection select_centres(const std::vector<Constraint>& c, const std::vect
   for (std::size_t i : singles) add(i);
   for (std::size_t i : farthest_point_order(c, zeros, o.initial_centres / 2)) add(i);
 
-  GrowingFit fit(c);  // each round adds to the last round's factorization (growing_fit.h)
+  // Each round adds to the last round's factorization (growing_fit.h), in room for the most the
+  // selection takes: every single, and max_centres with one round's batch past it.
+  GrowingFit fit(c, std::min(c.size(), singles.size() + o.max_centres + o.batch));
   std::size_t fitted = 0;  // set[0, fitted) are in the fit
   while (true) {
     std::vector<Constraint> added;

@@ -22,7 +22,8 @@ Eigen::Vector4d affine(const Eigen::Vector3d& q) { return {1.0, q.x(), q.y(), q.
 
 }  // namespace
 
-GrowingFit::GrowingFit(const std::vector<Constraint>& frame) {
+GrowingFit::GrowingFit(const std::vector<Constraint>& frame, std::size_t most)
+    : most_(static_cast<Eigen::Index>(most)) {
   for (const Constraint& c : frame) mean_ += c.position;
   if (!frame.empty()) mean_ /= static_cast<double>(frame.size());
   for (const Constraint& c : frame) scale_ = std::max(scale_, (c.position - mean_).norm());
@@ -92,8 +93,9 @@ void GrowingFit::add(const std::vector<Constraint>& added) {
 /// new diagonal block the factor of C - B^T L^{-T} L^{-1} B.
 void GrowingFit::grow(std::size_t k) {
   const Eigen::Index n = static_cast<Eigen::Index>(rest_.size()), kk = static_cast<Eigen::Index>(k), m = n - kk;
-  if (l_.rows() < n) {  // room for the next rounds too: the copy is made a few times, not every round
-    Eigen::MatrixXd bigger(std::max(n, 2 * l_.rows()), std::max(n, 2 * l_.rows()));
+  if (l_.rows() < n) {  // room for the next rounds too: a copy now and then, not every round
+    const Eigen::Index room = std::max(n, std::min(2 * std::max(n, l_.rows()), most_));
+    Eigen::MatrixXd bigger(room, room);
     bigger.topLeftCorner(m, m) = l_.topLeftCorner(m, m);
     l_.swap(bigger);
   }

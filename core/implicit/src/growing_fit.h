@@ -23,8 +23,9 @@ namespace inkshape::core {
 class GrowingFit {
  public:
   /// Conditions positions with the mean and size of `frame` (every candidate, so that the frame
-  /// does not move as constraints are added).
-  explicit GrowingFit(const std::vector<Constraint>& frame);
+  /// does not move as constraints are added). `most`: the most constraints it will be given (more
+  /// are taken too); its room doubles up to that as they come, so a small fit stays small.
+  GrowingFit(const std::vector<Constraint>& frame, std::size_t most);
   /// Adds constraints. The first call takes the four anchors from its own (the largest
   /// tetrahedron) and needs at least 5. Throws NumericalFailure as VariationalImplicit::fit does
   /// (too few constraints, all in one plane, coincident ones).
@@ -51,7 +52,8 @@ class GrowingFit {
   std::vector<Point> anchors_, rest_;
   Eigen::Matrix4d a_aa_ = Eigen::Matrix4d::Zero();
   Eigen::Matrix4d p_a_inverse_ = Eigen::Matrix4d::Zero();  // of P_a, rows (1, q) of the anchors
-  Eigen::MatrixXd l_;  // the reduced matrix's Cholesky factor, lower, over rest_ (capacity rows)
+  Eigen::MatrixXd l_;  // the reduced matrix's Cholesky factor, lower, over rest_ (room to grow)
+  Eigen::Index most_ = 0;
 };
 
 }  // namespace inkshape::core

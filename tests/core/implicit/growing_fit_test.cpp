@@ -42,7 +42,7 @@ void expect_same_function(const VariationalImplicit& a, const VariationalImplici
 TEST(GrowingFit, AddedInRoundsItIsTheInterpolantOfTheWhole) {
   for (const auto& [at, size] : {std::pair{Eigen::Vector3d(0, 0, 0), 1.0}, std::pair{Eigen::Vector3d(900, -400, 50), 0.02}}) {
     const std::vector<Constraint> all = bumpy_ellipsoid(300, at, size, 4);
-    GrowingFit fit(all);
+    GrowingFit fit(all, 200);  // less room than it takes: it grows
     for (std::size_t start = 0; start < all.size(); start += 150)
       fit.add(std::vector<Constraint>(all.begin() + static_cast<std::ptrdiff_t>(start),
                                       all.begin() + static_cast<std::ptrdiff_t>(std::min(all.size(), start + 150))));
@@ -56,11 +56,11 @@ TEST(GrowingFit, AddedInRoundsItIsTheInterpolantOfTheWhole) {
 
 TEST(GrowingFit, RefusesWhatTheFitRefusesAndKeepsWhatItHad) {
   const std::vector<Constraint> all = bumpy_ellipsoid(40, Eigen::Vector3d::Zero(), 1.0, 7);
-  EXPECT_THROW(GrowingFit(all).add({all.begin(), all.begin() + 4}), NumericalFailure);  // fewer than 5
+  EXPECT_THROW(GrowingFit(all, 80).add({all.begin(), all.begin() + 4}), NumericalFailure);  // fewer than 5
   std::vector<Constraint> flat;
   for (int i = 0; i < 20; ++i) flat.push_back({Eigen::Vector3d(std::cos(i), std::sin(i), 0.0), i % 2 ? 1.0 : 0.0});
-  EXPECT_THROW(GrowingFit(flat).add(flat), NumericalFailure);  // all in one plane
-  GrowingFit fit(all);
+  EXPECT_THROW(GrowingFit(flat, 20).add(flat), NumericalFailure);  // all in one plane
+  GrowingFit fit(all, 80);
   fit.add({all.begin(), all.begin() + 60});
   const VariationalImplicit before = fit.surface();
   EXPECT_THROW(fit.add({all[10]}), NumericalFailure);  // a constraint it has already: coincident
