@@ -87,6 +87,9 @@ void BM_PenUpToMeshFrame(benchmark::State& state) {
   ::close(fd);
   state.counters["pen_up_to_mesh_median_ms"] = median_of(mesh_ms);
   state.counters["pen_up_to_mesh_last_ms"] = mesh_ms.empty() ? 0.0 : mesh_ms.back();
+  // The last ten parts of a pile (41-50 of 50): the top of the pile, steadier than one sample.
+  const std::size_t top = mesh_ms.size() > 10 ? mesh_ms.size() - 10 : 0;
+  state.counters["pen_up_to_mesh_top10_median_ms"] = median_of({mesh_ms.begin() + static_cast<std::ptrdiff_t>(top), mesh_ms.end()});
   state.counters["ink_latency_median_ms"] = median_of(ink_ms);
   state.counters["ink_latency_p99_ms"] = p99_of(ink_ms);
   state.counters["ink_frames"] = static_cast<double>(ink_ms.size());
