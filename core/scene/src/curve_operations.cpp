@@ -45,10 +45,11 @@ std::vector<double> pressure_at(const Stroke& stroke, const std::vector<Eigen::V
 }
 
 /// Seed §4.3.2 for a new curve: the part (other than it) its tube overlaps most becomes its parent.
-void attach_by_overlap(SessionState& s, PartId id, const HierarchyOptions& hierarchy, OperationResult& r) {
+/// The other parts keep their shapes and places in the copy, so the session's silhouettes serve.
+void attach_by_overlap(SessionState& s, PartId id, const BlobModelling& m, OperationResult& r) {
   Scene others = s.scene;
   others.remove(id);
-  r.parent = choose_parent(others, s.scene.world_mesh(id), s.view, hierarchy);
+  r.parent = choose_parent(others, s.scene.world_mesh(id), s.view, m.hierarchy, m.silhouettes);
   if (r.parent.parent != kNoPart) s.scene.reparent(id, r.parent.parent);
 }
 
@@ -63,7 +64,7 @@ void apply_operation(const op::CurveStroke& o, SessionState& s, const BlobModell
   std::vector<Eigen::Vector3d> world;
   for (const Eigen::Vector2d& q : canvas) world.push_back(camera.on_view_plane(q));
   const PartId id = add_curve(s.scene, world, pressure_at(o.stroke, canvas), camera, "curve");
-  attach_by_overlap(s, id, m.hierarchy, r);
+  attach_by_overlap(s, id, m, r);
   s.selected = id;
   r.created.push_back(id);
   r.message = "curve of " + std::to_string(world.size()) + " points: orbit the view and redraw it";
