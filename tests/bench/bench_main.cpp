@@ -14,12 +14,11 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--allocator=system") == 0) {
       system = true;
-    } else if (std::strcmp(argv[i], "--help") == 0) {
-      std::printf("          [--allocator=system]  (glibc's defaults instead of the programs' policy)\n");
-      argv[kept++] = argv[i];
-    } else {
-      argv[kept++] = argv[i];
+      continue;
     }
+    if (std::strcmp(argv[i], "--help") == 0)
+      std::printf("          [--allocator=system]  (glibc's defaults instead of the programs' policy)\n");
+    argv[kept++] = argv[i];
   }
   argc = kept;
   if (!system)

@@ -41,10 +41,6 @@ void cover_span(Silhouette& s, int y, int x0, int x1) {
   s.y1 = std::max(s.y1, y);
 }
 
-}  // namespace
-
-namespace {
-
 /// Covers the pixels whose centres lie in the projected triangle v, inside the clip [cx0, cx1] x
 /// [cy0, cy1]: on each row's centre line, the triangle's x-interval (scanline spans: a sliver's
 /// bounding box is much larger than the sliver; its spans are not).
@@ -118,9 +114,6 @@ PixelBox projected_bounds(const Mesh& mesh, const View& view, const Eigen::Isome
 Silhouette dilate(const Silhouette& s, int r) {
   if (r <= 0 || s.x1 < s.x0) return s;
   Silhouette out = empty_window(s.width, s.height, s.x0 - r, s.y0 - r, s.x1 + r, s.y1 + r);
-  for (int y = s.y0; y <= s.y1; ++y)
-    for (int x = s.x0; x <= s.x1; ++x)
-      if (s.at(x, y)) cover_span(out, y, x, x);
   std::vector<std::pair<int, int>> disc;
   for (int dy = -r; dy <= r; ++dy)
     for (int dx = -r; dx <= r; ++dx)
@@ -128,6 +121,7 @@ Silhouette dilate(const Silhouette& s, int r) {
   for (int y = s.y0; y <= s.y1; ++y)
     for (int x = s.x0; x <= s.x1; ++x) {
       if (!s.at(x, y)) continue;
+      cover_span(out, y, x, x);
       // Only boundary pixels can grow the mask.
       if (s.at(x - 1, y) && s.at(x + 1, y) && s.at(x, y - 1) && s.at(x, y + 1)) continue;
       for (auto [dx, dy] : disc) {

@@ -59,8 +59,8 @@ CentreSelection select_centres(const std::vector<Constraint>& c, const std::vect
   for (std::size_t i : singles) add(i);
   for (std::size_t i : farthest_point_order(c, zeros, o.initial_centres / 2)) add(i);
 
-  // Each round adds to the last round's factorization (growing_fit.h), in room for the most the
-  // selection takes: every single, and max_centres with one round's batch past it.
+  // Each round adds to the last round's factorization (growing_fit.h), whose room grows up to the
+  // most the selection takes: every single, and max_centres with one round's batch past it.
   GrowingFit fit(c, std::min(c.size(), singles.size() + o.max_centres + o.batch));
   std::size_t fitted = 0;  // set[0, fitted) are in the fit
   while (true) {

@@ -9,15 +9,16 @@ namespace inkshape::core {
 
 namespace {
 
-/// A part's silhouette for the search within `box`: the cache's, or rasterized clipped to the
-/// box into `own`; null when its projected bounds miss the box (it cannot overlap).
+/// A part's silhouette for the search within `box`: the cache's whole one (whose pixels outside
+/// the box overlap nothing there), or rasterized clipped to the box into `own`; null when its
+/// projected bounds miss the box (it cannot overlap), which spares that rasterization.
 const Silhouette* their_silhouette(const Scene& scene, PartId id, const View& view, const PixelBox& box,
                                    SilhouetteCache* cache, std::vector<Silhouette>& own) {
+  if (cache) return &cache->of(scene, id, view);
   const Part& part = scene.part(id);
   const Eigen::Isometry3d to_world = scene.world_transform(id);
   const PixelBox b = projected_bounds(part.mesh(), view, to_world);
   if (b.x1 < box.x0 || b.x0 > box.x1 || b.y1 < box.y0 || b.y0 > box.y1) return nullptr;
-  if (cache) return &cache->of(scene, id, view);
   own.push_back(rasterize_silhouette(part.mesh(), view, &box, to_world));
   return &own.back();
 }

@@ -12,11 +12,8 @@ const Silhouette& SilhouetteCache::of(const Scene& scene, PartId id, const View&
   const Part& part = scene.part(id);
   const Eigen::Isometry3d world = scene.world_transform(id);
   auto it = entries_.find(id);
-  if (it != entries_.end()) {
-    const std::weak_ptr<const PartShape>& kept = it->second.shape;
-    const bool same_shape = !kept.owner_before(part.shape) && !part.shape.owner_before(kept);
-    if (same_shape && it->second.world == world.matrix()) return it->second.silhouette;
-  }
+  if (it != entries_.end() && same_shape(it->second.shape, part.shape) && it->second.world == world.matrix())
+    return it->second.silhouette;
   const PixelBox box = projected_bounds(part.mesh(), view, world);
   Entry e{part.shape, world.matrix(), rasterize_silhouette(part.mesh(), view, &box, world)};
   if (it != entries_.end()) {

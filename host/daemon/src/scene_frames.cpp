@@ -51,11 +51,9 @@ std::optional<core::Camera> camera_from_frame(const protocol::ViewCamera& c, con
 
 namespace {
 
-// FNV-1a over the transform and the mesh's data: any change to what a viewer shows changes it.
-bool same_as_published(const core::Scene& scene, core::PartId id, const PublishedPart& was) {
-  const core::Part& p = scene.part(id);
-  const bool same_shape = !was.shape.owner_before(p.shape) && !p.shape.owner_before(was.shape);
-  return same_shape && was.parent == p.parent && was.world == scene.world_transform(id).matrix();
+/// Whether what was sent of the part is still what it is: its shape, parent and place.
+bool still_as_sent(const PublishedPart& was, const core::Part& p, const Eigen::Matrix4d& world) {
+  return core::same_shape(was.shape, p.shape) && was.parent == p.parent && was.world == world;
 }
 
 }  // namespace
@@ -71,11 +69,12 @@ SceneChanges scene_changes(const core::Scene& scene, std::map<core::PartId, Publ
     }
   }
   for (core::PartId id : scene.ids()) {
-    auto it = published.find(id);
-    if (it != published.end() && same_as_published(scene, id, it->second)) continue;
-    out.changed.push_back(id);
     const core::Part& p = scene.part(id);
-    published[id] = {p.shape, scene.world_transform(id).matrix(), p.parent};
+    const Eigen::Matrix4d world = scene.world_transform(id).matrix();
+    auto it = published.find(id);
+    if (it != published.end() && still_as_sent(it->second, p, world)) continue;
+    out.changed.push_back(id);
+    published[id] = {p.shape, world, p.parent};
   }
   return out;
 }

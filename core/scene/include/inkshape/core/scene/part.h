@@ -74,6 +74,13 @@ inline std::shared_ptr<const PartShape> make_shape(Mesh mesh, PartPayload payloa
   return std::make_shared<const PartShape>(PartShape{std::move(mesh), std::move(payload)});
 }
 
+/// Whether `kept` was taken from `shape` itself. Shapes never change, so this says whether a part's
+/// mesh changed without reading it. Compared by owner: a new shape allocated where a freed one
+/// was is not taken for it, since `kept` holds the old one's control block.
+inline bool same_shape(const std::weak_ptr<const PartShape>& kept, const std::shared_ptr<const PartShape>& shape) {
+  return !kept.owner_before(shape) && !shape.owner_before(kept);
+}
+
 /// One node of the modelling hierarchy (seed §4.3.2, Figure 4.9): a shape with its transform
 /// relative to its parent, its children, and what it came from. Cheap to copy: the shape is shared.
 struct Part {

@@ -27,7 +27,7 @@ class SilhouetteCache {
 
  private:
   struct Entry {
-    std::weak_ptr<const PartShape> shape;  // compared by owner: a new shape at a freed one's address is not it
+    std::weak_ptr<const PartShape> shape;  // same_shape (part.h) tells whether it is still the part's
     Eigen::Matrix4d world;
     Silhouette silhouette;
   };
