@@ -4,7 +4,9 @@
 #include "inkshape/core/scene/blob_parts.h"
 #include "inkshape/core/sketch/errors.h"
 
+
 #include "blob_fixtures.h"
+#include "hand_drawn.h"
 
 namespace inkshape::core {
 namespace {
@@ -29,6 +31,36 @@ TEST(Merge, TwoOverlappingBlobsBecomeOneClosedManifold) {
   const auto [lo, hi] = m.bounds();
   EXPECT_NEAR(lo.x(), (310 - 512) * 6.0 / 1024, 0.05);
   EXPECT_NEAR(hi.x(), (690 - 512) * 6.0 / 1024, 0.05);
+}
+
+// The two bundled blobs as a hand draws them (wobble, jitter, uneven spacing, loops that stop short
+// or run on; each one stroke): the merge is one closed sphere within the tolerance, and its
+// surface, whose centres the selection fitted round by round, is the interpolant of those centres
+// fitted at once (VariationalImplicit::fit, an independent solve).
+TEST(Merge, HandDrawnBlobsMergeIntoTheInterpolantOfTheirCentres) {
+  test_hand::HandOptions hand;
+  hand.piece_probability = 0;  // a blob is one stroke
+  for (const std::uint32_t seed : {3u, 8u, 21u}) {
+    const Sketch drawn = test_hand::hand_drawn(sketch("two_blobs"), seed, hand);
+    const View view{drawn.canvas};
+    Scene scene;
+    const PartId a = add_blob(scene, inflate_stroke(drawn.strokes.at(0), view, {}), view, "a");
+    const PartId b = add_blob(scene, inflate_stroke(drawn.strokes.at(1), view, {}), view, "b");
+    const MergeReport r = merge_parts(scene, {a, b}, {}, {}, view, {});
+    const MeshTopology t = mesh_topology(scene.world_mesh(r.merged));
+    EXPECT_TRUE(t.closed && t.manifold && t.oriented) << seed;
+    EXPECT_EQ(t.components, 1) << seed;
+    EXPECT_EQ(t.genus, 0) << seed;
+    EXPECT_LE(r.max_error, MergeOptions{}.selection.tolerance * 1.0001 + 1e-3) << seed;
+    const VariationalImplicit& grown = scene.part(r.merged).blob()->surface;
+    const VariationalImplicit once = VariationalImplicit::fit(grown.constraints());
+    double worst = 0;
+    for (const Constraint& c : grown.constraints()) {
+      const Eigen::Vector3d x = c.position + 0.05 * Eigen::Vector3d::Random();
+      worst = std::max(worst, std::abs(grown.value(x) - once.value(x)));
+    }
+    EXPECT_LT(worst, 1e-6) << seed;
+  }
 }
 
 // A big blob and a small one that barely overlap: the merged surface's neck is far thinner than
